@@ -1,0 +1,73 @@
+// Per-tile lists of triangle references, in submission order, in fixed-size chunks taken from a
+// pool laid out before the frame.
+#pragma once
+
+#include <cstdint>
+
+namespace spectrast::raster {
+
+inline constexpr uint32_t kNoChunk = 0xffffffffu;
+inline constexpr int kBinChunkEntries = 30;  // 30 + 2 words: a 128-byte chunk
+
+struct BinChunk {
+  uint32_t next;
+  uint32_t count;
+  uint32_t setup[kBinChunkEntries];
+};
+
+struct TileBin {
+  uint32_t head;
+  uint32_t tail;
+};
+
+class BinPool {
+ public:
+  void attach(TileBin* bins, uint32_t tile_count, BinChunk* chunks, uint32_t chunk_count) {
+    bins_ = bins;
+    tile_count_ = tile_count;
+    chunks_ = chunks;
+    chunk_count_ = chunk_count;
+  }
+
+  void clear() {
+    for (uint32_t t = 0; t < tile_count_; ++t) bins_[t] = {kNoChunk, kNoChunk};
+    used_ = 0;
+  }
+
+  // Chunks that appending one reference to `tile` would take (0 or 1).
+  uint32_t chunks_needed(uint32_t tile) const {
+    const uint32_t tail = bins_[tile].tail;
+    return tail == kNoChunk || chunks_[tail].count == kBinChunkEntries ? 1 : 0;
+  }
+  uint32_t chunks_free() const { return chunk_count_ - used_; }
+
+  // Callers check chunks_needed against chunks_free first, so this cannot fail.
+  void append(uint32_t tile, uint32_t setup_index) {
+    TileBin& bin = bins_[tile];
+    if (chunks_needed(tile) != 0) {
+      const uint32_t fresh = used_++;
+      chunks_[fresh].next = kNoChunk;
+      chunks_[fresh].count = 0;
+      if (bin.tail == kNoChunk) {
+        bin.head = fresh;
+      } else {
+        chunks_[bin.tail].next = fresh;
+      }
+      bin.tail = fresh;
+    }
+    BinChunk& chunk = chunks_[bin.tail];
+    chunk.setup[chunk.count++] = setup_index;
+  }
+
+  uint32_t head(uint32_t tile) const { return bins_[tile].head; }
+  const BinChunk& chunk(uint32_t index) const { return chunks_[index]; }
+
+ private:
+  TileBin* bins_ = nullptr;
+  uint32_t tile_count_ = 0;
+  BinChunk* chunks_ = nullptr;
+  uint32_t chunk_count_ = 0;
+  uint32_t used_ = 0;
+};
+
+}  // namespace spectrast::raster

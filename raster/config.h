@@ -1,0 +1,49 @@
+// What a frame is rasterized with: viewport, samples, depth and culling state, and the capacities
+// the arena is sized from before the frame.
+#pragma once
+
+#include <cstdint>
+
+namespace spectrast::raster {
+
+enum class DepthFunc : uint8_t { kLess, kLessEqual, kAlways };
+enum class DepthFormat : uint8_t { kUnorm16, kFloat32 };
+enum class CullMode : uint8_t { kNone, kBack, kFront };
+// Winding as seen on the screen (y down): kCounterClockwise is OpenGL's default front face.
+enum class FrontFace : uint8_t { kCounterClockwise, kClockwise };
+enum class ShadingRate : uint8_t { kPerPixel, kPerSample };
+
+struct RasterConfig {
+  int32_t width = 320;   // 1 .. kMaxViewportPx
+  int32_t height = 240;  // 1 .. kMaxViewportPx
+  int32_t samples = 1;   // 1 or 4 (the standard D3D/Vulkan 4x pattern)
+  ShadingRate shading_rate = ShadingRate::kPerPixel;
+
+  DepthFunc depth_func = DepthFunc::kLess;
+  bool depth_write = true;
+  DepthFormat depth_format = DepthFormat::kFloat32;
+  float depth_clear = 1.0f;
+
+  CullMode cull = CullMode::kNone;
+  FrontFace front_face = FrontFace::kCounterClockwise;
+
+  // Capacities, fixed before the frame. Exceeding one drops the triangle and is counted in
+  // FrameStats::dropped_capacity, never a crash.
+  uint32_t max_vertices_per_submit = 1u << 16;
+  uint32_t max_triangles = 1u << 16;  // after clipping (a clipped triangle makes up to 7)
+  uint32_t max_clipped = 1u << 12;    // triangles that needed geometric clipping
+  uint32_t bin_chunks = 1u << 14;     // chunks of kBinChunkEntries triangle references
+};
+
+// Why a config cannot be used; kOk when it can.
+enum class ConfigError : uint8_t {
+  kOk,
+  kViewportSize,
+  kSampleCount,
+  kZeroCapacity,
+  kArenaTooSmall,
+};
+
+const char* to_string(ConfigError error);
+
+}  // namespace spectrast::raster

@@ -1,0 +1,305 @@
+#include "raster/rasterizer.h"
+
+#include "raster/arena.h"
+#include "raster/limits.h"
+#include "raster/sample_pattern.h"
+#include "raster/snap.h"
+
+namespace spectrast::raster {
+namespace {
+
+// Outcode bits: 0..6 outside clip plane p, 7..10 outside a viewport side, 11 non-finite.
+constexpr uint32_t kPlaneW = 0, kPlaneNear = 1, kPlaneFar = 2, kPlaneGuard0 = 3;
+constexpr uint32_t kClipBits = (1u << kMaxClipPlanes) - 1;
+constexpr uint32_t kViewportBits = 0xfu << kMaxClipPlanes;
+constexpr uint32_t kNonFinite = 1u << 11;
+// A triangle is wholly outside when all three vertices are outside one of these half-spaces.
+constexpr uint32_t kRejectBits =
+    (1u << kPlaneW) | (1u << kPlaneNear) | (1u << kPlaneFar) | kViewportBits;
+
+// Clip-space w below this is treated as behind the eye: keeps 1/w finite and bounded.
+constexpr double kMinW = 1e-6;
+
+void to_homogeneous(const ClipVertex& v, double out[4]) {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+  out[3] = v.w;
+}
+void to_homogeneous(const WindowVertex& v, double out[4]) {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+  out[3] = 1.0;
+}
+bool finite(const ClipVertex& v) {
+  return is_finite(v.x) && is_finite(v.y) && is_finite(v.z) && is_finite(v.w);
+}
+bool finite(const WindowVertex& v) { return is_finite(v.x) && is_finite(v.y) && is_finite(v.z); }
+
+}  // namespace
+
+const char* to_string(ConfigError error) {
+  switch (error) {
+    case ConfigError::kOk: return "ok";
+    case ConfigError::kViewportSize: return "viewport must be 1 to 4096 pixels on each side";
+    case ConfigError::kSampleCount: return "samples must be 1 or 4";
+    case ConfigError::kZeroCapacity: return "every capacity must be at least 1";
+    case ConfigError::kArenaTooSmall: return "arena is smaller than Rasterizer::arena_bytes()";
+  }
+  return "unknown";
+}
+
+ConfigError Rasterizer::validate(const RasterConfig& c) {
+  if (c.width < 1 || c.height < 1 || c.width > kMaxViewportPx || c.height > kMaxViewportPx) {
+    return ConfigError::kViewportSize;
+  }
+  if (c.samples != 1 && c.samples != 4) return ConfigError::kSampleCount;
+  if (c.max_vertices_per_submit == 0 || c.max_triangles == 0 || c.max_clipped == 0 ||
+      c.bin_chunks == 0) {
+    return ConfigError::kZeroCapacity;
+  }
+  return ConfigError::kOk;
+}
+
+size_t Rasterizer::arena_bytes(const RasterConfig& config) {
+  if (validate(config) != ConfigError::kOk) return 0;
+  Rasterizer measure;
+  measure.init(config, nullptr, 0);
+  return measure.arena_used_;
+}
+
+ConfigError Rasterizer::init(const RasterConfig& config, void* arena_base, size_t arena_size) {
+  const ConfigError valid = validate(config);
+  if (valid != ConfigError::kOk) return valid;
+  config_ = config;
+  tiles_x_ = static_cast<uint32_t>((config.width + kTilePx - 1) / kTilePx);
+  tiles_y_ = static_cast<uint32_t>((config.height + kTilePx - 1) / kTilePx);
+  setup_state_.width = config.width;
+  setup_state_.height = config.height;
+  setup_state_.sample_reach = sample_reach(config.samples);
+  const int8_t front = config.front_face == FrontFace::kClockwise ? 1 : -1;
+  setup_state_.keep_orientation = config.cull == CullMode::kNone   ? 0
+                                  : config.cull == CullMode::kBack ? front
+                                                                   : static_cast<int8_t>(-front);
+
+  Arena arena(arena_base, arena_size);
+  vertex_states_ = arena.take<VertexState>(config.max_vertices_per_submit);
+  setups_ = arena.take<TriangleSetup>(config.max_triangles);
+  polygons_ = arena.take<ClipPolygon>(config.max_clipped);
+  TileBin* bins = arena.take<TileBin>(tile_count());
+  BinChunk* chunks = arena.take<BinChunk>(config.bin_chunks);
+  arena_used_ = arena.used();
+  if (arena_base == nullptr) return ConfigError::kOk;
+  if (arena.failed()) return ConfigError::kArenaTooSmall;
+  bins_.attach(bins, tile_count(), chunks, config.bin_chunks);
+  begin_frame();
+  return ConfigError::kOk;
+}
+
+void Rasterizer::begin_frame() {
+  bins_.clear();
+  setup_count_ = 0;
+  polygon_count_ = 0;
+  stats_ = FrameStats{};
+}
+
+void Rasterizer::build_planes(const Viewport& vp) {
+  const double g = kGuardBandPx;
+  const double w = config_.width, h = config_.height;
+  planes_[kPlaneW] = {{0, 0, 0, 1}, -kMinW};
+  planes_[kPlaneNear] = {{0, 0, 1, 0}, 0};
+  planes_[kPlaneFar] = {{0, 0, -1, 1}, 0};
+  // window_x >= -g  <=>  scale_x * x + (offset_x + g) * w >= 0, for w > 0; likewise the rest.
+  planes_[kPlaneGuard0 + 0] = {{vp.scale_x, 0, 0, vp.offset_x + g}, 0};
+  planes_[kPlaneGuard0 + 1] = {{-vp.scale_x, 0, 0, g - vp.offset_x}, 0};
+  planes_[kPlaneGuard0 + 2] = {{0, vp.scale_y, 0, vp.offset_y + g}, 0};
+  planes_[kPlaneGuard0 + 3] = {{0, -vp.scale_y, 0, g - vp.offset_y}, 0};
+  planes_[kMaxClipPlanes + 0] = {{vp.scale_x, 0, 0, vp.offset_x}, 0};
+  planes_[kMaxClipPlanes + 1] = {{-vp.scale_x, 0, 0, w - vp.offset_x}, 0};
+  planes_[kMaxClipPlanes + 2] = {{0, vp.scale_y, 0, vp.offset_y}, 0};
+  planes_[kMaxClipPlanes + 3] = {{0, -vp.scale_y, 0, h - vp.offset_y}, 0};
+}
+
+uint32_t Rasterizer::outcode(const double p[4]) const {
+  uint32_t code = 0;
+  for (uint32_t i = 0; i < kMaxClipPlanes + 4; ++i) {
+    const ClipPlane& plane = planes_[i];
+    const double d = plane.coef[0] * p[0] + plane.coef[1] * p[1] + plane.coef[2] * p[2] +
+                     plane.coef[3] * p[3] + plane.bias;
+    if (d < 0) code |= 1u << i;
+  }
+  return code;
+}
+
+SnappedVertex Rasterizer::snap(const double p[4], const Viewport& vp) const {
+  const double inv_w = 1.0 / p[3];
+  SnappedVertex v;
+  v.x = snap_to_subpixel(vp.scale_x * (p[0] * inv_w) + vp.offset_x);
+  v.y = snap_to_subpixel(vp.scale_y * (p[1] * inv_w) + vp.offset_y);
+  double z = p[2] * inv_w;
+  z = z < 0 ? 0 : (z > 1 ? 1 : z);  // clipping leaves only rounding error outside [0, 1]
+  v.z = static_cast<float>(z);
+  v.inv_w = static_cast<float>(inv_w);
+  return v;
+}
+
+void Rasterizer::submit_clip(const ClipVertex* vertices, uint32_t vertex_count,
+                             const uint32_t* indices, uint32_t triangle_count, uint32_t prim_base) {
+  const double half_w = config_.width * 0.5, half_h = config_.height * 0.5;
+  submit(vertices, vertex_count, indices, triangle_count, prim_base,
+         Viewport{half_w, half_w, -half_h, half_h});
+}
+
+void Rasterizer::submit_window(const WindowVertex* vertices, uint32_t vertex_count,
+                               const uint32_t* indices, uint32_t triangle_count,
+                               uint32_t prim_base) {
+  submit(vertices, vertex_count, indices, triangle_count, prim_base, Viewport{1, 0, 1, 0});
+}
+
+template <class Vertex>
+void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+                        uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport) {
+  stats_.submitted += triangle_count;
+  if (vertex_count > config_.max_vertices_per_submit) {
+    stats_.dropped_capacity += triangle_count;
+    return;
+  }
+  build_planes(viewport);
+  for (uint32_t i = 0; i < vertex_count; ++i) {
+    VertexState& state = vertex_states_[i];
+    if (!finite(vertices[i])) {
+      state.outcode = kNonFinite;
+      continue;
+    }
+    double p[4];
+    to_homogeneous(vertices[i], p);
+    state.outcode = outcode(p);
+    if ((state.outcode & kClipBits) == 0) state.snapped = snap(p, viewport);
+  }
+  constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
+  for (uint32_t t = 0; t < triangle_count; ++t) {
+    const uint32_t* tri = indices + 3 * t;
+    const uint32_t prim = prim_base + t;
+    if (tri[0] >= vertex_count || tri[1] >= vertex_count || tri[2] >= vertex_count) {
+      ++stats_.non_finite;
+      continue;
+    }
+    const VertexState* s[3] = {&vertex_states_[tri[0]], &vertex_states_[tri[1]],
+                               &vertex_states_[tri[2]]};
+    const uint32_t any = s[0]->outcode | s[1]->outcode | s[2]->outcode;
+    const uint32_t all = s[0]->outcode & s[1]->outcode & s[2]->outcode;
+    if ((any & kNonFinite) != 0) {
+      ++stats_.non_finite;
+    } else if ((all & kRejectBits) != 0) {
+      ++stats_.outside;
+    } else if ((any & kClipBits) == 0) {
+      const SnappedVertex v[3] = {s[0]->snapped, s[1]->snapped, s[2]->snapped};
+      const SetupResult result = add(v, prim, -1, kWholeTriangle);
+      count(result);
+    } else {
+      double p[3][4];
+      for (int k = 0; k < 3; ++k) to_homogeneous(vertices[tri[k]], p[k]);
+      ++stats_.clipped;
+      clip_and_add(p, any & kClipBits, prim, viewport);
+    }
+  }
+}
+
+void Rasterizer::count(SetupResult result) {
+  switch (result) {
+    case SetupResult::kOk: break;
+    case SetupResult::kDegenerate: ++stats_.degenerate; break;
+    case SetupResult::kCulled: ++stats_.culled; break;
+    case SetupResult::kOutside: ++stats_.outside; break;
+  }
+}
+
+void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint32_t prim,
+                              const Viewport& viewport) {
+  ClipPoint in[3];
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 4; ++i) in[k].pos[i] = pos[k][i];
+    for (int i = 0; i < 3; ++i) in[k].bary[i] = i == k ? 1.0 : 0.0;
+  }
+  ClipPoint out[kMaxClipPoints];
+  const int n = clip_triangle(in, planes_, plane_mask, out);
+  if (n == 0) {
+    ++stats_.outside;
+    return;
+  }
+  if (polygon_count_ == config_.max_clipped) {
+    ++stats_.dropped_capacity;
+    return;
+  }
+  const int32_t poly_index = static_cast<int32_t>(polygon_count_++);
+  ClipPolygon& poly = polygons_[poly_index];
+  SnappedVertex snapped[kMaxClipPoints];
+  for (int i = 0; i < n; ++i) {
+    snapped[i] = snap(out[i].pos, viewport);
+    for (int k = 0; k < 3; ++k) poly.bary[i][k] = static_cast<float>(out[i].bary[k]);
+  }
+  // The polygon is convex, so its fan triangles share one orientation: report the best outcome.
+  SetupResult best = SetupResult::kDegenerate;
+  for (int i = 1; i + 1 < n; ++i) {
+    const uint8_t fan[3] = {0, static_cast<uint8_t>(i), static_cast<uint8_t>(i + 1)};
+    const SnappedVertex v[3] = {snapped[0], snapped[i], snapped[i + 1]};
+    const SetupResult result = add(v, prim, poly_index, fan);
+    if (result == SetupResult::kOk || best == SetupResult::kDegenerate) best = result;
+  }
+  count(best);
+}
+
+SetupResult Rasterizer::add(const SnappedVertex v[3], uint32_t prim, int32_t clip_poly,
+                            const uint8_t fan[3]) {
+  if (setup_count_ == config_.max_triangles) {
+    ++stats_.dropped_capacity;
+    return SetupResult::kOk;
+  }
+  TriangleSetup& t = setups_[setup_count_];
+  const SetupResult result = setup_triangle(v, setup_state_, &t);
+  if (result != SetupResult::kOk) return result;
+  t.prim = prim;
+  t.clip_poly = clip_poly;
+  for (int k = 0; k < 3; ++k) t.fan[k] = fan[k];
+  if (bin(setup_count_)) {
+    ++setup_count_;
+    ++stats_.setups;
+    if (!t.fits_int32) ++stats_.wide_setups;
+  } else {
+    ++stats_.dropped_capacity;
+  }
+  return SetupResult::kOk;
+}
+
+bool Rasterizer::bin(uint32_t setup_index) {
+  const TriangleSetup& t = setups_[setup_index];
+  const uint32_t tx0 = static_cast<uint32_t>(t.px0 / kTilePx);
+  const uint32_t ty0 = static_cast<uint32_t>(t.py0 / kTilePx);
+  const uint32_t tx1 = static_cast<uint32_t>((t.px1 - 1) / kTilePx);
+  const uint32_t ty1 = static_cast<uint32_t>((t.py1 - 1) / kTilePx);
+  // Take the triangle whole or not at all: count the chunks it could need first.
+  uint32_t needed = 0;
+  for (uint32_t ty = ty0; ty <= ty1; ++ty) {
+    for (uint32_t tx = tx0; tx <= tx1; ++tx) needed += bins_.chunks_needed(ty * tiles_x_ + tx);
+  }
+  if (needed > bins_.chunks_free()) return false;
+  const bool single_tile = tx0 == tx1 && ty0 == ty1;
+  for (uint32_t ty = ty0; ty <= ty1; ++ty) {
+    for (uint32_t tx = tx0; tx <= tx1; ++tx) {
+      if (!single_tile) {
+        const int32_t x0 = static_cast<int32_t>(tx) * kTilePx, y0 = static_cast<int32_t>(ty) * kTilePx;
+        const int32_t x1 = x0 + kTilePx, y1 = y0 + kTilePx;
+        const SampleRect r = sample_rect(x0 > t.px0 ? x0 : t.px0, y0 > t.py0 ? y0 : t.py0,
+                                         x1 < t.px1 ? x1 : t.px1, y1 < t.py1 ? y1 : t.py1,
+                                         setup_state_.sample_reach);
+        if (edge_max(t, 0, r) < 0 || edge_max(t, 1, r) < 0 || edge_max(t, 2, r) < 0) continue;
+      }
+      bins_.append(ty * tiles_x_ + tx, setup_index);
+      ++stats_.bin_entries;
+    }
+  }
+  return true;
+}
+
+}  // namespace spectrast::raster

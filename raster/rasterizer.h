@@ -1,0 +1,91 @@
+// The frame front end: vertices in (clip or window space), triangles out to tile bins.
+//
+//   init(config, arena)  once: lays out every buffer in caller-owned memory
+//   begin_frame()        per frame: empties the bins, zeroes the counters
+//   submit_clip()        per draw: clip-space triangles (cull, clip, snap, set up, bin)
+//   submit_window()      per draw: window-space triangles, same path without the projection
+//   render_tile()        per tile, from any thread (tile_renderer.h); tiles are independent
+//
+// Nothing here allocates; a full arena drops triangles and counts them in FrameStats.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "raster/bins.h"
+#include "raster/clip.h"
+#include "raster/config.h"
+#include "raster/setup.h"
+#include "raster/stats.h"
+#include "raster/vertex.h"
+
+namespace spectrast::raster {
+
+// Barycentrics of a clipped polygon's points in the triangle it was clipped from.
+struct ClipPolygon {
+  float bary[kMaxClipPoints][3];
+};
+
+class Rasterizer {
+ public:
+  // Bytes of arena that init() needs for `config` (0 when the config is invalid).
+  static size_t arena_bytes(const RasterConfig& config);
+  static ConfigError validate(const RasterConfig& config);
+
+  ConfigError init(const RasterConfig& config, void* arena, size_t arena_size);
+
+  void begin_frame();
+  void submit_clip(const ClipVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+                   uint32_t triangle_count, uint32_t prim_base);
+  void submit_window(const WindowVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+                     uint32_t triangle_count, uint32_t prim_base);
+
+  const RasterConfig& config() const { return config_; }
+  const FrameStats& stats() const { return stats_; }
+  uint32_t tiles_x() const { return tiles_x_; }
+  uint32_t tiles_y() const { return tiles_y_; }
+  uint32_t tile_count() const { return tiles_x_ * tiles_y_; }
+
+  const BinPool& bins() const { return bins_; }
+  const TriangleSetup& setup(uint32_t index) const { return setups_[index]; }
+  const ClipPolygon& clip_polygon(int32_t index) const { return polygons_[index]; }
+
+ private:
+  // Per-vertex work done once per submit, shared by every triangle using the vertex.
+  struct VertexState {
+    SnappedVertex snapped;
+    uint32_t outcode;
+  };
+  struct Viewport {  // window = scale * (clip / w) + offset
+    double scale_x, offset_x, scale_y, offset_y;
+  };
+
+  template <class Vertex>
+  void submit(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+              uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport);
+  void build_planes(const Viewport& viewport);
+  uint32_t outcode(const double pos[4]) const;
+  SnappedVertex snap(const double pos[4], const Viewport& viewport) const;
+  void clip_and_add(const double pos[3][4], uint32_t plane_mask, uint32_t prim,
+                    const Viewport& viewport);
+  SetupResult add(const SnappedVertex v[3], uint32_t prim, int32_t clip_poly, const uint8_t fan[3]);
+  bool bin(uint32_t setup_index);
+  void count(SetupResult result);
+
+  RasterConfig config_{};
+  SetupState setup_state_{};
+  uint32_t tiles_x_ = 0, tiles_y_ = 0;
+
+  VertexState* vertex_states_ = nullptr;
+  TriangleSetup* setups_ = nullptr;
+  ClipPolygon* polygons_ = nullptr;
+  BinPool bins_;
+  uint32_t setup_count_ = 0;
+  uint32_t polygon_count_ = 0;
+  size_t arena_used_ = 0;
+
+  ClipPlane planes_[kMaxClipPlanes + 4]{};  // clip planes, then the 4 viewport sides
+  FrameStats stats_{};
+};
+
+}  // namespace spectrast::raster

@@ -1,0 +1,79 @@
+#include "raster/setup.h"
+
+namespace spectrast::raster {
+namespace {
+
+int32_t abs32(int32_t v) { return v < 0 ? -v : v; }
+
+// Floor division by 256 for any sign (C++20 defines >> on negative values as arithmetic).
+int32_t floor_div_subpixel(int64_t v) { return static_cast<int32_t>(v >> kSubpixelBits); }
+
+}  // namespace
+
+SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, TriangleSetup* out) {
+  // Twice the signed area: > 0 when the triangle runs clockwise on the y-down screen.
+  const int64_t ex1 = int64_t{v[1].x} - v[0].x, ey1 = int64_t{v[1].y} - v[0].y;
+  const int64_t ex2 = int64_t{v[2].x} - v[0].x, ey2 = int64_t{v[2].y} - v[0].y;
+  int64_t area2 = ex1 * ey2 - ey1 * ex2;
+  if (area2 == 0) return SetupResult::kDegenerate;
+  const int32_t orientation = area2 > 0 ? 1 : -1;
+  if (state.keep_orientation != 0 && orientation != state.keep_orientation) {
+    return SetupResult::kCulled;
+  }
+  area2 *= orientation;
+
+  // Bounding box of the samples the triangle can cover, clipped to the viewport.
+  int32_t xmin = v[0].x, xmax = v[0].x, ymin = v[0].y, ymax = v[0].y;
+  for (int i = 1; i < 3; ++i) {
+    xmin = v[i].x < xmin ? v[i].x : xmin;
+    xmax = v[i].x > xmax ? v[i].x : xmax;
+    ymin = v[i].y < ymin ? v[i].y : ymin;
+    ymax = v[i].y > ymax ? v[i].y : ymax;
+  }
+  // Pixel i has samples in [i*256 + 128 - reach, i*256 + 128 + reach].
+  const int32_t reach = state.sample_reach;
+  int32_t px0 = -floor_div_subpixel(-(int64_t{xmin} - kSubpixelHalf - reach));  // ceil
+  int32_t py0 = -floor_div_subpixel(-(int64_t{ymin} - kSubpixelHalf - reach));
+  int32_t px1 = floor_div_subpixel(int64_t{xmax} - kSubpixelHalf + reach) + 1;
+  int32_t py1 = floor_div_subpixel(int64_t{ymax} - kSubpixelHalf + reach) + 1;
+  px0 = px0 < 0 ? 0 : px0;
+  py0 = py0 < 0 ? 0 : py0;
+  px1 = px1 > state.width ? state.width : px1;
+  py1 = py1 > state.height ? state.height : py1;
+  if (px0 >= px1 || py0 >= py1) return SetupResult::kOutside;
+
+  int32_t widest = 0;
+  for (int k = 0; k < 3; ++k) {
+    const SnappedVertex& from = v[(k + 1) % 3];
+    const SnappedVertex& to = v[(k + 2) % 3];
+    // Direction of the edge as the positively oriented triangle runs it.
+    const int32_t dx = (to.x - from.x) * orientation;
+    const int32_t dy = (to.y - from.y) * orientation;
+    const int32_t a = -dy;
+    const int32_t b = dx;
+    // y down: a left edge runs upwards (dy < 0); a top edge is horizontal and runs right.
+    const bool top_left = a > 0 || (a == 0 && b > 0);
+    out->a[k] = a;
+    out->b[k] = b;
+    out->bias[k] = top_left ? 0 : 1;
+    out->c[k] = -(int64_t{a} * from.x + int64_t{b} * from.y) - out->bias[k];
+    const int32_t extent = abs32(a) + abs32(b);
+    widest = extent > widest ? extent : widest;
+  }
+  out->area2 = area2;
+  out->px0 = px0;
+  out->py0 = py0;
+  out->px1 = px1;
+  out->py1 = py1;
+  out->fits_int32 = int64_t{widest} * kBlockSpanSub < (int64_t{1} << 31);
+
+  const float inv_area2 = 1.0f / static_cast<float>(area2);
+  out->z0 = v[0].z;
+  out->dz_de1 = (v[1].z - v[0].z) * inv_area2;
+  out->dz_de2 = (v[2].z - v[0].z) * inv_area2;
+  for (int k = 0; k < 3; ++k) out->inv_w[k] = v[k].inv_w;
+  out->clip_poly = -1;
+  return SetupResult::kOk;
+}
+
+}  // namespace spectrast::raster

@@ -1,0 +1,70 @@
+// Triangle setup: from three snapped vertices to the integer edge functions, fill-rule biases,
+// bounding box and interpolation constants that the tile traversal reads.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/limits.h"
+
+namespace spectrast::raster {
+
+// A vertex after the viewport transform and snapping.
+struct SnappedVertex {
+  int32_t x, y;  // window position in 1/256 pixel (|x|, |y| <= kMaxCoordSub + 2 * 256)
+  float z;       // window depth in [0, 1]
+  float inv_w;   // 1 / clip w (1 for window-space input): weights perspective-correct barycentrics
+};
+
+// Edge k is the edge opposite vertex k, oriented so that the inside of the triangle is where
+// E_k >= 0. Then the screen-space barycentric of vertex k is E_k / area2 (unbiased E_k).
+//   E_k(s) = a[k] * s.x + b[k] * s.y + c[k] - bias[k]       s in subpixels
+// bias[k] is 1 for edges that are neither top nor left (y-down window coordinates), so a sample
+// exactly on such an edge fails the test E >= 0: the top-left fill rule, in integers.
+struct TriangleSetup {
+  int32_t a[3], b[3];  // |a|, |b| <= kMaxEdgeDelta = 2^22
+  int64_t c[3];        // biased constants; |c| <= 2^45 (limits.h)
+  int64_t area2;       // twice the area in subpixel^2, > 0
+  int32_t bias[3];     // 0 or 1
+  int32_t px0, py0, px1, py1;  // pixel bounding box, half-open, inside the viewport
+  float z0, dz_de1, dz_de2;    // depth = z0 + E1 * dz_de1 + E2 * dz_de2 (screen-linear)
+  float inv_w[3];
+  uint32_t prim;
+  int32_t clip_poly;  // -1: bary are the triangle's own; else polygon index (see Rasterizer)
+  uint8_t fan[3];     // the polygon points this triangle spans, when clip_poly >= 0
+  bool fits_int32;    // partial blocks may step in int32 (limits.h, "32-bit steps")
+};
+
+// The samples of a pixel rectangle [px0, px1) x [py0, py1): pixel centres widened by the reach of
+// the sample pattern, in subpixels.
+struct SampleRect {
+  int64_t x_lo, x_hi, y_lo, y_hi;
+};
+
+inline SampleRect sample_rect(int32_t px0, int32_t py0, int32_t px1, int32_t py1, int32_t reach) {
+  return {int64_t{px0} * kSubpixelOne + kSubpixelHalf - reach,
+          int64_t{px1 - 1} * kSubpixelOne + kSubpixelHalf + reach,
+          int64_t{py0} * kSubpixelOne + kSubpixelHalf - reach,
+          int64_t{py1 - 1} * kSubpixelOne + kSubpixelHalf + reach};
+}
+
+// Largest and smallest biased edge value over a sample rectangle (E is linear: a corner).
+inline int64_t edge_max(const TriangleSetup& t, int k, const SampleRect& r) {
+  return t.c[k] + (t.a[k] > 0 ? t.a[k] * r.x_hi : t.a[k] * r.x_lo) +
+         (t.b[k] > 0 ? t.b[k] * r.y_hi : t.b[k] * r.y_lo);
+}
+inline int64_t edge_min(const TriangleSetup& t, int k, const SampleRect& r) {
+  return t.c[k] + (t.a[k] > 0 ? t.a[k] * r.x_lo : t.a[k] * r.x_hi) +
+         (t.b[k] > 0 ? t.b[k] * r.y_lo : t.b[k] * r.y_hi);
+}
+
+enum class SetupResult : uint8_t { kOk, kDegenerate, kCulled, kOutside };
+
+struct SetupState {
+  int32_t width, height;    // viewport in pixels
+  int32_t sample_reach;     // largest sample offset from a pixel centre, in subpixels
+  int8_t keep_orientation;  // +1 keep only clockwise-on-screen, -1 only counter-clockwise, 0 both
+};
+
+SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, TriangleSetup* out);
+
+}  // namespace spectrast::raster

@@ -1,0 +1,254 @@
+// Rendering one tile: walk its bin, traverse each triangle hierarchically (tile -> ... -> 4x4
+// blocks) with trivial accept and reject, depth-test and shade covered samples in tile-local
+// buffers, then resolve the tile into the frame through the Target.
+//
+//   Shader: using Color = ...;
+//           Color clear_color() const;
+//           Color shade(const Fragment&) const;
+//           Color resolve(const Color* samples, int count) const;  // MSAA average
+//   Target: void store(int32_t x, int32_t y, const Color&);          // one call per pixel
+//
+// Tiles share nothing writable, so any number of threads may render distinct tiles at once and
+// the frame is the same bit for bit.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "raster/depth.h"
+#include "raster/rasterizer.h"
+#include "raster/sample_pattern.h"
+
+namespace spectrast::raster {
+
+// Bytes of one worker's tile buffers (colour and depth of every sample of a tile).
+template <class Color>
+size_t tile_workspace_bytes(const RasterConfig& config) {
+  const size_t samples = static_cast<size_t>(kTilePx) * kTilePx * config.samples;
+  const size_t depth = config.depth_format == DepthFormat::kUnorm16 ? 2 : 4;
+  return samples * sizeof(Color) + alignof(Color) + samples * depth + 4;
+}
+
+namespace detail {
+
+template <class Shader, class Target, class Depth>
+class TileJob {
+ public:
+  using Color = typename Shader::Color;
+  using Stored = typename Depth::Stored;
+
+  TileJob(const Rasterizer& r, uint32_t tile, void* workspace, const Shader& shader)
+      : r_(r), cfg_(r.config()), shader_(shader), offsets_(sample_offsets(cfg_.samples)) {
+    tx0_ = static_cast<int32_t>(tile % r.tiles_x()) * kTilePx;
+    ty0_ = static_cast<int32_t>(tile / r.tiles_x()) * kTilePx;
+    const size_t n = static_cast<size_t>(kTilePx) * kTilePx * cfg_.samples;
+    uintptr_t p = reinterpret_cast<uintptr_t>(workspace);
+    p = (p + alignof(Color) - 1) & ~(uintptr_t{alignof(Color)} - 1);
+    color_ = reinterpret_cast<Color*>(p);
+    p += n * sizeof(Color);
+    p = (p + alignof(Stored) - 1) & ~(uintptr_t{alignof(Stored)} - 1);
+    depth_ = reinterpret_cast<Stored*>(p);
+    const Color clear = shader_.clear_color();
+    const Stored clear_depth = Depth::encode(cfg_.depth_clear);
+    for (size_t i = 0; i < n; ++i) {
+      color_[i] = clear;
+      depth_[i] = clear_depth;
+    }
+  }
+
+  void run(Target& target) {
+    const BinPool& bins = r_.bins();
+    const uint32_t tile = static_cast<uint32_t>(ty0_ / kTilePx) * r_.tiles_x() +
+                          static_cast<uint32_t>(tx0_ / kTilePx);
+    for (uint32_t c = bins.head(tile); c != kNoChunk; c = bins.chunk(c).next) {
+      const BinChunk& chunk = bins.chunk(c);
+      for (uint32_t i = 0; i < chunk.count; ++i) {
+        t_ = &r_.setup(chunk.setup[i]);
+        traverse(tx0_, ty0_, kTilePx, 0x7);
+      }
+    }
+    resolve(target);
+  }
+
+ private:
+  void traverse(int32_t x0, int32_t y0, int32_t size, uint32_t edges) {
+    const TriangleSetup& t = *t_;
+    const int32_t rx0 = x0 > t.px0 ? x0 : t.px0, ry0 = y0 > t.py0 ? y0 : t.py0;
+    const int32_t rx1 = x0 + size < t.px1 ? x0 + size : t.px1;
+    const int32_t ry1 = y0 + size < t.py1 ? y0 + size : t.py1;
+    if (rx0 >= rx1 || ry0 >= ry1) return;
+    const SampleRect rect = sample_rect(rx0, ry0, rx1, ry1, sample_reach(cfg_.samples));
+    for (int k = 0; k < 3; ++k) {
+      if ((edges & (1u << k)) == 0) continue;
+      if (edge_max(t, k, rect) < 0) return;                // trivial reject
+      if (edge_min(t, k, rect) >= 0) edges &= ~(1u << k);  // trivial accept of this edge
+    }
+    const uint32_t all_samples = (1u << cfg_.samples) - 1;
+    if (edges == 0) {
+      for (int32_t y = ry0; y < ry1; ++y) {
+        for (int32_t x = rx0; x < rx1; ++x) pixel(x, y, all_samples);
+      }
+    } else if (size == kBlockPx) {
+      if (t.fits_int32) {
+        partial_block<int32_t>(rx0, ry0, rx1, ry1, edges);
+      } else {
+        partial_block<int64_t>(rx0, ry0, rx1, ry1, edges);
+      }
+    } else {
+      const int32_t half = size / 2;
+      traverse(x0, y0, half, edges);
+      traverse(x0 + half, y0, half, edges);
+      traverse(x0, y0 + half, half, edges);
+      traverse(x0 + half, y0 + half, half, edges);
+    }
+  }
+
+  // Coverage of a block that some edges cross. Int is int32_t only when the setup proved that
+  // every value of a crossing edge inside a block fits (limits.h); edges accepted for the whole
+  // block are not evaluated at all.
+  template <class Int>
+  void partial_block(int32_t x0, int32_t y0, int32_t x1, int32_t y1, uint32_t edges) {
+    const TriangleSetup& t = *t_;
+    Int origin[3] = {0, 0, 0}, step_x[3] = {0, 0, 0}, step_y[3] = {0, 0, 0};
+    Int sample_dx[3][4] = {};
+    const int64_t sx = int64_t{x0} * kSubpixelOne + kSubpixelHalf;
+    const int64_t sy = int64_t{y0} * kSubpixelOne + kSubpixelHalf;
+    for (int k = 0; k < 3; ++k) {
+      if ((edges & (1u << k)) == 0) continue;
+      origin[k] = static_cast<Int>(t.c[k] + t.a[k] * sx + t.b[k] * sy);
+      step_x[k] = static_cast<Int>(t.a[k] * kSubpixelOne);
+      step_y[k] = static_cast<Int>(t.b[k] * kSubpixelOne);
+      for (int s = 0; s < cfg_.samples; ++s) {
+        sample_dx[k][s] = static_cast<Int>(t.a[k] * offsets_[s].dx + t.b[k] * offsets_[s].dy);
+      }
+    }
+    for (int32_t j = 0; j < y1 - y0; ++j) {
+      for (int32_t i = 0; i < x1 - x0; ++i) {
+        uint32_t mask = 0;
+        for (int s = 0; s < cfg_.samples; ++s) {
+          Int inside = 0;  // sign bit set when any crossing edge is negative
+          for (int k = 0; k < 3; ++k) {
+            inside |= static_cast<Int>(origin[k] + step_y[k] * j + step_x[k] * i + sample_dx[k][s]);
+          }
+          mask |= (inside >= 0 ? 1u : 0u) << s;
+        }
+        if (mask != 0) pixel(x0 + i, y0 + j, mask);
+      }
+    }
+  }
+
+  // Unbiased edge values at a sample position, in int64.
+  void edges_at(int64_t sx, int64_t sy, int64_t e[3]) const {
+    const TriangleSetup& t = *t_;
+    for (int k = 0; k < 3; ++k) e[k] = t.c[k] + t.bias[k] + t.a[k] * sx + t.b[k] * sy;
+  }
+
+  float depth_at(const int64_t e[3]) const {
+    const TriangleSetup& t = *t_;
+    return t.z0 + static_cast<float>(e[1]) * t.dz_de1 + static_cast<float>(e[2]) * t.dz_de2;
+  }
+
+  Fragment fragment(int32_t x, int32_t y, const int64_t e[3], float depth, int sample) const {
+    const TriangleSetup& t = *t_;
+    Fragment f;
+    f.x = x;
+    f.y = y;
+    f.prim = t.prim;
+    f.depth = depth;
+    f.sample = static_cast<uint8_t>(sample);
+    float w[3];
+    for (int k = 0; k < 3; ++k) w[k] = static_cast<float>(e[k]) * t.inv_w[k];
+    const float inv_sum = 1.0f / (w[0] + w[1] + w[2]);
+    for (int k = 0; k < 3; ++k) w[k] *= inv_sum;
+    if (t.clip_poly < 0) {
+      for (int k = 0; k < 3; ++k) f.bary[k] = w[k];
+    } else {
+      const ClipPolygon& poly = r_.clip_polygon(t.clip_poly);
+      for (int i = 0; i < 3; ++i) {
+        f.bary[i] = w[0] * poly.bary[t.fan[0]][i] + w[1] * poly.bary[t.fan[1]][i] +
+                    w[2] * poly.bary[t.fan[2]][i];
+      }
+    }
+    return f;
+  }
+
+  void pixel(int32_t x, int32_t y, uint32_t covered) {
+    const int64_t cx = int64_t{x} * kSubpixelOne + kSubpixelHalf;
+    const int64_t cy = int64_t{y} * kSubpixelOne + kSubpixelHalf;
+    const int samples = cfg_.samples;
+    const size_t base = (static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_)) * samples;
+    int64_t e[4][3];
+    float z[4];
+    uint32_t passed = 0;
+    for (int s = 0; s < samples; ++s) {
+      if ((covered & (1u << s)) == 0) continue;
+      edges_at(cx + offsets_[s].dx, cy + offsets_[s].dy, e[s]);
+      z[s] = depth_at(e[s]);
+      const Stored incoming = Depth::encode(z[s]);
+      if (!depth_passes(cfg_.depth_func, incoming, depth_[base + s])) continue;
+      passed |= 1u << s;
+      if (cfg_.depth_write) depth_[base + s] = incoming;
+    }
+    if (passed == 0) return;
+    if (samples == 1 || cfg_.shading_rate == ShadingRate::kPerSample) {
+      for (int s = 0; s < samples; ++s) {
+        if ((passed & (1u << s)) != 0) color_[base + s] = shader_.shade(fragment(x, y, e[s], z[s], s));
+      }
+      return;
+    }
+    // Once per pixel: at the centre when the triangle covers it, else at the first covered
+    // sample (centroid-style), so attributes are never extrapolated beyond the triangle.
+    int64_t centre[3];
+    edges_at(cx, cy, centre);
+    const bool centre_inside =
+        ((centre[0] - t_->bias[0]) | (centre[1] - t_->bias[1]) | (centre[2] - t_->bias[2])) >= 0;
+    int first = 0;
+    while ((covered & (1u << first)) == 0) ++first;
+    const Color c = centre_inside ? shader_.shade(fragment(x, y, centre, depth_at(centre), 0))
+                                  : shader_.shade(fragment(x, y, e[first], z[first], 0));
+    for (int s = 0; s < samples; ++s) {
+      if ((passed & (1u << s)) != 0) color_[base + s] = c;
+    }
+  }
+
+  void resolve(Target& target) const {
+    const int32_t x1 = tx0_ + kTilePx < cfg_.width ? tx0_ + kTilePx : cfg_.width;
+    const int32_t y1 = ty0_ + kTilePx < cfg_.height ? ty0_ + kTilePx : cfg_.height;
+    const int samples = cfg_.samples;
+    for (int32_t y = ty0_; y < y1; ++y) {
+      for (int32_t x = tx0_; x < x1; ++x) {
+        const Color* c = &color_[(static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_)) * samples];
+        if (samples == 1) {
+          target.store(x, y, c[0]);
+        } else {
+          target.store(x, y, shader_.resolve(c, samples));
+        }
+      }
+    }
+  }
+
+  const Rasterizer& r_;
+  const RasterConfig& cfg_;
+  const Shader& shader_;
+  const SampleOffset* offsets_;
+  const TriangleSetup* t_ = nullptr;
+  int32_t tx0_ = 0, ty0_ = 0;
+  Color* color_ = nullptr;
+  Stored* depth_ = nullptr;
+};
+
+}  // namespace detail
+
+// Renders tile `tile` (0 .. r.tile_count() - 1) using `workspace`, which must hold
+// tile_workspace_bytes<Shader::Color>(r.config()) bytes and belong to this call alone.
+template <class Shader, class Target>
+void render_tile(const Rasterizer& r, uint32_t tile, void* workspace, const Shader& shader,
+                 Target& target) {
+  if (r.config().depth_format == DepthFormat::kUnorm16) {
+    detail::TileJob<Shader, Target, DepthUnorm16>(r, tile, workspace, shader).run(target);
+  } else {
+    detail::TileJob<Shader, Target, DepthFloat32>(r, tile, workspace, shader).run(target);
+  }
+}
+
+}  // namespace spectrast::raster
