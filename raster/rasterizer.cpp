@@ -208,7 +208,8 @@ void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uin
 
 void Rasterizer::count(SetupResult result) {
   switch (result) {
-    case SetupResult::kOk: break;
+    case SetupResult::kOk: ++stats_.drawn; break;
+    case SetupResult::kDropped: ++stats_.dropped_capacity; break;
     case SetupResult::kDegenerate: ++stats_.degenerate; break;
     case SetupResult::kCulled: ++stats_.culled; break;
     case SetupResult::kOutside: ++stats_.outside; break;
@@ -229,7 +230,7 @@ void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint3
     return;
   }
   if (polygon_count_ == config_.max_clipped) {
-    ++stats_.dropped_capacity;
+    count(SetupResult::kDropped);
     return;
   }
   const int32_t poly_index = static_cast<int32_t>(polygon_count_++);
@@ -239,36 +240,35 @@ void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint3
     snapped[i] = snap(out[i].pos, viewport);
     for (int k = 0; k < 3; ++k) poly.bary[i][k] = static_cast<float>(out[i].bary[k]);
   }
-  // The polygon is convex, so its fan triangles share one orientation: report the best outcome.
-  SetupResult best = SetupResult::kDegenerate;
+  // The polygon is convex, so its fan triangles share one orientation. The triangle counts once:
+  // dropped if any piece was, else drawn if any piece was, else why the first piece was not.
+  SetupResult outcome = SetupResult::kDegenerate;
   for (int i = 1; i + 1 < n; ++i) {
     const uint8_t fan[3] = {0, static_cast<uint8_t>(i), static_cast<uint8_t>(i + 1)};
     const SnappedVertex v[3] = {snapped[0], snapped[i], snapped[i + 1]};
     const SetupResult result = add(v, prim, poly_index, fan);
-    if (result == SetupResult::kOk || best == SetupResult::kDegenerate) best = result;
+    if (result == SetupResult::kDropped ||
+        (result == SetupResult::kOk && outcome != SetupResult::kDropped) ||
+        outcome == SetupResult::kDegenerate) {
+      outcome = result;
+    }
   }
-  count(best);
+  count(outcome);
 }
 
 SetupResult Rasterizer::add(const SnappedVertex v[3], uint32_t prim, int32_t clip_poly,
                             const uint8_t fan[3]) {
-  if (setup_count_ == config_.max_triangles) {
-    ++stats_.dropped_capacity;
-    return SetupResult::kOk;
-  }
+  if (setup_count_ == config_.max_triangles) return SetupResult::kDropped;
   TriangleSetup& t = setups_[setup_count_];
   const SetupResult result = setup_triangle(v, setup_state_, &t);
   if (result != SetupResult::kOk) return result;
   t.prim = prim;
   t.clip_poly = clip_poly;
   for (int k = 0; k < 3; ++k) t.fan[k] = fan[k];
-  if (bin(setup_count_)) {
-    ++setup_count_;
-    ++stats_.setups;
-    if (!t.fits_int32) ++stats_.wide_setups;
-  } else {
-    ++stats_.dropped_capacity;
-  }
+  if (!bin(setup_count_)) return SetupResult::kDropped;
+  ++setup_count_;
+  ++stats_.setups;
+  if (!t.fits_int32) ++stats_.wide_setups;
   return SetupResult::kOk;
 }
 

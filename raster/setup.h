@@ -57,7 +57,8 @@ inline int64_t edge_min(const TriangleSetup& t, int k, const SampleRect& r) {
          (t.b[k] > 0 ? t.b[k] * r.y_lo : t.b[k] * r.y_hi);
 }
 
-enum class SetupResult : uint8_t { kOk, kDegenerate, kCulled, kOutside };
+// kDropped is never returned by setup_triangle: the Rasterizer uses it for a full arena.
+enum class SetupResult : uint8_t { kOk, kDegenerate, kCulled, kOutside, kDropped };
 
 struct SetupState {
   int32_t width, height;    // viewport in pixels

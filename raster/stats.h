@@ -7,7 +7,8 @@ namespace spectrast::raster {
 
 struct FrameStats {
   uint32_t submitted = 0;         // triangles handed to submit_*
-  uint32_t non_finite = 0;        // dropped: a NaN or infinite coordinate
+  uint32_t drawn = 0;             // set up whole (possibly as several clipped pieces) and binned
+  uint32_t non_finite = 0;        // dropped: a NaN or infinite coordinate, or a bad index
   uint32_t outside = 0;           // dropped: wholly outside the view volume or viewport
   uint32_t culled = 0;            // dropped: back or front face, as configured
   uint32_t degenerate = 0;        // dropped: zero area after snapping to 1/256 pixel
@@ -18,6 +19,10 @@ struct FrameStats {
   uint32_t bin_entries = 0;       // triangle references written to tile bins
 
   bool complete() const { return dropped_capacity == 0; }
+  // Every submitted triangle lands in exactly one of these.
+  uint32_t accounted() const {
+    return drawn + non_finite + outside + culled + degenerate + dropped_capacity;
+  }
 };
 
 }  // namespace spectrast::raster

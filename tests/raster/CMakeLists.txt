@@ -1,6 +1,10 @@
 set(RASTER_TEST_SOURCES
   reference_agreement_test.cpp
   watertight_test.cpp
+  extreme_geometry_test.cpp
+  determinism_test.cpp
+  perspective_test.cpp
+  depth_msaa_test.cpp
 )
 
 add_library(raster_test_support STATIC reference_raster.cpp)

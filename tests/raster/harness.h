@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "platform/parallel_render.h"
 #include "raster/rasterizer.h"
 
@@ -89,6 +91,7 @@ class TestRasterizer {
     return count();
   }
   Hits count() {
+    EXPECT_EQ(stats().submitted, stats().accounted()) << "a triangle went uncounted";
     const raster::RasterConfig& c = rasterizer_.config();
     Hits hits(c.width, c.height, c.samples);
     CountingShader shader{&hits};
