@@ -1,4 +1,4 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_raster bench_raster.cpp)
-target_link_libraries(bench_raster PRIVATE spectrast_geometry spectrast_platform
+target_link_libraries(bench_raster PRIVATE spectrast_raster spectrast_geometry spectrast_platform
                       benchmark::benchmark spectrast_warnings)

@@ -4,5 +4,6 @@ find_package(PNG REQUIRED)
 
 add_library(spectrast_platform STATIC thread_pool.cpp png_writer.cpp atomic_file.cpp)
 target_include_directories(spectrast_platform PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spectrast_platform PUBLIC spectrast_raster Threads::Threads PNG::PNG
-                      PRIVATE spectrast_warnings)
+# platform/ uses raster/ headers only where they do not depend on the tile size, so programs
+# choose which build of the rasterizer (spectrast_raster, or a tile-size variant) they link.
+target_link_libraries(spectrast_platform PUBLIC Threads::Threads PNG::PNG PRIVATE spectrast_warnings)

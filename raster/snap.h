@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstdint>
-#include <cstring>
 
 #include "raster/limits.h"
 
@@ -10,7 +9,7 @@ namespace spectrast::raster {
 
 inline bool is_finite(float v) {
   uint32_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
+  __builtin_memcpy(&bits, &v, sizeof bits);
   return (bits & 0x7f800000u) != 0x7f800000u;
 }
 

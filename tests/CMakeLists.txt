@@ -2,3 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(raster)
+
+add_test(NAME raster_is_freestanding
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/freestanding_check.sh ${CMAKE_NM}
+                 $<TARGET_FILE:spectrast_raster_freestanding_check>)
+set_tests_properties(raster_is_freestanding PROPERTIES LABELS "unit;raster")

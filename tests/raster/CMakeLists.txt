@@ -7,11 +7,28 @@ set(RASTER_TEST_SOURCES
   depth_msaa_test.cpp
 )
 
-add_library(raster_test_support STATIC reference_raster.cpp)
-target_include_directories(raster_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(raster_test_support PUBLIC spectrast_raster spectrast_warnings)
+# One suite per rasterizer build: the configured tile size, and the other allowed sizes, so the
+# tile size stays a free compile-time parameter.
+function(spectrast_raster_suite suffix raster_lib)
+  add_library(raster_test_support${suffix} STATIC reference_raster.cpp)
+  target_include_directories(raster_test_support${suffix} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(raster_test_support${suffix} PUBLIC ${raster_lib} spectrast_warnings)
 
-add_executable(raster_tests ${RASTER_TEST_SOURCES})
-target_link_libraries(raster_tests PRIVATE raster_test_support spectrast_geometry spectrast_platform
+  add_executable(raster_tests${suffix} ${RASTER_TEST_SOURCES})
+  target_link_libraries(raster_tests${suffix} PRIVATE raster_test_support${suffix}
+                        spectrast_geometry spectrast_platform GTest::gtest_main spectrast_warnings)
+  gtest_discover_tests(raster_tests${suffix} TEST_PREFIX "tile${suffix}." PROPERTIES LABELS "raster")
+endfunction()
+
+spectrast_raster_suite("" spectrast_raster)
+foreach(tile 16 64)
+  if(NOT tile EQUAL SPECTRAST_TILE_SIZE)
+    spectrast_add_raster(spectrast_raster_t${tile} ${tile})
+    spectrast_raster_suite("_t${tile}" spectrast_raster_t${tile})
+  endif()
+endforeach()
+
+add_executable(raster_unit_tests unit_test.cpp)
+target_link_libraries(raster_unit_tests PRIVATE raster_test_support spectrast_platform
                       GTest::gtest_main spectrast_warnings)
-gtest_discover_tests(raster_tests PROPERTIES LABELS "raster")
+gtest_discover_tests(raster_unit_tests PROPERTIES LABELS "unit")
