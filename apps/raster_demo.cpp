@@ -99,10 +99,10 @@ int main(int argc, char** argv) {
   World world;
   world.add(geometry::uv_sphere_with_triangles(1.0f, 20000),
             glm::translate(glm::mat4(1), glm::vec3(-1.3f, 0, 0)), {0.85f, 0.55f, 0.20f});
-  world.add(geometry::torus(0.8f, 0.3f, 96, 48),
-            glm::rotate(glm::translate(glm::mat4(1), glm::vec3(1.3f, 0, 0)), 0.9f,
-                        glm::vec3(1, 0, 0)),
-            {0.25f, 0.55f, 0.85f});
+  world.add(
+      geometry::torus(0.8f, 0.3f, 96, 48),
+      glm::rotate(glm::translate(glm::mat4(1), glm::vec3(1.3f, 0, 0)), 0.9f, glm::vec3(1, 0, 0)),
+      {0.25f, 0.55f, 0.85f});
   geometry::Mesh ground;  // a quad reaching behind the camera: exercises near-plane clipping
   ground.positions = {{-40, -1.1f, -40}, {40, -1.1f, -40}, {40, -1.1f, 40}, {-40, -1.1f, 40}};
   ground.normals.assign(4, {0, 1, 0});

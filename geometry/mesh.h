@@ -20,7 +20,8 @@ struct Mesh {
 // triangles. Every vertex lies on the sphere and every quad is planar, so the mesh is convex.
 Mesh uv_sphere(float radius, uint32_t segments, uint32_t rings);
 
-// The sphere whose triangle count is closest to (and at least) `triangles`, with rings = segments/2.
+// The sphere whose triangle count is closest to (and at least) `triangles`, with rings =
+// segments/2.
 Mesh uv_sphere_with_triangles(float radius, uint32_t triangles);
 
 // A torus around the y axis: major radius R, tube radius r; 2 * segments * sides triangles.

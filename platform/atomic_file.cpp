@@ -1,9 +1,9 @@
 #include "platform/atomic_file.h"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <unistd.h>
 
 namespace spectrast::platform {
 

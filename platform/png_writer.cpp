@@ -50,9 +50,8 @@ std::string write_png_rgb8(const std::string& path, int32_t width, int32_t heigh
   if (width <= 0 || height <= 0 || rgb.size() != static_cast<size_t>(width) * height * 3) {
     return path + ": image size does not match its pixel data";
   }
-  return write_atomically(path, [&](const std::string& temp) {
-    return write_png_file(temp, width, height, rgb);
-  });
+  return write_atomically(
+      path, [&](const std::string& temp) { return write_png_file(temp, width, height, rgb); });
 }
 
 }  // namespace spectrast::platform

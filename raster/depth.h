@@ -22,9 +22,12 @@ struct DepthFloat32 {
 template <class Stored>
 inline bool depth_passes(DepthFunc func, Stored incoming, Stored stored) {
   switch (func) {
-    case DepthFunc::kLess: return incoming < stored;
-    case DepthFunc::kLessEqual: return incoming <= stored;
-    case DepthFunc::kAlways: return true;
+    case DepthFunc::kLess:
+      return incoming < stored;
+    case DepthFunc::kLessEqual:
+      return incoming <= stored;
+    case DepthFunc::kAlways:
+      return true;
   }
   return false;
 }

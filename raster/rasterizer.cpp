@@ -35,17 +35,24 @@ void to_homogeneous(const WindowVertex& v, double out[4]) {
 bool finite(const ClipVertex& v) {
   return is_finite(v.x) && is_finite(v.y) && is_finite(v.z) && is_finite(v.w);
 }
-bool finite(const WindowVertex& v) { return is_finite(v.x) && is_finite(v.y) && is_finite(v.z); }
+bool finite(const WindowVertex& v) {
+  return is_finite(v.x) && is_finite(v.y) && is_finite(v.z);
+}
 
 }  // namespace
 
 const char* to_string(ConfigError error) {
   switch (error) {
-    case ConfigError::kOk: return "ok";
-    case ConfigError::kViewportSize: return "viewport must be 1 to 4096 pixels on each side";
-    case ConfigError::kSampleCount: return "samples must be 1 or 4";
-    case ConfigError::kZeroCapacity: return "every capacity must be at least 1";
-    case ConfigError::kArenaTooSmall: return "arena is smaller than Rasterizer::arena_bytes()";
+    case ConfigError::kOk:
+      return "ok";
+    case ConfigError::kViewportSize:
+      return "viewport must be 1 to 4096 pixels on each side";
+    case ConfigError::kSampleCount:
+      return "samples must be 1 or 4";
+    case ConfigError::kZeroCapacity:
+      return "every capacity must be at least 1";
+    case ConfigError::kArenaTooSmall:
+      return "arena is smaller than Rasterizer::arena_bytes()";
   }
   return "unknown";
 }
@@ -208,11 +215,21 @@ void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uin
 
 void Rasterizer::count(SetupResult result) {
   switch (result) {
-    case SetupResult::kOk: ++stats_.drawn; break;
-    case SetupResult::kDropped: ++stats_.dropped_capacity; break;
-    case SetupResult::kDegenerate: ++stats_.degenerate; break;
-    case SetupResult::kCulled: ++stats_.culled; break;
-    case SetupResult::kOutside: ++stats_.outside; break;
+    case SetupResult::kOk:
+      ++stats_.drawn;
+      break;
+    case SetupResult::kDropped:
+      ++stats_.dropped_capacity;
+      break;
+    case SetupResult::kDegenerate:
+      ++stats_.degenerate;
+      break;
+    case SetupResult::kCulled:
+      ++stats_.culled;
+      break;
+    case SetupResult::kOutside:
+      ++stats_.outside;
+      break;
   }
 }
 
@@ -288,11 +305,12 @@ bool Rasterizer::bin(uint32_t setup_index) {
   for (uint32_t ty = ty0; ty <= ty1; ++ty) {
     for (uint32_t tx = tx0; tx <= tx1; ++tx) {
       if (!single_tile) {
-        const int32_t x0 = static_cast<int32_t>(tx) * kTilePx, y0 = static_cast<int32_t>(ty) * kTilePx;
+        const int32_t x0 = static_cast<int32_t>(tx) * kTilePx,
+                      y0 = static_cast<int32_t>(ty) * kTilePx;
         const int32_t x1 = x0 + kTilePx, y1 = y0 + kTilePx;
-        const SampleRect r = sample_rect(x0 > t.px0 ? x0 : t.px0, y0 > t.py0 ? y0 : t.py0,
-                                         x1 < t.px1 ? x1 : t.px1, y1 < t.py1 ? y1 : t.py1,
-                                         setup_state_.sample_reach);
+        const SampleRect r =
+            sample_rect(x0 > t.px0 ? x0 : t.px0, y0 > t.py0 ? y0 : t.py0, x1 < t.px1 ? x1 : t.px1,
+                        y1 < t.py1 ? y1 : t.py1, setup_state_.sample_reach);
         if (edge_max(t, 0, r) < 0 || edge_max(t, 1, r) < 0 || edge_max(t, 2, r) < 0) continue;
       }
       bins_.append(ty * tiles_x_ + tx, setup_index);

@@ -21,9 +21,12 @@ inline const SampleOffset* sample_offsets(int32_t samples) {
   return samples == 4 ? kSamples4 : kSamples1;
 }
 
-inline int32_t sample_reach(int32_t samples) { return samples == 4 ? kMaxSampleOffsetSub : 0; }
+inline int32_t sample_reach(int32_t samples) {
+  return samples == 4 ? kMaxSampleOffsetSub : 0;
+}
 
-static_assert(kSamples4[0].dx == -2 * kSubpixelOne / 16 && kSamples4[0].dy == -6 * kSubpixelOne / 16,
+static_assert(kSamples4[0].dx == -2 * kSubpixelOne / 16 &&
+                  kSamples4[0].dy == -6 * kSubpixelOne / 16,
               "offsets are the 1/16-pixel pattern scaled to subpixels");
 
 }  // namespace spectrast::raster

@@ -3,10 +3,14 @@
 namespace spectrast::raster {
 namespace {
 
-int32_t abs32(int32_t v) { return v < 0 ? -v : v; }
+int32_t abs32(int32_t v) {
+  return v < 0 ? -v : v;
+}
 
 // Floor division by 256 for any sign (C++20 defines >> on negative values as arithmetic).
-int32_t floor_div_subpixel(int64_t v) { return static_cast<int32_t>(v >> kSubpixelBits); }
+int32_t floor_div_subpixel(int64_t v) {
+  return static_cast<int32_t>(v >> kSubpixelBits);
+}
 
 }  // namespace
 

@@ -21,10 +21,10 @@ struct SnappedVertex {
 // bias[k] is 1 for edges that are neither top nor left (y-down window coordinates), so a sample
 // exactly on such an edge fails the test E >= 0: the top-left fill rule, in integers.
 struct TriangleSetup {
-  int32_t a[3], b[3];  // |a|, |b| <= kMaxEdgeDelta = 2^22
-  int64_t c[3];        // biased constants; |c| <= 2^45 (limits.h)
-  int64_t area2;       // twice the area in subpixel^2, > 0
-  int32_t bias[3];     // 0 or 1
+  int32_t a[3], b[3];          // |a|, |b| <= kMaxEdgeDelta = 2^22
+  int64_t c[3];                // biased constants; |c| <= 2^45 (limits.h)
+  int64_t area2;               // twice the area in subpixel^2, > 0
+  int32_t bias[3];             // 0 or 1
   int32_t px0, py0, px1, py1;  // pixel bounding box, half-open, inside the viewport
   float z0, dz_de1, dz_de2;    // depth = z0 + E1 * dz_de1 + E2 * dz_de2 (screen-linear)
   float inv_w[3];

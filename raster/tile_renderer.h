@@ -192,7 +192,8 @@ class TileJob {
     if (passed == 0) return;
     if (samples == 1 || cfg_.shading_rate == ShadingRate::kPerSample) {
       for (int s = 0; s < samples; ++s) {
-        if ((passed & (1u << s)) != 0) color_[base + s] = shader_.shade(fragment(x, y, e[s], z[s], s));
+        if ((passed & (1u << s)) != 0)
+          color_[base + s] = shader_.shade(fragment(x, y, e[s], z[s], s));
       }
       return;
     }

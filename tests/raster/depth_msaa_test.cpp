@@ -59,34 +59,48 @@ class DepthFormats : public ::testing::TestWithParam<raster::DepthFormat> {};
 
 TEST_P(DepthFormats, LessKeepsTheNearerAndRejectsTies) {
   const auto fmt = GetParam();
-  EXPECT_TRUE(all_from_layer(draw_two_layers(depth_config(raster::DepthFunc::kLess, true, fmt), 0.3f, 0.6f), 0));
-  EXPECT_TRUE(all_from_layer(draw_two_layers(depth_config(raster::DepthFunc::kLess, true, fmt), 0.6f, 0.3f), 1));
-  EXPECT_TRUE(all_from_layer(draw_two_layers(depth_config(raster::DepthFunc::kLess, true, fmt), 0.5f, 0.5f), 0));
+  EXPECT_TRUE(all_from_layer(
+      draw_two_layers(depth_config(raster::DepthFunc::kLess, true, fmt), 0.3f, 0.6f), 0));
+  EXPECT_TRUE(all_from_layer(
+      draw_two_layers(depth_config(raster::DepthFunc::kLess, true, fmt), 0.6f, 0.3f), 1));
+  EXPECT_TRUE(all_from_layer(
+      draw_two_layers(depth_config(raster::DepthFunc::kLess, true, fmt), 0.5f, 0.5f), 0));
 }
 
 TEST_P(DepthFormats, LessEqualLetsTiesThrough) {
   const auto fmt = GetParam();
-  EXPECT_TRUE(all_from_layer(draw_two_layers(depth_config(raster::DepthFunc::kLessEqual, true, fmt), 0.5f, 0.5f), 1));
-  EXPECT_TRUE(all_from_layer(draw_two_layers(depth_config(raster::DepthFunc::kLessEqual, true, fmt), 0.4f, 0.5f), 0));
+  EXPECT_TRUE(all_from_layer(
+      draw_two_layers(depth_config(raster::DepthFunc::kLessEqual, true, fmt), 0.5f, 0.5f), 1));
+  EXPECT_TRUE(all_from_layer(
+      draw_two_layers(depth_config(raster::DepthFunc::kLessEqual, true, fmt), 0.4f, 0.5f), 0));
 }
 
 TEST_P(DepthFormats, AlwaysDrawsInSubmissionOrder) {
-  EXPECT_TRUE(all_from_layer(draw_two_layers(depth_config(raster::DepthFunc::kAlways, true, GetParam()), 0.3f, 0.9f), 1));
+  EXPECT_TRUE(all_from_layer(
+      draw_two_layers(depth_config(raster::DepthFunc::kAlways, true, GetParam()), 0.3f, 0.9f), 1));
 }
 
 TEST_P(DepthFormats, WritesOffLeaveTheClearDepth) {
   // Without writes, the far layer still passes against the clear depth of 1.
-  EXPECT_TRUE(all_from_layer(draw_two_layers(depth_config(raster::DepthFunc::kLess, false, GetParam()), 0.3f, 0.6f), 1));
+  EXPECT_TRUE(all_from_layer(
+      draw_two_layers(depth_config(raster::DepthFunc::kLess, false, GetParam()), 0.3f, 0.6f), 1));
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, DepthFormats,
-                         ::testing::Values(raster::DepthFormat::kUnorm16, raster::DepthFormat::kFloat32));
+                         ::testing::Values(raster::DepthFormat::kUnorm16,
+                                           raster::DepthFormat::kFloat32));
 
 TEST(Depth, Unorm16QuantisesButFloat32Resolves) {
   // 1e-6 apart: the same 16-bit code (a tie under kLess), distinct as float.
   const float a = 0.5f, b = 0.5f + 1e-6f;
-  EXPECT_TRUE(all_from_layer(draw_two_layers(depth_config(raster::DepthFunc::kLess, true, raster::DepthFormat::kUnorm16), b, a), 0));
-  EXPECT_TRUE(all_from_layer(draw_two_layers(depth_config(raster::DepthFunc::kLess, true, raster::DepthFormat::kFloat32), b, a), 1));
+  EXPECT_TRUE(all_from_layer(
+      draw_two_layers(depth_config(raster::DepthFunc::kLess, true, raster::DepthFormat::kUnorm16),
+                      b, a),
+      0));
+  EXPECT_TRUE(all_from_layer(
+      draw_two_layers(depth_config(raster::DepthFunc::kLess, true, raster::DepthFormat::kFloat32),
+                      b, a),
+      1));
 }
 
 TEST(Msaa, HalfPlaneCoverageResolvesToSampleFractions) {
@@ -100,8 +114,8 @@ TEST(Msaa, HalfPlaneCoverageResolvesToSampleFractions) {
   c.depth_func = raster::DepthFunc::kAlways;
   TestRasterizer r(c);
   const float x1 = 20.0f + 7.0f / 16;
-  const std::vector<raster::WindowVertex> v = {{10.5f, -1, 0.5f}, {x1, -1, 0.5f}, {x1, 9, 0.5f},
-                                               {10.5f, 9, 0.5f}};
+  const std::vector<raster::WindowVertex> v = {
+      {10.5f, -1, 0.5f}, {x1, -1, 0.5f}, {x1, 9, 0.5f}, {10.5f, 9, 0.5f}};
   const std::vector<uint32_t> idx = {0, 1, 2, 0, 2, 3};
   r.rasterizer().begin_frame();
   r.rasterizer().submit_window(v.data(), 4, idx.data(), 2, 0);

@@ -95,10 +95,10 @@ TEST_P(Determinism, SameFrameFromOneTwoThreeAndSevenThreads) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Configs, Determinism,
-    ::testing::Combine(::testing::Values(1, 4),
-                       ::testing::Values(raster::DepthFormat::kUnorm16, raster::DepthFormat::kFloat32)));
+INSTANTIATE_TEST_SUITE_P(Configs, Determinism,
+                         ::testing::Combine(::testing::Values(1, 4),
+                                            ::testing::Values(raster::DepthFormat::kUnorm16,
+                                                              raster::DepthFormat::kFloat32)));
 
 }  // namespace
 }  // namespace spectrast::test

@@ -38,11 +38,17 @@ TEST(ExtremeGeometry, SliversThinnerThanASubpixel) {
   constexpr int32_t kW = 120, kH = 90;
   std::vector<raster::WindowVertex> v = {
       // Collapses to a line after snapping: zero area, dropped and counted.
-      {3.0f, 3.0f, 0.5f}, {110.0f, 80.0f, 0.5f}, {56.5f + 0.001f, 41.5f, 0.5f},
+      {3.0f, 3.0f, 0.5f},
+      {110.0f, 80.0f, 0.5f},
+      {56.5f + 0.001f, 41.5f, 0.5f},
       // One subpixel wide, 100 pixels long, through pixel centres.
-      {10.5f, 10.5f, 0.5f}, {110.5f, 10.5f + 1.0f / 256, 0.5f}, {10.5f, 10.5f + 1.0f / 256, 0.5f},
+      {10.5f, 10.5f, 0.5f},
+      {110.5f, 10.5f + 1.0f / 256, 0.5f},
+      {10.5f, 10.5f + 1.0f / 256, 0.5f},
       // Diagonal sliver, 1/256 pixel at its widest.
-      {0.0f, 89.0f, 0.5f}, {119.0f, 0.0f, 0.5f}, {119.0f + 1.0f / 256, 0.0f, 0.5f}};
+      {0.0f, 89.0f, 0.5f},
+      {119.0f, 0.0f, 0.5f},
+      {119.0f + 1.0f / 256, 0.0f, 0.5f}};
   for (int samples : {1, 4}) {
     TestRasterizer r(counting_config(kW, kH, samples));
     const Hits got = r.count_window(v, iota_indices(v.size()));
@@ -83,7 +89,8 @@ TEST(ExtremeGeometry, VerticesTenMillionPixelsAway) {
             if (got.count[i] == want.count[i]) continue;
             const int64_t dx = samples == 4 ? (int64_t[]){-32, 96, -96, 32}[s] : 0;
             const int64_t dy = samples == 4 ? (int64_t[]){-96, -32, 32, 96}[s] : 0;
-            const double d = distance_to_edges(p, int64_t{x} * 256 + 128 + dx, int64_t{y} * 256 + 128 + dy);
+            const double d =
+                distance_to_edges(p, int64_t{x} * 256 + 128 + dx, int64_t{y} * 256 + 128 + dy);
             ASSERT_LT(d, 2.0) << "triangle " << t << " pixel " << x << "," << y;
             ++near_edge;
           }
@@ -144,10 +151,18 @@ TEST(ExtremeGeometry, WNearZeroAndNegativeIsRejectedOrClippedSafely) {
   TestRasterizer r(counting_config(64, 64, 4));
   const float tiny = std::numeric_limits<float>::denorm_min();
   const std::vector<raster::ClipVertex> v = {
-      {0, 0, 0, 0},       {1, 0, 0, 0},     {0, 1, 0, 0},       // w == 0 everywhere
-      {0, 0, 0, -1e-9f},  {1, 0, 0, tiny},  {0, 1, 0, 1e-30f},  // tiny and negative w
-      {-1, -1, 0.5f, -1}, {1, -1, 0.5f, -2}, {0, 1, 0.5f, -3},  // wholly behind the eye
-      {-3e38f, 0, 0, 1},  {3e38f, 3e38f, 0, 1e-7f}, {0, -3e38f, 3e38f, 3e38f},  // huge finite
+      {0, 0, 0, 0},
+      {1, 0, 0, 0},
+      {0, 1, 0, 0},  // w == 0 everywhere
+      {0, 0, 0, -1e-9f},
+      {1, 0, 0, tiny},
+      {0, 1, 0, 1e-30f},  // tiny and negative w
+      {-1, -1, 0.5f, -1},
+      {1, -1, 0.5f, -2},
+      {0, 1, 0.5f, -3},  // wholly behind the eye
+      {-3e38f, 0, 0, 1},
+      {3e38f, 3e38f, 0, 1e-7f},
+      {0, -3e38f, 3e38f, 3e38f},  // huge finite
   };
   r.count_clip(v, iota_indices(v.size()));
   const raster::FrameStats& s = r.stats();

@@ -82,7 +82,8 @@ class TestRasterizer {
 
   Hits count_window(const std::vector<raster::WindowVertex>& v, const std::vector<uint32_t>& idx) {
     rasterizer_.begin_frame();
-    rasterizer_.submit_window(v.data(), uint32_t(v.size()), idx.data(), uint32_t(idx.size() / 3), 0);
+    rasterizer_.submit_window(v.data(), uint32_t(v.size()), idx.data(), uint32_t(idx.size() / 3),
+                              0);
     return count();
   }
   Hits count_clip(const std::vector<raster::ClipVertex>& v, const std::vector<uint32_t>& idx) {

@@ -57,7 +57,8 @@ TEST(Perspective, InterpolatedPositionMatchesAnalyticPlane) {
   cam.fov_y_deg = 70;
   const glm::mat4 view = cam.view(), proj = cam.projection(float(kW) / kH);
   // A floor quad from 0.2 to 100 units ahead: far more perspective than any scene needs.
-  const std::vector<glm::vec3> quad = {{-40, 0, -100}, {40, 0, -100}, {40, 0, -0.2f}, {-40, 0, -0.2f}};
+  const std::vector<glm::vec3> quad = {
+      {-40, 0, -100}, {40, 0, -100}, {40, 0, -0.2f}, {-40, 0, -0.2f}};
   const std::vector<uint32_t> idx = {0, 3, 2, 0, 2, 1};
   std::vector<raster::ClipVertex> clip;
   geometry::to_clip(quad, proj * view, clip);

@@ -20,9 +20,7 @@ struct Generator {
   std::mt19937_64 rng;
   float uniform(float a, float b) { return std::uniform_real_distribution<float>(a, b)(rng); }
   // A random multiple of 1/256: exact subpixel positions, so ties of the fill rule happen.
-  float grid(float a, float b, float step) {
-    return std::round(uniform(a, b) / step) * step;
-  }
+  float grid(float a, float b, float step) { return std::round(uniform(a, b) / step) * step; }
 
   void triangle(Family f, raster::WindowVertex out[3]) {
     const float z = uniform(0, 1);
@@ -62,7 +60,8 @@ struct Generator {
         out[2] = {rng() % 2 ? x0 : x1, y1, z};
         break;
       }
-      case Family::kCount: break;
+      case Family::kCount:
+        break;
     }
   }
 };

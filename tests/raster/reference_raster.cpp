@@ -39,8 +39,10 @@ void reference_rasterize(const SubpixelPoint v[3], int32_t width, int32_t height
                          const std::function<void(int32_t, int32_t, int)>& hit) {
   const i128 area = cross(v[0], v[1], v[2].x, v[2].y);
   if (area == 0) return;
-  const int64_t xmin = std::min({v[0].x, v[1].x, v[2].x}), xmax = std::max({v[0].x, v[1].x, v[2].x});
-  const int64_t ymin = std::min({v[0].y, v[1].y, v[2].y}), ymax = std::max({v[0].y, v[1].y, v[2].y});
+  const int64_t xmin = std::min({v[0].x, v[1].x, v[2].x}),
+                xmax = std::max({v[0].x, v[1].x, v[2].x});
+  const int64_t ymin = std::min({v[0].y, v[1].y, v[2].y}),
+                ymax = std::max({v[0].y, v[1].y, v[2].y});
   const int64_t px0 = std::max<int64_t>(0, xmin / kOne - 2);
   const int64_t py0 = std::max<int64_t>(0, ymin / kOne - 2);
   const int64_t px1 = std::min<int64_t>(width, xmax / kOne + 2);

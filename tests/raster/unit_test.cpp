@@ -16,11 +16,11 @@ namespace {
 
 TEST(Snap, RoundsToNearestSubpixelWithTiesToEven) {
   EXPECT_EQ(snap_to_subpixel(1.0), 256);
-  EXPECT_EQ(snap_to_subpixel(0.5 / 256), 0);       // tie: 0.5 -> 0 (even)
-  EXPECT_EQ(snap_to_subpixel(1.5 / 256), 2);       // tie: 1.5 -> 2
-  EXPECT_EQ(snap_to_subpixel(2.5 / 256), 2);       // tie: 2.5 -> 2
-  EXPECT_EQ(snap_to_subpixel(-0.5 / 256), 0);      // tie: -0.5 -> 0
-  EXPECT_EQ(snap_to_subpixel(-1.5 / 256), -2);     // tie: -1.5 -> -2
+  EXPECT_EQ(snap_to_subpixel(0.5 / 256), 0);    // tie: 0.5 -> 0 (even)
+  EXPECT_EQ(snap_to_subpixel(1.5 / 256), 2);    // tie: 1.5 -> 2
+  EXPECT_EQ(snap_to_subpixel(2.5 / 256), 2);    // tie: 2.5 -> 2
+  EXPECT_EQ(snap_to_subpixel(-0.5 / 256), 0);   // tie: -0.5 -> 0
+  EXPECT_EQ(snap_to_subpixel(-1.5 / 256), -2);  // tie: -1.5 -> -2
   EXPECT_EQ(snap_to_subpixel(0.51 / 256), 1);
   EXPECT_EQ(snap_to_subpixel(-0.51 / 256), -1);
   EXPECT_EQ(snap_to_subpixel(100.25), 25664);

@@ -26,7 +26,8 @@ Hits convex_union(const std::vector<raster::WindowVertex>& outline, int32_t w, i
   for (const auto& v : outline) p.push_back(reference_snap(v.x, v.y));
   for (size_t i = 1; i + 1 < p.size(); ++i) {
     const SubpixelPoint t[3] = {p[0], p[i], p[i + 1]};
-    reference_rasterize(t, w, h, samples, [&](int32_t x, int32_t y, int s) { want.add(x, y, s, 0); });
+    reference_rasterize(t, w, h, samples,
+                        [&](int32_t x, int32_t y, int s) { want.add(x, y, s, 0); });
   }
   return want;
 }
@@ -56,7 +57,8 @@ TEST_P(Watertight, FanOfThousandTrianglesAroundAPixelCentre) {
   }
   v.insert(v.end(), rim.begin(), rim.end());
   std::vector<uint32_t> idx;
-  for (uint32_t i = 0; i < kTriangles; ++i) idx.insert(idx.end(), {0, 1 + i, 1 + (i + 1) % kTriangles});
+  for (uint32_t i = 0; i < kTriangles; ++i)
+    idx.insert(idx.end(), {0, 1 + i, 1 + (i + 1) % kTriangles});
   TestRasterizer r(counting_config(kSize, kSize, samples));
   const Hits got = r.count_window(v, idx);
   EXPECT_EQ(r.stats().setups + r.stats().degenerate, uint32_t(kTriangles));
@@ -92,22 +94,30 @@ void grid_test(GridVertices kind, int samples) {
     for (int i = 0; i < kQuads; ++i) {
       // Alternate the diagonal so both directions of shared diagonals appear.
       if ((i + j) % 2 == 0) {
-        idx.insert(idx.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+        idx.insert(idx.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1),
+                               at(i, j + 1)});
       } else {
-        idx.insert(idx.end(), {at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+        idx.insert(idx.end(), {at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j), at(i + 1, j + 1),
+                               at(i, j + 1)});
       }
     }
   }
   TestRasterizer r(counting_config(kSize, kSize, samples));
   const Hits got = r.count_window(v, idx);
-  const std::vector<raster::WindowVertex> outline = {
-      v[at(0, 0)], v[at(kQuads, 0)], v[at(kQuads, kQuads)], v[at(0, kQuads)]};
+  const std::vector<raster::WindowVertex> outline = {v[at(0, 0)], v[at(kQuads, 0)],
+                                                     v[at(kQuads, kQuads)], v[at(0, kQuads)]};
   expect_counts_equal(got, convex_union(outline, kSize, kSize, samples));
 }
 
-TEST_P(Watertight, GridWithVerticesOnPixelCentres) { grid_test(GridVertices::kPixelCentres, GetParam()); }
-TEST_P(Watertight, GridWithVerticesOnPixelEdges) { grid_test(GridVertices::kPixelEdges, GetParam()); }
-TEST_P(Watertight, GridWithRandomSubpixelVertices) { grid_test(GridVertices::kRandomSubpixel, GetParam()); }
+TEST_P(Watertight, GridWithVerticesOnPixelCentres) {
+  grid_test(GridVertices::kPixelCentres, GetParam());
+}
+TEST_P(Watertight, GridWithVerticesOnPixelEdges) {
+  grid_test(GridVertices::kPixelEdges, GetParam());
+}
+TEST_P(Watertight, GridWithRandomSubpixelVertices) {
+  grid_test(GridVertices::kRandomSubpixel, GetParam());
+}
 
 // A closed mesh seen from several views. The projection of a closed surface covers every point
 // as often clockwise as counter-clockwise (its degree is zero), so with an exact partition of the
@@ -148,8 +158,12 @@ void closed_mesh_test(bool convex, int samples) {
   }
 }
 
-TEST_P(Watertight, ConvexClosedMeshFromSeveralViews) { closed_mesh_test(true, GetParam()); }
-TEST_P(Watertight, RandomClosedMeshFromSeveralViews) { closed_mesh_test(false, GetParam()); }
+TEST_P(Watertight, ConvexClosedMeshFromSeveralViews) {
+  closed_mesh_test(true, GetParam());
+}
+TEST_P(Watertight, RandomClosedMeshFromSeveralViews) {
+  closed_mesh_test(false, GetParam());
+}
 
 INSTANTIATE_TEST_SUITE_P(Samples, Watertight, ::testing::Values(1, 4));
 
