@@ -30,6 +30,7 @@ target_compile_options(spectrast_freestanding INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
 
 add_subdirectory(raster)
+add_subdirectory(spectral)
 add_subdirectory(platform)
 add_subdirectory(geometry)
 add_subdirectory(apps)

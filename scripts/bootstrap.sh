@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   googletest libgtest-dev libgmock-dev libbenchmark-dev
-  libglm-dev libpng-dev
+  libglm-dev libpng-dev liblcms2-dev colord-data
   clang clang-format clang-tidy
   binutils
 )

@@ -7,3 +7,4 @@ add_test(NAME raster_is_freestanding
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/freestanding_check.sh ${CMAKE_NM}
                  $<TARGET_FILE:spectrast_raster_freestanding_check>)
 set_tests_properties(raster_is_freestanding PROPERTIES LABELS "unit;raster")
+add_subdirectory(spectral)

@@ -1,0 +1,103 @@
+// Per-sample shading kernels. Each is a template specialised at compile time on the lighting
+// model, the kind of k_s and whether there is a diffuse term, so a Lambert surface runs no
+// specular code and a constant k_s no Fresnel. `shade_*_general` take the same inputs and branch
+// at run time on everything: the baseline that `--no-specialize` measures against.
+//
+//   spectral (reference: T = double on the native grid; sampled: T = float on N bands):
+//     I_i = sum_l E_li (k_d,i cos_l + k_s,i(cos_l) s_l) a_l,    XYZ = sum_i I_i w_i
+//   baked (float): XYZ = sum_l a_l (cos_l K_d,l + s_l K_s,l(cos_l))      (bake.h)
+// with cos_l = N.L, s_l the Phong or Blinn term, a_l the 1/r^2 of a point light (1 otherwise).
+#pragma once
+
+#include "spectral/prepared.h"
+
+namespace spectrast::spectral {
+
+template <class T>
+struct ShadingInput {
+  V3<T> position;
+  V3<T> normal;  // interpolated, any length (zero gives black)
+  V3<T> eye;
+};
+
+// Unit vector to the light and its attenuation; false when the point is at the light.
+template <class T>
+inline bool light_direction(const PreparedLight<T>& light, V3<T> p, V3<T>* l, T* atten) {
+  if (light.type == LightType::kDirectional) {
+    *l = light.to_light;
+    *atten = T(1);
+    return true;
+  }
+  V3<T> d = light.position - p;
+  const T r2 = dot(d, d);
+  if (!normalize(d)) return false;
+  *l = d;
+  *atten = T(1) / r2;
+  return true;
+}
+
+template <class T, Model kModel, SpecularKind kSpec, bool kDiffuse>
+Xyz shade_spectral(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
+                   const PreparedLights<T>& lights, const PreparedSamples<T>& s) {
+  V3<T> n = in.normal, v = in.eye - in.position;
+  if (!normalize(n) || !normalize(v)) return {};
+  T x = 0, y = 0, z = 0;
+  for (uint32_t li = 0; li < lights.count; ++li) {
+    const PreparedLight<T>& light = lights.light[li];
+    V3<T> l;
+    T atten;
+    if (!light_direction(light, in.position, &l, &atten)) continue;
+    const LightTerms t = light_terms<kModel>(n, l, v, m.shininess);
+    if (!(t.cos_in > 0)) continue;
+    const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
+    for (uint32_t i = 0; i < s.count; ++i) {
+      T r = 0;
+      if constexpr (kDiffuse) r += m.kd[i] * cd;
+      if constexpr (kSpec != SpecularKind::kNone) r += T(specular_at<kSpec>(m, i, t.cos_in)) * cs;
+      const T e = light.power[i] * r;
+      x += e * s.wx[i];
+      y += e * s.wy[i];
+      z += e * s.wz[i];
+    }
+  }
+  return {double(x), double(y), double(z)};
+}
+
+template <class T>
+Xyz shade_spectral_general(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
+                           const PreparedLights<T>& lights, const PreparedSamples<T>& s) {
+  V3<T> n = in.normal, v = in.eye - in.position;
+  if (!normalize(n) || !normalize(v)) return {};
+  T x = 0, y = 0, z = 0;
+  for (uint32_t li = 0; li < lights.count; ++li) {
+    const PreparedLight<T>& light = lights.light[li];
+    V3<T> l;
+    T atten;
+    if (!light_direction(light, in.position, &l, &atten)) continue;
+    LightTerms t;
+    switch (m.model) {
+      case Model::kLambert: t = light_terms<Model::kLambert>(n, l, v, m.shininess); break;
+      case Model::kPhong: t = light_terms<Model::kPhong>(n, l, v, m.shininess); break;
+      default: t = light_terms<Model::kBlinn>(n, l, v, m.shininess); break;
+    }
+    if (!(t.cos_in > 0)) continue;
+    const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
+    for (uint32_t i = 0; i < s.count; ++i) {
+      double ks = 0;
+      switch (m.declared_specular) {
+        case SpecularKind::kNone: ks = 0; break;
+        case SpecularKind::kConstant: ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in); break;
+        case SpecularKind::kSchlick: ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in); break;
+        case SpecularKind::kDielectric: ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in); break;
+        case SpecularKind::kConductor: ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in); break;
+      }
+      const T e = light.power[i] * (m.kd[i] * cd + T(ks) * cs);
+      x += e * s.wx[i];
+      y += e * s.wy[i];
+      z += e * s.wz[i];
+    }
+  }
+  return {double(x), double(y), double(z)};
+}
+
+}  // namespace spectrast::spectral

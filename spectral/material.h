@@ -1,0 +1,51 @@
+// Surfaces and lights as the brief defines them (Arsenyuk & Romanyuk, after Foley et al., Phong
+// 1975 and Blinn 1977). k_d(lambda) is the surface's own colour; k_s(lambda, phi_in) carries the
+// light's colour and depends on the angle of incidence through Fresnel reflectance.
+#pragma once
+
+#include <cstdint>
+
+#include "spectral/spectrum.h"
+
+namespace spectrast::spectral {
+
+enum class Model : uint8_t { kLambert, kPhong, kBlinn };
+
+enum class SpecularKind : uint8_t {
+  kNone,        // no specular term (a Lambert surface, or k_s = 0)
+  kConstant,    // k_s(lambda): a spectrum, no angular dependence
+  kSchlick,     // F0(lambda) + (1 - F0)(1 - cos)^5
+  kDielectric,  // exact Fresnel, real eta(lambda)
+  kConductor,   // exact Fresnel, eta(lambda) + i kappa(lambda)
+};
+
+struct Specular {
+  SpecularKind kind = SpecularKind::kNone;
+  Spectrum a = Spectrum::constant(0);  // constant: k_s; Schlick: F0; dielectric/conductor: eta
+  Spectrum b = Spectrum::constant(0);  // conductor: kappa
+};
+
+struct Material {
+  Model model = Model::kLambert;
+  Spectrum kd = Spectrum::constant(0);
+  Specular ks{};
+  double shininess = 1;  // n, 1 to 1e6
+};
+
+struct Vec3 {
+  double x, y, z;
+};
+
+enum class LightType : uint8_t { kDirectional, kPoint };
+
+struct Light {
+  LightType type = LightType::kDirectional;
+  Vec3 direction{0, 0, -1};  // directional: the direction the light travels
+  Vec3 position{0, 0, 0};    // point
+  Spectrum spectrum = Spectrum::constant(1);
+  // Y of a white Lambertian surface lit head-on (at distance 1 for a point light, which falls
+  // off as 1/r^2 beyond): the spectrum is scaled to meet it (observer.h irradiance_scale).
+  double irradiance = 1;
+};
+
+}  // namespace spectrast::spectral
