@@ -8,3 +8,8 @@ add_test(NAME raster_is_freestanding
                  $<TARGET_FILE:spectrast_raster_freestanding_check>)
 set_tests_properties(raster_is_freestanding PROPERTIES LABELS "unit;raster")
 add_subdirectory(spectral)
+
+add_test(NAME spectral_is_freestanding
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/freestanding_check.sh ${CMAKE_NM}
+                 $<TARGET_FILE:spectrast_spectral_freestanding_check>)
+set_tests_properties(spectral_is_freestanding PROPERTIES LABELS "unit;spectral")

@@ -1,0 +1,161 @@
+#include "spectral/frame_plan.h"
+
+namespace spectrast::spectral {
+namespace {
+
+template <class T, Model kModel, SpecularKind kSpec>
+auto pick_diffuse(bool diffuse) {
+  return diffuse ? &shade_spectral<T, kModel, kSpec, true> : &shade_spectral<T, kModel, kSpec, false>;
+}
+
+template <class T, Model kModel>
+auto pick_specular(SpecularKind s, bool diffuse) {
+  switch (s) {
+    case SpecularKind::kConstant: return pick_diffuse<T, kModel, SpecularKind::kConstant>(diffuse);
+    case SpecularKind::kSchlick: return pick_diffuse<T, kModel, SpecularKind::kSchlick>(diffuse);
+    case SpecularKind::kDielectric: return pick_diffuse<T, kModel, SpecularKind::kDielectric>(diffuse);
+    case SpecularKind::kConductor: return pick_diffuse<T, kModel, SpecularKind::kConductor>(diffuse);
+    case SpecularKind::kNone: break;
+  }
+  return pick_diffuse<T, Model::kLambert, SpecularKind::kNone>(diffuse);
+}
+
+template <Model kModel, BakedSpecular kSpec>
+BakedKernel pick_baked_diffuse(bool diffuse) {
+  return diffuse ? &shade_baked<kModel, kSpec, true> : &shade_baked<kModel, kSpec, false>;
+}
+
+template <Model kModel>
+BakedKernel pick_baked(BakedSpecular s, bool diffuse) {
+  switch (s) {
+    case BakedSpecular::kConstant: return pick_baked_diffuse<kModel, BakedSpecular::kConstant>(diffuse);
+    case BakedSpecular::kTable: return pick_baked_diffuse<kModel, BakedSpecular::kTable>(diffuse);
+    case BakedSpecular::kNone: break;
+  }
+  return pick_baked_diffuse<Model::kLambert, BakedSpecular::kNone>(diffuse);
+}
+
+}  // namespace
+
+template <class T>
+Xyz (*spectral_kernel(Model model, SpecularKind specular, bool diffuse))(
+    const ShadingInput<T>&, const PreparedMaterial<T>&, const PreparedLights<T>&,
+    const PreparedSamples<T>&) {
+  if (specular == SpecularKind::kNone) model = Model::kLambert;
+  switch (model) {
+    case Model::kPhong: return pick_specular<T, Model::kPhong>(specular, diffuse);
+    case Model::kBlinn: return pick_specular<T, Model::kBlinn>(specular, diffuse);
+    case Model::kLambert: break;
+  }
+  return pick_diffuse<T, Model::kLambert, SpecularKind::kNone>(diffuse);
+}
+
+template Xyz (*spectral_kernel<float>(Model, SpecularKind, bool))(
+    const ShadingInput<float>&, const PreparedMaterial<float>&, const PreparedLights<float>&,
+    const PreparedSamples<float>&);
+template Xyz (*spectral_kernel<double>(Model, SpecularKind, bool))(
+    const ShadingInput<double>&, const PreparedMaterial<double>&, const PreparedLights<double>&,
+    const PreparedSamples<double>&);
+
+BakedKernel baked_kernel(Model model, BakedSpecular specular, bool diffuse) {
+  if (specular == BakedSpecular::kNone) model = Model::kLambert;
+  switch (model) {
+    case Model::kPhong: return pick_baked<Model::kPhong>(specular, diffuse);
+    case Model::kBlinn: return pick_baked<Model::kBlinn>(specular, diffuse);
+    case Model::kLambert: break;
+  }
+  return pick_baked_diffuse<Model::kLambert, BakedSpecular::kNone>(diffuse);
+}
+
+const char* to_string(PlanError error) {
+  switch (error) {
+    case PlanError::kOk: return "ok";
+    case PlanError::kTooManyMaterials: return "more materials than the plan holds (16)";
+    case PlanError::kTooManyLights: return "more lights than the plan holds (8)";
+    case PlanError::kTooManyLines: return "more distinct line wavelengths than the plan holds (32)";
+    case PlanError::kBadBands: return "bands must be 1 to 95 over a range inside 300-900 nm";
+  }
+  return "unknown";
+}
+
+PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_t material_count,
+                           const Light* lights, uint32_t light_count, const ModeSpec& mode,
+                           bool specialize) {
+  if (material_count > kMaxMaterials) return PlanError::kTooManyMaterials;
+  if (light_count > kMaxLights) return PlanError::kTooManyLights;
+  if (mode.mode == Mode::kSampled &&
+      (mode.bands < 1 || mode.bands > kMaxBands || !(mode.lo_nm >= kMinWavelengthNm) ||
+       !(mode.hi_nm <= kMaxWavelengthNm) || !(mode.lo_nm < mode.hi_nm))) {
+    return PlanError::kBadBands;
+  }
+  mode_ = mode;
+  material_count_ = material_count;
+
+  // Samples: the native grid (reference, and baked, which integrates on it) or bands; then lines.
+  samples_ = mode.mode == Mode::kSampled
+                 ? SpectralSamples::bands(o, mode.bands, mode.lo_nm, mode.hi_nm)
+                 : SpectralSamples::native_grid(o);
+  lines_ = 0;
+  for (uint32_t l = 0; l < light_count; ++l) {
+    if (!samples_.add_lines_of(o, lights[l].spectrum)) return PlanError::kTooManyLines;
+    lines_ += lights[l].spectrum.line_count();
+  }
+  // Only the samples where some light has power.
+  bool keep[kMaxSamples];
+  const uint32_t before = samples_.count();
+  for (uint32_t i = 0; i < before; ++i) {
+    keep[i] = false;
+    for (uint32_t l = 0; l < light_count && !keep[i]; ++l) {
+      keep[i] = lights[l].irradiance != 0 && samples_.light_value(lights[l].spectrum, i) != 0;
+    }
+  }
+  samples_.compact(keep);
+  samples_dropped_ = before - samples_.count();
+
+  prepare_samples(samples_, &weights_d_);
+  prepare_samples(samples_, &weights_f_);
+  lights_d_.count = lights_f_.count = light_count;
+  for (uint32_t l = 0; l < light_count; ++l) {
+    prepare_light(o, samples_, lights[l], &lights_d_.light[l]);
+    prepare_light(o, samples_, lights[l], &lights_f_.light[l]);
+  }
+  for (uint32_t m = 0; m < material_count; ++m) {
+    PreparedMaterial<double>& md = materials_d_[m];
+    prepare_material(samples_, materials[m], &md);
+    prepare_material(samples_, materials[m], &materials_f_[m]);
+    MaterialDecision& d = decisions_[m];
+    d.declared_model = materials[m].model;
+    d.declared_specular = materials[m].ks.kind;
+    d.kernel_specular = md.specular;
+    d.kernel_model = md.specular == SpecularKind::kNone ? Model::kLambert : md.model;
+    d.diffuse = md.has_diffuse;
+    d.general = !specialize;
+    reference_kernels_[m] = specialize
+                                ? spectral_kernel<double>(md.model, md.specular, md.has_diffuse)
+                                : &shade_spectral_general<double>;
+    sampled_kernels_[m] = specialize ? spectral_kernel<float>(md.model, md.specular, md.has_diffuse)
+                                     : &shade_spectral_general<float>;
+    if (mode.mode == Mode::kBaked) {
+      bake_material(md, lights_d_, weights_d_, &baked_[m]);
+      baked_kernels_[m] = specialize ? baked_kernel(md.model, baked_[m].specular, md.has_diffuse)
+                                     : &shade_baked_general;
+    }
+  }
+  return PlanError::kOk;
+}
+
+Xyz FramePlan::shade(uint32_t m, const ShadingInput<float>& in) const {
+  switch (mode_.mode) {
+    case Mode::kReference: {
+      const ShadingInput<double> d{{in.position.x, in.position.y, in.position.z},
+                                   {in.normal.x, in.normal.y, in.normal.z},
+                                   {in.eye.x, in.eye.y, in.eye.z}};
+      return reference_kernels_[m](d, materials_d_[m], lights_d_, weights_d_);
+    }
+    case Mode::kSampled: return sampled_kernels_[m](in, materials_f_[m], lights_f_, weights_f_);
+    case Mode::kBaked: return baked_kernels_[m](in, baked_[m], lights_f_);
+  }
+  return {};
+}
+
+}  // namespace spectrast::spectral

@@ -1,0 +1,90 @@
+// The frame plan: before a frame, decide from the scene what each material's shading needs and
+// leave the rest out. Per material, the cheapest exact kernel (no specular code for a Lambert
+// surface or a zero k_s; no Fresnel table for a constant k_s; no per-band loop in baked); only
+// the spectral samples where some light has power; lines as explicit wavelengths. Kernels are
+// template instantiations chosen per material. specialize = false sends every material through
+// the general kernel, so the gain can be measured.
+#pragma once
+
+#include <cstdint>
+
+#include "spectral/bake.h"
+
+namespace spectrast::spectral {
+
+enum class Mode : uint8_t { kReference, kSampled, kBaked };
+
+struct ModeSpec {
+  Mode mode = Mode::kSampled;
+  uint32_t bands = 16;  // sampled: 1 to 95
+  double lo_nm = 360, hi_nm = 830;
+};
+
+inline constexpr uint32_t kMaxMaterials = 16;
+
+using ReferenceKernel = Xyz (*)(const ShadingInput<double>&, const PreparedMaterial<double>&,
+                                const PreparedLights<double>&, const PreparedSamples<double>&);
+using SampledKernel = Xyz (*)(const ShadingInput<float>&, const PreparedMaterial<float>&,
+                              const PreparedLights<float>&, const PreparedSamples<float>&);
+using BakedKernel = Xyz (*)(const ShadingInput<float>&, const BakedMaterial&,
+                            const PreparedLights<float>&);
+
+// What the plan decided for one material, in words the report prints.
+struct MaterialDecision {
+  Model declared_model;
+  Model kernel_model;  // Lambert when the specular term is left out
+  SpecularKind declared_specular;
+  SpecularKind kernel_specular;
+  bool diffuse;  // false when k_d = 0
+  bool general;  // specialize was off
+};
+
+enum class PlanError : uint8_t { kOk, kTooManyMaterials, kTooManyLights, kTooManyLines, kBadBands };
+const char* to_string(PlanError error);
+
+// Large (prepared spectra of every material): build it once before the frame, in static or
+// heap storage on a host, never on a small stack.
+class FramePlan {
+ public:
+  PlanError build(const Observer& observer, const Material* materials, uint32_t material_count,
+                  const Light* lights, uint32_t light_count, const ModeSpec& mode,
+                  bool specialize);
+
+  // Shades one point with material m (the plan's kernel for it). Any mode takes float input.
+  Xyz shade(uint32_t m, const ShadingInput<float>& in) const;
+
+  const ModeSpec& mode() const { return mode_; }
+  uint32_t material_count() const { return material_count_; }
+  const MaterialDecision& decision(uint32_t m) const { return decisions_[m]; }
+  uint32_t sample_count() const { return samples_.count(); }      // shaded per point
+  uint32_t samples_left_out() const { return samples_dropped_; }  // no light power there
+  uint32_t line_count() const { return lines_; }
+  const SpectralSamples& samples() const { return samples_; }
+
+ private:
+  ModeSpec mode_{};
+  uint32_t material_count_ = 0;
+  uint32_t samples_dropped_ = 0;
+  uint32_t lines_ = 0;
+  SpectralSamples samples_;
+  MaterialDecision decisions_[kMaxMaterials];
+  ReferenceKernel reference_kernels_[kMaxMaterials];
+  SampledKernel sampled_kernels_[kMaxMaterials];
+  BakedKernel baked_kernels_[kMaxMaterials];
+  PreparedSamples<double> weights_d_;
+  PreparedSamples<float> weights_f_;
+  PreparedLights<double> lights_d_;
+  PreparedLights<float> lights_f_;
+  PreparedMaterial<double> materials_d_[kMaxMaterials];
+  PreparedMaterial<float> materials_f_[kMaxMaterials];
+  BakedMaterial baked_[kMaxMaterials];
+};
+
+// The specialised kernels, by the decisions that select them.
+template <class T>
+Xyz (*spectral_kernel(Model model, SpecularKind specular, bool diffuse))(
+    const ShadingInput<T>&, const PreparedMaterial<T>&, const PreparedLights<T>&,
+    const PreparedSamples<T>&);
+BakedKernel baked_kernel(Model model, BakedSpecular specular, bool diffuse);
+
+}  // namespace spectrast::spectral
