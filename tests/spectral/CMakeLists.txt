@@ -1,4 +1,4 @@
-add_executable(spectral_tests colorimetry_test.cpp fresnel_test.cpp plan_test.cpp shading_test.cpp)
+add_executable(spectral_tests colorimetry_test.cpp fresnel_test.cpp plan_test.cpp shading_test.cpp fixed_test.cpp)
 target_link_libraries(spectral_tests PRIVATE spectrast_spectral spectrast_platform
                       GTest::gtest_main spectrast_warnings)
 gtest_discover_tests(spectral_tests PROPERTIES LABELS "spectral")

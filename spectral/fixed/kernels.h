@@ -1,0 +1,187 @@
+// The fixed-point shading kernels: baked and sampled, for MCUs without an FPU. Inputs and
+// coefficients are integers prepared before the frame (prepare.h); the frame loop does integer
+// arithmetic only, so results are bit-identical on every architecture. Output: linear RGB in the
+// display's primaries with exposure applied, Q8.24, saturating.
+#pragma once
+
+#include <cstdint>
+
+#include "spectral/bake.h"
+#include "spectral/fixed/power.h"
+#include "spectral/fixed/vector.h"
+
+namespace spectrast::spectral::fixed {
+
+struct Rgb24 {
+  int32_t r, g, b;  // Q8.24
+};
+
+struct ShadingInput {
+  Vec3 position;  // Q16.16 world units
+  Vec3 normal;    // any scale
+  Vec3 eye;       // Q16.16
+};
+
+struct Light {
+  LightType type;
+  Vec3 to_light;  // directional: unit, Q2.30
+  Vec3 position;  // point: Q16.16
+};
+
+struct Lights {
+  uint32_t count = 0;
+  Light light[kMaxLights];
+};
+
+// Per (material, light): colour coefficients in Q8.24 (display RGB, exposure folded in).
+struct BakedPair {
+  int32_t kd[3];
+  int32_t ks[3];
+  int32_t table[kBakedTableSize][3];
+};
+
+struct BakedMaterial {
+  Model model = Model::kLambert;
+  BakedSpecular specular = BakedSpecular::kNone;
+  bool has_diffuse = false;
+  uint32_t shininess_q8 = 256;
+  BakedPair pair[kMaxLights];
+};
+
+inline constexpr int kFresnelNodes = 33;  // per-sample Fresnel tables of the sampled fixed kernel
+
+struct SampledMaterial {
+  Model model = Model::kLambert;
+  SpecularKind specular = SpecularKind::kNone;
+  bool has_diffuse = false;
+  uint32_t shininess_q8 = 256;
+  uint32_t count = 0;                         // spectral samples
+  int32_t kd[kMaxSamples];                    // Q2.30
+  int32_t ks[kMaxSamples];                    // constant k_s, Q2.30
+  int32_t fresnel[kMaxSamples][kFresnelNodes];  // Fresnel k_s over cos, Q2.30
+};
+
+// Per (light, sample): E_li times the sample's RGB weight, Q8.24.
+struct SampledLights {
+  uint32_t count = 0;
+  uint32_t samples = 0;
+  int32_t weight[kMaxLights][kMaxSamples][3];
+};
+
+// Unit vector to the light and its attenuation (Q8.24; 1 for directional), or false at the light.
+inline bool light_vector(const Light& light, Vec3 p, Vec3* l, int32_t* atten) {
+  if (light.type == LightType::kDirectional) {
+    *l = light.to_light;
+    *atten = kOne24;
+    return true;
+  }
+  Vec3 d = light.position - p;
+  // r^2 in Q32.32 needs |d| < 2^31 per component: positions are Q16.16 within +-16384 units.
+  const uint64_t r2 = uint64_t(d.x * d.x) + uint64_t(d.y * d.y) + uint64_t(d.z * d.z);
+  if (!normalize(d) || r2 == 0) return false;
+  const uint64_t a = (uint64_t{1} << 56) / r2;  // 1 / r^2 in Q8.24
+  *atten = a > uint64_t(INT32_MAX) ? INT32_MAX : int32_t(a);
+  *l = d;
+  return true;
+}
+
+struct FixedTerms {
+  int32_t cos_in;    // Q2.30, > 0 when lit
+  int32_t specular;  // Q2.30
+};
+
+template <Model kModel>
+inline FixedTerms fixed_terms(Vec3 n, Vec3 l, Vec3 v, uint32_t n_q8) {
+  const int32_t c = dot30(n, l);
+  if (c <= 0) return {0, 0};
+  if constexpr (kModel == Model::kLambert) {
+    return {c, 0};
+  } else if constexpr (kModel == Model::kPhong) {
+    // R = 2 (N.L) N - L
+    const Vec3 r{2 * n.x * c / kOne30 - l.x, 2 * n.y * c / kOne30 - l.y, 2 * n.z * c / kOne30 - l.z};
+    if (dot30(r, v) <= 0) return {c, 0};
+    return {c, int32_t(pow_q30(one_minus_cos_q62(r, v), n_q8))};
+  } else {
+    Vec3 h = l + v;
+    if (!normalize(h)) return {c, 0};  // L = -V
+    if (dot30(n, h) <= 0) return {c, 0};
+    return {c, int32_t(pow_q30(one_minus_cos_q62(n, h), n_q8))};
+  }
+}
+
+// factor (Q2.30) * attenuation (Q8.24) in Q2.30, saturating.
+inline int64_t attenuate(int32_t factor, int32_t atten) {
+  return atten == kOne24 ? factor : mul_shift_sat(factor, atten, 24);
+}
+
+inline Rgb24 finish(const int64_t acc[3]) {
+  return {saturate_i32(acc[0]), saturate_i32(acc[1]), saturate_i32(acc[2])};
+}
+
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
+Rgb24 shade_baked(const ShadingInput& in, const BakedMaterial& m, const Lights& lights) {
+  Vec3 n = in.normal, v = in.eye - in.position;
+  if (!normalize(n) || !normalize(v)) return {0, 0, 0};
+  int64_t acc[3] = {0, 0, 0};
+  for (uint32_t li = 0; li < lights.count; ++li) {
+    Vec3 l;
+    int32_t atten;
+    if (!light_vector(lights.light[li], in.position, &l, &atten)) continue;
+    const FixedTerms t = fixed_terms<kModel>(n, l, v, m.shininess_q8);
+    if (t.cos_in <= 0) continue;
+    const BakedPair& p = m.pair[li];
+    const int64_t cd = attenuate(t.cos_in, atten), cs = attenuate(t.specular, atten);
+    for (int c = 0; c < 3; ++c) {
+      int64_t sum = 0;
+      if constexpr (kDiffuse) sum += mul_shift_sat(cd, p.kd[c], 30);
+      if constexpr (kSpec == BakedSpecular::kConstant) {
+        sum += mul_shift_sat(cs, p.ks[c], 30);
+      } else if constexpr (kSpec == BakedSpecular::kTable) {
+        // Node j at cos = j / (N - 1): index and Q2.30 fraction from cos * (N - 1).
+        const int64_t u = int64_t{t.cos_in} * (kBakedTableSize - 1);
+        int64_t j = u >> 30;
+        j = j > kBakedTableSize - 2 ? kBakedTableSize - 2 : j;
+        const int64_t f = u - (j << 30);
+        const int64_t a = p.table[j][c], b = p.table[j + 1][c];
+        const int32_t ks = saturate_i32(a + ((b - a) * f >> 30));
+        sum += mul_shift_sat(cs, ks, 30);
+      }
+      acc[c] = saturate_acc(acc[c] + sum);
+    }
+  }
+  return finish(acc);
+}
+
+template <Model kModel, SpecularKind kSpec, bool kDiffuse>
+Rgb24 shade_sampled(const ShadingInput& in, const SampledMaterial& m, const SampledLights& w,
+                    const Lights& lights) {
+  Vec3 n = in.normal, v = in.eye - in.position;
+  if (!normalize(n) || !normalize(v)) return {0, 0, 0};
+  int64_t acc[3] = {0, 0, 0};
+  for (uint32_t li = 0; li < lights.count; ++li) {
+    Vec3 l;
+    int32_t atten;
+    if (!light_vector(lights.light[li], in.position, &l, &atten)) continue;
+    const FixedTerms t = fixed_terms<kModel>(n, l, v, m.shininess_q8);
+    if (t.cos_in <= 0) continue;
+    const int64_t cd = attenuate(t.cos_in, atten), cs = attenuate(t.specular, atten);
+    const int64_t u = int64_t{t.cos_in} * (kFresnelNodes - 1);
+    int64_t j = u >> 30;
+    j = j > kFresnelNodes - 2 ? kFresnelNodes - 2 : j;
+    const int64_t f = u - (j << 30);
+    for (uint32_t i = 0; i < m.count; ++i) {
+      int64_t r = 0;  // reflected fraction for this sample, Q2.30 scale
+      if constexpr (kDiffuse) r += mul_shift_sat(cd, m.kd[i], 30);
+      if constexpr (kSpec == SpecularKind::kConstant) {
+        r += mul_shift_sat(cs, m.ks[i], 30);
+      } else if constexpr (kSpec != SpecularKind::kNone) {
+        const int64_t a = m.fresnel[i][j], b = m.fresnel[i][j + 1];
+        r += mul_shift_sat(cs, saturate_i32(a + ((b - a) * f >> 30)), 30);
+      }
+      for (int c = 0; c < 3; ++c) acc[c] = saturate_acc(acc[c] + mul_shift_sat(r, w.weight[li][i][c], 30));
+    }
+  }
+  return finish(acc);
+}
+
+}  // namespace spectrast::spectral::fixed
