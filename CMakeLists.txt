@@ -33,6 +33,7 @@ add_subdirectory(raster)
 add_subdirectory(spectral)
 add_subdirectory(platform)
 add_subdirectory(geometry)
+add_subdirectory(tools)
 add_subdirectory(apps)
 
 if(SPECTRAST_BUILD_TESTS)

@@ -33,7 +33,9 @@ const platform::SpectralLibrary& library() {
   return *lib;
 }
 
-spectral::Spectrum named(const char* name) { return spectral::Spectrum::table(library().find(name)->view()); }
+spectral::Spectrum named(const char* name) {
+  return spectral::Spectrum::table(library().find(name)->view());
+}
 
 spectral::Material material(Model model, bool zero_ks = false) {
   spectral::Material m;
@@ -59,7 +61,8 @@ const std::vector<spectral::ShadingInput<float>>& inputs() {
     std::mt19937 rng(1);
     std::uniform_real_distribution<float> u(-1, 1);
     std::vector<spectral::ShadingInput<float>> out(4096);
-    for (auto& in : out) in = {{0.5f * u(rng), 0.5f * u(rng), 0}, {u(rng), u(rng), 1.5f + u(rng)}, {0, 0, 4}};
+    for (auto& in : out)
+      in = {{0.5f * u(rng), 0.5f * u(rng), 0}, {u(rng), u(rng), 1.5f + u(rng)}, {0, 0, 4}};
     return out;
   }();
   return v;
@@ -82,11 +85,11 @@ void BM_Float(benchmark::State& state, Model model, spectral::Mode mode, uint32_
   run_plan(state, material(model), {mode, bands}, true);
 }
 
-#define FLOAT_KERNELS(NAME, MODEL)                                                              \
-  BENCHMARK_CAPTURE(BM_Float, NAME##_reference, MODEL, spectral::Mode::kReference, 0);          \
-  BENCHMARK_CAPTURE(BM_Float, NAME##_sampled4, MODEL, spectral::Mode::kSampled, 4);             \
-  BENCHMARK_CAPTURE(BM_Float, NAME##_sampled16, MODEL, spectral::Mode::kSampled, 16);           \
-  BENCHMARK_CAPTURE(BM_Float, NAME##_sampled64, MODEL, spectral::Mode::kSampled, 64);           \
+#define FLOAT_KERNELS(NAME, MODEL)                                                     \
+  BENCHMARK_CAPTURE(BM_Float, NAME##_reference, MODEL, spectral::Mode::kReference, 0); \
+  BENCHMARK_CAPTURE(BM_Float, NAME##_sampled4, MODEL, spectral::Mode::kSampled, 4);    \
+  BENCHMARK_CAPTURE(BM_Float, NAME##_sampled16, MODEL, spectral::Mode::kSampled, 16);  \
+  BENCHMARK_CAPTURE(BM_Float, NAME##_sampled64, MODEL, spectral::Mode::kSampled, 64);  \
   BENCHMARK_CAPTURE(BM_Float, NAME##_baked, MODEL, spectral::Mode::kBaked, 0)
 FLOAT_KERNELS(lambert, Model::kLambert);
 FLOAT_KERNELS(phong, Model::kPhong);
@@ -144,20 +147,25 @@ void BM_FixedBaked(benchmark::State& state) {
   for (const auto& f : inputs()) in.push_back(spectral::fixed::to_fixed(f));
   size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(spectral::fixed::shade_baked<kModel, kSpec, true>(in[i++ & 4095], *x, lx));
+    benchmark::DoNotOptimize(
+        spectral::fixed::shade_baked<kModel, kSpec, true>(in[i++ & 4095], *x, lx));
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_FixedBaked<Model::kLambert, spectral::BakedSpecular::kNone>)->Name("BM_Fixed/lambert_baked");
-BENCHMARK(BM_FixedBaked<Model::kPhong, spectral::BakedSpecular::kTable>)->Name("BM_Fixed/phong_baked");
-BENCHMARK(BM_FixedBaked<Model::kBlinn, spectral::BakedSpecular::kTable>)->Name("BM_Fixed/blinn_baked");
+BENCHMARK(BM_FixedBaked<Model::kLambert, spectral::BakedSpecular::kNone>)
+    ->Name("BM_Fixed/lambert_baked");
+BENCHMARK(BM_FixedBaked<Model::kPhong, spectral::BakedSpecular::kTable>)
+    ->Name("BM_Fixed/phong_baked");
+BENCHMARK(BM_FixedBaked<Model::kBlinn, spectral::BakedSpecular::kTable>)
+    ->Name("BM_Fixed/blinn_baked");
 
 template <Model kModel, spectral::SpecularKind kSpec>
 void BM_FixedSampled(benchmark::State& state) {
   const uint32_t bands = uint32_t(state.range(0));
   const spectral::Material m = material(kModel);
   const auto ls = lights();
-  const spectral::SpectralSamples s = spectral::SpectralSamples::bands(library().observer(), bands, 360, 830);
+  const spectral::SpectralSamples s =
+      spectral::SpectralSamples::bands(library().observer(), bands, 360, 830);
   auto w = std::make_unique<spectral::PreparedSamples<double>>();
   auto pl = std::make_unique<spectral::PreparedLights<double>>();
   auto pm = std::make_unique<spectral::PreparedMaterial<double>>();
@@ -168,20 +176,34 @@ void BM_FixedSampled(benchmark::State& state) {
   auto xm = std::make_unique<spectral::fixed::SampledMaterial>();
   spectral::fixed::prepare_sampled(*pm, xm.get(), s.count());
   auto xw = std::make_unique<spectral::fixed::SampledLights>();
-  spectral::fixed::prepare_sampled_lights(*pl, *w, spectral::rgb_from_xyz(spectral::kSrgb), 1, xw.get());
+  spectral::fixed::prepare_sampled_lights(*pl, *w, spectral::rgb_from_xyz(spectral::kSrgb), 1,
+                                          xw.get());
   spectral::fixed::Lights lx;
   spectral::fixed::prepare_lights(*pl, &lx);
   std::vector<spectral::fixed::ShadingInput> in;
   for (const auto& f : inputs()) in.push_back(spectral::fixed::to_fixed(f));
   size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(spectral::fixed::shade_sampled<kModel, kSpec, true>(in[i++ & 4095], *xm, *xw, lx));
+    benchmark::DoNotOptimize(
+        spectral::fixed::shade_sampled<kModel, kSpec, true>(in[i++ & 4095], *xm, *xw, lx));
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_FixedSampled<Model::kLambert, spectral::SpecularKind::kNone>)->Name("BM_Fixed/lambert_sampled")->Arg(4)->Arg(16)->Arg(64);
-BENCHMARK(BM_FixedSampled<Model::kPhong, spectral::SpecularKind::kSchlick>)->Name("BM_Fixed/phong_sampled")->Arg(4)->Arg(16)->Arg(64);
-BENCHMARK(BM_FixedSampled<Model::kBlinn, spectral::SpecularKind::kSchlick>)->Name("BM_Fixed/blinn_sampled")->Arg(4)->Arg(16)->Arg(64);
+BENCHMARK(BM_FixedSampled<Model::kLambert, spectral::SpecularKind::kNone>)
+    ->Name("BM_Fixed/lambert_sampled")
+    ->Arg(4)
+    ->Arg(16)
+    ->Arg(64);
+BENCHMARK(BM_FixedSampled<Model::kPhong, spectral::SpecularKind::kSchlick>)
+    ->Name("BM_Fixed/phong_sampled")
+    ->Arg(4)
+    ->Arg(16)
+    ->Arg(64);
+BENCHMARK(BM_FixedSampled<Model::kBlinn, spectral::SpecularKind::kSchlick>)
+    ->Name("BM_Fixed/blinn_sampled")
+    ->Arg(4)
+    ->Arg(16)
+    ->Arg(64);
 
 }  // namespace
 

@@ -6,20 +6,28 @@ namespace spectrast::platform {
 
 const char* to_string(spectral::Model model) {
   switch (model) {
-    case spectral::Model::kLambert: return "lambert";
-    case spectral::Model::kPhong: return "phong";
-    case spectral::Model::kBlinn: return "blinn";
+    case spectral::Model::kLambert:
+      return "lambert";
+    case spectral::Model::kPhong:
+      return "phong";
+    case spectral::Model::kBlinn:
+      return "blinn";
   }
   return "?";
 }
 
 const char* to_string(spectral::SpecularKind kind) {
   switch (kind) {
-    case spectral::SpecularKind::kNone: return "none";
-    case spectral::SpecularKind::kConstant: return "constant";
-    case spectral::SpecularKind::kSchlick: return "schlick";
-    case spectral::SpecularKind::kDielectric: return "dielectric";
-    case spectral::SpecularKind::kConductor: return "conductor";
+    case spectral::SpecularKind::kNone:
+      return "none";
+    case spectral::SpecularKind::kConstant:
+      return "constant";
+    case spectral::SpecularKind::kSchlick:
+      return "schlick";
+    case spectral::SpecularKind::kDielectric:
+      return "dielectric";
+    case spectral::SpecularKind::kConductor:
+      return "conductor";
   }
   return "?";
 }
@@ -29,11 +37,15 @@ std::string explain_plan(const spectral::FramePlan& plan, const std::vector<std:
   const spectral::ModeSpec& m = plan.mode();
   out << "frame plan: ";
   switch (m.mode) {
-    case spectral::Mode::kReference: out << "reference (double, native 5 nm grid)"; break;
+    case spectral::Mode::kReference:
+      out << "reference (double, native 5 nm grid)";
+      break;
     case spectral::Mode::kSampled:
       out << "sampled:" << m.bands << " (float, " << m.lo_nm << "-" << m.hi_nm << " nm)";
       break;
-    case spectral::Mode::kBaked: out << "baked (float, sums over wavelength done before the frame)"; break;
+    case spectral::Mode::kBaked:
+      out << "baked (float, sums over wavelength done before the frame)";
+      break;
   }
   out << "\n  spectral samples shaded: " << plan.sample_count() << " (" << plan.line_count()
       << " explicit line wavelengths)";
@@ -60,7 +72,8 @@ std::string explain_plan(const spectral::FramePlan& plan, const std::vector<std:
       }
     }
     std::vector<std::string> left_out;
-    if (d.declared_model != spectral::Model::kLambert && d.kernel_model == spectral::Model::kLambert) {
+    if (d.declared_model != spectral::Model::kLambert &&
+        d.kernel_model == spectral::Model::kLambert) {
       left_out.push_back(std::string(to_string(d.declared_model)) + " specular (k_s = 0)");
     }
     if (!d.diffuse) left_out.push_back("diffuse (k_d = 0)");

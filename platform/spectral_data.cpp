@@ -11,7 +11,9 @@ namespace {
 
 thread_local std::string g_lcms_error;
 
-void capture_lcms_error(cmsContext, cmsUInt32Number, const char* text) { g_lcms_error = text; }
+void capture_lcms_error(cmsContext, cmsUInt32Number, const char* text) {
+  g_lcms_error = text;
+}
 
 std::string stem_of(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -61,7 +63,8 @@ std::string load_cgats_spectra(const std::string& path, std::vector<TabulatedSpe
     if (id_col >= 0) {
       s.name = cmsIT8GetDataRowCol(it8, row, id_col);
     } else {
-      s.name = sets == 1 ? stem_of(path) : (display ? display : stem_of(path)) + std::to_string(row);
+      s.name =
+          sets == 1 ? stem_of(path) : (display ? display : stem_of(path)) + std::to_string(row);
     }
     for (int b = 0; b < bands; ++b) {
       const double nm = start + (end - start) * b / (bands - 1);
@@ -128,8 +131,8 @@ std::unique_ptr<SpectralLibrary> SpectralLibrary::load(const std::string& colord
   lib->observer_.zbar = lib->cmf_[2].view();
   lib->observer_.step_nm = lib->cmf_[0].nm[1] - lib->cmf_[0].nm[0];
 
-  const char* illuminants[] = {"A", "C", "D50", "D55", "D65", "D93", "E", "F1", "F2", "F3",
-                               "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F11", "F12"};
+  const char* illuminants[] = {"A",  "C",  "D50", "D55", "D65", "D93", "E",   "F1",  "F2", "F3",
+                               "F4", "F5", "F6",  "F7",  "F8",  "F9",  "F10", "F11", "F12"};
   for (const char* id : illuminants) {
     std::vector<TabulatedSpectrum> sets;
     const std::string path = colord_dir + "/illuminant/CIE-" + id + ".sp";
@@ -177,6 +180,8 @@ std::vector<std::string> SpectralLibrary::names() const {
   return out;
 }
 
-std::string default_metals_dir() { return SPECTRAST_SOURCE_DIR "/data/metals"; }
+std::string default_metals_dir() {
+  return SPECTRAST_SOURCE_DIR "/data/metals";
+}
 
 }  // namespace spectrast::platform

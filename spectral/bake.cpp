@@ -25,9 +25,12 @@ void bake_table(const PreparedMaterial<double>& m, const PreparedLight<double>& 
 
 BakedSpecular baked_specular_of(SpecularKind kind) {
   switch (kind) {
-    case SpecularKind::kNone: return BakedSpecular::kNone;
-    case SpecularKind::kConstant: return BakedSpecular::kConstant;
-    default: return BakedSpecular::kTable;
+    case SpecularKind::kNone:
+      return BakedSpecular::kNone;
+    case SpecularKind::kConstant:
+      return BakedSpecular::kConstant;
+    default:
+      return BakedSpecular::kTable;
   }
 }
 
@@ -57,9 +60,15 @@ void bake_material(const PreparedMaterial<double>& m, const PreparedLights<doubl
       p.ks[c] = specular ? float(k[c]) : 0.0f;
     }
     switch (m.specular) {
-      case SpecularKind::kSchlick: bake_table<SpecularKind::kSchlick>(m, light, s, &p); break;
-      case SpecularKind::kDielectric: bake_table<SpecularKind::kDielectric>(m, light, s, &p); break;
-      case SpecularKind::kConductor: bake_table<SpecularKind::kConductor>(m, light, s, &p); break;
+      case SpecularKind::kSchlick:
+        bake_table<SpecularKind::kSchlick>(m, light, s, &p);
+        break;
+      case SpecularKind::kDielectric:
+        bake_table<SpecularKind::kDielectric>(m, light, s, &p);
+        break;
+      case SpecularKind::kConductor:
+        bake_table<SpecularKind::kConductor>(m, light, s, &p);
+        break;
       default:  // constant k_s (or none): the table holds K_s flat, for the general kernel
         for (int j = 0; j < kBakedTableSize; ++j) {
           for (int c = 0; c < 3; ++c) {
@@ -75,9 +84,12 @@ Xyz shade_baked_general(const ShadingInput<float>& in, const BakedMaterial& m,
                         const PreparedLights<float>& lights) {
   // Every term computed, whatever the material needs; zero coefficients just multiply out.
   switch (m.model) {
-    case Model::kLambert: return shade_baked<Model::kLambert, BakedSpecular::kTable, true>(in, m, lights);
-    case Model::kPhong: return shade_baked<Model::kPhong, BakedSpecular::kTable, true>(in, m, lights);
-    case Model::kBlinn: return shade_baked<Model::kBlinn, BakedSpecular::kTable, true>(in, m, lights);
+    case Model::kLambert:
+      return shade_baked<Model::kLambert, BakedSpecular::kTable, true>(in, m, lights);
+    case Model::kPhong:
+      return shade_baked<Model::kPhong, BakedSpecular::kTable, true>(in, m, lights);
+    case Model::kBlinn:
+      return shade_baked<Model::kBlinn, BakedSpecular::kTable, true>(in, m, lights);
   }
   return {};
 }

@@ -49,9 +49,8 @@ Mat3 rgb_from_xyz(const RgbColorSpace& s) {
 }
 
 Mat3 bradford(const Xyz& from, const Xyz& to) {
-  constexpr Mat3 kBradford{{{0.8951, 0.2664, -0.1614},
-                            {-0.7502, 1.7135, 0.0367},
-                            {0.0389, -0.0685, 1.0296}}};
+  constexpr Mat3 kBradford{
+      {{0.8951, 0.2664, -0.1614}, {-0.7502, 1.7135, 0.0367}, {0.0389, -0.0685, 1.0296}}};
   const Xyz s = kBradford * from, d = kBradford * to;
   return kBradford.inverse() * Mat3::diagonal(d.x / s.x, d.y / s.y, d.z / s.z) * kBradford;
 }

@@ -29,11 +29,14 @@ struct RgbColorSpace {
 };
 
 // ITU-R BT.709 / IEC 61966-2-1 (sRGB), D65.
-inline constexpr RgbColorSpace kSrgb{"sRGB", {0.64, 0.33}, {0.30, 0.60}, {0.15, 0.06}, {0.3127, 0.3290}};
+inline constexpr RgbColorSpace kSrgb{
+    "sRGB", {0.64, 0.33}, {0.30, 0.60}, {0.15, 0.06}, {0.3127, 0.3290}};
 // ITU-R BT.2020, D65.
-inline constexpr RgbColorSpace kRec2020{"Rec.2020", {0.708, 0.292}, {0.170, 0.797}, {0.131, 0.046}, {0.3127, 0.3290}};
+inline constexpr RgbColorSpace kRec2020{
+    "Rec.2020", {0.708, 0.292}, {0.170, 0.797}, {0.131, 0.046}, {0.3127, 0.3290}};
 // Display P3 (DCI-P3 primaries, D65 white).
-inline constexpr RgbColorSpace kDisplayP3{"Display P3", {0.680, 0.320}, {0.265, 0.690}, {0.150, 0.060}, {0.3127, 0.3290}};
+inline constexpr RgbColorSpace kDisplayP3{
+    "Display P3", {0.680, 0.320}, {0.265, 0.690}, {0.150, 0.060}, {0.3127, 0.3290}};
 
 Xyz xyz_of(Chromaticity c, double luminance = 1.0);
 Chromaticity chromaticity_of(const Xyz& v);
@@ -47,8 +50,7 @@ Mat3 bradford(const Xyz& from, const Xyz& to);
 inline double srgb_encode(double linear) {
   if (linear <= 0) return 0;
   if (linear >= 1) return 1;
-  return linear <= 0.0031308 ? 12.92 * linear
-                             : 1.055 * __builtin_pow(linear, 1.0 / 2.4) - 0.055;
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * __builtin_pow(linear, 1.0 / 2.4) - 0.055;
 }
 
 }  // namespace spectrast::spectral

@@ -5,17 +5,23 @@ namespace {
 
 template <class T, Model kModel, SpecularKind kSpec>
 auto pick_diffuse(bool diffuse) {
-  return diffuse ? &shade_spectral<T, kModel, kSpec, true> : &shade_spectral<T, kModel, kSpec, false>;
+  return diffuse ? &shade_spectral<T, kModel, kSpec, true>
+                 : &shade_spectral<T, kModel, kSpec, false>;
 }
 
 template <class T, Model kModel>
 auto pick_specular(SpecularKind s, bool diffuse) {
   switch (s) {
-    case SpecularKind::kConstant: return pick_diffuse<T, kModel, SpecularKind::kConstant>(diffuse);
-    case SpecularKind::kSchlick: return pick_diffuse<T, kModel, SpecularKind::kSchlick>(diffuse);
-    case SpecularKind::kDielectric: return pick_diffuse<T, kModel, SpecularKind::kDielectric>(diffuse);
-    case SpecularKind::kConductor: return pick_diffuse<T, kModel, SpecularKind::kConductor>(diffuse);
-    case SpecularKind::kNone: break;
+    case SpecularKind::kConstant:
+      return pick_diffuse<T, kModel, SpecularKind::kConstant>(diffuse);
+    case SpecularKind::kSchlick:
+      return pick_diffuse<T, kModel, SpecularKind::kSchlick>(diffuse);
+    case SpecularKind::kDielectric:
+      return pick_diffuse<T, kModel, SpecularKind::kDielectric>(diffuse);
+    case SpecularKind::kConductor:
+      return pick_diffuse<T, kModel, SpecularKind::kConductor>(diffuse);
+    case SpecularKind::kNone:
+      break;
   }
   return pick_diffuse<T, Model::kLambert, SpecularKind::kNone>(diffuse);
 }
@@ -28,9 +34,12 @@ BakedKernel pick_baked_diffuse(bool diffuse) {
 template <Model kModel>
 BakedKernel pick_baked(BakedSpecular s, bool diffuse) {
   switch (s) {
-    case BakedSpecular::kConstant: return pick_baked_diffuse<kModel, BakedSpecular::kConstant>(diffuse);
-    case BakedSpecular::kTable: return pick_baked_diffuse<kModel, BakedSpecular::kTable>(diffuse);
-    case BakedSpecular::kNone: break;
+    case BakedSpecular::kConstant:
+      return pick_baked_diffuse<kModel, BakedSpecular::kConstant>(diffuse);
+    case BakedSpecular::kTable:
+      return pick_baked_diffuse<kModel, BakedSpecular::kTable>(diffuse);
+    case BakedSpecular::kNone:
+      break;
   }
   return pick_baked_diffuse<Model::kLambert, BakedSpecular::kNone>(diffuse);
 }
@@ -38,42 +47,55 @@ BakedKernel pick_baked(BakedSpecular s, bool diffuse) {
 }  // namespace
 
 template <class T>
-Xyz (*spectral_kernel(Model model, SpecularKind specular, bool diffuse))(
-    const ShadingInput<T>&, const PreparedMaterial<T>&, const PreparedLights<T>&,
-    const PreparedSamples<T>&) {
+Xyz (*spectral_kernel(Model model, SpecularKind specular,
+                      bool diffuse))(const ShadingInput<T>&, const PreparedMaterial<T>&,
+                                     const PreparedLights<T>&, const PreparedSamples<T>&) {
   if (specular == SpecularKind::kNone) model = Model::kLambert;
   switch (model) {
-    case Model::kPhong: return pick_specular<T, Model::kPhong>(specular, diffuse);
-    case Model::kBlinn: return pick_specular<T, Model::kBlinn>(specular, diffuse);
-    case Model::kLambert: break;
+    case Model::kPhong:
+      return pick_specular<T, Model::kPhong>(specular, diffuse);
+    case Model::kBlinn:
+      return pick_specular<T, Model::kBlinn>(specular, diffuse);
+    case Model::kLambert:
+      break;
   }
   return pick_diffuse<T, Model::kLambert, SpecularKind::kNone>(diffuse);
 }
 
-template Xyz (*spectral_kernel<float>(Model, SpecularKind, bool))(
-    const ShadingInput<float>&, const PreparedMaterial<float>&, const PreparedLights<float>&,
-    const PreparedSamples<float>&);
-template Xyz (*spectral_kernel<double>(Model, SpecularKind, bool))(
-    const ShadingInput<double>&, const PreparedMaterial<double>&, const PreparedLights<double>&,
-    const PreparedSamples<double>&);
+template Xyz (*spectral_kernel<float>(Model, SpecularKind, bool))(const ShadingInput<float>&,
+                                                                  const PreparedMaterial<float>&,
+                                                                  const PreparedLights<float>&,
+                                                                  const PreparedSamples<float>&);
+template Xyz (*spectral_kernel<double>(Model, SpecularKind, bool))(const ShadingInput<double>&,
+                                                                   const PreparedMaterial<double>&,
+                                                                   const PreparedLights<double>&,
+                                                                   const PreparedSamples<double>&);
 
 BakedKernel baked_kernel(Model model, BakedSpecular specular, bool diffuse) {
   if (specular == BakedSpecular::kNone) model = Model::kLambert;
   switch (model) {
-    case Model::kPhong: return pick_baked<Model::kPhong>(specular, diffuse);
-    case Model::kBlinn: return pick_baked<Model::kBlinn>(specular, diffuse);
-    case Model::kLambert: break;
+    case Model::kPhong:
+      return pick_baked<Model::kPhong>(specular, diffuse);
+    case Model::kBlinn:
+      return pick_baked<Model::kBlinn>(specular, diffuse);
+    case Model::kLambert:
+      break;
   }
   return pick_baked_diffuse<Model::kLambert, BakedSpecular::kNone>(diffuse);
 }
 
 const char* to_string(PlanError error) {
   switch (error) {
-    case PlanError::kOk: return "ok";
-    case PlanError::kTooManyMaterials: return "more materials than the plan holds (16)";
-    case PlanError::kTooManyLights: return "more lights than the plan holds (8)";
-    case PlanError::kTooManyLines: return "more distinct line wavelengths than the plan holds (32)";
-    case PlanError::kBadBands: return "bands must be 1 to 95 over a range inside 300-900 nm";
+    case PlanError::kOk:
+      return "ok";
+    case PlanError::kTooManyMaterials:
+      return "more materials than the plan holds (16)";
+    case PlanError::kTooManyLights:
+      return "more lights than the plan holds (8)";
+    case PlanError::kTooManyLines:
+      return "more distinct line wavelengths than the plan holds (32)";
+    case PlanError::kBadBands:
+      return "bands must be 1 to 95 over a range inside 300-900 nm";
   }
   return "unknown";
 }
@@ -152,8 +174,10 @@ Xyz FramePlan::shade(uint32_t m, const ShadingInput<float>& in) const {
                                    {in.eye.x, in.eye.y, in.eye.z}};
       return reference_kernels_[m](d, materials_d_[m], lights_d_, weights_d_);
     }
-    case Mode::kSampled: return sampled_kernels_[m](in, materials_f_[m], lights_f_, weights_f_);
-    case Mode::kBaked: return baked_kernels_[m](in, baked_[m], lights_f_);
+    case Mode::kSampled:
+      return sampled_kernels_[m](in, materials_f_[m], lights_f_, weights_f_);
+    case Mode::kBaked:
+      return baked_kernels_[m](in, baked_[m], lights_f_);
   }
   return {};
 }

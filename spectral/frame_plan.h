@@ -47,8 +47,7 @@ const char* to_string(PlanError error);
 class FramePlan {
  public:
   PlanError build(const Observer& observer, const Material* materials, uint32_t material_count,
-                  const Light* lights, uint32_t light_count, const ModeSpec& mode,
-                  bool specialize);
+                  const Light* lights, uint32_t light_count, const ModeSpec& mode, bool specialize);
 
   // Shades one point with material m (the plan's kernel for it). Any mode takes float input.
   Xyz shade(uint32_t m, const ShadingInput<float>& in) const;
@@ -82,9 +81,9 @@ class FramePlan {
 
 // The specialised kernels, by the decisions that select them.
 template <class T>
-Xyz (*spectral_kernel(Model model, SpecularKind specular, bool diffuse))(
-    const ShadingInput<T>&, const PreparedMaterial<T>&, const PreparedLights<T>&,
-    const PreparedSamples<T>&);
+Xyz (*spectral_kernel(Model model, SpecularKind specular,
+                      bool diffuse))(const ShadingInput<T>&, const PreparedMaterial<T>&,
+                                     const PreparedLights<T>&, const PreparedSamples<T>&);
 BakedKernel baked_kernel(Model model, BakedSpecular specular, bool diffuse);
 
 }  // namespace spectrast::spectral

@@ -11,8 +11,12 @@ namespace spectrast::spectral {
 struct Complex {
   double re, im;
 };
-inline Complex operator+(Complex a, Complex b) { return {a.re + b.re, a.im + b.im}; }
-inline Complex operator-(Complex a, Complex b) { return {a.re - b.re, a.im - b.im}; }
+inline Complex operator+(Complex a, Complex b) {
+  return {a.re + b.re, a.im + b.im};
+}
+inline Complex operator-(Complex a, Complex b) {
+  return {a.re - b.re, a.im - b.im};
+}
 inline Complex operator*(Complex a, Complex b) {
   return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
 }
@@ -20,7 +24,9 @@ inline Complex operator/(Complex a, Complex b) {
   const double d = b.re * b.re + b.im * b.im;
   return {(a.re * b.re + a.im * b.im) / d, (a.im * b.re - a.re * b.im) / d};
 }
-inline double norm(Complex a) { return a.re * a.re + a.im * a.im; }
+inline double norm(Complex a) {
+  return a.re * a.re + a.im * a.im;
+}
 // Principal square root (non-negative real part), without cancellation.
 inline Complex sqrt_c(Complex z) {
   const double m = sqrt_d(sqrt_d(norm(z)) * 0.5 + abs_d(z.re) * 0.5);
@@ -29,7 +35,9 @@ inline Complex sqrt_c(Complex z) {
   return {abs_d(z.im) / (2 * m), z.im < 0 ? -m : m};
 }
 
-inline double clamp_cos(double c) { return c < 0 ? 0 : (c > 1 ? 1 : c); }
+inline double clamp_cos(double c) {
+  return c < 0 ? 0 : (c > 1 ? 1 : c);
+}
 
 // Reflectance for s- and p-polarised light at a dielectric of relative index eta (> 0).
 struct Polarised {

@@ -16,9 +16,12 @@ SpectralSamples SpectralSamples::native_grid(const Observer& o) {
   SpectralSamples s;
   for (uint32_t i = 0; i < o.xbar.count && s.count_ < kMaxSamples; ++i) {
     const double nm = o.xbar.nm[i];
-    s.samples_[s.count_++] = {SampleKind::kPoint, nm, nm, nm,
-                              {o.xbar.value[i] * o.step_nm, o.ybar.value[i] * o.step_nm,
-                               o.zbar.value[i] * o.step_nm}};
+    s.samples_[s.count_++] = {
+        SampleKind::kPoint,
+        nm,
+        nm,
+        nm,
+        {o.xbar.value[i] * o.step_nm, o.ybar.value[i] * o.step_nm, o.zbar.value[i] * o.step_nm}};
   }
   return s;
 }

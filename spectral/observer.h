@@ -20,8 +20,8 @@ struct Observer {
 
   double start_nm() const { return xbar.nm[0]; }
   double end_nm() const { return xbar.nm[xbar.count - 1]; }
-  Xyz at(double nm) const;                   // linear interpolation
-  Xyz integral(double a, double b) const;    // exact for the piecewise-linear functions
+  Xyz at(double nm) const;                 // linear interpolation
+  Xyz integral(double a, double b) const;  // exact for the piecewise-linear functions
 };
 
 enum class SampleKind : uint8_t {
@@ -48,7 +48,8 @@ class SpectralSamples {
   // Reference: every point of the observer's native grid.
   static SpectralSamples native_grid(const Observer& observer);
   // Sampled: `bands` equal bands over [lo_nm, hi_nm] (1 to 95).
-  static SpectralSamples bands(const Observer& observer, uint32_t bands, double lo_nm, double hi_nm);
+  static SpectralSamples bands(const Observer& observer, uint32_t bands, double lo_nm,
+                               double hi_nm);
 
   // Adds one explicit line wavelength (deduplicated); false when full.
   bool add_line(const Observer& observer, double nm);

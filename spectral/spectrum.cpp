@@ -97,22 +97,28 @@ Spectrum Spectrum::scaled(double factor) const {
 
 double Spectrum::at(double nm) const {
   switch (kind_) {
-    case SpectrumKind::kConstant: return scale_;
-    case SpectrumKind::kTable: return scale_ * table_at(table_, nm);
-    case SpectrumKind::kBlackbody: return p1_ > 0 ? scale_ * planck_shape(nm, p0_) / p1_ : 0.0;
+    case SpectrumKind::kConstant:
+      return scale_;
+    case SpectrumKind::kTable:
+      return scale_ * table_at(table_, nm);
+    case SpectrumKind::kBlackbody:
+      return p1_ > 0 ? scale_ * planck_shape(nm, p0_) / p1_ : 0.0;
     case SpectrumKind::kGaussian: {
       const double z = (nm - p0_) / p1_;
       return scale_ * exp_d(-0.5 * z * z);
     }
-    case SpectrumKind::kLines: return 0.0;
+    case SpectrumKind::kLines:
+      return 0.0;
   }
   return 0.0;
 }
 
 double Spectrum::integral(double a, double b) const {
   switch (kind_) {
-    case SpectrumKind::kConstant: return scale_ * (b - a);
-    case SpectrumKind::kTable: return scale_ * table_integral(table_, a, b);
+    case SpectrumKind::kConstant:
+      return scale_ * (b - a);
+    case SpectrumKind::kTable:
+      return scale_ * table_integral(table_, a, b);
     case SpectrumKind::kBlackbody: {
       const int steps = 2 * static_cast<int>((b - a) / 0.1 + 1);  // even, <= 0.05 nm
       const double h = (b - a) / steps;
@@ -124,7 +130,8 @@ double Spectrum::integral(double a, double b) const {
       const double k = 1.0 / (1.4142135623730951 * p1_);
       return scale_ * p1_ * 1.2533141373155003 * (erf_d((b - p0_) * k) - erf_d((a - p0_) * k));
     }
-    case SpectrumKind::kLines: return 0.0;
+    case SpectrumKind::kLines:
+      return 0.0;
   }
   return 0.0;
 }
@@ -142,18 +149,25 @@ bool Spectrum::is_zero() const {
         if (lines_.lines[i].power != 0.0) return false;
       }
       return true;
-    default: return false;
+    default:
+      return false;
   }
 }
 
 const char* to_string(TableError error) {
   switch (error) {
-    case TableError::kOk: return "ok";
-    case TableError::kEmpty: return "a table needs at least two points";
-    case TableError::kNotFinite: return "values must be finite";
-    case TableError::kNegative: return "values must not be negative";
-    case TableError::kUnsorted: return "wavelengths must increase strictly";
-    case TableError::kOutOfRange: return "wavelengths must lie within 300-900 nm";
+    case TableError::kOk:
+      return "ok";
+    case TableError::kEmpty:
+      return "a table needs at least two points";
+    case TableError::kNotFinite:
+      return "values must be finite";
+    case TableError::kNegative:
+      return "values must not be negative";
+    case TableError::kUnsorted:
+      return "wavelengths must increase strictly";
+    case TableError::kOutOfRange:
+      return "wavelengths must lie within 300-900 nm";
   }
   return "unknown";
 }

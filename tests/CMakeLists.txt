@@ -13,3 +13,8 @@ add_test(NAME spectral_is_freestanding
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/freestanding_check.sh ${CMAKE_NM}
                  $<TARGET_FILE:spectrast_spectral_freestanding_check>)
 set_tests_properties(spectral_is_freestanding PROPERTIES LABELS "unit;spectral")
+
+add_test(NAME builtin_tables_are_freestanding
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/freestanding_check.sh ${CMAKE_NM}
+                 $<TARGET_FILE:spectrast_builtin_tables>)
+set_tests_properties(builtin_tables_are_freestanding PROPERTIES LABELS "unit;spectral")

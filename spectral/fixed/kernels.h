@@ -55,9 +55,9 @@ struct SampledMaterial {
   SpecularKind specular = SpecularKind::kNone;
   bool has_diffuse = false;
   uint32_t shininess_q8 = 256;
-  uint32_t count = 0;                         // spectral samples
-  int32_t kd[kMaxSamples];                    // Q2.30
-  int32_t ks[kMaxSamples];                    // constant k_s, Q2.30
+  uint32_t count = 0;                           // spectral samples
+  int32_t kd[kMaxSamples];                      // Q2.30
+  int32_t ks[kMaxSamples];                      // constant k_s, Q2.30
   int32_t fresnel[kMaxSamples][kFresnelNodes];  // Fresnel k_s over cos, Q2.30
 };
 
@@ -98,7 +98,8 @@ inline FixedTerms fixed_terms(Vec3 n, Vec3 l, Vec3 v, uint32_t n_q8) {
     return {c, 0};
   } else if constexpr (kModel == Model::kPhong) {
     // R = 2 (N.L) N - L
-    const Vec3 r{2 * n.x * c / kOne30 - l.x, 2 * n.y * c / kOne30 - l.y, 2 * n.z * c / kOne30 - l.z};
+    const Vec3 r{2 * n.x * c / kOne30 - l.x, 2 * n.y * c / kOne30 - l.y,
+                 2 * n.z * c / kOne30 - l.z};
     if (dot30(r, v) <= 0) return {c, 0};
     return {c, int32_t(pow_q30(one_minus_cos_q62(r, v), n_q8))};
   } else {
@@ -178,7 +179,8 @@ Rgb24 shade_sampled(const ShadingInput& in, const SampledMaterial& m, const Samp
         const int64_t a = m.fresnel[i][j], b = m.fresnel[i][j + 1];
         r += mul_shift_sat(cs, saturate_i32(a + ((b - a) * f >> 30)), 30);
       }
-      for (int c = 0; c < 3; ++c) acc[c] = saturate_acc(acc[c] + mul_shift_sat(r, w.weight[li][i][c], 30));
+      for (int c = 0; c < 3; ++c)
+        acc[c] = saturate_acc(acc[c] + mul_shift_sat(r, w.weight[li][i][c], 30));
     }
   }
   return finish(acc);

@@ -19,11 +19,16 @@ void rgb_q24(const Mat3& m, double exposure, const float xyz[3], int32_t out[3])
 
 double specular_of(const PreparedMaterial<double>& m, uint32_t i, double c) {
   switch (m.specular) {
-    case SpecularKind::kSchlick: return specular_at<SpecularKind::kSchlick>(m, i, c);
-    case SpecularKind::kDielectric: return specular_at<SpecularKind::kDielectric>(m, i, c);
-    case SpecularKind::kConductor: return specular_at<SpecularKind::kConductor>(m, i, c);
-    case SpecularKind::kConstant: return m.ks_a[i];
-    case SpecularKind::kNone: break;
+    case SpecularKind::kSchlick:
+      return specular_at<SpecularKind::kSchlick>(m, i, c);
+    case SpecularKind::kDielectric:
+      return specular_at<SpecularKind::kDielectric>(m, i, c);
+    case SpecularKind::kConductor:
+      return specular_at<SpecularKind::kConductor>(m, i, c);
+    case SpecularKind::kConstant:
+      return m.ks_a[i];
+    case SpecularKind::kNone:
+      break;
   }
   return 0.0;
 }
@@ -40,8 +45,10 @@ void prepare_lights(const PreparedLights<double>& lights, Lights* out) {
   for (uint32_t i = 0; i < lights.count; ++i) {
     const PreparedLight<double>& l = lights.light[i];
     out->light[i].type = l.type;
-    out->light[i].to_light = to_q30({float(l.to_light.x), float(l.to_light.y), float(l.to_light.z)});
-    out->light[i].position = to_q16({float(l.position.x), float(l.position.y), float(l.position.z)});
+    out->light[i].to_light =
+        to_q30({float(l.to_light.x), float(l.to_light.y), float(l.to_light.z)});
+    out->light[i].position =
+        to_q16({float(l.position.x), float(l.position.y), float(l.position.z)});
   }
 }
 

@@ -59,8 +59,8 @@ inline int64_t mul_shift_sat(int64_t a, int32_t b, int shift) {
   const uint64_t ub = b < 0 ? 0 - uint64_t(int64_t{b}) : uint64_t(b);
   const bool negative = (a < 0) != (b < 0);
   const U128 p = mul_full(ua, ub);
-  uint64_t r = (p.hi >> shift) != 0 ? uint64_t(kAccumulatorLimit)
-                                    : (p.hi << (64 - shift)) | (p.lo >> shift);
+  uint64_t r =
+      (p.hi >> shift) != 0 ? uint64_t(kAccumulatorLimit) : (p.hi << (64 - shift)) | (p.lo >> shift);
   if (r > uint64_t(kAccumulatorLimit)) r = uint64_t(kAccumulatorLimit);
   return negative ? -int64_t(r) : int64_t(r);
 }
@@ -81,7 +81,9 @@ inline uint64_t isqrt64(uint64_t v) {
   return result;
 }
 
-inline int bit_length(uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
+inline int bit_length(uint64_t v) {
+  return v == 0 ? 0 : 64 - __builtin_clzll(v);
+}
 
 // Host-side conversion of a real to a format with `frac_bits`, rounded and saturated.
 inline int32_t to_fixed(double v, int frac_bits) {
@@ -91,6 +93,8 @@ inline int32_t to_fixed(double v, int frac_bits) {
   if (scaled <= -2147483648.0) return INT32_MIN;
   return int32_t(scaled < 0 ? scaled - 0.5 : scaled + 0.5);
 }
-inline double from_fixed(int64_t v, int frac_bits) { return double(v) / double(int64_t{1} << frac_bits); }
+inline double from_fixed(int64_t v, int frac_bits) {
+  return double(v) / double(int64_t{1} << frac_bits);
+}
 
 }  // namespace spectrast::spectral::fixed

@@ -12,10 +12,16 @@ struct Vec3 {
   int64_t x, y, z;  // any common scale on input; Q2.30 once normalised
 };
 
-inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Vec3 operator-(Vec3 a, Vec3 b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline Vec3 operator+(Vec3 a, Vec3 b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
 
-inline uint64_t abs_u(int64_t v) { return v < 0 ? 0 - uint64_t(v) : uint64_t(v); }
+inline uint64_t abs_u(int64_t v) {
+  return v < 0 ? 0 - uint64_t(v) : uint64_t(v);
+}
 
 // v / |v| in Q2.30, rounded to nearest; false for the zero vector. Components may use any scale
 // up to |v_i| < 2^62: they are first shifted so the largest lies in [2^30, 2^31), which keeps the

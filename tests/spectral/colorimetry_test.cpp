@@ -46,8 +46,8 @@ INSTANTIATE_TEST_SUITE_P(Illuminants, Chromaticity,
 TEST(Colorimetry, FSeriesMatchCie15ToAboutTwoTenThousandths) {
   // CIE 15:2004 table T.8.2 (F2, F7, F11). The sum over 5 nm samples of these spiky spectra
   // reproduces the published values to about 2e-4 (F11's y is 2.15e-4 off): tolerance 2.5e-4.
-  const Published f[] = {{"CIE-F2", 0.37208, 0.37529}, {"CIE-F7", 0.31292, 0.32933},
-                         {"CIE-F11", 0.38052, 0.37713}};
+  const Published f[] = {
+      {"CIE-F2", 0.37208, 0.37529}, {"CIE-F7", 0.31292, 0.32933}, {"CIE-F11", 0.38052, 0.37713}};
   for (const Published& p : f) {
     const spectral::Chromaticity c = spectral::chromaticity_of(white_patch(p.name, 1.0));
     EXPECT_NEAR(c.x, p.x, 2.5e-4) << p.name;
@@ -65,11 +65,12 @@ TEST(Colorimetry, IrradianceIsTheLuminanceOfAWhitePatchHeadOn) {
 TEST(Colorimetry, SrgbMatrixDerivedFromPrimariesMatchesIec61966) {
   const spectral::Mat3 to_xyz = spectral::rgb_from_xyz(spectral::kSrgb).inverse();
   // IEC 61966-2-1:1999 equation (F.2 inverse), four decimals as published.
-  const double published[3][3] = {{0.4124, 0.3576, 0.1805}, {0.2126, 0.7152, 0.0722},
-                                  {0.0193, 0.1192, 0.9505}};
+  const double published[3][3] = {
+      {0.4124, 0.3576, 0.1805}, {0.2126, 0.7152, 0.0722}, {0.0193, 0.1192, 0.9505}};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(to_xyz.m[i][j], published[i][j], 1e-4);
-  const spectral::Xyz white = spectral::rgb_from_xyz(spectral::kSrgb) * spectral::xyz_of({0.3127, 0.3290});
+  const spectral::Xyz white =
+      spectral::rgb_from_xyz(spectral::kSrgb) * spectral::xyz_of({0.3127, 0.3290});
   EXPECT_NEAR(white.x, 1, 1e-12);
   EXPECT_NEAR(white.y, 1, 1e-12);
   EXPECT_NEAR(white.z, 1, 1e-12);

@@ -14,7 +14,9 @@ namespace {
 
 namespace fx = spectral::fixed;
 
-uint64_t d_q62(long double d) { return uint64_t(d * 4611686018427387904.0L); }
+uint64_t d_q62(long double d) {
+  return uint64_t(d * 4611686018427387904.0L);
+}
 
 TEST(FixedPower, MatchesDoubleWithinFourStepsFromOneToAMillion) {
   for (double n : {1.0, 10.0, 100.0, 1e3, 1e4, 1e5, 1e6}) {
@@ -25,7 +27,8 @@ TEST(FixedPower, MatchesDoubleWithinFourStepsFromOneToAMillion) {
         const long double dd = (long double)dq / 4611686018427387904.0L;  // the d it was given
         const long double want = std::exp((long double)n * std::log1p(-dd)) * 1073741824.0L;
         const uint32_t got = fx::pow_q30(dq, fx::shininess_q8(n));
-        ASSERT_LE(std::fabs((long double)got - want), 4.0L) << "n " << n << " d 2^" << e << " x" << m;
+        ASSERT_LE(std::fabs((long double)got - want), 4.0L)
+            << "n " << n << " d 2^" << e << " x" << m;
       }
     }
   }
@@ -43,8 +46,8 @@ TEST(FixedPower, MonotoneInShininessAndExactAtTheExtremes) {
     }
   }
   EXPECT_EQ(fx::pow_q30(0, fx::shininess_q8(1e6)), uint32_t(fx::kOne30));  // N.H = 1: the peak
-  EXPECT_EQ(fx::pow_q30(fx::kOne62, fx::shininess_q8(1)), 0u);            // cos = 0
-  EXPECT_EQ(fx::pow_q30(fx::kOne62 / 2, fx::shininess_q8(1e6)), 0u);     // underflow is zero
+  EXPECT_EQ(fx::pow_q30(fx::kOne62, fx::shininess_q8(1)), 0u);             // cos = 0
+  EXPECT_EQ(fx::pow_q30(fx::kOne62 / 2, fx::shininess_q8(1e6)), 0u);       // underflow is zero
   EXPECT_EQ(fx::pow_q30(fx::kOne62 / 2, fx::shininess_q8(1)), uint32_t(fx::kOne30 / 2));
 }
 
@@ -85,17 +88,20 @@ struct Worst {
   double baked = 0, sampled = 0;
 };
 
-Worst fixed_versus_float(const spectral::Material& material, const std::vector<spectral::Light>& lights) {
+Worst fixed_versus_float(const spectral::Material& material,
+                         const std::vector<spectral::Light>& lights) {
   const spectral::Mat3 to_rgb = spectral::rgb_from_xyz(spectral::kSrgb);
   const spectral::Mat3 to_xyz = to_rgb.inverse();
   const double exposure = 1.0;
   Worst worst;
   auto baked_plan = std::make_unique<spectral::FramePlan>();
   auto sampled_plan = std::make_unique<spectral::FramePlan>();
-  EXPECT_EQ(baked_plan->build(library().observer(), &material, 1, lights.data(), uint32_t(lights.size()),
-                              {spectral::Mode::kBaked, 0}, true), spectral::PlanError::kOk);
-  EXPECT_EQ(sampled_plan->build(library().observer(), &material, 1, lights.data(), uint32_t(lights.size()),
-                                {spectral::Mode::kSampled, 16}, true), spectral::PlanError::kOk);
+  EXPECT_EQ(baked_plan->build(library().observer(), &material, 1, lights.data(),
+                              uint32_t(lights.size()), {spectral::Mode::kBaked, 0}, true),
+            spectral::PlanError::kOk);
+  EXPECT_EQ(sampled_plan->build(library().observer(), &material, 1, lights.data(),
+                                uint32_t(lights.size()), {spectral::Mode::kSampled, 16}, true),
+            spectral::PlanError::kOk);
   // Prepare the fixed tables from the same inputs.
   const auto ref = prepare<double>(material, lights, 0);
   auto baked_f = std::make_unique<spectral::BakedMaterial>();
@@ -120,21 +126,29 @@ Worst fixed_versus_float(const spectral::Material& material, const std::vector<s
     fx::Rgb24 b, s;
     switch (material.model) {
       case spectral::Model::kLambert:
-        b = fx::shade_baked<spectral::Model::kLambert, spectral::BakedSpecular::kNone, true>(fin, *baked_x, lights_x);
-        s = fx::shade_sampled<spectral::Model::kLambert, spectral::SpecularKind::kNone, true>(fin, *sampled_x, *weights_x, lights_x);
+        b = fx::shade_baked<spectral::Model::kLambert, spectral::BakedSpecular::kNone, true>(
+            fin, *baked_x, lights_x);
+        s = fx::shade_sampled<spectral::Model::kLambert, spectral::SpecularKind::kNone, true>(
+            fin, *sampled_x, *weights_x, lights_x);
         break;
       case spectral::Model::kPhong:
-        b = fx::shade_baked<spectral::Model::kPhong, spectral::BakedSpecular::kTable, true>(fin, *baked_x, lights_x);
-        s = fx::shade_sampled<spectral::Model::kPhong, spectral::SpecularKind::kSchlick, true>(fin, *sampled_x, *weights_x, lights_x);
+        b = fx::shade_baked<spectral::Model::kPhong, spectral::BakedSpecular::kTable, true>(
+            fin, *baked_x, lights_x);
+        s = fx::shade_sampled<spectral::Model::kPhong, spectral::SpecularKind::kSchlick, true>(
+            fin, *sampled_x, *weights_x, lights_x);
         break;
       case spectral::Model::kBlinn:
-        b = fx::shade_baked<spectral::Model::kBlinn, spectral::BakedSpecular::kTable, false>(fin, *baked_x, lights_x);
-        s = fx::shade_sampled<spectral::Model::kBlinn, spectral::SpecularKind::kConductor, false>(fin, *sampled_x, *weights_x, lights_x);
+        b = fx::shade_baked<spectral::Model::kBlinn, spectral::BakedSpecular::kTable, false>(
+            fin, *baked_x, lights_x);
+        s = fx::shade_sampled<spectral::Model::kBlinn, spectral::SpecularKind::kConductor, false>(
+            fin, *sampled_x, *weights_x, lights_x);
         break;
     }
     const spectral::Xyz want_b = baked_plan->shade(0, in), want_s = sampled_plan->shade(0, in);
-    worst.baked = std::max(worst.baked, delta_e2000(fx::xyz_of(b, to_xyz, exposure), want_b, white));
-    worst.sampled = std::max(worst.sampled, delta_e2000(fx::xyz_of(s, to_xyz, exposure), want_s, white));
+    worst.baked =
+        std::max(worst.baked, delta_e2000(fx::xyz_of(b, to_xyz, exposure), want_b, white));
+    worst.sampled =
+        std::max(worst.sampled, delta_e2000(fx::xyz_of(s, to_xyz, exposure), want_s, white));
   }
   return worst;
 }
@@ -161,11 +175,13 @@ TEST(FixedKernels, AgreeWithTheFloatKernelsForEveryModel) {
   gold.model = spectral::Model::kBlinn;
   gold.ks = conductor("Au");
   gold.shininess = 300;
-  for (const auto& [name, m] : {std::pair{"lambert", lambert}, std::pair{"phong", phong}, std::pair{"blinn", gold}}) {
+  for (const auto& [name, m] :
+       {std::pair{"lambert", lambert}, std::pair{"phong", phong}, std::pair{"blinn", gold}}) {
     const Worst w = fixed_versus_float(m, {sun, bulb});
     EXPECT_LT(w.baked, kFixedBound) << name;
     EXPECT_LT(w.sampled, kFixedBound) << name;
-    std::printf("fixed vs float, %s: baked %.4f, sampled:16 %.4f CIEDE2000 (max)\n", name, w.baked, w.sampled);
+    std::printf("fixed vs float, %s: baked %.4f, sampled:16 %.4f CIEDE2000 (max)\n", name, w.baked,
+                w.sampled);
   }
 }
 
@@ -184,8 +200,9 @@ TEST(FixedKernels, SaturateInsteadOfWrapping) {
     fx::prepare_baked(b, spectral::rgb_from_xyz(spectral::kSrgb), 1.0, x.get());
     fx::Lights lx;
     fx::prepare_lights(ref->lights, &lx);
-    const fx::Rgb24 c = fx::shade_baked<spectral::Model::kLambert, spectral::BakedSpecular::kNone, true>(
-        fx::to_fixed({{0, 0, 0}, {0, 0, 1}, {0, 0, 3}}), *x, lx);
+    const fx::Rgb24 c =
+        fx::shade_baked<spectral::Model::kLambert, spectral::BakedSpecular::kNone, true>(
+            fx::to_fixed({{0, 0, 0}, {0, 0, 1}, {0, 0, 3}}), *x, lx);
     if (e > 100) {
       EXPECT_EQ(c.g, INT32_MAX);  // saturated at the top of Q8.24
     } else {

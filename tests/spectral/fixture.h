@@ -39,7 +39,8 @@ inline spectral::Specular conductor(const std::string& metal) {
           spectral::Spectrum::table(m->k.view())};
 }
 
-inline double delta_e2000(const spectral::Xyz& a, const spectral::Xyz& b, const spectral::Xyz& white) {
+inline double delta_e2000(const spectral::Xyz& a, const spectral::Xyz& b,
+                          const spectral::Xyz& white) {
   const cmsCIEXYZ w{white.x, white.y, white.z}, xa{a.x, a.y, a.z}, xb{b.x, b.y, b.z};
   cmsCIELab la, lb;
   cmsXYZ2Lab(&w, &la, &xa);

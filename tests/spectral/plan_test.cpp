@@ -78,11 +78,16 @@ TEST(FramePlan, ChoosesTheCheapestExactKernel) {
   EXPECT_EQ(plan->decision(2).kernel_specular, SpecularKind::kConductor);
   EXPECT_EQ(plan->decision(3).kernel_specular, SpecularKind::kConstant);
   const std::string text = platform::explain_plan(*plan, s.names);
-  EXPECT_NE(text.find("material dull: lambert; left out: blinn specular (k_s = 0)"), std::string::npos) << text;
+  EXPECT_NE(text.find("material dull: lambert; left out: blinn specular (k_s = 0)"),
+            std::string::npos)
+      << text;
   EXPECT_NE(text.find("material gold: blinn + conductor k_s (table of"), std::string::npos) << text;
   EXPECT_NE(text.find("left out: diffuse (k_d = 0)"), std::string::npos) << text;
-  EXPECT_NE(text.find("material plastic: phong + constant k_s (3 coefficients per light); left out: Fresnel"),
-            std::string::npos) << text;
+  EXPECT_NE(
+      text.find(
+          "material plastic: phong + constant k_s (3 coefficients per light); left out: Fresnel"),
+      std::string::npos)
+      << text;
   EXPECT_NE(text.find("no per-sample loop"), std::string::npos) << text;
 }
 
@@ -90,15 +95,14 @@ TEST(FramePlan, SpecialisedKernelsAgreeWithTheGeneralOne) {
   const Scene s = mixed_scene();
   std::mt19937 rng(4);
   std::uniform_real_distribution<float> u(-1, 1);
-  for (const spectral::ModeSpec mode : {spectral::ModeSpec{Mode::kReference, 0},
-                                        spectral::ModeSpec{Mode::kSampled, 16},
-                                        spectral::ModeSpec{Mode::kBaked, 0}}) {
+  for (const spectral::ModeSpec mode :
+       {spectral::ModeSpec{Mode::kReference, 0}, spectral::ModeSpec{Mode::kSampled, 16},
+        spectral::ModeSpec{Mode::kBaked, 0}}) {
     const auto fast = build(s, mode, true), general = build(s, mode, false);
     for (uint32_t m = 0; m < s.materials.size(); ++m) {
       for (int k = 0; k < 500; ++k) {
-        const spectral::ShadingInput<float> in{{u(rng), u(rng), u(rng)},
-                                               {u(rng), u(rng), 1 + u(rng)},
-                                               {2 * u(rng), 2 * u(rng), 4}};
+        const spectral::ShadingInput<float> in{
+            {u(rng), u(rng), u(rng)}, {u(rng), u(rng), 1 + u(rng)}, {2 * u(rng), 2 * u(rng), 4}};
         const spectral::Xyz a = fast->shade(m, in), b = general->shade(m, in);
         const double scale = 1e-5 * (1 + b.y);
         ASSERT_NEAR(a.x, b.x, scale) << s.names[m];
@@ -125,6 +129,39 @@ TEST(FramePlan, LeavesOutSamplesWithoutLightAndKeepsLines) {
   const auto reference = build(s, {Mode::kReference, 0}, true);
   EXPECT_EQ(reference->sample_count(), 2u);
   EXPECT_EQ(reference->samples_left_out(), 95u);
+}
+
+// No kernel returns more than the light's power times max(k_d + k_s): with directional lights,
+// Y <= max over lambda of (k_d + max k_s) times the sum of irradiances (a white Lambertian patch
+// head-on has Y = irradiance). Sampled modes integrate the light slightly differently: 5% margin.
+TEST(FramePlan, EveryKernelStaysWithinTheEnergyBound) {
+  Scene s = mixed_scene();
+  s.lights[1].type = spectral::LightType::kDirectional;
+  s.lights[1].direction = {0.5, 0.2, -1};
+  // max k_d + max k_s by material: TCS01 0.47; TCS04 0.40; gold 0 + 1; TCS06 0.56 + 0.2; TCS11
+  // 0.40 + Schlick at grazing 1.
+  const double max_reflectance[] = {0.47, 0.40, 1.0, 0.76, 1.40};
+  double irradiance = 0;
+  for (const Light& l : s.lights) irradiance += l.irradiance;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (const spectral::ModeSpec mode :
+       {spectral::ModeSpec{Mode::kReference, 0}, spectral::ModeSpec{Mode::kSampled, 4},
+        spectral::ModeSpec{Mode::kSampled, 64}, spectral::ModeSpec{Mode::kBaked, 0}}) {
+    for (bool specialize : {true, false}) {
+      const auto plan = build(s, mode, specialize);
+      const double margin = mode.mode == Mode::kSampled ? 1.05 : 1.0 + 1e-6;
+      for (uint32_t m = 0; m < s.materials.size(); ++m) {
+        for (int k = 0; k < 2000; ++k) {
+          const spectral::ShadingInput<float> in{
+              {0, 0, 0}, {u(rng), u(rng), u(rng)}, {3 * u(rng), 3 * u(rng), 3 * u(rng)}};
+          const double y = plan->shade(m, in).y;
+          ASSERT_LE(y, max_reflectance[m] * irradiance * margin) << s.names[m];
+          ASSERT_GE(y, 0.0) << s.names[m];
+        }
+      }
+    }
+  }
 }
 
 TEST(FramePlan, RefusesWhatItCannotHold) {

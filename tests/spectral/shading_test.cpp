@@ -76,7 +76,8 @@ void for_each_geometry(F&& f) {
     for (double phi = 0; phi < 360; phi += 45) {
       const double t = theta * M_PI / 180, p = phi * M_PI / 180;
       const V3<double> n{std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
-      for (const V3<double> eye : {V3<double>{0, 0, 5}, V3<double>{2, 1, 3}, V3<double>{-3, 0.5, 1}}) {
+      for (const V3<double> eye :
+           {V3<double>{0, 0, 5}, V3<double>{2, 1, 3}, V3<double>{-3, 0.5, 1}}) {
         f(n, eye);
       }
     }
@@ -101,7 +102,8 @@ TEST(Baked, EqualsReferenceWithinFiveHundredthsOfADeltaE) {
     const Xyz white = white_of(sc.lights);
     for_each_geometry([&](V3<double> n, V3<double> eye) {
       const Xyz want = shade<double>(*ref, n, eye);
-      const spectral::ShadingInput<float> in{{0, 0, 0}, {float(n.x), float(n.y), float(n.z)},
+      const spectral::ShadingInput<float> in{{0, 0, 0},
+                                             {float(n.x), float(n.y), float(n.z)},
                                              {float(eye.x), float(eye.y), float(eye.z)}};
       const Xyz got = spectral::shade_baked_general(in, *baked, geo->lights);
       const double de = delta_e2000(got, want, white);
@@ -133,7 +135,10 @@ double mean_error(const TestScene& sc, uint32_t bands) {
 
 TEST(Sampled, ErrorFallsAsBandsGrowForSmoothSpectra) {
   for (const char* tcs : {"CIE-TCS02", "CIE-TCS07", "CIE-TCS10"}) {
-    TestScene sc{tcs, {}, {directional("CIE-D65", {-0.3, -0.5, -1}), directional("CIE-A", {0.5, 0, -1}, 0.5)}};
+    TestScene sc{
+        tcs,
+        {},
+        {directional("CIE-D65", {-0.3, -0.5, -1}), directional("CIE-A", {0.5, 0, -1}, 0.5)}};
     sc.material.kd = named(tcs);
     const double e4 = mean_error(sc, 4), e8 = mean_error(sc, 8), e16 = mean_error(sc, 16);
     const double e32 = mean_error(sc, 32), e64 = mean_error(sc, 64);
