@@ -9,6 +9,7 @@ packages=(
   libglm-dev libpng-dev liblcms2-dev colord-data
   clang clang-format clang-tidy
   binutils
+  g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user-static
 )
 
 missing=()

@@ -18,3 +18,4 @@ add_test(NAME builtin_tables_are_freestanding
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/freestanding_check.sh ${CMAKE_NM}
                  $<TARGET_FILE:spectrast_builtin_tables>)
 set_tests_properties(builtin_tables_are_freestanding PROPERTIES LABELS "unit;spectral")
+add_subdirectory(determinism)
