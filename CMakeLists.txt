@@ -34,6 +34,7 @@ add_subdirectory(spectral)
 add_subdirectory(platform)
 add_subdirectory(geometry)
 add_subdirectory(tools)
+add_subdirectory(scene)
 add_subdirectory(apps)
 
 if(SPECTRAST_BUILD_TESTS)

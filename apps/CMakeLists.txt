@@ -1,3 +1,12 @@
+find_package(CLI11 REQUIRED)
+
 add_executable(spectrast-raster-demo raster_demo.cpp)
 target_link_libraries(spectrast-raster-demo PRIVATE spectrast_raster spectrast_geometry spectrast_platform
                       spectrast_warnings)
+
+add_library(spectrast_cli STATIC cli_common.cpp)
+target_include_directories(spectrast_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spectrast_cli PUBLIC spectrast_scene PRIVATE spectrast_warnings)
+
+add_executable(spectrast spectrast.cpp)
+target_link_libraries(spectrast PRIVATE spectrast_cli CLI11::CLI11 spectrast_warnings)

@@ -89,7 +89,7 @@ const char* to_string(PlanError error) {
     case PlanError::kOk:
       return "ok";
     case PlanError::kTooManyMaterials:
-      return "more materials than the plan holds (16)";
+      return "more materials than the plan holds (32)";
     case PlanError::kTooManyLights:
       return "more lights than the plan holds (8)";
     case PlanError::kTooManyLines:
@@ -164,6 +164,23 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
     }
   }
   return PlanError::kOk;
+}
+
+Xyz FramePlan::shade_radiance(uint32_t m, const ShadingInput<float>& in, float* out) const {
+  const PreparedSamples<double>& s = weights_d_;
+  double radiance[kMaxSamples];
+  const ShadingInput<double> d{{in.position.x, in.position.y, in.position.z},
+                               {in.normal.x, in.normal.y, in.normal.z},
+                               {in.eye.x, in.eye.y, in.eye.z}};
+  shade_spectral_radiance(d, materials_d_[m], lights_d_, radiance);
+  Xyz xyz;
+  for (uint32_t i = 0; i < s.count; ++i) {
+    out[i] = float(radiance[i]);
+    xyz.x += radiance[i] * s.wx[i];
+    xyz.y += radiance[i] * s.wy[i];
+    xyz.z += radiance[i] * s.wz[i];
+  }
+  return xyz;
 }
 
 Xyz FramePlan::shade(uint32_t m, const ShadingInput<float>& in) const {

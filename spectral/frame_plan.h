@@ -20,7 +20,7 @@ struct ModeSpec {
   double lo_nm = 360, hi_nm = 830;
 };
 
-inline constexpr uint32_t kMaxMaterials = 16;
+inline constexpr uint32_t kMaxMaterials = 32;
 
 using ReferenceKernel = Xyz (*)(const ShadingInput<double>&, const PreparedMaterial<double>&,
                                 const PreparedLights<double>&, const PreparedSamples<double>&);
@@ -59,6 +59,16 @@ class FramePlan {
   uint32_t samples_left_out() const { return samples_dropped_; }  // no light power there
   uint32_t line_count() const { return lines_; }
   const SpectralSamples& samples() const { return samples_; }
+
+  // Per-sample radiance I_i of material m at one point (reference and sampled modes), written to
+  // out[0 .. sample_count()); returns its XYZ. For spectral outputs.
+  Xyz shade_radiance(uint32_t m, const ShadingInput<float>& in, float* out) const;
+
+  // The prepared data, for the fixed-point plan (fixed/fixed_plan.h).
+  const PreparedMaterial<double>& prepared_material(uint32_t m) const { return materials_d_[m]; }
+  const PreparedLights<double>& prepared_lights() const { return lights_d_; }
+  const PreparedSamples<double>& prepared_samples() const { return weights_d_; }
+  const BakedMaterial& baked(uint32_t m) const { return baked_[m]; }
 
  private:
   ModeSpec mode_{};

@@ -116,4 +116,39 @@ Xyz shade_spectral_general(const ShadingInput<T>& in, const PreparedMaterial<T>&
   return {double(x), double(y), double(z)};
 }
 
+// The per-sample radiance I_i behind the general kernel's XYZ, written to out[0 .. samples).
+template <class T>
+void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
+                             const PreparedLights<T>& lights, T* out) {
+  const uint32_t count = m.sample_count;
+  for (uint32_t i = 0; i < count; ++i) out[i] = 0;
+  V3<T> n = in.normal, v = in.eye - in.position;
+  if (!normalize(n) || !normalize(v)) return;
+  for (uint32_t li = 0; li < lights.count; ++li) {
+    const PreparedLight<T>& light = lights.light[li];
+    V3<T> l;
+    T atten;
+    if (!light_direction(light, in.position, &l, &atten)) continue;
+    LightTerms t;
+    switch (m.model) {
+      case Model::kLambert: t = light_terms<Model::kLambert>(n, l, v, m.shininess); break;
+      case Model::kPhong: t = light_terms<Model::kPhong>(n, l, v, m.shininess); break;
+      default: t = light_terms<Model::kBlinn>(n, l, v, m.shininess); break;
+    }
+    if (!(t.cos_in > 0)) continue;
+    const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
+    for (uint32_t i = 0; i < count; ++i) {
+      double ks = 0;
+      switch (m.specular) {
+        case SpecularKind::kNone: break;
+        case SpecularKind::kConstant: ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in); break;
+        case SpecularKind::kSchlick: ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in); break;
+        case SpecularKind::kDielectric: ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in); break;
+        case SpecularKind::kConductor: ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in); break;
+      }
+      out[i] += light.power[i] * (m.kd[i] * cd + T(ks) * cs);
+    }
+  }
+}
+
 }  // namespace spectrast::spectral

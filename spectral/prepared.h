@@ -34,6 +34,7 @@ struct PreparedMaterial {
   SpecularKind declared_specular = SpecularKind::kNone;  // what the scene said (general kernel)
   bool has_diffuse = false;
   double shininess = 1;
+  uint32_t sample_count = 0;
   T kd[kMaxSamples];
   T ks_a[kMaxSamples];  // constant k_s, Schlick F0 or eta
   T ks_b[kMaxSamples];  // kappa

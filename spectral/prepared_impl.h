@@ -51,6 +51,7 @@ void prepare_material(const SpectralSamples& s, const Material& m, PreparedMater
   out->specular = no_specular ? SpecularKind::kNone : m.ks.kind;
   out->declared_specular = m.ks.kind;
   out->has_diffuse = !m.kd.is_zero();
+  out->sample_count = s.count();
   for (uint32_t i = 0; i < s.count(); ++i) {
     out->kd[i] = T(s.material_value(m.kd, i));
     out->ks_a[i] = T(s.material_value(m.ks.a, i));

@@ -19,3 +19,4 @@ add_test(NAME builtin_tables_are_freestanding
                  $<TARGET_FILE:spectrast_builtin_tables>)
 set_tests_properties(builtin_tables_are_freestanding PROPERTIES LABELS "unit;spectral")
 add_subdirectory(determinism)
+add_subdirectory(scene)

@@ -167,7 +167,7 @@ TEST(FramePlan, EveryKernelStaysWithinTheEnergyBound) {
 TEST(FramePlan, RefusesWhatItCannotHold) {
   const Scene s = mixed_scene();
   FramePlan plan;
-  EXPECT_EQ(plan.build(library().observer(), s.materials.data(), 17, s.lights.data(), 1,
+  EXPECT_EQ(plan.build(library().observer(), s.materials.data(), 33, s.lights.data(), 1,
                        {Mode::kBaked, 0}, true),
             spectral::PlanError::kTooManyMaterials);
   EXPECT_EQ(plan.build(library().observer(), s.materials.data(), 1, s.lights.data(), 1,

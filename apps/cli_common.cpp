@@ -1,0 +1,141 @@
+#include "apps/cli_common.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "platform/exr_file.h"
+#include "platform/png_writer.h"
+
+namespace spectrast::apps {
+
+std::unique_ptr<platform::SpectralLibrary> load_library() {
+  const char* dir = std::getenv("SPECTRAST_COLORD_DIR");
+  std::string error;
+  auto lib = platform::SpectralLibrary::load(dir ? dir : platform::kDefaultColordDir,
+                                             platform::default_metals_dir(), &error);
+  if (!lib) throw scene::SceneError(error);
+  return lib;
+}
+
+spectral::ModeSpec parse_mode(const std::string& t) {
+  if (t == "reference") return {spectral::Mode::kReference, 0};
+  if (t == "baked") return {spectral::Mode::kBaked, 0};
+  if (t.rfind("sampled:", 0) == 0) {
+    char* end = nullptr;
+    const long n = std::strtol(t.c_str() + 8, &end, 10);
+    if (end != t.c_str() + 8 && *end == '\0' && n >= 1 && n <= 95) return {spectral::Mode::kSampled, uint32_t(n)};
+  }
+  throw scene::SceneError("--spectral: expected reference, baked or sampled:N with N from 1 to 95, got \"" + t + "\"");
+}
+
+scene::Numeric parse_numeric(const std::string& t) {
+  if (t == "float") return scene::Numeric::kFloat;
+  if (t == "fixed") return scene::Numeric::kFixed;
+  throw scene::SceneError("--numeric: expected float or fixed, got \"" + t + "\"");
+}
+
+void parse_aov(const std::string& text, scene::RenderOptions* o) {
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item == "depth") {
+      o->depth = true;
+    } else if (item == "primid") {
+      o->primid = true;
+    } else if (!item.empty()) {
+      throw scene::SceneError("--aov: unknown \"" + item + "\"; expected depth, primid");
+    }
+  }
+}
+
+std::string mode_name(const spectral::ModeSpec& m) {
+  switch (m.mode) {
+    case spectral::Mode::kReference: return "reference";
+    case spectral::Mode::kBaked: return "baked";
+    case spectral::Mode::kSampled: return "sampled:" + std::to_string(m.bands);
+  }
+  return "?";
+}
+
+void ProgressBar::update(uint32_t done, uint32_t total) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) return;
+  last_ = now;
+  shown_ = true;
+  const int width = 40, filled = int(width * uint64_t(done) / std::max<uint32_t>(total, 1));
+  std::fprintf(stderr, "\r[%.*s%*s] %3u%%", filled, "########################################", width - filled, "",
+               unsigned(100 * uint64_t(done) / std::max<uint32_t>(total, 1)));
+  std::fflush(stderr);
+}
+
+void ProgressBar::finish() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (shown_) std::fprintf(stderr, "\r%60s\r", "");
+}
+
+std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Renderer& renderer, const scene::Frame& f) {
+  // Display RGB -> XYZ (undoing exposure too) -> sRGB, times exposure again.
+  const spectral::Mat3 to_srgb = spectral::rgb_from_xyz(spectral::kSrgb) *
+                                 spectral::rgb_from_xyz(*scene.image.color_space).inverse();
+  const bool identity = scene.image.color_space == &spectral::kSrgb;
+  (void)renderer;
+  std::vector<uint8_t> out(size_t(f.width) * f.height * 3);
+  for (size_t i = 0; i < size_t(f.width) * f.height; ++i) {
+    spectral::Xyz c{f.rgb[3 * i], f.rgb[3 * i + 1], f.rgb[3 * i + 2]};
+    if (!identity) c = to_srgb * c;
+    const double v[3] = {c.x, c.y, c.z};
+    for (int k = 0; k < 3; ++k) out[3 * i + k] = uint8_t(spectral::srgb_encode(v[k]) * 255.0 + 0.5);
+  }
+  return out;
+}
+
+std::string write_outputs(const scene::Scene& scene, const scene::Renderer& renderer, const scene::Frame& f,
+                          const std::string& exr, const std::string& png, bool full_float, std::string* note) {
+  platform::ExrImage image;
+  image.width = f.width;
+  image.height = f.height;
+  image.chromaticities = scene.image.color_space;
+  const size_t pixels = size_t(f.width) * f.height;
+  // Half floats end at 65504: a frame beyond it is written in 32-bit float, and said so.
+  bool beyond_half = false;
+  for (float v : f.rgb) beyond_half = beyond_half || std::fabs(v) > 65504.0f;
+  if (beyond_half && !full_float) *note = "RGB exceeds the half-float range (65504): wrote 32-bit float RGB";
+  const platform::ExrType rgb_type = full_float || beyond_half ? platform::ExrType::kFloat : platform::ExrType::kHalf;
+  const char* names[3] = {"R", "G", "B"};
+  for (int k = 0; k < 3; ++k) {
+    platform::ExrChannel c{names[k], rgb_type, std::vector<float>(pixels), {}};
+    for (size_t i = 0; i < pixels; ++i) c.values[i] = f.rgb[3 * i + k];
+    image.channels.push_back(std::move(c));
+  }
+  if (!f.xyz.empty()) {
+    const char* xyz[3] = {"XYZ.X", "XYZ.Y", "XYZ.Z"};
+    for (int k = 0; k < 3; ++k) {
+      platform::ExrChannel c{xyz[k], platform::ExrType::kFloat, std::vector<float>(pixels), {}};
+      for (size_t i = 0; i < pixels; ++i) c.values[i] = f.xyz[3 * i + k];
+      image.channels.push_back(std::move(c));
+    }
+  }
+  if (!f.spectral.empty()) {
+    const size_t n = f.wavelengths.size();
+    for (size_t b = 0; b < n; ++b) {
+      platform::ExrChannel c{platform::spectral_channel_name(f.wavelengths[b]), platform::ExrType::kFloat,
+                             std::vector<float>(pixels), {}};
+      for (size_t i = 0; i < pixels; ++i) c.values[i] = f.spectral[i * n + b];
+      image.channels.push_back(std::move(c));
+    }
+    image.string_attributes["spectralLayoutVersion"] = "1.0";
+    image.string_attributes["emissiveUnits"] = "W.m^-2.sr^-1";
+  }
+  if (!f.depth.empty()) image.channels.push_back({"Z", platform::ExrType::kFloat, f.depth, {}});
+  if (!f.primid.empty()) image.channels.push_back({"primid", platform::ExrType::kUint, {}, f.primid});
+  std::string error = platform::write_exr(exr, image);
+  if (!error.empty()) return error;
+  if (!png.empty()) error = platform::write_png_rgb8(png, f.width, f.height, srgb8(scene, renderer, f));
+  return error;
+}
+
+}  // namespace spectrast::apps

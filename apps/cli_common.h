@@ -1,0 +1,48 @@
+// What the command-line programs share: option parsing into render options, the spectral
+// library, the progress bar, and writing a frame's outputs.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "platform/spectral_data.h"
+#include "scene/renderer.h"
+
+namespace spectrast::apps {
+
+std::unique_ptr<platform::SpectralLibrary> load_library();  // throws SceneError
+spectral::ModeSpec parse_mode(const std::string& text);     // "reference", "baked", "sampled:N"
+scene::Numeric parse_numeric(const std::string& text);
+void parse_aov(const std::string& text, scene::RenderOptions* options);
+std::string mode_name(const spectral::ModeSpec& mode);
+
+inline double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// A bar on stderr for renders longer than a second, when stderr is a terminal.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  void update(uint32_t done, uint32_t total);
+  void finish();
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_, last_{};
+  std::mutex mutex_;
+};
+
+// EXR (always) and PNG (when png is not empty). `note` says what was adapted (half overflow).
+std::string write_outputs(const scene::Scene& scene, const scene::Renderer& renderer,
+                          const scene::Frame& frame, const std::string& exr, const std::string& png,
+                          bool full_float, std::string* note);
+
+// 8-bit sRGB of a frame's linear display RGB (converted to sRGB primaries when they differ).
+std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Renderer& renderer,
+                           const scene::Frame& frame);
+
+}  // namespace spectrast::apps

@@ -1,0 +1,121 @@
+// spectrast: render a scene to OpenEXR (and an sRGB PNG preview).
+//   spectrast render SCENE.json -o OUT.exr [--png OUT.png] [--spectral MODE] [--numeric N] ...
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/cli_common.h"
+#include "platform/exr_file.h"
+#include "platform/plan_report.h"
+#include "platform/png_writer.h"
+#include "scene/renderer.h"
+
+namespace {
+
+using namespace spectrast;
+
+struct RenderArgs {
+  std::string scene, exr, png, spectral, numeric = "float", aov;
+  int width = 0, height = 0, repeat = 0;
+  unsigned threads = 0;
+  bool xyz = false, spectral_channels = false, explain = false, quiet = false, full_float = false;
+  bool no_specialize = false;
+};
+
+int render_command(const RenderArgs& a) {
+  const auto lib = apps::load_library();
+  auto scene = scene::load_scene(a.scene, *lib);
+  scene::RenderOptions o;
+  if (!a.spectral.empty()) o.mode = apps::parse_mode(a.spectral);
+  o.numeric = apps::parse_numeric(a.numeric);
+  o.threads = a.threads;
+  if (a.width > 0) o.width = a.width;
+  if (a.height > 0) o.height = a.height;
+  o.xyz = a.xyz;
+  o.spectral_channels = a.spectral_channels;
+  apps::parse_aov(a.aov, &o);
+  o.specialize = !a.no_specialize;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  scene::Renderer renderer(*scene, o);
+  const double plan_ms = apps::ms_since(t0);
+  if (a.explain) {
+    std::printf("%s", platform::explain_plan(renderer.plan(), scene->material_names).c_str());
+  }
+  scene::Frame frame;
+  apps::ProgressBar bar(!a.quiet && isatty(STDERR_FILENO));
+  renderer.render(frame, [&](uint32_t done, uint32_t total) { bar.update(done, total); });
+  bar.finish();
+  std::vector<double> repeats;
+  for (int i = 0; i < a.repeat; ++i) {
+    const auto r0 = std::chrono::steady_clock::now();
+    renderer.render(frame);
+    repeats.push_back(apps::ms_since(r0));
+  }
+
+  const auto w0 = std::chrono::steady_clock::now();
+  std::string note;
+  const std::string error = apps::write_outputs(*scene, renderer, frame, a.exr, a.png, a.full_float, &note);
+  if (!error.empty()) throw scene::SceneError(error);
+  const double write_ms = apps::ms_since(w0);
+
+  if (!a.quiet) {
+    const raster::FrameStats& s = renderer.stats();
+    std::printf("rendered %s: %dx%d, %u triangles (%u drawn, %u culled, %u outside, %u clipped), %s, %s, %u threads\n",
+                a.scene.c_str(), frame.width, frame.height, s.submitted, s.drawn, s.culled, s.outside, s.clipped,
+                apps::mode_name(renderer.mode()).c_str(), a.numeric.c_str(), renderer.threads());
+    const scene::StageTimes& t = renderer.times();
+    std::printf("  plan %.2f ms, vertex %.2f ms, setup+bin %.2f ms, raster+shade %.2f ms, write %.2f ms\n", plan_ms,
+                t.transform_ms, t.setup_ms, t.raster_ms, write_ms);
+    if (!note.empty()) std::printf("  note: %s\n", note.c_str());
+    std::printf("  wrote %s%s%s\n", a.exr.c_str(), a.png.empty() ? "" : " and ", a.png.c_str());
+  }
+  if (!repeats.empty()) {
+    std::sort(repeats.begin(), repeats.end());
+    std::printf("frame median: %.3f ms (min %.3f, max %.3f, %zu frames)\n", repeats[repeats.size() / 2],
+                repeats.front(), repeats.back(), repeats.size());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"spectrast: a spectral software rasterizer"};
+  app.require_subcommand(1);
+  RenderArgs r;
+  CLI::App* render = app.add_subcommand("render", "Render a scene to OpenEXR (and an sRGB PNG preview)");
+  render->add_option("scene", r.scene, "Scene file (JSON, docs/scene-format.md)")->required();
+  render->add_option("-o,--output", r.exr, "OpenEXR file to write")->required();
+  render->add_option("--png", r.png, "Also write an 8-bit sRGB preview");
+  render->add_option("--width", r.width, "Override the scene's image width")->check(CLI::Range(1, 4096));
+  render->add_option("--height", r.height, "Override the scene's image height")->check(CLI::Range(1, 4096));
+  render->add_option("--spectral", r.spectral, "reference | baked | sampled:N (N = 1..95)");
+  render->add_option("--numeric", r.numeric, "float | fixed")->check(CLI::IsMember({"float", "fixed"}));
+  render->add_option("--threads", r.threads, "Worker threads (0: every core)");
+  render->add_flag("--xyz", r.xyz, "Add a float XYZ layer (XYZ.X, XYZ.Y, XYZ.Z; absolute, unadapted)");
+  render->add_flag("--spectral-channels", r.spectral_channels, "Add one float channel per band (S0.<nm>nm)");
+  render->add_option("--aov", r.aov, "Extra channels: depth,primid");
+  render->add_flag("--float", r.full_float, "32-bit float RGB instead of half");
+  render->add_flag("--explain", r.explain, "Print the frame plan and what it left out");
+  render->add_flag("--no-specialize", r.no_specialize, "Run every material through the general kernel");
+  render->add_option("--repeat", r.repeat, "Render N more times after the first and print the frame median")
+      ->check(CLI::Range(0, 100000));
+  render->add_flag("--quiet", r.quiet, "Print nothing but errors");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (render->parsed()) return render_command(r);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "spectrast: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,277 @@
+#include "scene/renderer.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "raster/tile_renderer.h"
+
+namespace spectrast::scene {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+struct Pixel {
+  float rgb[3];
+  float xyz[3];
+  float depth;
+  uint32_t prim;
+};
+struct SpectralPixel : Pixel {
+  float radiance[spectral::kMaxSamples];
+};
+
+// Everything a shader reads, shared by the four shader variants.
+struct ShadeContext {
+  const std::vector<glm::vec3>* positions;
+  const std::vector<glm::vec3>* normals;
+  const std::vector<uint32_t>* indices;
+  const std::vector<uint32_t>* material_of;
+  const spectral::FramePlan* plan;
+  const spectral::fixed::FixedPlan* fixed;
+  spectral::Mat3 xyz_from_rgb;
+  spectral::OutputTransform output;
+  glm::vec3 eye;
+  bool screen;
+  float near_plane, far_plane;
+  uint32_t sample_count;
+};
+
+template <bool kSpectral, bool kFixed>
+struct SceneShader {
+  using Color = std::conditional_t<kSpectral, SpectralPixel, Pixel>;
+  const ShadeContext* ctx;
+
+  Color clear_color() const {
+    Color c{};
+    c.depth = std::numeric_limits<float>::infinity();
+    c.prim = kNoPrimitive;
+    return c;
+  }
+
+  Color shade(const raster::Fragment& f) const {
+    const ShadeContext& x = *ctx;
+    const uint32_t* v = &(*x.indices)[3 * size_t(f.prim)];
+    const glm::vec3 p = f.bary[0] * (*x.positions)[v[0]] + f.bary[1] * (*x.positions)[v[1]] +
+                        f.bary[2] * (*x.positions)[v[2]];
+    glm::vec3 n = f.bary[0] * (*x.normals)[v[0]] + f.bary[1] * (*x.normals)[v[1]] +
+                  f.bary[2] * (*x.normals)[v[2]];
+    glm::vec3 eye = x.eye;
+    if (x.screen) {  // orthographic view along +z: surfaces face the viewer
+      eye = p - glm::vec3(0, 0, 1000);
+      if (n.z > 0) n = -n;
+    }
+    const spectral::ShadingInput<float> in{{p.x, p.y, p.z}, {n.x, n.y, n.z}, {eye.x, eye.y, eye.z}};
+    const uint32_t m = (*x.material_of)[f.prim];
+    Color c{};
+    spectral::Xyz xyz, rgb;
+    if constexpr (kFixed) {
+      const spectral::fixed::Rgb24 q = x.fixed->shade(m, spectral::fixed::to_fixed(in));
+      rgb = {spectral::fixed::from_fixed(q.r, 24), spectral::fixed::from_fixed(q.g, 24),
+             spectral::fixed::from_fixed(q.b, 24)};
+      xyz = x.xyz_from_rgb * rgb;
+    } else if constexpr (kSpectral) {
+      xyz = x.plan->shade_radiance(m, in, c.radiance);
+      rgb = x.output.rgb(xyz);
+    } else {
+      xyz = x.plan->shade(m, in);
+      rgb = x.output.rgb(xyz);
+    }
+    c.rgb[0] = float(rgb.x);
+    c.rgb[1] = float(rgb.y);
+    c.rgb[2] = float(rgb.z);
+    c.xyz[0] = float(xyz.x);
+    c.xyz[1] = float(xyz.y);
+    c.xyz[2] = float(xyz.z);
+    // View depth from window z of the zero-to-one perspective: d = n f / (f - z (f - n)).
+    c.depth = x.screen ? f.depth
+                       : x.near_plane * x.far_plane / (x.far_plane - f.depth * (x.far_plane - x.near_plane));
+    c.prim = f.prim;
+    return c;
+  }
+
+  Color resolve(const Color* s, int count) const {
+    Color r = s[0];
+    for (int i = 1; i < count; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        r.rgb[k] += s[i].rgb[k];
+        r.xyz[k] += s[i].xyz[k];
+      }
+      if constexpr (kSpectral) {
+        for (uint32_t b = 0; b < ctx->sample_count; ++b) r.radiance[b] += s[i].radiance[b];
+      }
+      if (s[i].depth < r.depth) {  // AOVs from the nearest sample
+        r.depth = s[i].depth;
+        r.prim = s[i].prim;
+      }
+    }
+    const float inv = 1.0f / float(count);
+    for (int k = 0; k < 3; ++k) {
+      r.rgb[k] *= inv;
+      r.xyz[k] *= inv;
+    }
+    if constexpr (kSpectral) {
+      for (uint32_t b = 0; b < ctx->sample_count; ++b) r.radiance[b] *= inv;
+    }
+    return r;
+  }
+};
+
+template <class Color>
+struct FrameTarget {
+  Frame* frame;
+  uint32_t sample_count;
+  void store(int32_t x, int32_t y, const Color& c) {
+    const size_t i = size_t(y) * frame->width + x;
+    for (int k = 0; k < 3; ++k) frame->rgb[3 * i + k] = c.rgb[k];
+    if (!frame->xyz.empty()) {
+      for (int k = 0; k < 3; ++k) frame->xyz[3 * i + k] = c.xyz[k];
+    }
+    if (!frame->depth.empty()) frame->depth[i] = c.depth;
+    if (!frame->primid.empty()) frame->primid[i] = c.prim;
+    if constexpr (std::is_same_v<Color, SpectralPixel>) {
+      for (uint32_t b = 0; b < sample_count; ++b) frame->spectral[i * sample_count + b] = c.radiance[b];
+    }
+  }
+};
+
+raster::RasterConfig raster_config(const Scene& s, const RenderOptions& o, uint32_t triangles) {
+  raster::RasterConfig c;
+  c.width = o.width.value_or(s.image.width);
+  c.height = o.height.value_or(s.image.height);
+  c.samples = s.image.samples;
+  c.cull = s.camera.type == CameraType::kScreen ? raster::CullMode::kNone : raster::CullMode::kBack;
+  const uint32_t tiles = uint32_t((c.width + raster::kTilePx - 1) / raster::kTilePx) *
+                         uint32_t((c.height + raster::kTilePx - 1) / raster::kTilePx);
+  c.max_vertices_per_submit = std::max<uint32_t>(3 * triangles, 3);
+  c.max_triangles = 2 * triangles + 1024;
+  c.max_clipped = std::min<uint32_t>(triangles, 1u << 16) + 16;
+  c.bin_chunks = triangles / 8 + 4 * tiles + 1024;
+  return c;
+}
+
+}  // namespace
+
+Renderer::Renderer(const Scene& scene, const RenderOptions& options)
+    : scene_(scene), options_(options), mode_(options.mode.value_or(scene.mode)), eye_(scene.camera.eye) {
+  if (options.numeric == Numeric::kFixed && mode_.mode == spectral::Mode::kReference) {
+    throw SceneError("--numeric fixed runs the sampled and baked modes; reference is double precision");
+  }
+  if (options.spectral_channels && (mode_.mode == spectral::Mode::kBaked || options.numeric == Numeric::kFixed)) {
+    throw SceneError("--spectral-channels needs per-band radiance: use --spectral reference or sampled:N with "
+                     "--numeric float (baked sums over wavelength before the frame)");
+  }
+  plan_ = std::make_unique<spectral::FramePlan>();
+  const spectral::PlanError e = plan_->build(*scene.observer, scene.materials.data(), uint32_t(scene.materials.size()),
+                                             scene.lights.data(), uint32_t(scene.lights.size()), mode_, options.specialize);
+  if (e != spectral::PlanError::kOk) throw SceneError(scene.path + ": " + spectral::to_string(e));
+  output_ = spectral::OutputTransform::make(*scene.image.color_space, scene.image.exposure, scene.image.adapt,
+                                            scene.scene_white());
+  if (options.numeric == Numeric::kFixed) {
+    fixed_ = std::make_unique<spectral::fixed::FixedPlan>();
+    fixed_->build(*plan_, output_.rgb_from_xyz, 1.0, options.specialize);
+  }
+  for (const Object& o : scene.objects) {
+    const uint32_t base = uint32_t(positions_.size());
+    positions_.insert(positions_.end(), o.mesh.positions.begin(), o.mesh.positions.end());
+    normals_.insert(normals_.end(), o.mesh.normals.begin(), o.mesh.normals.end());
+    for (uint32_t i : o.mesh.indices) indices_.push_back(base + i);
+    material_of_.insert(material_of_.end(), o.mesh.triangle_count(), o.material);
+  }
+  config_ = raster_config(scene, options, uint32_t(indices_.size() / 3));
+  arena_.resize(raster::Rasterizer::arena_bytes(config_));
+  const raster::ConfigError ce = rasterizer_.init(config_, arena_.data(), arena_.size());
+  if (ce != raster::ConfigError::kOk) throw SceneError(scene.path + ": " + raster::to_string(ce));
+  pool_ = std::make_unique<platform::ThreadPool>(options.threads);
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::set_eye(glm::vec3 eye) { eye_ = eye; }
+
+template <class Shader>
+void Renderer::run(const Shader& shader, Frame& frame, const std::function<void(uint32_t, uint32_t)>& progress) {
+  using Color = typename Shader::Color;
+  const size_t stride = raster::tile_workspace_bytes<Color>(config_);
+  if (workspaces_.size() < stride * pool_->size()) workspaces_.resize(stride * pool_->size());
+  FrameTarget<Color> target{&frame, plan_->sample_count()};
+  std::atomic<uint32_t> done{0};
+  const uint32_t total = rasterizer_.tile_count();
+  pool_->run(total, [&](unsigned worker, uint32_t tile) {
+    raster::render_tile(rasterizer_, tile, workspaces_.data() + stride * worker, shader, target);
+    const uint32_t n = ++done;
+    if (progress) progress(n, total);
+  });
+}
+
+void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)>& progress) {
+  const int32_t w = config_.width, h = config_.height;
+  const size_t pixels = size_t(w) * h;
+  frame.width = w;
+  frame.height = h;
+  frame.rgb.assign(3 * pixels, 0);
+  frame.xyz.assign(options_.xyz ? 3 * pixels : 0, 0);
+  frame.depth.assign(options_.depth ? pixels : 0, 0);
+  frame.primid.assign(options_.primid ? pixels : 0, 0);
+  const uint32_t samples = plan_->sample_count();
+  frame.spectral.assign(options_.spectral_channels ? pixels * samples : 0, 0);
+  frame.wavelengths.clear();
+  for (uint32_t i = 0; i < samples; ++i) frame.wavelengths.push_back(plan_->samples()[i].nm);
+
+  auto t0 = Clock::now();
+  const uint32_t triangles = uint32_t(indices_.size() / 3);
+  const bool screen = scene_.camera.type == CameraType::kScreen;
+  if (screen) {
+    window_.resize(positions_.size());
+    for (size_t i = 0; i < positions_.size(); ++i) window_[i] = {positions_[i].x, positions_[i].y, positions_[i].z};
+  } else {
+    const Camera& c = scene_.camera;
+    const glm::mat4 view = glm::lookAt(eye_, c.target, c.up);
+    const glm::mat4 proj = glm::perspective(glm::radians(c.fov_y_deg), float(w) / float(h), c.near_plane, c.far_plane);
+    const glm::mat4 vp = proj * view;
+    clip_.resize(positions_.size());
+    for (size_t i = 0; i < positions_.size(); ++i) {
+      const glm::vec4 p = vp * glm::vec4(positions_[i], 1);
+      clip_[i] = {p.x, p.y, p.z, p.w};
+    }
+  }
+  times_.transform_ms = ms_since(t0);
+  t0 = Clock::now();
+  // A frame that does not fit the arena is reported by the rasterizer; on a host the answer is a
+  // bigger arena and the same frame again.
+  for (int attempt = 0;; ++attempt) {
+    rasterizer_.begin_frame();
+    if (screen) {
+      rasterizer_.submit_window(window_.data(), uint32_t(window_.size()), indices_.data(), triangles, 0);
+    } else {
+      rasterizer_.submit_clip(clip_.data(), uint32_t(clip_.size()), indices_.data(), triangles, 0);
+    }
+    if (rasterizer_.stats().complete() || attempt == 4) break;
+    config_.bin_chunks *= 4;
+    config_.max_triangles *= 2;
+    config_.max_clipped *= 4;
+    arena_.assign(raster::Rasterizer::arena_bytes(config_), 0);
+    rasterizer_.init(config_, arena_.data(), arena_.size());
+  }
+  times_.setup_ms = ms_since(t0);
+  t0 = Clock::now();
+  ShadeContext ctx{&positions_, &normals_, &indices_, &material_of_, plan_.get(), fixed_.get(),
+                   output_.rgb_from_xyz.inverse(), output_, eye_, screen, scene_.camera.near_plane,
+                   scene_.camera.far_plane, samples};
+  if (fixed_) {
+    run(SceneShader<false, true>{&ctx}, frame, progress);
+  } else if (options_.spectral_channels) {
+    run(SceneShader<true, false>{&ctx}, frame, progress);
+  } else {
+    run(SceneShader<false, false>{&ctx}, frame, progress);
+  }
+  times_.raster_ms = ms_since(t0);
+}
+
+}  // namespace spectrast::scene

@@ -1,0 +1,94 @@
+// Renders a scene: the vertex stage, the tile rasterizer on a thread pool, and the frame plan's
+// kernels per covered sample, into the frame buffers the requested outputs need (and no others).
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "platform/thread_pool.h"
+#include "raster/rasterizer.h"
+#include "scene/scene.h"
+#include "spectral/fixed/fixed_plan.h"
+#include "spectral/output.h"
+
+namespace spectrast::scene {
+
+enum class Numeric { kFloat, kFixed };
+
+struct RenderOptions {
+  std::optional<spectral::ModeSpec> mode;  // overrides the scene's
+  Numeric numeric = Numeric::kFloat;
+  unsigned threads = 0;  // 0: every core
+  std::optional<int32_t> width, height;
+  bool xyz = false;
+  bool spectral_channels = false;
+  bool depth = false;
+  bool primid = false;
+  bool specialize = true;
+};
+
+inline constexpr uint32_t kNoPrimitive = 0xffffffffu;
+
+struct Frame {
+  int32_t width = 0, height = 0;
+  std::vector<float> rgb;            // linear display RGB, exposure applied, 3 per pixel
+  std::vector<float> xyz;            // absolute XYZ, never adapted, 3 per pixel (when asked)
+  std::vector<float> spectral;       // per-pixel radiance per spectral sample (when asked)
+  std::vector<double> wavelengths;   // the spectral samples' wavelengths (band centres, lines)
+  std::vector<float> depth;          // view depth (screen camera: window z); inf where empty
+  std::vector<uint32_t> primid;      // scene triangle that won the pixel, kNoPrimitive where none
+};
+
+struct StageTimes {
+  double transform_ms = 0, setup_ms = 0, raster_ms = 0;
+};
+
+class Renderer {
+ public:
+  // Throws SceneError when the options cannot render this scene.
+  Renderer(const Scene& scene, const RenderOptions& options);
+  ~Renderer();
+
+  // Renders one frame; `progress` (optional) is called from worker threads with tiles done.
+  void render(Frame& frame, const std::function<void(uint32_t, uint32_t)>& progress = {});
+  // The same frame seen from `eye` (the simulator's --orbit).
+  void set_eye(glm::vec3 eye);
+
+  const raster::FrameStats& stats() const { return rasterizer_.stats(); }
+  const StageTimes& times() const { return times_; }
+  const spectral::FramePlan& plan() const { return *plan_; }
+  const spectral::ModeSpec& mode() const { return mode_; }
+  const spectral::OutputTransform& output() const { return output_; }
+  int32_t width() const { return config_.width; }
+  int32_t height() const { return config_.height; }
+  unsigned threads() const { return pool_->size(); }
+
+ private:
+  template <class Shader>
+  void run(const Shader& shader, Frame& frame, const std::function<void(uint32_t, uint32_t)>& progress);
+
+  const Scene& scene_;
+  RenderOptions options_;
+  spectral::ModeSpec mode_;
+  spectral::OutputTransform output_;
+  std::unique_ptr<spectral::FramePlan> plan_;
+  std::unique_ptr<spectral::fixed::FixedPlan> fixed_;
+  // The scene merged into one mesh; prim ids index its triangles.
+  std::vector<glm::vec3> positions_, normals_;
+  std::vector<uint32_t> indices_, material_of_;
+  std::vector<raster::ClipVertex> clip_;
+  std::vector<raster::WindowVertex> window_;
+  glm::vec3 eye_;
+  raster::RasterConfig config_;
+  std::vector<unsigned char> arena_;
+  raster::Rasterizer rasterizer_;
+  std::unique_ptr<platform::ThreadPool> pool_;
+  std::vector<unsigned char> workspaces_;
+  StageTimes times_;
+};
+
+}  // namespace spectrast::scene

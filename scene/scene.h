@@ -1,0 +1,71 @@
+// A scene as the `spectrast` command and the simulator use it: image, camera, spectral mode,
+// lights, materials and world-space meshes, with the storage its spectra point into.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "geometry/mesh.h"
+#include "platform/spectral_data.h"
+#include "spectral/color_space.h"
+#include "spectral/frame_plan.h"
+
+namespace spectrast::scene {
+
+enum class CameraType { kPerspective, kScreen };
+
+struct Camera {
+  CameraType type = CameraType::kPerspective;
+  glm::vec3 eye{0, 0, 4}, target{0, 0, 0}, up{0, 1, 0};
+  float fov_y_deg = 40, near_plane = 0.05f, far_plane = 1000;
+};
+
+struct Image {
+  int32_t width = 320, height = 240;
+  int32_t samples = 1;  // 1 or 4
+  double exposure = 1;
+  const spectral::RgbColorSpace* color_space = &spectral::kSrgb;
+  bool adapt = false;  // Bradford from the first light's white to the display white
+};
+
+// One object's triangles in world space (screen camera: window pixels, z depth).
+struct Object {
+  geometry::Mesh mesh;
+  uint32_t material = 0;
+};
+
+struct Scene {
+  std::string path;  // the file it came from
+  Image image;
+  Camera camera;
+  spectral::ModeSpec mode{spectral::Mode::kSampled, 16};
+  std::vector<spectral::Light> lights;
+  std::vector<std::string> material_names;
+  std::vector<spectral::Material> materials;
+  std::vector<Object> objects;
+
+  const spectral::Observer* observer = nullptr;  // the library's, for reference integrals
+
+  // Backing storage of tabulated spectra and lines (stable addresses).
+  std::deque<platform::TabulatedSpectrum> tables;
+  std::deque<std::vector<spectral::Line>> lines;
+
+  uint32_t triangle_count() const;
+  spectral::Xyz scene_white() const;  // XYZ of the first light alone (for adaptation)
+};
+
+// Thrown with a message that names the file and the place (line:column or JSON path).
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parses a scene file; relative paths inside resolve against its folder.
+std::unique_ptr<Scene> load_scene(const std::string& path, const platform::SpectralLibrary& lib);
+std::unique_ptr<Scene> parse_scene(const std::string& text, const std::string& path,
+                                   const platform::SpectralLibrary& lib);
+
+}  // namespace spectrast::scene

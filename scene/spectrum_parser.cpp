@@ -1,0 +1,141 @@
+#include "scene/spectrum_parser.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace spectrast::scene {
+
+std::string SpectrumParser::resolve(const std::string& relative) const {
+  if (!relative.empty() && relative[0] == '/') return relative;
+  return base_dir_.empty() ? relative : base_dir_ + "/" + relative;
+}
+
+spectral::Spectrum SpectrumParser::table(std::vector<double> nm, std::vector<double> value,
+                                         const std::string& path, const std::string& name) const {
+  platform::TabulatedSpectrum& t = scene_.tables.emplace_back();
+  t.name = name;
+  t.nm = std::move(nm);
+  t.value = std::move(value);
+  uint32_t where = 0;
+  const spectral::TableError e = spectral::validate_table(t.view(), &where);
+  if (e != spectral::TableError::kOk) {
+    r_.fail(path, std::string(spectral::to_string(e)) + " (at entry " + std::to_string(where) + ": " +
+                      std::to_string(t.nm.size() > where ? t.nm[where] : 0) + " nm, value " +
+                      std::to_string(t.value.size() > where ? t.value[where] : 0) + ")");
+  }
+  return spectral::Spectrum::table(t.view());
+}
+
+spectral::Spectrum SpectrumParser::from_file(const std::string& file, const std::string& path) const {
+  const std::string resolved = resolve(file);
+  std::ifstream in(resolved);
+  if (!in) r_.fail(path, "cannot open spectrum file " + resolved);
+  std::string first;
+  std::getline(in, first);
+  if (first.find("SPECT") != std::string::npos || first.find("CMF") != std::string::npos) {
+    std::vector<platform::TabulatedSpectrum> sets;
+    const std::string e = platform::load_cgats_spectra(resolved, &sets);
+    if (!e.empty()) r_.fail(path, e);
+    if (sets.empty()) r_.fail(path, resolved + ": no spectral data");
+    return table(sets[0].nm, sets[0].value, path, resolved);
+  }
+  std::vector<double> nm, value;
+  std::string line = first;
+  int number = 1;
+  do {
+    if (!line.empty() && line[0] != '#' && line.find_first_not_of(" \t\r") != std::string::npos) {
+      std::replace(line.begin(), line.end(), ',', ' ');
+      std::istringstream fields(line);
+      double a, b;
+      if (!(fields >> a >> b)) {
+        if (number == 1 && nm.empty()) continue;  // a header row
+        r_.fail(path, resolved + ":" + std::to_string(number) + ": expected two numbers, nm and value");
+      }
+      if (!std::isfinite(a) || !std::isfinite(b)) {
+        r_.fail(path, resolved + ":" + std::to_string(number) + ": values must be finite");
+      }
+      nm.push_back(a);
+      value.push_back(b);
+    }
+    ++number;
+  } while (std::getline(in, line));
+  return table(std::move(nm), std::move(value), path + " (" + resolved + ")", resolved);
+}
+
+spectral::Spectrum SpectrumParser::parse(const Json& j, const std::string& path,
+                                         SpectrumUse use) const {
+  if (j.is_number()) {
+    const double v = r_.number(j, path);
+    if (v < 0) r_.fail(path, "a spectrum must not be negative");
+    return spectral::Spectrum::constant(v);
+  }
+  if (j.is_string()) {
+    const std::string name = j.get<std::string>();
+    if (const auto* t = lib_.find(name)) return spectral::Spectrum::table(t->view());
+    std::vector<std::string> names = lib_.names();
+    const std::string guess = nearest(name, names);
+    r_.fail(path, "unknown spectrum \"" + name + "\"" +
+                      (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)") +
+                      "; names are CIE-A, CIE-C, CIE-D50 ... CIE-F12, CIE-TCS01 ... CIE-TCS15");
+  }
+  r_.expect_object(j, path);
+  if (j.contains("blackbody")) {
+    r_.expect_keys(j, path, {"blackbody"});
+    return spectral::Spectrum::blackbody(r_.number_in(j["blackbody"], child(path, "blackbody"), 100, 1e6));
+  }
+  if (j.contains("gaussian")) {
+    r_.expect_keys(j, path, {"gaussian"});
+    const std::string p = child(path, "gaussian");
+    r_.expect_keys(j["gaussian"], p, {"center_nm", "fwhm_nm"});
+    if (!j["gaussian"].contains("center_nm") || !j["gaussian"].contains("fwhm_nm")) {
+      r_.fail(p, "expected center_nm and fwhm_nm");
+    }
+    const double c = r_.number_in(j["gaussian"]["center_nm"], child(p, "center_nm"), 300, 900);
+    const double w = r_.number(j["gaussian"]["fwhm_nm"], child(p, "fwhm_nm"));
+    if (!(w > 0)) r_.fail(child(p, "fwhm_nm"), "expected a width above 0 (a zero width is a {\"line\"})");
+    return spectral::Spectrum::gaussian(c, w);
+  }
+  if (j.contains("line") || j.contains("lines")) {
+    if (use != SpectrumUse::kLight) r_.fail(path, "lines are light spectra; a surface needs a continuous spectrum");
+    r_.expect_keys(j, path, {"line", "lines"});
+    std::vector<spectral::Line>& lines = scene_.lines.emplace_back();
+    auto one = [&](const Json& l, const std::string& p) {
+      r_.expect_keys(l, p, {"nm", "power"});
+      if (!l.contains("nm")) r_.fail(p, "expected nm");
+      const double nm = r_.number_in(l["nm"], child(p, "nm"), 300, 900);
+      const double power = l.contains("power") ? r_.number_in(l["power"], child(p, "power"), 0, 1e30) : 1.0;
+      lines.push_back({nm, power});
+    };
+    if (j.contains("line")) one(j["line"], child(path, "line"));
+    if (j.contains("lines")) {
+      if (!j["lines"].is_array()) r_.fail(child(path, "lines"), "expected an array");
+      for (size_t i = 0; i < j["lines"].size(); ++i) one(j["lines"][i], child(child(path, "lines"), i));
+    }
+    return spectral::Spectrum::lines({lines.data(), uint32_t(lines.size())});
+  }
+  if (j.contains("nm") || j.contains("value")) {
+    r_.expect_keys(j, path, {"nm", "value"});
+    if (!j.contains("nm") || !j.contains("value") || !j["nm"].is_array() || !j["value"].is_array()) {
+      r_.fail(path, "a table needs arrays \"nm\" and \"value\"");
+    }
+    if (j["nm"].size() != j["value"].size()) {
+      r_.fail(path, "\"nm\" has " + std::to_string(j["nm"].size()) + " entries but \"value\" has " +
+                        std::to_string(j["value"].size()));
+    }
+    std::vector<double> nm, value;
+    for (size_t i = 0; i < j["nm"].size(); ++i) {
+      nm.push_back(r_.number(j["nm"][i], child(child(path, "nm"), i)));
+      value.push_back(r_.number(j["value"][i], child(child(path, "value"), i)));
+    }
+    return table(std::move(nm), std::move(value), path, path);
+  }
+  if (j.contains("file")) {
+    r_.expect_keys(j, path, {"file"});
+    return from_file(r_.string(j["file"], child(path, "file")), child(path, "file"));
+  }
+  r_.fail(path, "expected a spectrum: a number, a name, {\"blackbody\"}, {\"gaussian\"}, {\"line\"}, "
+                "{\"nm\", \"value\"} or {\"file\"}");
+}
+
+}  // namespace spectrast::scene

@@ -1,0 +1,32 @@
+// Spectra in a scene file: a number, a library name, a blackbody, a Gaussian, a line (or lines),
+// a table, or a file (two columns nm,value, or CGATS).
+#pragma once
+
+#include "scene/json_reader.h"
+#include "scene/scene.h"
+
+namespace spectrast::scene {
+
+enum class SpectrumUse { kLight, kReflectance, kOpticalConstant };
+
+class SpectrumParser {
+ public:
+  SpectrumParser(const JsonReader& reader, const platform::SpectralLibrary& lib, Scene& scene,
+                 std::string base_dir)
+      : r_(reader), lib_(lib), scene_(scene), base_dir_(std::move(base_dir)) {}
+
+  spectral::Spectrum parse(const Json& j, const std::string& path, SpectrumUse use) const;
+  std::string resolve(const std::string& relative) const;
+
+ private:
+  spectral::Spectrum table(std::vector<double> nm, std::vector<double> value,
+                           const std::string& path, const std::string& name) const;
+  spectral::Spectrum from_file(const std::string& file, const std::string& path) const;
+
+  const JsonReader& r_;
+  const platform::SpectralLibrary& lib_;
+  Scene& scene_;
+  std::string base_dir_;
+};
+
+}  // namespace spectrast::scene

@@ -1,0 +1,153 @@
+// Bad input through the `spectrast` command: every kind gets a clear message naming the file and
+// the place, a non-zero exit, and no output file.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace spectrast::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult run(const std::string& args) {
+  const std::string cmd = std::string(SPECTRAST_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class BadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("spectrast-bad-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Writes `scene` and renders it; expects failure, `message` in the output and no EXR or PNG.
+  void expect_error(const std::string& scene, const std::string& message) {
+    const fs::path file = dir_ / "scene.json";
+    std::ofstream(file) << scene;
+    const fs::path exr = dir_ / "out.exr", png = dir_ / "out.png";
+    const CommandResult r = run("render " + file.string() + " -o " + exr.string() + " --png " + png.string());
+    EXPECT_NE(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << "got: " << r.output;
+    EXPECT_NE(r.output.find(file.string()), std::string::npos) << "the message names the file: " << r.output;
+    EXPECT_FALSE(fs::exists(exr));
+    EXPECT_FALSE(fs::exists(png));
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "left behind " << e.path();
+    }
+  }
+
+  // A valid scene with one fragment replaced.
+  static std::string scene(const std::string& lights, const std::string& materials, const std::string& objects) {
+    return R"({"image": {"width": 32, "height": 24}, "lights": [)" + lights + R"(], "materials": {)" + materials +
+           R"(}, "objects": [)" + objects + "]}";
+  }
+  static std::string light() { return R"({"type": "directional", "direction": [0, 0, -1], "spectrum": "CIE-D65"})"; }
+  static std::string paper() { return R"("paper": {"model": "lambert", "kd": "CIE-TCS01"})"; }
+  static std::string ball() { return R"({"mesh": {"sphere": {"radius": 1}}, "material": "paper"})"; }
+
+  fs::path dir_;
+};
+
+TEST_F(BadInput, ValidSceneRendersAndWritesBoth) {
+  const fs::path file = dir_ / "scene.json";
+  std::ofstream(file) << scene(light(), paper(), ball());
+  const CommandResult r = run("render " + file.string() + " -o " + (dir_ / "a.exr").string() + " --png " + (dir_ / "a.png").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "a.exr"));
+  EXPECT_TRUE(fs::exists(dir_ / "a.png"));
+}
+
+TEST_F(BadInput, JsonSyntaxErrorHasLineAndColumn) {
+  expect_error("{\n  \"image\": {\"width\": 32,,\n}", "scene.json:2:25: JSON syntax error");
+}
+
+TEST_F(BadInput, UnknownKeyHasPathAndNearestName) {
+  expect_error(scene(light(), R"("paper": {"model": "lambert", "kdd": 0.5})", ball()),
+               "/materials/paper/kdd: unknown key \"kdd\" (did you mean \"kd\"?)");
+}
+
+TEST_F(BadInput, WrongTypeHasPathAndExpectation) {
+  expect_error(R"({"image": {"width": "wide"}, "lights": [)" + light() + R"(], "materials": {)" + paper() +
+                   R"(}, "objects": [)" + ball() + "]}",
+               "/image/width: expected a whole number, found a string");
+}
+
+TEST_F(BadInput, UnknownSpectrumHasNearestName) {
+  expect_error(scene(R"({"direction": [0, 0, -1], "spectrum": "CIE-D56"})", paper(), ball()),
+               "/lights/0/spectrum: unknown spectrum \"CIE-D56\" (did you mean \"CIE-D50\"?)");
+}
+
+TEST_F(BadInput, UnknownMaterialHasNearestName) {
+  expect_error(scene(light(), paper(), R"({"mesh": {"sphere": {}}, "material": "papr"})"),
+               "/objects/0/material: unknown material \"papr\" (did you mean \"paper\"?)");
+}
+
+TEST_F(BadInput, MissingMeshFileHasItsResolvedPath) {
+  expect_error(scene(light(), paper(), R"({"mesh": {"obj": "meshes/part.obj"}, "material": "paper"})"),
+               (dir_ / "meshes/part.obj").string());
+}
+
+TEST_F(BadInput, MissingSpectrumFileHasItsResolvedPath) {
+  expect_error(scene(R"({"direction": [0, 0, -1], "spectrum": {"file": "led.csv"}})", paper(), ball()),
+               "cannot open spectrum file " + (dir_ / "led.csv").string());
+}
+
+TEST_F(BadInput, NanLiteralIsASyntaxError) {
+  expect_error(scene(light(), R"("paper": {"kd": NaN})", ball()), "JSON syntax error");
+}
+
+TEST_F(BadInput, InfiniteNumberIsRefused) {
+  expect_error(scene(light(), R"("paper": {"kd": 1e999})", ball()),
+               "scene.json:1:155: JSON number overflow parsing '1e999' (not a finite number)");
+}
+
+TEST_F(BadInput, NegativeSpectrumIsRefused) {
+  expect_error(scene(light(), R"("paper": {"kd": {"nm": [400, 500, 600], "value": [0.2, -0.1, 0.3]}})", ball()),
+               "/materials/paper/kd: values must not be negative (at entry 1");
+}
+
+TEST_F(BadInput, UnsortedTableIsRefused) {
+  expect_error(scene(light(), R"("paper": {"kd": {"nm": [400, 600, 500], "value": [0.2, 0.1, 0.3]}})", ball()),
+               "/materials/paper/kd: wavelengths must increase strictly (at entry 2");
+}
+
+TEST_F(BadInput, WavelengthOutsideRangeIsRefused) {
+  expect_error(scene(light(), R"("paper": {"kd": {"nm": [250, 500, 600], "value": [0.2, 0.1, 0.3]}})", ball()),
+               "/materials/paper/kd: wavelengths must lie within 300-900 nm (at entry 0");
+  expect_error(scene(R"({"direction": [0, 0, -1], "spectrum": {"line": {"nm": 1064}}})", paper(), ball()),
+               "/lights/0/spectrum/line/nm: expected a number from 300 to 900, found 1064");
+}
+
+TEST_F(BadInput, BadCommandLineValuesAreRefused) {
+  const fs::path file = dir_ / "scene.json";
+  std::ofstream(file) << scene(light(), paper(), ball());
+  const CommandResult r = run("render " + file.string() + " -o " + (dir_ / "a.exr").string() + " --spectral sampled:96");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("--spectral: expected reference, baked or sampled:N with N from 1 to 95"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "a.exr"));
+}
+
+}  // namespace
+}  // namespace spectrast::test
