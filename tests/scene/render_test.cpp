@@ -1,0 +1,195 @@
+// Rendering through the scene layer: OpenEXR round trips (channels, attributes, values), the
+// spectral EXR layout, and the screen camera against the rasterizer's window-space entry.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "apps/cli_common.h"
+#include "platform/exr_file.h"
+#include "tests/raster/harness.h"
+
+namespace spectrast::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const platform::SpectralLibrary& lib() {
+  static auto l = apps::load_library();
+  return *l;
+}
+
+std::unique_ptr<scene::Scene> parse(const std::string& text) {
+  return scene::parse_scene(text, "test.json", lib());
+}
+
+const char* kSphereScene = R"({
+  "image": {"width": 64, "height": 48},
+  "camera": {"type": "perspective", "eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y_deg": 45},
+  "spectral": {"mode": "sampled", "bands": 8},
+  "lights": [{"type": "directional", "direction": [-0.3, -0.4, -1], "spectrum": "CIE-D65", "irradiance": 2}],
+  "materials": {"m": {"model": "blinn", "kd": "CIE-TCS07", "ks": {"schlick": 0.04}, "shininess": 40}},
+  "objects": [{"mesh": {"sphere": {"radius": 1, "segments": 32}}, "material": "m"}]})";
+
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("spectrast-" + std::to_string(::getpid()) + "-" + name);
+}
+
+TEST(ExrRoundTrip, ChannelsAttributesAndValuesReadBack) {
+  auto s = parse(kSphereScene);
+  scene::RenderOptions o;
+  o.xyz = o.spectral_channels = o.depth = o.primid = true;
+  scene::Renderer r(*s, o);
+  scene::Frame f;
+  r.render(f);
+  const fs::path exr = temp("roundtrip.exr");
+  std::string note;
+  ASSERT_EQ(apps::write_outputs(*s, r, f, exr.string(), "", false, &note), "");
+  platform::ExrReadback back;
+  ASSERT_EQ(platform::read_exr(exr.string(), &back), "");
+  fs::remove(exr);
+  EXPECT_EQ(back.width, 64);
+  EXPECT_EQ(back.height, 48);
+  EXPECT_EQ(back.types["R"], platform::ExrType::kHalf);
+  EXPECT_EQ(back.types["XYZ.Y"], platform::ExrType::kFloat);
+  EXPECT_EQ(back.types["Z"], platform::ExrType::kFloat);
+  EXPECT_EQ(back.types["primid"], platform::ExrType::kUint);
+  EXPECT_EQ(back.string_attributes["spectralLayoutVersion"], "1.0");
+  EXPECT_EQ(back.string_attributes["emissiveUnits"], "W.m^-2.sr^-1");
+  ASSERT_TRUE(back.has_chromaticities);
+  EXPECT_FLOAT_EQ(back.chromaticities[0], 0.64f);
+  EXPECT_FLOAT_EQ(back.chromaticities[7], 0.3290f);
+  // Values: half RGB within half precision, float layers exact, UINT exact.
+  size_t hits = 0;
+  for (size_t i = 0; i < size_t(64 * 48); ++i) {
+    EXPECT_NEAR(back.values["G"][i], f.rgb[3 * i + 1], 1e-3 * std::fabs(f.rgb[3 * i + 1]) + 1e-7);
+    EXPECT_EQ(back.values["XYZ.Y"][i], f.xyz[3 * i + 1]);
+    EXPECT_EQ(back.uints["primid"][i], f.primid[i]);
+    if (f.primid[i] != scene::kNoPrimitive) {
+      ++hits;
+      EXPECT_LT(back.values["Z"][i], 3.0f);
+      EXPECT_GT(back.values["Z"][i], 1.9f);
+    } else {
+      EXPECT_TRUE(std::isinf(back.values["Z"][i]));
+    }
+  }
+  EXPECT_GT(hits, 500u);
+  // One spectral channel per band, named by the spectral EXR layout, holding the radiance.
+  ASSERT_EQ(f.wavelengths.size(), 8u);
+  for (size_t b = 0; b < 8; ++b) {
+    const std::string name = platform::spectral_channel_name(f.wavelengths[b]);
+    ASSERT_TRUE(back.values.count(name)) << name;
+    for (size_t i = 0; i < size_t(64 * 48); i += 97) EXPECT_EQ(back.values[name][i], f.spectral[i * 8 + b]);
+  }
+}
+
+TEST(ExrRoundTrip, SpectralChannelNamesFollowTheLayout) {
+  EXPECT_EQ(platform::spectral_channel_name(550), "S0.550,000000nm");
+  EXPECT_EQ(platform::spectral_channel_name(374.6875), "S0.374,687500nm");
+  EXPECT_EQ(platform::spectral_channel_name(532), "S0.532,000000nm");
+}
+
+TEST(ExrRoundTrip, HalfOverflowSwitchesToFloatAndSaysSo) {
+  auto s = parse(std::string(kSphereScene).replace(std::string(kSphereScene).find("\"irradiance\": 2"), 15,
+                                                   "\"irradiance\": 1e6"));
+  scene::Renderer r(*s, {});
+  scene::Frame f;
+  r.render(f);
+  const fs::path exr = temp("bright.exr");
+  std::string note;
+  ASSERT_EQ(apps::write_outputs(*s, r, f, exr.string(), "", false, &note), "");
+  EXPECT_NE(note.find("half-float range"), std::string::npos);
+  platform::ExrReadback back;
+  ASSERT_EQ(platform::read_exr(exr.string(), &back), "");
+  fs::remove(exr);
+  EXPECT_EQ(back.types["R"], platform::ExrType::kFloat);
+  float biggest = 0;
+  for (float v : back.values["G"]) biggest = std::max(biggest, v);
+  EXPECT_GT(biggest, 65504.0f);
+}
+
+// The screen camera feeds the window-space entry unchanged: the same coverage and the same
+// winning primitive as the rasterizer given the same vertices directly.
+TEST(ScreenCamera, MatchesTheWindowSpaceEntry) {
+  const char* text = R"({
+    "image": {"width": 96, "height": 64},
+    "camera": {"type": "screen"},
+    "spectral": {"mode": "baked"},
+    "lights": [{"direction": [0, 0, 1], "spectrum": "CIE-D65"}],
+    "materials": {"a": {"kd": 0.5}, "b": {"kd": "CIE-TCS02"}},
+    "objects": [
+      {"mesh": {"triangles": [[3.5, 2.25, 0.5], [90.125, 10, 0.5], [40, 60.5, 0.5]]}, "material": "a"},
+      {"mesh": {"triangles": [[10, 50, 0.25], [80, 5, 0.25], [95, 63, 0.75]]}, "material": "b"}]})";
+  auto s = parse(text);
+  scene::RenderOptions o;
+  o.primid = true;
+  o.depth = true;
+  scene::Renderer r(*s, o);
+  scene::Frame f;
+  r.render(f);
+  // The same two triangles straight into the rasterizer, depth test on.
+  raster::RasterConfig c;
+  c.width = 96;
+  c.height = 64;
+  TestRasterizer direct(c);
+  const std::vector<raster::WindowVertex> v = {{3.5f, 2.25f, 0.5f}, {90.125f, 10, 0.5f}, {40, 60.5f, 0.5f},
+                                               {10, 50, 0.25f},     {80, 5, 0.25f},      {95, 63, 0.75f}};
+  const std::vector<uint32_t> idx = {0, 1, 2, 3, 4, 5};
+  struct PrimShader {
+    using Color = uint32_t;
+    Color clear_color() const { return scene::kNoPrimitive; }
+    Color shade(const raster::Fragment& fr) const { return fr.prim; }
+    Color resolve(const Color* x, int) const { return x[0]; }
+  };
+  struct Target {
+    std::vector<uint32_t>* out;
+    void store(int32_t x, int32_t y, const uint32_t& p) { (*out)[size_t(y) * 96 + x] = p; }
+  };
+  std::vector<uint32_t> want(96 * 64);
+  Target t{&want};
+  direct.rasterizer().begin_frame();
+  direct.rasterizer().submit_window(v.data(), 6, idx.data(), 2, 0);
+  direct.render(PrimShader{}, t);
+  EXPECT_EQ(f.primid, want);
+  size_t both = 0;
+  for (size_t i = 0; i < want.size(); ++i) {
+    if (want[i] == 1) {
+      EXPECT_GT(f.rgb[3 * i + 1], 0.0f);  // lit (surfaces face the viewer)
+      ++both;
+    }
+  }
+  EXPECT_GT(both, 500u);
+}
+
+TEST(Renderer, FixedAndFloatAgreeOnAScene) {
+  auto s = parse(kSphereScene);
+  for (const char* mode : {"baked", "sampled:8"}) {
+    scene::RenderOptions fl, fx;
+    fl.mode = fx.mode = apps::parse_mode(mode);
+    fx.numeric = scene::Numeric::kFixed;
+    scene::Renderer a(*s, fl), b(*s, fx);
+    scene::Frame fa, fb;
+    a.render(fa);
+    b.render(fb);
+    double worst = 0;
+    for (size_t i = 0; i < fa.rgb.size(); ++i) worst = std::max(worst, double(std::fabs(fa.rgb[i] - fb.rgb[i])));
+    EXPECT_LT(worst, 2e-3) << mode;
+  }
+}
+
+TEST(Renderer, RefusesCombinationsItCannotRender) {
+  auto s = parse(kSphereScene);
+  scene::RenderOptions o;
+  o.numeric = scene::Numeric::kFixed;
+  o.mode = apps::parse_mode("reference");
+  EXPECT_THROW(scene::Renderer(*s, o), scene::SceneError);
+  scene::RenderOptions p;
+  p.mode = apps::parse_mode("baked");
+  p.spectral_channels = true;
+  EXPECT_THROW(scene::Renderer(*s, p), scene::SceneError);
+}
+
+}  // namespace
+}  // namespace spectrast::test
