@@ -35,6 +35,7 @@ add_subdirectory(platform)
 add_subdirectory(geometry)
 add_subdirectory(tools)
 add_subdirectory(scene)
+add_subdirectory(boards)
 add_subdirectory(apps)
 
 if(SPECTRAST_BUILD_TESTS)

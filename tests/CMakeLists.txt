@@ -20,3 +20,4 @@ add_test(NAME builtin_tables_are_freestanding
 set_tests_properties(builtin_tables_are_freestanding PROPERTIES LABELS "unit;spectral")
 add_subdirectory(determinism)
 add_subdirectory(scene)
+add_subdirectory(boards)

@@ -1,0 +1,161 @@
+// spectrast-sim: the firmware frame loop on a desktop, against a simulated board: an SDL2 window
+// (or, headless, a file-backed memory-mapped framebuffer in the board's exact pixel format) and
+// GPIO lines recorded as a Value Change Dump.
+//   spectrast-sim --board boards/host-sim.json SCENE.json [--frames N] [--headless]
+//                 [--snapshot OUT.png] [--vcd OUT.vcd] [--orbit] [--fb PATH]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <glm/geometric.hpp>
+
+#include "apps/cli_common.h"
+#include "boards/board_profile.h"
+#include "boards/firmware_loop.h"
+#include "platform/png_writer.h"
+#include "platform/vcd.h"
+
+namespace {
+
+using namespace spectrast;
+
+struct SimArgs {
+  std::string board, scene, snapshot, vcd, fb, spectral, numeric = "float";
+  int frames = 10;
+  bool headless = false, orbit = false, quiet = false;
+  unsigned threads = 0;
+};
+
+// What the display shows, as 8-bit RGB (for --snapshot).
+std::vector<uint8_t> unpack(const platform::DisplayGeometry& g, const uint8_t* pixels) {
+  std::vector<uint8_t> rgb(size_t(g.width) * g.height * 3);
+  for (int32_t y = 0; y < g.height; ++y) {
+    for (int32_t x = 0; x < g.width; ++x) {
+      const uint8_t* p = pixels + size_t(y) * g.stride + size_t(x) * platform::bytes_per_pixel(g.format);
+      uint8_t* o = &rgb[3 * (size_t(y) * g.width + x)];
+      if (g.format == platform::PixelFormat::kRgb565) {
+        const uint16_t v = uint16_t(p[0] | (p[1] << 8));
+        const uint8_t r = (v >> 11) & 31, gg = (v >> 5) & 63, b = v & 31;
+        o[0] = uint8_t((r << 3) | (r >> 2));
+        o[1] = uint8_t((gg << 2) | (gg >> 4));
+        o[2] = uint8_t((b << 3) | (b >> 2));
+      } else if (g.format == platform::PixelFormat::kRgb888) {
+        o[0] = p[0], o[1] = p[1], o[2] = p[2];
+      } else {
+        o[0] = p[2], o[1] = p[1], o[2] = p[0];
+      }
+    }
+  }
+  return rgb;
+}
+
+int simulate(const SimArgs& a) {
+  const boards::BoardProfile board = boards::load_board(a.board);
+  const auto lib = apps::load_library();
+  auto scene = scene::load_scene(a.scene, *lib);
+  scene::RenderOptions o;
+  o.width = board.display.width;
+  o.height = board.display.height;
+  o.threads = a.threads;
+  if (!a.spectral.empty()) o.mode = apps::parse_mode(a.spectral);
+  o.numeric = apps::parse_numeric(a.numeric);
+  scene::Renderer renderer(*scene, o);
+
+  std::string error, why_headless = a.headless ? "--headless" : "";
+  std::unique_ptr<platform::Display> display;
+  if (!a.headless) {
+    display = platform::open_sdl_display(board.display, "spectrast-sim: " + board.name, &error);
+    if (!display) why_headless = error;
+  }
+  const std::string fb = a.fb.empty() ? "out/" + board.name + ".fb" : a.fb;
+  if (!display) {
+    display = platform::open_mapped_display(fb, board.display, true, &error);
+    if (!display) throw scene::SceneError(error);
+  }
+  platform::VcdRecorder vcd;
+  auto frame_start = platform::make_sim_output(vcd, "frame_start");
+  auto frame_done = platform::make_sim_output(vcd, "frame_done");
+  std::unique_ptr<platform::GpioInput> te;
+  if (board.tearing_effect) te = platform::make_sim_tearing_effect(vcd, "tearing_effect", std::chrono::microseconds(board.te_period_us));
+  boards::BoardIo io{display.get(), frame_start.get(), frame_done.get(), te.get(), board.te_timeout_ms};
+
+  std::vector<double> totals, renders;
+  int te_timeouts = 0;
+  scene::Frame frame;
+  const glm::vec3 target = scene->camera.target, offset = scene->camera.eye - target;
+  for (int i = 0; i < a.frames; ++i) {
+    if (a.orbit) {
+      const float angle = float(2 * std::numbers::pi * i / std::max(a.frames, 1));
+      const glm::vec3 e{offset.x * std::cos(angle) + offset.z * std::sin(angle), offset.y,
+                        -offset.x * std::sin(angle) + offset.z * std::cos(angle)};
+      renderer.set_eye(target + e);
+    }
+    boards::FrameTiming t;
+    if (std::string e = boards::run_frame(renderer, frame, io, &t); !e.empty()) {
+      if (e == "window closed") break;
+      throw scene::SceneError(e);
+    }
+    totals.push_back(t.total_ms);
+    renders.push_back(t.render_ms);
+    te_timeouts += t.te_timed_out;
+  }
+  if (!a.vcd.empty()) {
+    if (std::string e = vcd.write(a.vcd); !e.empty()) throw scene::SceneError(e);
+  }
+  if (!a.snapshot.empty()) {
+    const auto rgb = unpack(board.display, display->pixels());
+    if (std::string e = platform::write_png_rgb8(a.snapshot, board.display.width, board.display.height, rgb); !e.empty()) {
+      throw scene::SceneError(e);
+    }
+  }
+  if (!a.quiet && !totals.empty()) {
+    auto stats = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return std::vector<double>{v.front(), v[v.size() / 2], v.back()};
+    };
+    const auto s = stats(totals), r = stats(renders);
+    std::printf("spectrast-sim: board %s, %dx%d %s (stride %d), %s, %zu frames, %s, %s\n", board.name.c_str(),
+                board.display.width, board.display.height, platform::to_string(board.display.format),
+                board.display.stride, why_headless.empty() ? "SDL2 window" : ("headless framebuffer " + fb).c_str(),
+                totals.size(), apps::mode_name(renderer.mode()).c_str(), a.numeric.c_str());
+    if (!why_headless.empty() && !a.headless) std::printf("  headless because: %s\n", why_headless.c_str());
+    std::printf("  frame time min %.2f ms, median %.2f ms, max %.2f ms (render median %.2f ms)\n", s[0], s[1], s[2], r[1]);
+    std::printf("  the board would reach %.1f fps (target %.1f fps: %s)%s\n", 1000.0 / s[1], board.fps,
+                1000.0 / s[1] >= board.fps ? "met" : "missed",
+                te_timeouts ? (", " + std::to_string(te_timeouts) + " tearing-effect timeouts").c_str() : "");
+    if (!a.vcd.empty()) std::printf("  GPIO: %zu line changes in %s\n", vcd.change_count(), a.vcd.c_str());
+    if (!a.snapshot.empty()) std::printf("  snapshot: %s\n", a.snapshot.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"spectrast-sim: the firmware frame loop against a simulated board"};
+  SimArgs a;
+  app.add_option("--board", a.board, "Board profile (boards/NAME.json)")->required();
+  app.add_option("scene", a.scene, "Scene file")->required();
+  app.add_option("--frames", a.frames, "Frames to run")->check(CLI::Range(1, 1000000));
+  app.add_flag("--headless", a.headless, "No window: a file-backed memory-mapped framebuffer");
+  app.add_option("--fb", a.fb, "The headless framebuffer file (default out/BOARD.fb)");
+  app.add_option("--snapshot", a.snapshot, "Save what the display shows as PNG");
+  app.add_option("--vcd", a.vcd, "Write every GPIO change as a Value Change Dump");
+  app.add_flag("--orbit", a.orbit, "Move the camera around its target, one turn over the frames");
+  app.add_option("--spectral", a.spectral, "reference | baked | sampled:N");
+  app.add_option("--numeric", a.numeric, "float | fixed")->check(CLI::IsMember({"float", "fixed"}));
+  app.add_option("--threads", a.threads, "Worker threads (0: every core)");
+  app.add_flag("--quiet", a.quiet, "Print nothing but errors");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return simulate(a);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "spectrast-sim: %s\n", e.what());
+    return 1;
+  }
+}
