@@ -16,6 +16,7 @@
 #include "platform/exr_file.h"
 #include "platform/plan_report.h"
 #include "platform/png_writer.h"
+#include "scene/frame_error.h"
 #include "scene/renderer.h"
 
 namespace {
@@ -28,6 +29,7 @@ struct RenderArgs {
   unsigned threads = 0;
   bool xyz = false, spectral_channels = false, explain = false, quiet = false, full_float = false;
   bool no_specialize = false;
+  bool error_vs_reference = false;
 };
 
 int render_command(const RenderArgs& a) {
@@ -43,6 +45,7 @@ int render_command(const RenderArgs& a) {
   o.spectral_channels = a.spectral_channels;
   apps::parse_aov(a.aov, &o);
   o.specialize = !a.no_specialize;
+  if (a.error_vs_reference) o.xyz = o.primid = true;
 
   const auto t0 = std::chrono::steady_clock::now();
   scene::Renderer renderer(*scene, o);
@@ -78,6 +81,22 @@ int render_command(const RenderArgs& a) {
     if (!note.empty()) std::printf("  note: %s\n", note.c_str());
     std::printf("  wrote %s%s%s\n", a.exr.c_str(), a.png.empty() ? "" : " and ", a.png.c_str());
   }
+  if (a.error_vs_reference) {
+    scene::RenderOptions ro = o;
+    ro.mode = spectral::ModeSpec{spectral::Mode::kReference, 0};
+    ro.numeric = scene::Numeric::kFloat;
+    ro.spectral_channels = false;
+    const auto r0 = std::chrono::steady_clock::now();
+    scene::Renderer reference(*scene, ro);
+    scene::Frame truth;
+    reference.render(truth);
+    const double ref_ms = apps::ms_since(r0);
+    const scene::FrameError e = scene::frame_error(*scene, frame, truth);
+    std::printf("error against reference: CIEDE2000 mean %.4f, p95 %.4f, max %.4f; XYZ relative %.2e "
+                "(%zu pixels; %s frame %.2f ms, reference %.2f ms)\n",
+                e.mean_de, e.p95_de, e.max_de, e.xyz_rel, e.pixels, apps::mode_name(renderer.mode()).c_str(),
+                renderer.times().transform_ms + renderer.times().setup_ms + renderer.times().raster_ms, ref_ms);
+  }
   if (!repeats.empty()) {
     std::sort(repeats.begin(), repeats.end());
     std::printf("frame median: %.3f ms (min %.3f, max %.3f, %zu frames)\n", repeats[repeats.size() / 2],
@@ -109,6 +128,8 @@ int main(int argc, char** argv) {
   render->add_flag("--no-specialize", r.no_specialize, "Run every material through the general kernel");
   render->add_option("--repeat", r.repeat, "Render N more times after the first and print the frame median")
       ->check(CLI::Range(0, 100000));
+  render->add_flag("--error-vs-reference", r.error_vs_reference,
+                   "Also render the reference and print the CIEDE2000 against it");
   render->add_flag("--quiet", r.quiet, "Print nothing but errors");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -170,8 +170,8 @@ TEST(Simulator, VcdRecordsEveryFrame) {
   EXPECT_EQ(te, kFrames);  // one tearing-effect edge waited for per frame
   EXPECT_NE(out.find("frame time min"), std::string::npos) << out;
   EXPECT_NE(out.find("the board would reach"), std::string::npos) << out;
-  // sigrok-cli reads the same file as a logic capture with three channels.
-  if (std::system("command -v sigrok-cli >/dev/null") == 0) {
+  // sigrok-cli (installed by scripts/bootstrap.sh) reads the same file as a logic capture.
+  {
     const std::string cmd = "sigrok-cli -I vcd -i " + vcd.string() + " --show 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     std::string shown;

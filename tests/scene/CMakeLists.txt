@@ -4,3 +4,11 @@ add_dependencies(scene_tests spectrast)
 target_link_libraries(scene_tests PRIVATE spectrast_cli raster_test_support GTest::gtest_main
                       spectrast_warnings)
 gtest_discover_tests(scene_tests PROPERTIES LABELS "scene")
+
+add_test(NAME example_scenes_match_the_schema
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(example_scenes_match_the_schema PROPERTIES LABELS "scene")
+
+add_test(NAME example_scenes_render
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_examples.sh $<TARGET_FILE:spectrast> ${PROJECT_SOURCE_DIR})
+set_tests_properties(example_scenes_render PROPERTIES LABELS "scene")

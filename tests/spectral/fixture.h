@@ -7,8 +7,7 @@
 #include <memory>
 #include <string>
 
-#include <lcms2.h>
-
+#include "platform/color_difference.h"
 #include "platform/spectral_data.h"
 #include "spectral/bake.h"
 #include "spectral/kernels.h"
@@ -39,14 +38,7 @@ inline spectral::Specular conductor(const std::string& metal) {
           spectral::Spectrum::table(m->k.view())};
 }
 
-inline double delta_e2000(const spectral::Xyz& a, const spectral::Xyz& b,
-                          const spectral::Xyz& white) {
-  const cmsCIEXYZ w{white.x, white.y, white.z}, xa{a.x, a.y, a.z}, xb{b.x, b.y, b.z};
-  cmsCIELab la, lb;
-  cmsXYZ2Lab(&w, &la, &xa);
-  cmsXYZ2Lab(&w, &lb, &xb);
-  return cmsCIE2000DeltaE(&la, &lb, 1, 1, 1);
-}
+using platform::delta_e2000;
 
 // Everything one mode needs for a scene of one material and some lights.
 template <class T>

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Every example scene renders (small) in every mode and number format it supports.
+set -euo pipefail
+spectrast="$1"
+src="$2"
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+for scene in "$src"/scenes/*.json; do
+  case "$scene" in *.schema.json) continue ;; esac
+  name=$(basename "$scene" .json)
+  for mode in reference sampled:4 baked; do
+    for numeric in float fixed; do
+      [ "$mode" = reference ] && [ "$numeric" = fixed ] && continue
+      "$spectrast" render "$scene" -o "$out/$name.exr" --width 80 --height 60 --spectral "$mode" \
+        --numeric "$numeric" --quiet
+      [ -s "$out/$name.exr" ] || { echo "no output for $name $mode $numeric" >&2; exit 1; }
+    done
+  done
+  echo "rendered: $name"
+done
