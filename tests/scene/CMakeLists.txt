@@ -12,3 +12,7 @@ set_tests_properties(example_scenes_match_the_schema PROPERTIES LABELS "scene")
 add_test(NAME example_scenes_render
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_examples.sh $<TARGET_FILE:spectrast> ${PROJECT_SOURCE_DIR})
 set_tests_properties(example_scenes_render PROPERTIES LABELS "scene")
+
+add_test(NAME exr_reads_in_exrheader_and_oiiotool
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/third_party_readers.sh $<TARGET_FILE:spectrast> ${PROJECT_SOURCE_DIR})
+set_tests_properties(exr_reads_in_exrheader_and_oiiotool PROPERTIES LABELS "scene")
