@@ -40,6 +40,7 @@ class BinPool {
     return tail == kNoChunk || chunks_[tail].count == kBinChunkEntries ? 1 : 0;
   }
   uint32_t chunks_free() const { return chunk_count_ - used_; }
+  uint32_t chunks_used() const { return used_; }
 
   // Callers check chunks_needed against chunks_free first, so this cannot fail.
   void append(uint32_t tile, uint32_t setup_index) {

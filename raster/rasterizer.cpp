@@ -315,6 +315,7 @@ bool Rasterizer::bin(uint32_t setup_index) {
       }
       bins_.append(ty * tiles_x_ + tx, setup_index);
       ++stats_.bin_entries;
+      stats_.bin_chunks_used = bins_.chunks_used();
     }
   }
   return true;

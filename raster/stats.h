@@ -17,6 +17,7 @@ struct FrameStats {
   uint32_t wide_setups = 0;       // of those, stepped in 64 bits (see limits.h)
   uint32_t dropped_capacity = 0;  // dropped: a capacity of RasterConfig was exhausted
   uint32_t bin_entries = 0;       // triangle references written to tile bins
+  uint32_t bin_chunks_used = 0;   // chunks of the bin pool those took
 
   bool complete() const { return dropped_capacity == 0; }
   // Every submitted triangle lands in exactly one of these.

@@ -23,7 +23,7 @@ namespace spectrast::raster {
 
 // Bytes of one worker's tile buffers (colour and depth of every sample of a tile).
 template <class Color>
-size_t tile_workspace_bytes(const RasterConfig& config) {
+constexpr size_t tile_workspace_bytes(const RasterConfig& config) {
   const size_t samples = static_cast<size_t>(kTilePx) * kTilePx * config.samples;
   const size_t depth = config.depth_format == DepthFormat::kUnorm16 ? 2 : 4;
   return samples * sizeof(Color) + alignof(Color) + samples * depth + 4;

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "raster/tile_renderer.h"
+#include "spectral/fixed/interpolate.h"
 
 namespace spectrast::scene {
 namespace {
@@ -18,6 +19,7 @@ double ms_since(Clock::time_point t) {
 }
 
 struct Pixel {
+  int32_t rgb24[3];  // fixed path only
   float rgb[3];
   float xyz[3];
   float depth;
@@ -31,6 +33,9 @@ struct SpectralPixel : Pixel {
 struct ShadeContext {
   const std::vector<glm::vec3>* positions;
   const std::vector<glm::vec3>* normals;
+  const std::vector<spectral::fixed::Vec3>* positions_q16;
+  const std::vector<spectral::fixed::Vec3>* normals_q30;
+  spectral::fixed::Vec3 eye_q16;
   const std::vector<uint32_t>* indices;
   const std::vector<uint32_t>* material_of;
   const spectral::FramePlan* plan;
@@ -58,6 +63,9 @@ struct SceneShader {
   Color shade(const raster::Fragment& f) const {
     const ShadeContext& x = *ctx;
     const uint32_t* v = &(*x.indices)[3 * size_t(f.prim)];
+    if constexpr (kFixed) {
+      if (!x.screen) return shade_fixed(f, v);
+    }
     const glm::vec3 p = f.bary[0] * (*x.positions)[v[0]] + f.bary[1] * (*x.positions)[v[1]] +
                         f.bary[2] * (*x.positions)[v[2]];
     glm::vec3 n = f.bary[0] * (*x.normals)[v[0]] + f.bary[1] * (*x.normals)[v[1]] +
@@ -73,6 +81,7 @@ struct SceneShader {
     spectral::Xyz xyz, rgb;
     if constexpr (kFixed) {
       const spectral::fixed::Rgb24 q = x.fixed->shade(m, spectral::fixed::to_fixed(in));
+      c.rgb24[0] = q.r, c.rgb24[1] = q.g, c.rgb24[2] = q.b;
       rgb = {spectral::fixed::from_fixed(q.r, 24), spectral::fixed::from_fixed(q.g, 24),
              spectral::fixed::from_fixed(q.b, 24)};
       xyz = x.xyz_from_rgb * rgb;
@@ -96,10 +105,36 @@ struct SceneShader {
     return c;
   }
 
+  // The fixed path interpolates in integers (fixed/interpolate.h), exactly as firmware does.
+  Color shade_fixed(const raster::Fragment& f, const uint32_t* v) const {
+    namespace fx = spectral::fixed;
+    const ShadeContext& x = *ctx;
+    int32_t w[3];
+    fx::bary_q30(f.bary, w);
+    const fx::ShadingInput in{fx::interpolate(w, (*x.positions_q16)[v[0]], (*x.positions_q16)[v[1]], (*x.positions_q16)[v[2]]),
+                              fx::interpolate(w, (*x.normals_q30)[v[0]], (*x.normals_q30)[v[1]], (*x.normals_q30)[v[2]]),
+                              x.eye_q16};
+    const fx::Rgb24 q = x.fixed->shade((*x.material_of)[f.prim], in);
+    Color c{};
+    c.rgb24[0] = q.r, c.rgb24[1] = q.g, c.rgb24[2] = q.b;
+    const spectral::Xyz rgb{fx::from_fixed(q.r, 24), fx::from_fixed(q.g, 24), fx::from_fixed(q.b, 24)};
+    const spectral::Xyz xyz = x.xyz_from_rgb * rgb;
+    const double vals[6] = {rgb.x, rgb.y, rgb.z, xyz.x, xyz.y, xyz.z};
+    for (int k = 0; k < 3; ++k) {
+      c.rgb[k] = float(vals[k]);
+      c.xyz[k] = float(vals[3 + k]);
+    }
+    c.depth = x.near_plane * x.far_plane / (x.far_plane - f.depth * (x.far_plane - x.near_plane));
+    c.prim = f.prim;
+    return c;
+  }
+
   Color resolve(const Color* s, int count) const {
     Color r = s[0];
+    int64_t q[3] = {s[0].rgb24[0], s[0].rgb24[1], s[0].rgb24[2]};
     for (int i = 1; i < count; ++i) {
       for (int k = 0; k < 3; ++k) {
+        q[k] += s[i].rgb24[k];
         r.rgb[k] += s[i].rgb[k];
         r.xyz[k] += s[i].xyz[k];
       }
@@ -111,6 +146,7 @@ struct SceneShader {
         r.prim = s[i].prim;
       }
     }
+    for (int k = 0; k < 3; ++k) r.rgb24[k] = int32_t(q[k] / count);  // integer mean, as firmware does
     const float inv = 1.0f / float(count);
     for (int k = 0; k < 3; ++k) {
       r.rgb[k] *= inv;
@@ -130,6 +166,9 @@ struct FrameTarget {
   void store(int32_t x, int32_t y, const Color& c) {
     const size_t i = size_t(y) * frame->width + x;
     for (int k = 0; k < 3; ++k) frame->rgb[3 * i + k] = c.rgb[k];
+    if (!frame->rgb24.empty()) {
+      for (int k = 0; k < 3; ++k) frame->rgb24[3 * i + k] = c.rgb24[k];
+    }
     if (!frame->xyz.empty()) {
       for (int k = 0; k < 3; ++k) frame->xyz[3 * i + k] = c.xyz[k];
     }
@@ -141,22 +180,26 @@ struct FrameTarget {
   }
 };
 
-raster::RasterConfig raster_config(const Scene& s, const RenderOptions& o, uint32_t triangles) {
+raster::RasterConfig make_raster_config(const Scene& s, const RenderOptions& o, uint32_t vertices,
+                                        uint32_t triangles) {
   raster::RasterConfig c;
   c.width = o.width.value_or(s.image.width);
   c.height = o.height.value_or(s.image.height);
   c.samples = s.image.samples;
   c.cull = s.camera.type == CameraType::kScreen ? raster::CullMode::kNone : raster::CullMode::kBack;
-  const uint32_t tiles = uint32_t((c.width + raster::kTilePx - 1) / raster::kTilePx) *
-                         uint32_t((c.height + raster::kTilePx - 1) / raster::kTilePx);
-  c.max_vertices_per_submit = std::max<uint32_t>(3 * triangles, 3);
-  c.max_triangles = 2 * triangles + 1024;
-  c.max_clipped = std::min<uint32_t>(triangles, 1u << 16) + 16;
-  c.bin_chunks = triangles / 8 + 4 * tiles + 1024;
+  raster::size_for_scene(c, vertices, triangles, raster::kTilePx);
   return c;
 }
 
 }  // namespace
+
+spectral::fixed::Vec3 fixed_position(const glm::vec3& p) {
+  return {spectral::fixed::to_fixed(p.x, 16), spectral::fixed::to_fixed(p.y, 16), spectral::fixed::to_fixed(p.z, 16)};
+}
+
+spectral::fixed::Vec3 fixed_normal(const glm::vec3& n) {
+  return {spectral::fixed::to_fixed(n.x, 30), spectral::fixed::to_fixed(n.y, 30), spectral::fixed::to_fixed(n.z, 30)};
+}
 
 Renderer::Renderer(const Scene& scene, const RenderOptions& options)
     : scene_(scene), options_(options), mode_(options.mode.value_or(scene.mode)), eye_(scene.camera.eye) {
@@ -184,7 +227,11 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
     for (uint32_t i : o.mesh.indices) indices_.push_back(base + i);
     material_of_.insert(material_of_.end(), o.mesh.triangle_count(), o.material);
   }
-  config_ = raster_config(scene, options, uint32_t(indices_.size() / 3));
+  if (fixed_) {
+    for (const glm::vec3& p : positions_) positions_q16_.push_back(fixed_position(p));
+    for (const glm::vec3& n : normals_) normals_q30_.push_back(fixed_normal(n));
+  }
+  config_ = make_raster_config(scene, options, uint32_t(positions_.size()), uint32_t(indices_.size() / 3));
   arena_.resize(raster::Rasterizer::arena_bytes(config_));
   const raster::ConfigError ce = rasterizer_.init(config_, arena_.data(), arena_.size());
   if (ce != raster::ConfigError::kOk) throw SceneError(scene.path + ": " + raster::to_string(ce));
@@ -216,6 +263,7 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   frame.width = w;
   frame.height = h;
   frame.rgb.assign(3 * pixels, 0);
+  frame.rgb24.assign(fixed_ ? 3 * pixels : 0, 0);
   frame.xyz.assign(options_.xyz ? 3 * pixels : 0, 0);
   frame.depth.assign(options_.depth ? pixels : 0, 0);
   frame.primid.assign(options_.primid ? pixels : 0, 0);
@@ -261,7 +309,10 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   }
   times_.setup_ms = ms_since(t0);
   t0 = Clock::now();
-  ShadeContext ctx{&positions_, &normals_, &indices_, &material_of_, plan_.get(), fixed_.get(),
+  const spectral::fixed::Vec3 eye_q16{spectral::fixed::to_fixed(eye_.x, 16), spectral::fixed::to_fixed(eye_.y, 16),
+                                      spectral::fixed::to_fixed(eye_.z, 16)};
+  ShadeContext ctx{&positions_, &normals_, &positions_q16_, &normals_q30_, eye_q16, &indices_, &material_of_,
+                   plan_.get(), fixed_.get(),
                    output_.rgb_from_xyz.inverse(), output_, eye_, screen, scene_.camera.near_plane,
                    scene_.camera.far_plane, samples};
   if (fixed_) {

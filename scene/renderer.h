@@ -36,6 +36,7 @@ inline constexpr uint32_t kNoPrimitive = 0xffffffffu;
 struct Frame {
   int32_t width = 0, height = 0;
   std::vector<float> rgb;            // linear display RGB, exposure applied, 3 per pixel
+  std::vector<int32_t> rgb24;        // --numeric fixed: the same in Q8.24, as the kernels made it
   std::vector<float> xyz;            // absolute XYZ, never adapted, 3 per pixel (when asked)
   std::vector<float> spectral;       // per-pixel radiance per spectral sample (when asked)
   std::vector<double> wavelengths;   // the spectral samples' wavelengths (band centres, lines)
@@ -46,6 +47,10 @@ struct Frame {
 struct StageTimes {
   double transform_ms = 0, setup_ms = 0, raster_ms = 0;
 };
+
+// World-space attributes in the fixed path's formats: positions Q16.16, normals Q2.30.
+spectral::fixed::Vec3 fixed_position(const glm::vec3& p);
+spectral::fixed::Vec3 fixed_normal(const glm::vec3& n);
 
 class Renderer {
  public:
@@ -63,6 +68,15 @@ class Renderer {
   const spectral::FramePlan& plan() const { return *plan_; }
   const spectral::ModeSpec& mode() const { return mode_; }
   const spectral::OutputTransform& output() const { return output_; }
+  const spectral::fixed::FixedPlan* fixed_plan() const { return fixed_.get(); }
+  const raster::RasterConfig& raster_config() const { return config_; }
+  // The scene merged into one mesh, and its clip-space vertices of the last frame.
+  const std::vector<raster::ClipVertex>& clip_vertices() const { return clip_; }
+  const std::vector<uint32_t>& indices() const { return indices_; }
+  const std::vector<uint32_t>& material_of() const { return material_of_; }
+  const std::vector<spectral::fixed::Vec3>& positions_q16() const { return positions_q16_; }
+  const std::vector<spectral::fixed::Vec3>& normals_q30() const { return normals_q30_; }
+  glm::vec3 eye() const { return eye_; }
   int32_t width() const { return config_.width; }
   int32_t height() const { return config_.height; }
   unsigned threads() const { return pool_->size(); }
@@ -79,6 +93,7 @@ class Renderer {
   std::unique_ptr<spectral::fixed::FixedPlan> fixed_;
   // The scene merged into one mesh; prim ids index its triangles.
   std::vector<glm::vec3> positions_, normals_;
+  std::vector<spectral::fixed::Vec3> positions_q16_, normals_q30_;  // the fixed path's attributes
   std::vector<uint32_t> indices_, material_of_;
   std::vector<raster::ClipVertex> clip_;
   std::vector<raster::WindowVertex> window_;

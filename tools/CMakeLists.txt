@@ -26,3 +26,6 @@ add_custom_command(
 add_library(spectrast_builtin_tables STATIC ${generated})
 target_include_directories(spectrast_builtin_tables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectrast_builtin_tables PRIVATE spectrast_freestanding)
+
+add_executable(bake_firmware_scene bake_firmware_scene.cpp)
+target_link_libraries(bake_firmware_scene PRIVATE spectrast_cli spectrast_warnings)

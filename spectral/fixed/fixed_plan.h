@@ -13,6 +13,10 @@ class FixedPlan {
   bool build(const FramePlan& plan, const Mat3& rgb_from_xyz, double exposure, bool specialize);
   Rgb24 shade(uint32_t m, const ShadingInput& in) const;
 
+  // The tables, for baking a scene into firmware.
+  const Lights& lights() const { return lights_; }
+  const BakedMaterial& baked(uint32_t m) const { return baked_[m]; }
+
  private:
   using BakedFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const Lights&);
   using SampledFn = Rgb24 (*)(const ShadingInput&, const SampledMaterial&, const SampledLights&,

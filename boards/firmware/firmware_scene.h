@@ -1,0 +1,34 @@
+// A scene baked into firmware at build time (tools/bake_firmware_scene.cpp writes the data):
+// clip-space vertices, fixed-point attributes, materials and lights as integer tables, the sRGB
+// table of the display packer, and a shade() that calls only the kernels this scene uses.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/vertex.h"
+#include "spectral/fixed/kernels.h"
+
+namespace spectrast::firmware {
+
+namespace fx = spectral::fixed;
+
+struct SceneInfo {
+  int32_t width, height, samples;
+  uint32_t vertex_count, triangle_count, material_count;
+  uint32_t max_triangles, max_clipped, bin_chunks;  // measured on the host frame, plus headroom
+};
+
+extern const SceneInfo kScene;
+extern uint8_t g_arena[];  // the rasterizer's memory, sized by the generator
+extern const uint32_t kArenaBytes;
+extern const raster::ClipVertex kClip[];
+extern const uint32_t kIndices[];
+extern const uint16_t kMaterialOf[];
+extern const fx::Vec3 kPositions[];  // Q16.16
+extern const fx::Vec3 kNormals[];    // Q2.30
+extern const fx::Vec3 kEye;          // Q16.16
+extern const uint16_t kSrgbLut[4097];  // sRGB encode of linear i / 4096, in 1/65535
+
+fx::Rgb24 shade(uint32_t material, const fx::ShadingInput& in);
+
+}  // namespace spectrast::firmware

@@ -1,0 +1,70 @@
+#include "boards/firmware/render_frame.h"
+
+#include "boards/firmware/pack565.h"
+#include "raster/rasterizer.h"
+#include "raster/tile_renderer.h"
+#include "spectral/fixed/interpolate.h"
+
+namespace spectrast::firmware {
+namespace {
+
+struct Shader {
+  using Color = fx::Rgb24;
+  Color clear_color() const { return {0, 0, 0}; }
+  Color shade(const raster::Fragment& f) const {
+    const uint32_t* v = &kIndices[3 * f.prim];
+    int32_t w[3];
+    fx::bary_q30(f.bary, w);
+    const fx::ShadingInput in{fx::interpolate(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),
+                              fx::interpolate(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};
+    return firmware::shade(kMaterialOf[f.prim], in);
+  }
+  Color resolve(const Color* s, int n) const {  // integer mean, as the host renderer's fixed path
+    int64_t r = 0, g = 0, b = 0;
+    for (int i = 0; i < n; ++i) r += s[i].r, g += s[i].g, b += s[i].b;
+    return {int32_t(r / n), int32_t(g / n), int32_t(b / n)};
+  }
+};
+
+struct Target {
+  uint16_t* fb;
+  void store(int32_t x, int32_t y, const fx::Rgb24& c) { fb[y * kScene.width + x] = pack565(c, x, y); }
+};
+
+raster::RasterConfig config() {
+  raster::RasterConfig c;
+  c.width = kScene.width;
+  c.height = kScene.height;
+  c.samples = kScene.samples;
+  c.cull = raster::CullMode::kBack;
+  c.max_vertices_per_submit = kScene.vertex_count;
+  c.max_triangles = kScene.max_triangles;
+  c.max_clipped = kScene.max_clipped;
+  c.bin_chunks = kScene.bin_chunks;
+  return c;
+}
+
+// g_arena is sized at build time by the generator; init() refuses one that is too small, so a
+// mismatch is a reported error, never an overrun.
+alignas(8) uint8_t g_workspace[raster::kTilePx * raster::kTilePx * 4 * (sizeof(fx::Rgb24) + 4) + 64];
+
+}  // namespace
+
+FrameResult render_frame(uint16_t* fb) {
+  static raster::Rasterizer r;
+  const raster::RasterConfig c = config();
+  FrameResult result{false, 0, {}};
+  if (r.init(c, g_arena, kArenaBytes) != raster::ConfigError::kOk) return result;
+  if (raster::tile_workspace_bytes<fx::Rgb24>(c) > sizeof g_workspace) return result;
+  r.begin_frame();
+  r.submit_clip(kClip, kScene.vertex_count, kIndices, kScene.triangle_count, 0);
+  Target target{fb};
+  const Shader shader;
+  for (uint32_t t = 0; t < r.tile_count(); ++t) raster::render_tile(r, t, g_workspace, shader, target);
+  result.stats = r.stats();
+  result.ok = result.stats.complete();
+  result.hash = frame_hash(fb, uint32_t(kScene.width * kScene.height));
+  return result;
+}
+
+}  // namespace spectrast::firmware

@@ -1,0 +1,25 @@
+// Attribute interpolation for the fixed-point path: the rasterizer's perspective-correct
+// barycentrics become Q2.30 weights (the one float-to-integer step, a truncation, the same on
+// every machine), and positions (Q16.16) and normals (Q2.30) interpolate in integers.
+#pragma once
+
+#include <cstdint>
+
+#include "spectral/fixed/vector.h"
+
+namespace spectrast::spectral::fixed {
+
+inline void bary_q30(const float bary[3], int32_t out[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const float w = bary[k] * 1073741824.0f;
+    out[k] = w >= 2147483520.0f ? INT32_MAX : (w <= -2147483520.0f ? INT32_MIN : int32_t(w));
+  }
+}
+
+// sum_k w_k v_k with Q2.30 weights; |v| < 2^32 per component keeps each product below 2^63.
+inline Vec3 interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, const Vec3& c) {
+  return {(w[0] * a.x + w[1] * b.x + w[2] * c.x) / kOne30, (w[0] * a.y + w[1] * b.y + w[2] * c.y) / kOne30,
+          (w[0] * a.z + w[1] * b.z + w[2] * c.z) / kOne30};
+}
+
+}  // namespace spectrast::spectral::fixed
