@@ -17,8 +17,8 @@ for expect in 'R, 16-bit floating-point' 'XYZ.Y, 32-bit floating-point' 'Z, 32-b
 done
 echo "exrheader: every channel and attribute present"
 info=$(oiiotool --info -v "$out/all.exr")
-grep -qF '64 x 48' <<<"$info" || { echo "oiiotool: wrong size" >&2; echo "$info" >&2; exit 1; }
+grep -qE '64 x +48' <<<"$info" || { echo "oiiotool: wrong size" >&2; echo "$info" >&2; exit 1; }
 grep -qF 'S0.532,000000nm' <<<"$info" || { echo "oiiotool: no spectral channel" >&2; exit 1; }
-stats=$(oiiotool "$out/all.exr" --stats)
-grep -q 'Stats Max' <<<"$stats" || { echo "oiiotool could not read the pixels" >&2; echo "$stats" >&2; exit 1; }
+stats=$(oiiotool --stats "$out/all.exr")
+grep -q 'Stats NanCount: 0 0 0' <<<"$stats" || { echo "oiiotool could not read the pixels" >&2; echo "$stats" >&2; exit 1; }
 echo "oiiotool: read every pixel ($(grep -c '' <<<"$stats") lines of statistics)"
