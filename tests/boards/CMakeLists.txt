@@ -12,3 +12,10 @@ add_dependencies(firmware_tests firmware_host)
 target_link_libraries(firmware_tests PRIVATE spectrast_cli spectrast_firmware_scene GTest::gtest_main
                       spectrast_warnings)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS "firmware")
+
+add_test(NAME simulator_opens_an_sdl2_window_under_xvfb
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_window.sh $<TARGET_FILE:spectrast-sim> ${PROJECT_SOURCE_DIR})
+# libX11 and the SDL video driver keep allocations until exit that are not ours to free: leak
+# checking is off for this one test (AddressSanitizer's other checks stay on).
+set_tests_properties(simulator_opens_an_sdl2_window_under_xvfb PROPERTIES LABELS "sim" TIMEOUT 180
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
