@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,8 @@
 #include "platform/exr_file.h"
 #include "platform/plan_report.h"
 #include "platform/png_writer.h"
+#include "platform/atomic_file.h"
+#include "scene/accuracy_report.h"
 #include "scene/frame_error.h"
 #include "scene/renderer.h"
 
@@ -105,6 +108,50 @@ int render_command(const RenderArgs& a) {
   return 0;
 }
 
+struct ReportArgs {
+  std::string out;
+  bool quick = false;
+  int repeats = 5, width = 160, height = 120;
+};
+
+int report_command(const ReportArgs& a) {
+  const auto lib = apps::load_library();
+  scene::ReportConfig cfg;
+  const std::string dir = std::string(SPECTRAST_SOURCE_DIR) + "/scenes/accuracy/";
+  for (const char* s : {"tcs-d65", "tcs-a", "tcs-f2", "tcs-f11", "metals", "lasers", "blackbody-1000",
+                        "blackbody-2700", "blackbody-6500", "blackbody-20000", "phong-shininess",
+                        "blinn-shininess"}) {
+    cfg.scenes.push_back(dir + s + ".json");
+  }
+  if (a.quick) {
+    cfg.scenes = {dir + "tcs-d65.json", dir + "lasers.json", dir + "metals.json"};
+    cfg.bands = {2, 4, 8, 16, 32};
+  }
+  cfg.repeats = a.repeats;
+  cfg.width = a.width;
+  cfg.height = a.height;
+  std::filesystem::create_directories(a.out);
+  apps::ProgressBar bar(isatty(STDERR_FILENO));
+  const auto rows = scene::run_report(cfg, *lib, [&](size_t done, size_t total) { bar.update(uint32_t(done), uint32_t(total)); });
+  bar.finish();
+  for (const auto& [name, text] : {std::pair{std::string("report.csv"), scene::to_csv(rows)},
+                                   std::pair{std::string("report.md"), scene::to_markdown(rows, cfg)}}) {
+    const std::string path = a.out + "/" + name;
+    const std::string e = platform::write_atomically(path, [&](const std::string& temp) -> std::string {
+      FILE* f = std::fopen(temp.c_str(), "w");
+      if (!f) return "cannot open for writing";
+      std::fputs(text.c_str(), f);
+      return std::fclose(f) == 0 ? "" : "cannot close";
+    });
+    if (!e.empty()) throw scene::SceneError(e);
+  }
+  const std::string plot = "/usr/bin/python3 " + std::string(SPECTRAST_SOURCE_DIR) + "/scripts/plot_report.py " + a.out;
+  if (std::system(plot.c_str()) != 0) throw scene::SceneError("plotting failed: " + plot);
+  std::printf("report: %zu configurations of %zu scenes -> %s/report.md, report.csv and one plot per scene\n",
+              rows.size(), cfg.scenes.size(), a.out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -131,9 +178,17 @@ int main(int argc, char** argv) {
   render->add_flag("--error-vs-reference", r.error_vs_reference,
                    "Also render the reference and print the CIEDE2000 against it");
   render->add_flag("--quiet", r.quiet, "Print nothing but errors");
+  ReportArgs rep;
+  CLI::App* report = app.add_subcommand("report", "Error against run time of every fast mode on the accuracy scenes");
+  report->add_option("--out", rep.out, "Folder for report.csv, report.md and the plots")->required();
+  report->add_flag("--quick", rep.quick, "A few scenes and band counts only");
+  report->add_option("--repeats", rep.repeats, "Timed frames per configuration")->check(CLI::Range(1, 1000));
+  report->add_option("--width", rep.width, "Frame width")->check(CLI::Range(8, 4096));
+  report->add_option("--height", rep.height, "Frame height")->check(CLI::Range(8, 4096));
   CLI11_PARSE(app, argc, argv);
   try {
     if (render->parsed()) return render_command(r);
+    if (report->parsed()) return report_command(rep);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "spectrast: %s\n", e.what());
     return 1;

@@ -8,7 +8,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libpng-dev liblcms2-dev colord-data
   nlohmann-json3-dev libopenexr-dev openexr libcli11-dev libtinyobjloader-dev libsdl2-dev
-  sigrok-cli python3-jsonschema openimageio-tools xvfb xauth
+  sigrok-cli python3-jsonschema openimageio-tools xvfb xauth python3-matplotlib
   clang clang-format clang-tidy
   binutils
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user-static

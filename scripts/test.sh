@@ -12,6 +12,11 @@ for preset in default asan; do
   cmake --preset "${preset}" >/dev/null
   cmake --build --preset "${preset}" -j "${jobs}"
   echo "== preset ${preset}: ctest"
-  ctest --preset "${preset}" -j "${jobs}"
+  if [ "${preset}" = asan ]; then
+    # The cross-architecture check compiles and runs non-sanitized cross binaries: once is enough.
+    ctest --preset "${preset}" -j "${jobs}" -LE cross
+  else
+    ctest --preset "${preset}" -j "${jobs}"
+  fi
 done
 echo "test: every preset passed"

@@ -21,3 +21,4 @@ set_tests_properties(builtin_tables_are_freestanding PROPERTIES LABELS "unit;spe
 add_subdirectory(determinism)
 add_subdirectory(scene)
 add_subdirectory(boards)
+add_subdirectory(accuracy)
