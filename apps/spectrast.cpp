@@ -21,6 +21,7 @@
 #include "scene/accuracy_report.h"
 #include "scene/frame_error.h"
 #include "scene/renderer.h"
+#include "scene/stability.h"
 
 namespace {
 
@@ -185,8 +186,18 @@ int main(int argc, char** argv) {
   report->add_option("--repeats", rep.repeats, "Timed frames per configuration")->check(CLI::Range(1, 1000));
   report->add_option("--width", rep.width, "Frame width")->check(CLI::Range(8, 4096));
   report->add_option("--height", rep.height, "Frame height")->check(CLI::Range(8, 4096));
+  CLI::App* stability = app.add_subcommand("stability", "Run every stiff and extreme case and print whether it holds");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (stability->parsed()) {
+      const auto lib = apps::load_library();
+      const auto cases = scene::run_stability(*lib);
+      std::printf("%s", scene::stability_table(cases).c_str());
+      size_t held = 0;
+      for (const auto& c : cases) held += c.holds;
+      std::printf("%zu of %zu cases hold\n", held, cases.size());
+      return held == cases.size() ? 0 : 1;
+    }
     if (render->parsed()) return render_command(r);
     if (report->parsed()) return report_command(rep);
   } catch (const std::exception& e) {
