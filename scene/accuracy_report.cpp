@@ -125,27 +125,39 @@ std::string to_markdown(const std::vector<ReportRow>& rows, const ReportConfig& 
     by_scene[rows[i].scene].push_back(i);
   }
   char buf[256];
-  // What to pick: the fastest configuration under each target mean error, per scene.
+  // What to pick: the fastest configuration under each target mean error, per scene; for any use,
+  // for spectral outputs (sampled, float: per-band radiance) and without an FPU (fixed).
   const double targets[] = {2.0, 1.0, 0.5, 0.1};
-  out << "## What to pick\n\nThe fastest configuration whose mean CIEDE2000 is below the target:\n\n"
-      << "| scene | < 2.0 | < 1.0 | < 0.5 | < 0.1 |\n|---|---|---|---|---|\n";
-  for (const std::string& s : order) {
-    out << "| " << s;
-    for (double t : targets) {
-      const ReportRow* best = nullptr;
-      for (size_t i : by_scene[s]) {
-        const ReportRow& r = rows[i];
-        if (r.mode == "reference" || r.error.mean_de >= t) continue;
-        if (!best || r.median_ms < best->median_ms) best = &r;
+  struct Use {
+    const char* title;
+    bool (*fits)(const ReportRow&);
+  };
+  const Use uses[] = {
+      {"any configuration", [](const ReportRow& r) { return r.mode != "reference"; }},
+      {"spectral outputs (`sampled:N`, float)", [](const ReportRow& r) { return r.mode == "sampled" && r.numeric == Numeric::kFloat; }},
+      {"no FPU (fixed point)", [](const ReportRow& r) { return r.mode != "reference" && r.numeric == Numeric::kFixed; }},
+  };
+  out << "## What to pick\n\nThe fastest configuration whose mean CIEDE2000 is below the target.\n";
+  for (const Use& use : uses) {
+    out << "\n### For " << use.title << "\n\n| scene | < 2.0 | < 1.0 | < 0.5 | < 0.1 |\n|---|---|---|---|---|\n";
+    for (const std::string& s : order) {
+      out << "| " << s;
+      for (double t : targets) {
+        const ReportRow* best = nullptr;
+        for (size_t i : by_scene[s]) {
+          const ReportRow& r = rows[i];
+          if (!use.fits(r) || r.error.mean_de >= t) continue;
+          if (!best || r.median_ms < best->median_ms) best = &r;
+        }
+        if (best) {
+          std::snprintf(buf, sizeof buf, " | %s (%.2f ms)", best->config().c_str(), best->median_ms);
+          out << buf;
+        } else {
+          out << " | reference";
+        }
       }
-      if (best) {
-        std::snprintf(buf, sizeof buf, " | %s (%.2f ms)", best->config().c_str(), best->median_ms);
-        out << buf;
-      } else {
-        out << " | reference";
-      }
+      out << " |\n";
     }
-    out << " |\n";
   }
   for (const std::string& s : order) {
     out << "\n## " << s << "\n\n![error against time](" << s << ".png)\n\n"
