@@ -9,6 +9,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SPECTRAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPECTRAST_BUILD_TESTS "Build the tests" ON)
 option(SPECTRAST_BUILD_BENCH "Build the benchmarks" ON)
+option(SPECTRAST_WERROR "Treat warnings as errors in our code" ON)
+option(SPECTRAST_FUZZ "Build the libFuzzer targets (clang)" OFF)
 set(SPECTRAST_TILE_SIZE 32 CACHE STRING "Tile edge in pixels (16, 32 or 64)")
 
 # Float results must not depend on whether the compiler fuses a*b+c: the same source gives the
@@ -22,7 +24,13 @@ endif()
 
 # Our own code: strict warnings. Third-party headers come in as SYSTEM and are not held to them.
 add_library(spectrast_warnings INTERFACE)
-target_compile_options(spectrast_warnings INTERFACE -Wall -Wextra -Werror)
+target_compile_options(spectrast_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SPECTRAST_WERROR}>:-Werror>)
+
+if(SPECTRAST_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # The freestanding layer: no exceptions, no RTTI, no OS (checked by tests/freestanding_check.sh).
 add_library(spectrast_freestanding INTERFACE)

@@ -24,10 +24,23 @@ std::string stem_of(const std::string& path) {
 
 }  // namespace
 
+std::string read_cgats(cmsHANDLE it8, const std::string& path, std::vector<TabulatedSpectrum>* out);
+
 std::string load_cgats_spectra(const std::string& path, std::vector<TabulatedSpectrum>* out) {
   cmsSetLogErrorHandler(capture_lcms_error);
   g_lcms_error.clear();
-  cmsHANDLE it8 = cmsIT8LoadFromFile(nullptr, path.c_str());
+  return read_cgats(cmsIT8LoadFromFile(nullptr, path.c_str()), path, out);
+}
+
+std::string load_cgats_spectra_from_memory(const std::string& bytes, const std::string& name,
+                                           std::vector<TabulatedSpectrum>* out) {
+  cmsSetLogErrorHandler(capture_lcms_error);
+  g_lcms_error.clear();
+  if (bytes.empty()) return name + ": empty file";
+  return read_cgats(cmsIT8LoadFromMem(nullptr, bytes.data(), cmsUInt32Number(bytes.size())), name, out);
+}
+
+std::string read_cgats(cmsHANDLE it8, const std::string& path, std::vector<TabulatedSpectrum>* out) {
   if (it8 == nullptr) {
     return path + ": not a readable CGATS file" + (g_lcms_error.empty() ? "" : ": " + g_lcms_error);
   }
@@ -43,8 +56,14 @@ std::string load_cgats_spectra(const std::string& path, std::vector<TabulatedSpe
   }
   const double start = cmsIT8GetPropertyDbl(it8, "SPECTRAL_START_NM");
   const double end = cmsIT8GetPropertyDbl(it8, "SPECTRAL_END_NM");
-  const int bands = int(cmsIT8GetPropertyDbl(it8, "SPECTRAL_BANDS"));
-  if (!(bands >= 2) || !(end > start)) return path + ": bad spectral grid";
+  const double bands_value = cmsIT8GetPropertyDbl(it8, "SPECTRAL_BANDS");
+  // Range checks before any conversion to int (out of range it would be undefined).
+  if (!std::isfinite(start) || !std::isfinite(end) || !(end > start) || !(bands_value >= 2) ||
+      !(bands_value <= 100000)) {
+    return path + ": SPECTRAL_START_NM, SPECTRAL_END_NM and SPECTRAL_BANDS must describe a grid of 2 to 100000 "
+                  "increasing wavelengths";
+  }
+  const int bands = int(bands_value);
   char** fields = nullptr;
   const int field_count = cmsIT8EnumDataFormat(it8, &fields);
   int first_spec = -1, id_col = -1;
@@ -56,12 +75,16 @@ std::string load_cgats_spectra(const std::string& path, std::vector<TabulatedSpe
   if (first_spec < 0 || first_spec + bands > field_count) {
     return path + ": expected " + std::to_string(bands) + " SPEC_ fields";
   }
-  const int sets = int(cmsIT8GetPropertyDbl(it8, "NUMBER_OF_SETS"));
+  const double sets_value = cmsIT8GetPropertyDbl(it8, "NUMBER_OF_SETS");
+  if (!(sets_value >= 0) || !(sets_value <= 100000)) return path + ": NUMBER_OF_SETS must be 0 to 100000";
+  const int sets = int(sets_value);
   const char* display = cmsIT8GetProperty(it8, "DISPLAY");
   for (int row = 0; row < sets; ++row) {
     TabulatedSpectrum s;
     if (id_col >= 0) {
-      s.name = cmsIT8GetDataRowCol(it8, row, id_col);
+      const char* id = cmsIT8GetDataRowCol(it8, row, id_col);
+      if (id == nullptr) return path + ": set " + std::to_string(row + 1) + " is missing";
+      s.name = id;
     } else {
       s.name =
           sets == 1 ? stem_of(path) : (display ? display : stem_of(path)) + std::to_string(row);

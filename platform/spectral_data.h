@@ -23,6 +23,9 @@ struct TabulatedSpectrum {
 // Every set of a CGATS spectral file, in order; a SAMPLE_ID column names the sets, else the
 // file's DISPLAY property (or stem). Returns "" or an error naming the file.
 std::string load_cgats_spectra(const std::string& path, std::vector<TabulatedSpectrum>* out);
+// The same from the file's bytes; `name` is used in messages and for unnamed sets.
+std::string load_cgats_spectra_from_memory(const std::string& bytes, const std::string& name,
+                                           std::vector<TabulatedSpectrum>* out);
 
 struct MetalConstants {
   TabulatedSpectrum n, k;

@@ -1,5 +1,9 @@
 #include "scene/mesh_loader.h"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
 
@@ -25,10 +29,22 @@ void quad(geometry::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d)
 }  // namespace
 
 geometry::Mesh load_obj(const std::string& file, const std::string& json_path, const JsonReader& r) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) r.fail(json_path, "cannot read OBJ file " + file + ": not a regular file");
+  if (std::filesystem::file_size(file, ec) > (1u << 30)) r.fail(json_path, file + ": larger than 1 GiB");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) r.fail(json_path, "cannot read OBJ file " + file + ": no such file or no permission");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_obj_text(text.str(), file, json_path, r);
+}
+
+geometry::Mesh load_obj_text(const std::string& text, const std::string& file, const std::string& json_path,
+                             const JsonReader& r) {
   tinyobj::ObjReader reader;
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
-  if (!reader.ParseFromFile(file, config)) {
+  if (!reader.ParseFromString(text, "", config)) {
     r.fail(json_path, "cannot read OBJ file " + file + (reader.Error().empty() ? "" : ": " + reader.Error()));
   }
   const tinyobj::attrib_t& a = reader.GetAttrib();
@@ -36,14 +52,14 @@ geometry::Mesh load_obj(const std::string& file, const std::string& json_path, c
   bool has_normals = !a.normals.empty();
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     for (const tinyobj::index_t& idx : shape.mesh.indices) {
-      if (idx.vertex_index < 0 || size_t(3 * idx.vertex_index + 2) >= a.vertices.size()) {
+      // Indices as size_t before any arithmetic: a face may name vertex 2^31 - 1 (found by fuzzing).
+      const size_t v = size_t(idx.vertex_index) * 3, n = size_t(idx.normal_index) * 3;
+      if (idx.vertex_index < 0 || v + 2 >= a.vertices.size()) {
         r.fail(json_path, file + ": a face refers to a vertex that does not exist");
       }
-      m.positions.push_back({a.vertices[3 * idx.vertex_index], a.vertices[3 * idx.vertex_index + 1],
-                             a.vertices[3 * idx.vertex_index + 2]});
-      if (has_normals && idx.normal_index >= 0 && size_t(3 * idx.normal_index + 2) < a.normals.size()) {
-        m.normals.push_back({a.normals[3 * idx.normal_index], a.normals[3 * idx.normal_index + 1],
-                             a.normals[3 * idx.normal_index + 2]});
+      m.positions.push_back({a.vertices[v], a.vertices[v + 1], a.vertices[v + 2]});
+      if (has_normals && idx.normal_index >= 0 && n + 2 < a.normals.size()) {
+        m.normals.push_back({a.normals[n], a.normals[n + 1], a.normals[n + 2]});
       } else {
         has_normals = false;
       }

@@ -1,8 +1,10 @@
 #include "scene/spectrum_parser.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <algorithm>
 
 namespace spectrast::scene {
 
@@ -29,37 +31,46 @@ spectral::Spectrum SpectrumParser::table(std::vector<double> nm, std::vector<dou
 
 spectral::Spectrum SpectrumParser::from_file(const std::string& file, const std::string& path) const {
   const std::string resolved = resolve(file);
-  std::ifstream in(resolved);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(resolved, ec)) r_.fail(path, "cannot open spectrum file " + resolved + " (not a regular file)");
+  if (std::filesystem::file_size(resolved, ec) > (64u << 20)) r_.fail(path, resolved + ": larger than 64 MiB");
+  std::ifstream in(resolved, std::ios::binary);
   if (!in) r_.fail(path, "cannot open spectrum file " + resolved);
-  std::string first;
-  std::getline(in, first);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_text(text.str(), resolved, path);
+}
+
+spectral::Spectrum SpectrumParser::from_text(const std::string& text, const std::string& resolved,
+                                             const std::string& path) const {
+  const std::string first = text.substr(0, text.find('\n'));
   if (first.find("SPECT") != std::string::npos || first.find("CMF") != std::string::npos) {
     std::vector<platform::TabulatedSpectrum> sets;
-    const std::string e = platform::load_cgats_spectra(resolved, &sets);
+    const std::string e = platform::load_cgats_spectra_from_memory(text, resolved, &sets);
     if (!e.empty()) r_.fail(path, e);
     if (sets.empty()) r_.fail(path, resolved + ": no spectral data");
     return table(sets[0].nm, sets[0].value, path, resolved);
   }
   std::vector<double> nm, value;
-  std::string line = first;
-  int number = 1;
-  do {
-    if (!line.empty() && line[0] != '#' && line.find_first_not_of(" \t\r") != std::string::npos) {
-      std::replace(line.begin(), line.end(), ',', ' ');
-      std::istringstream fields(line);
-      double a, b;
-      if (!(fields >> a >> b)) {
-        if (number == 1 && nm.empty()) continue;  // a header row
-        r_.fail(path, resolved + ":" + std::to_string(number) + ": expected two numbers, nm and value");
-      }
-      if (!std::isfinite(a) || !std::isfinite(b)) {
-        r_.fail(path, resolved + ":" + std::to_string(number) + ": values must be finite");
-      }
-      nm.push_back(a);
-      value.push_back(b);
-    }
+  std::istringstream lines(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(lines, line)) {
     ++number;
-  } while (std::getline(in, line));
+    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream fields(line);
+    double a, b;
+    if (!(fields >> a >> b)) {
+      if (nm.empty() && number == 1) continue;  // a header row
+      r_.fail(path, resolved + ":" + std::to_string(number) + ": expected two numbers, nm and value");
+    }
+    if (!std::isfinite(a) || !std::isfinite(b)) {
+      r_.fail(path, resolved + ":" + std::to_string(number) + ": values must be finite");
+    }
+    nm.push_back(a);
+    value.push_back(b);
+  }
   return table(std::move(nm), std::move(value), path + " (" + resolved + ")", resolved);
 }
 

@@ -19,4 +19,6 @@ for preset in default asan; do
     ctest --preset "${preset}" -j "${jobs}"
   fi
 done
-echo "test: every preset passed"
+echo "== fuzzing: every target, a fixed number of runs from a fixed seed (scripts/fuzz.sh)"
+scripts/fuzz.sh --runs 4000
+echo "test: every preset passed, and the fuzz targets found nothing"

@@ -1,0 +1,18 @@
+# Fuzz targets. With SPECTRAST_FUZZ (clang, scripts/fuzz.sh) each links libFuzzer; in every build
+# each also runs as a regression over its corpus (seeds and past findings) under CTest.
+set(fuzz_targets scene obj spectrum raster)
+foreach(t ${fuzz_targets})
+  set(libs spectrast_cli)
+  if(t STREQUAL "raster")
+    set(libs spectrast_raster)
+  endif()
+  add_executable(fuzz_regression_${t} fuzz_${t}.cpp regression_main.cpp)
+  target_link_libraries(fuzz_regression_${t} PRIVATE ${libs} spectrast_warnings)
+  add_test(NAME fuzz_regression_${t} COMMAND fuzz_regression_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+  set_tests_properties(fuzz_regression_${t} PROPERTIES LABELS "fuzz")
+  if(SPECTRAST_FUZZ)
+    add_executable(fuzz_${t} fuzz_${t}.cpp)
+    target_link_libraries(fuzz_${t} PRIVATE ${libs})
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()
