@@ -25,9 +25,11 @@ spectral::ModeSpec parse_mode(const std::string& t) {
   if (t.rfind("sampled:", 0) == 0) {
     char* end = nullptr;
     const long n = std::strtol(t.c_str() + 8, &end, 10);
-    if (end != t.c_str() + 8 && *end == '\0' && n >= 1 && n <= 95) return {spectral::Mode::kSampled, uint32_t(n)};
+    if (end != t.c_str() + 8 && *end == '\0' && n >= 1 && n <= 95)
+      return {spectral::Mode::kSampled, uint32_t(n)};
   }
-  throw scene::SceneError("--spectral: expected reference, baked or sampled:N with N from 1 to 95, got \"" + t + "\"");
+  throw scene::SceneError(
+      "--spectral: expected reference, baked or sampled:N with N from 1 to 95, got \"" + t + "\"");
 }
 
 scene::Numeric parse_numeric(const std::string& t) {
@@ -52,9 +54,12 @@ void parse_aov(const std::string& text, scene::RenderOptions* o) {
 
 std::string mode_name(const spectral::ModeSpec& m) {
   switch (m.mode) {
-    case spectral::Mode::kReference: return "reference";
-    case spectral::Mode::kBaked: return "baked";
-    case spectral::Mode::kSampled: return "sampled:" + std::to_string(m.bands);
+    case spectral::Mode::kReference:
+      return "reference";
+    case spectral::Mode::kBaked:
+      return "baked";
+    case spectral::Mode::kSampled:
+      return "sampled:" + std::to_string(m.bands);
   }
   return "?";
 }
@@ -63,12 +68,13 @@ void ProgressBar::update(uint32_t done, uint32_t total) {
   if (!enabled_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
-  if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) return;
+  if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100))
+    return;
   last_ = now;
   shown_ = true;
   const int width = 40, filled = int(width * uint64_t(done) / std::max<uint32_t>(total, 1));
-  std::fprintf(stderr, "\r[%.*s%*s] %3u%%", filled, "########################################", width - filled, "",
-               unsigned(100 * uint64_t(done) / std::max<uint32_t>(total, 1)));
+  std::fprintf(stderr, "\r[%.*s%*s] %3u%%", filled, "########################################",
+               width - filled, "", unsigned(100 * uint64_t(done) / std::max<uint32_t>(total, 1)));
   std::fflush(stderr);
 }
 
@@ -77,7 +83,8 @@ void ProgressBar::finish() {
   if (shown_) std::fprintf(stderr, "\r%60s\r", "");
 }
 
-std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Renderer& renderer, const scene::Frame& f) {
+std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Renderer& renderer,
+                           const scene::Frame& f) {
   // Display RGB -> XYZ (undoing exposure too) -> sRGB, times exposure again.
   const spectral::Mat3 to_srgb = spectral::rgb_from_xyz(spectral::kSrgb) *
                                  spectral::rgb_from_xyz(*scene.image.color_space).inverse();
@@ -93,8 +100,9 @@ std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Renderer& ren
   return out;
 }
 
-std::string write_outputs(const scene::Scene& scene, const scene::Renderer& renderer, const scene::Frame& f,
-                          const std::string& exr, const std::string& png, bool full_float, std::string* note) {
+std::string write_outputs(const scene::Scene& scene, const scene::Renderer& renderer,
+                          const scene::Frame& f, const std::string& exr, const std::string& png,
+                          bool full_float, std::string* note) {
   platform::ExrImage image;
   image.width = f.width;
   image.height = f.height;
@@ -103,8 +111,10 @@ std::string write_outputs(const scene::Scene& scene, const scene::Renderer& rend
   // Half floats end at 65504: a frame beyond it is written in 32-bit float, and said so.
   bool beyond_half = false;
   for (float v : f.rgb) beyond_half = beyond_half || std::fabs(v) > 65504.0f;
-  if (beyond_half && !full_float) *note = "RGB exceeds the half-float range (65504): wrote 32-bit float RGB";
-  const platform::ExrType rgb_type = full_float || beyond_half ? platform::ExrType::kFloat : platform::ExrType::kHalf;
+  if (beyond_half && !full_float)
+    *note = "RGB exceeds the half-float range (65504): wrote 32-bit float RGB";
+  const platform::ExrType rgb_type =
+      full_float || beyond_half ? platform::ExrType::kFloat : platform::ExrType::kHalf;
   const char* names[3] = {"R", "G", "B"};
   for (int k = 0; k < 3; ++k) {
     platform::ExrChannel c{names[k], rgb_type, std::vector<float>(pixels), {}};
@@ -122,8 +132,10 @@ std::string write_outputs(const scene::Scene& scene, const scene::Renderer& rend
   if (!f.spectral.empty()) {
     const size_t n = f.wavelengths.size();
     for (size_t b = 0; b < n; ++b) {
-      platform::ExrChannel c{platform::spectral_channel_name(f.wavelengths[b]), platform::ExrType::kFloat,
-                             std::vector<float>(pixels), {}};
+      platform::ExrChannel c{platform::spectral_channel_name(f.wavelengths[b]),
+                             platform::ExrType::kFloat,
+                             std::vector<float>(pixels),
+                             {}};
       for (size_t i = 0; i < pixels; ++i) c.values[i] = f.spectral[i * n + b];
       image.channels.push_back(std::move(c));
     }
@@ -131,10 +143,12 @@ std::string write_outputs(const scene::Scene& scene, const scene::Renderer& rend
     image.string_attributes["emissiveUnits"] = "W.m^-2.sr^-1";
   }
   if (!f.depth.empty()) image.channels.push_back({"Z", platform::ExrType::kFloat, f.depth, {}});
-  if (!f.primid.empty()) image.channels.push_back({"primid", platform::ExrType::kUint, {}, f.primid});
+  if (!f.primid.empty())
+    image.channels.push_back({"primid", platform::ExrType::kUint, {}, f.primid});
   std::string error = platform::write_exr(exr, image);
   if (!error.empty()) return error;
-  if (!png.empty()) error = platform::write_png_rgb8(png, f.width, f.height, srgb8(scene, renderer, f));
+  if (!png.empty())
+    error = platform::write_png_rgb8(png, f.width, f.height, srgb8(scene, renderer, f));
   return error;
 }
 

@@ -25,7 +25,8 @@ inline double ms_since(std::chrono::steady_clock::time_point t) {
 // A bar on stderr for renders longer than a second, when stderr is a terminal.
 class ProgressBar {
  public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  explicit ProgressBar(bool enabled)
+      : enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
   void update(uint32_t done, uint32_t total);
   void finish();
 

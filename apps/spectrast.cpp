@@ -3,10 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -14,10 +14,10 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/cli_common.h"
+#include "platform/atomic_file.h"
 #include "platform/exr_file.h"
 #include "platform/plan_report.h"
 #include "platform/png_writer.h"
-#include "platform/atomic_file.h"
 #include "scene/accuracy_report.h"
 #include "scene/frame_error.h"
 #include "scene/renderer.h"
@@ -70,18 +70,22 @@ int render_command(const RenderArgs& a) {
 
   const auto w0 = std::chrono::steady_clock::now();
   std::string note;
-  const std::string error = apps::write_outputs(*scene, renderer, frame, a.exr, a.png, a.full_float, &note);
+  const std::string error =
+      apps::write_outputs(*scene, renderer, frame, a.exr, a.png, a.full_float, &note);
   if (!error.empty()) throw scene::SceneError(error);
   const double write_ms = apps::ms_since(w0);
 
   if (!a.quiet) {
     const raster::FrameStats& s = renderer.stats();
-    std::printf("rendered %s: %dx%d, %u triangles (%u drawn, %u culled, %u outside, %u clipped), %s, %s, %u threads\n",
-                a.scene.c_str(), frame.width, frame.height, s.submitted, s.drawn, s.culled, s.outside, s.clipped,
-                apps::mode_name(renderer.mode()).c_str(), a.numeric.c_str(), renderer.threads());
+    std::printf(
+        "rendered %s: %dx%d, %u triangles (%u drawn, %u culled, %u outside, %u clipped), %s, %s, "
+        "%u threads\n",
+        a.scene.c_str(), frame.width, frame.height, s.submitted, s.drawn, s.culled, s.outside,
+        s.clipped, apps::mode_name(renderer.mode()).c_str(), a.numeric.c_str(), renderer.threads());
     const scene::StageTimes& t = renderer.times();
-    std::printf("  plan %.2f ms, vertex %.2f ms, setup+bin %.2f ms, raster+shade %.2f ms, write %.2f ms\n", plan_ms,
-                t.transform_ms, t.setup_ms, t.raster_ms, write_ms);
+    std::printf(
+        "  plan %.2f ms, vertex %.2f ms, setup+bin %.2f ms, raster+shade %.2f ms, write %.2f ms\n",
+        plan_ms, t.transform_ms, t.setup_ms, t.raster_ms, write_ms);
     if (!note.empty()) std::printf("  note: %s\n", note.c_str());
     std::printf("  wrote %s%s%s\n", a.exr.c_str(), a.png.empty() ? "" : " and ", a.png.c_str());
   }
@@ -96,15 +100,18 @@ int render_command(const RenderArgs& a) {
     reference.render(truth);
     const double ref_ms = apps::ms_since(r0);
     const scene::FrameError e = scene::frame_error(*scene, frame, truth);
-    std::printf("error against reference: CIEDE2000 mean %.4f, p95 %.4f, max %.4f; XYZ relative %.2e "
-                "(%zu pixels; %s frame %.2f ms, reference %.2f ms)\n",
-                e.mean_de, e.p95_de, e.max_de, e.xyz_rel, e.pixels, apps::mode_name(renderer.mode()).c_str(),
-                renderer.times().transform_ms + renderer.times().setup_ms + renderer.times().raster_ms, ref_ms);
+    std::printf(
+        "error against reference: CIEDE2000 mean %.4f, p95 %.4f, max %.4f; XYZ relative %.2e "
+        "(%zu pixels; %s frame %.2f ms, reference %.2f ms)\n",
+        e.mean_de, e.p95_de, e.max_de, e.xyz_rel, e.pixels,
+        apps::mode_name(renderer.mode()).c_str(),
+        renderer.times().transform_ms + renderer.times().setup_ms + renderer.times().raster_ms,
+        ref_ms);
   }
   if (!repeats.empty()) {
     std::sort(repeats.begin(), repeats.end());
-    std::printf("frame median: %.3f ms (min %.3f, max %.3f, %zu frames)\n", repeats[repeats.size() / 2],
-                repeats.front(), repeats.back(), repeats.size());
+    std::printf("frame median: %.3f ms (min %.3f, max %.3f, %zu frames)\n",
+                repeats[repeats.size() / 2], repeats.front(), repeats.back(), repeats.size());
   }
   return 0;
 }
@@ -119,9 +126,9 @@ int report_command(const ReportArgs& a) {
   const auto lib = apps::load_library();
   scene::ReportConfig cfg;
   const std::string dir = std::string(SPECTRAST_SOURCE_DIR) + "/scenes/accuracy/";
-  for (const char* s : {"tcs-d65", "tcs-a", "tcs-f2", "tcs-f11", "metals", "lasers", "blackbody-1000",
-                        "blackbody-2700", "blackbody-6500", "blackbody-20000", "phong-shininess",
-                        "blinn-shininess"}) {
+  for (const char* s : {"tcs-d65", "tcs-a", "tcs-f2", "tcs-f11", "metals", "lasers",
+                        "blackbody-1000", "blackbody-2700", "blackbody-6500", "blackbody-20000",
+                        "phong-shininess", "blinn-shininess"}) {
     cfg.scenes.push_back(dir + s + ".json");
   }
   if (a.quick) {
@@ -133,23 +140,29 @@ int report_command(const ReportArgs& a) {
   cfg.height = a.height;
   std::filesystem::create_directories(a.out);
   apps::ProgressBar bar(isatty(STDERR_FILENO));
-  const auto rows = scene::run_report(cfg, *lib, [&](size_t done, size_t total) { bar.update(uint32_t(done), uint32_t(total)); });
+  const auto rows = scene::run_report(
+      cfg, *lib, [&](size_t done, size_t total) { bar.update(uint32_t(done), uint32_t(total)); });
   bar.finish();
-  for (const auto& [name, text] : {std::pair{std::string("report.csv"), scene::to_csv(rows)},
-                                   std::pair{std::string("report.md"), scene::to_markdown(rows, cfg)}}) {
+  for (const auto& [name, text] :
+       {std::pair{std::string("report.csv"), scene::to_csv(rows)},
+        std::pair{std::string("report.md"), scene::to_markdown(rows, cfg)}}) {
     const std::string path = a.out + "/" + name;
-    const std::string e = platform::write_atomically(path, [&](const std::string& temp) -> std::string {
-      FILE* f = std::fopen(temp.c_str(), "w");
-      if (!f) return "cannot open for writing";
-      std::fputs(text.c_str(), f);
-      return std::fclose(f) == 0 ? "" : "cannot close";
-    });
+    const std::string e =
+        platform::write_atomically(path, [&](const std::string& temp) -> std::string {
+          FILE* f = std::fopen(temp.c_str(), "w");
+          if (!f) return "cannot open for writing";
+          std::fputs(text.c_str(), f);
+          return std::fclose(f) == 0 ? "" : "cannot close";
+        });
     if (!e.empty()) throw scene::SceneError(e);
   }
-  const std::string plot = "/usr/bin/python3 " + std::string(SPECTRAST_SOURCE_DIR) + "/scripts/plot_report.py " + a.out;
+  const std::string plot =
+      "/usr/bin/python3 " + std::string(SPECTRAST_SOURCE_DIR) + "/scripts/plot_report.py " + a.out;
   if (std::system(plot.c_str()) != 0) throw scene::SceneError("plotting failed: " + plot);
-  std::printf("report: %zu configurations of %zu scenes -> %s/report.md, report.csv and one plot per scene\n",
-              rows.size(), cfg.scenes.size(), a.out.c_str());
+  std::printf(
+      "report: %zu configurations of %zu scenes -> %s/report.md, report.csv and one plot per "
+      "scene\n",
+      rows.size(), cfg.scenes.size(), a.out.c_str());
   return 0;
 }
 
@@ -159,34 +172,47 @@ int main(int argc, char** argv) {
   CLI::App app{"spectrast: a spectral software rasterizer"};
   app.require_subcommand(1);
   RenderArgs r;
-  CLI::App* render = app.add_subcommand("render", "Render a scene to OpenEXR (and an sRGB PNG preview)");
+  CLI::App* render =
+      app.add_subcommand("render", "Render a scene to OpenEXR (and an sRGB PNG preview)");
   render->add_option("scene", r.scene, "Scene file (JSON, docs/scene-format.md)")->required();
   render->add_option("-o,--output", r.exr, "OpenEXR file to write")->required();
   render->add_option("--png", r.png, "Also write an 8-bit sRGB preview");
-  render->add_option("--width", r.width, "Override the scene's image width")->check(CLI::Range(1, 4096));
-  render->add_option("--height", r.height, "Override the scene's image height")->check(CLI::Range(1, 4096));
+  render->add_option("--width", r.width, "Override the scene's image width")
+      ->check(CLI::Range(1, 4096));
+  render->add_option("--height", r.height, "Override the scene's image height")
+      ->check(CLI::Range(1, 4096));
   render->add_option("--spectral", r.spectral, "reference | baked | sampled:N (N = 1..95)");
-  render->add_option("--numeric", r.numeric, "float | fixed")->check(CLI::IsMember({"float", "fixed"}));
+  render->add_option("--numeric", r.numeric, "float | fixed")
+      ->check(CLI::IsMember({"float", "fixed"}));
   render->add_option("--threads", r.threads, "Worker threads (0: every core)");
-  render->add_flag("--xyz", r.xyz, "Add a float XYZ layer (XYZ.X, XYZ.Y, XYZ.Z; absolute, unadapted)");
-  render->add_flag("--spectral-channels", r.spectral_channels, "Add one float channel per band (S0.<nm>nm)");
+  render->add_flag("--xyz", r.xyz,
+                   "Add a float XYZ layer (XYZ.X, XYZ.Y, XYZ.Z; absolute, unadapted)");
+  render->add_flag("--spectral-channels", r.spectral_channels,
+                   "Add one float channel per band (S0.<nm>nm)");
   render->add_option("--aov", r.aov, "Extra channels: depth,primid");
   render->add_flag("--float", r.full_float, "32-bit float RGB instead of half");
   render->add_flag("--explain", r.explain, "Print the frame plan and what it left out");
-  render->add_flag("--no-specialize", r.no_specialize, "Run every material through the general kernel");
-  render->add_option("--repeat", r.repeat, "Render N more times after the first and print the frame median")
+  render->add_flag("--no-specialize", r.no_specialize,
+                   "Run every material through the general kernel");
+  render
+      ->add_option("--repeat", r.repeat,
+                   "Render N more times after the first and print the frame median")
       ->check(CLI::Range(0, 100000));
   render->add_flag("--error-vs-reference", r.error_vs_reference,
                    "Also render the reference and print the CIEDE2000 against it");
   render->add_flag("--quiet", r.quiet, "Print nothing but errors");
   ReportArgs rep;
-  CLI::App* report = app.add_subcommand("report", "Error against run time of every fast mode on the accuracy scenes");
-  report->add_option("--out", rep.out, "Folder for report.csv, report.md and the plots")->required();
+  CLI::App* report = app.add_subcommand(
+      "report", "Error against run time of every fast mode on the accuracy scenes");
+  report->add_option("--out", rep.out, "Folder for report.csv, report.md and the plots")
+      ->required();
   report->add_flag("--quick", rep.quick, "A few scenes and band counts only");
-  report->add_option("--repeats", rep.repeats, "Timed frames per configuration")->check(CLI::Range(1, 1000));
+  report->add_option("--repeats", rep.repeats, "Timed frames per configuration")
+      ->check(CLI::Range(1, 1000));
   report->add_option("--width", rep.width, "Frame width")->check(CLI::Range(8, 4096));
   report->add_option("--height", rep.height, "Frame height")->check(CLI::Range(8, 4096));
-  CLI::App* stability = app.add_subcommand("stability", "Run every stiff and extreme case and print whether it holds");
+  CLI::App* stability = app.add_subcommand(
+      "stability", "Run every stiff and extreme case and print whether it holds");
   CLI11_PARSE(app, argc, argv);
   try {
     if (stability->parsed()) {

@@ -36,7 +36,8 @@ std::vector<uint8_t> unpack(const platform::DisplayGeometry& g, const uint8_t* p
   std::vector<uint8_t> rgb(size_t(g.width) * g.height * 3);
   for (int32_t y = 0; y < g.height; ++y) {
     for (int32_t x = 0; x < g.width; ++x) {
-      const uint8_t* p = pixels + size_t(y) * g.stride + size_t(x) * platform::bytes_per_pixel(g.format);
+      const uint8_t* p =
+          pixels + size_t(y) * g.stride + size_t(x) * platform::bytes_per_pixel(g.format);
       uint8_t* o = &rgb[3 * (size_t(y) * g.width + x)];
       if (g.format == platform::PixelFormat::kRgb565) {
         const uint16_t v = uint16_t(p[0] | (p[1] << 8));
@@ -81,8 +82,11 @@ int simulate(const SimArgs& a) {
   auto frame_start = platform::make_sim_output(vcd, "frame_start");
   auto frame_done = platform::make_sim_output(vcd, "frame_done");
   std::unique_ptr<platform::GpioInput> te;
-  if (board.tearing_effect) te = platform::make_sim_tearing_effect(vcd, "tearing_effect", std::chrono::microseconds(board.te_period_us));
-  boards::BoardIo io{display.get(), frame_start.get(), frame_done.get(), te.get(), board.te_timeout_ms};
+  if (board.tearing_effect)
+    te = platform::make_sim_tearing_effect(vcd, "tearing_effect",
+                                           std::chrono::microseconds(board.te_period_us));
+  boards::BoardIo io{display.get(), frame_start.get(), frame_done.get(), te.get(),
+                     board.te_timeout_ms};
 
   std::vector<double> totals, renders;
   int te_timeouts = 0;
@@ -109,7 +113,9 @@ int simulate(const SimArgs& a) {
   }
   if (!a.snapshot.empty()) {
     const auto rgb = unpack(board.display, display->pixels());
-    if (std::string e = platform::write_png_rgb8(a.snapshot, board.display.width, board.display.height, rgb); !e.empty()) {
+    if (std::string e =
+            platform::write_png_rgb8(a.snapshot, board.display.width, board.display.height, rgb);
+        !e.empty()) {
       throw scene::SceneError(e);
     }
   }
@@ -119,16 +125,22 @@ int simulate(const SimArgs& a) {
       return std::vector<double>{v.front(), v[v.size() / 2], v.back()};
     };
     const auto s = stats(totals), r = stats(renders);
-    std::printf("spectrast-sim: board %s, %dx%d %s (stride %d), %s, %zu frames, %s, %s\n", board.name.c_str(),
-                board.display.width, board.display.height, platform::to_string(board.display.format),
-                board.display.stride, why_headless.empty() ? "SDL2 window" : ("headless framebuffer " + fb).c_str(),
+    std::printf("spectrast-sim: board %s, %dx%d %s (stride %d), %s, %zu frames, %s, %s\n",
+                board.name.c_str(), board.display.width, board.display.height,
+                platform::to_string(board.display.format), board.display.stride,
+                why_headless.empty() ? "SDL2 window" : ("headless framebuffer " + fb).c_str(),
                 totals.size(), apps::mode_name(renderer.mode()).c_str(), a.numeric.c_str());
-    if (!why_headless.empty() && !a.headless) std::printf("  headless because: %s\n", why_headless.c_str());
-    std::printf("  frame time min %.2f ms, median %.2f ms, max %.2f ms (render median %.2f ms)\n", s[0], s[1], s[2], r[1]);
-    std::printf("  the board would reach %.1f fps (target %.1f fps: %s)%s\n", 1000.0 / s[1], board.fps,
-                1000.0 / s[1] >= board.fps ? "met" : "missed",
-                te_timeouts ? (", " + std::to_string(te_timeouts) + " tearing-effect timeouts").c_str() : "");
-    if (!a.vcd.empty()) std::printf("  GPIO: %zu line changes in %s\n", vcd.change_count(), a.vcd.c_str());
+    if (!why_headless.empty() && !a.headless)
+      std::printf("  headless because: %s\n", why_headless.c_str());
+    std::printf("  frame time min %.2f ms, median %.2f ms, max %.2f ms (render median %.2f ms)\n",
+                s[0], s[1], s[2], r[1]);
+    std::printf("  the board would reach %.1f fps (target %.1f fps: %s)%s\n", 1000.0 / s[1],
+                board.fps, 1000.0 / s[1] >= board.fps ? "met" : "missed",
+                te_timeouts
+                    ? (", " + std::to_string(te_timeouts) + " tearing-effect timeouts").c_str()
+                    : "");
+    if (!a.vcd.empty())
+      std::printf("  GPIO: %zu line changes in %s\n", vcd.change_count(), a.vcd.c_str());
     if (!a.snapshot.empty()) std::printf("  snapshot: %s\n", a.snapshot.c_str());
   }
   return 0;

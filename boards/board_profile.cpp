@@ -13,16 +13,19 @@ LineRef line(const scene::JsonReader& r, const scene::Json& j, const std::string
   r.expect_keys(j, p, {"chip", "offset", "name"});
   LineRef l;
   if (j.contains("chip")) l.chip = r.string(j["chip"], scene::child(p, "chip"));
-  if (j.contains("offset")) l.offset = int(r.integer_in(j["offset"], scene::child(p, "offset"), 0, 1023));
+  if (j.contains("offset"))
+    l.offset = int(r.integer_in(j["offset"], scene::child(p, "offset"), 0, 1023));
   if (j.contains("name")) l.name = r.string(j["name"], scene::child(p, "name"));
-  if (l.offset < 0 && l.name.empty()) r.fail(p, "a line needs \"offset\" (with \"chip\") or \"name\"");
+  if (l.offset < 0 && l.name.empty())
+    r.fail(p, "a line needs \"offset\" (with \"chip\") or \"name\"");
   return l;
 }
 
 }  // namespace
 
 std::string LineRef::describe() const {
-  return name.empty() ? chip + " line " + std::to_string(offset) : "line \"" + name + "\"" + (chip.empty() ? "" : " on " + chip);
+  return name.empty() ? chip + " line " + std::to_string(offset)
+                      : "line \"" + name + "\"" + (chip.empty() ? "" : " on " + chip);
 }
 
 BoardProfile load_board(const std::string& path) {
@@ -41,7 +44,8 @@ BoardProfile load_board(const std::string& path) {
   BoardProfile b;
   b.path = path;
   b.name = j.contains("name") ? r.string(j["name"], "/name") : path;
-  if (!j.contains("display")) r.fail("/display", "expected the display's width, height, format and stride");
+  if (!j.contains("display"))
+    r.fail("/display", "expected the display's width, height, format and stride");
   const scene::Json& d = j["display"];
   r.expect_keys(d, "/display", {"width", "height", "format", "stride", "device"});
   if (!d.contains("width") || !d.contains("height") || !d.contains("format")) {
@@ -49,20 +53,28 @@ BoardProfile load_board(const std::string& path) {
   }
   b.display.width = int32_t(r.integer_in(d["width"], "/display/width", 1, 4096));
   b.display.height = int32_t(r.integer_in(d["height"], "/display/height", 1, 4096));
-  const std::string format = r.choice(d["format"], "/display/format", {"RGB565", "RGB888", "XRGB8888"});
+  const std::string format =
+      r.choice(d["format"], "/display/format", {"RGB565", "RGB888", "XRGB8888"});
   platform::parse_pixel_format(format, &b.display.format);
   const int32_t minimum = b.display.width * platform::bytes_per_pixel(b.display.format);
-  b.display.stride = d.contains("stride") ? int32_t(r.integer_in(d["stride"], "/display/stride", minimum, 1 << 20)) : minimum;
+  b.display.stride = d.contains("stride")
+                         ? int32_t(r.integer_in(d["stride"], "/display/stride", minimum, 1 << 20))
+                         : minimum;
   if (d.contains("device")) b.display_device = r.string(d["device"], "/display/device");
   if (!j.contains("gpio")) r.fail("/gpio", "expected frame_start and frame_done lines");
   const scene::Json& g = j["gpio"];
-  r.expect_keys(g, "/gpio", {"frame_start", "frame_done", "tearing_effect", "te_period_us", "te_timeout_ms"});
-  if (!g.contains("frame_start") || !g.contains("frame_done")) r.fail("/gpio", "expected frame_start and frame_done");
+  r.expect_keys(g, "/gpio",
+                {"frame_start", "frame_done", "tearing_effect", "te_period_us", "te_timeout_ms"});
+  if (!g.contains("frame_start") || !g.contains("frame_done"))
+    r.fail("/gpio", "expected frame_start and frame_done");
   b.frame_start = line(r, g["frame_start"], "/gpio/frame_start");
   b.frame_done = line(r, g["frame_done"], "/gpio/frame_done");
-  if (g.contains("tearing_effect")) b.tearing_effect = line(r, g["tearing_effect"], "/gpio/tearing_effect");
-  if (g.contains("te_period_us")) b.te_period_us = int(r.integer_in(g["te_period_us"], "/gpio/te_period_us", 100, 1000000));
-  if (g.contains("te_timeout_ms")) b.te_timeout_ms = int(r.integer_in(g["te_timeout_ms"], "/gpio/te_timeout_ms", 1, 10000));
+  if (g.contains("tearing_effect"))
+    b.tearing_effect = line(r, g["tearing_effect"], "/gpio/tearing_effect");
+  if (g.contains("te_period_us"))
+    b.te_period_us = int(r.integer_in(g["te_period_us"], "/gpio/te_period_us", 100, 1000000));
+  if (g.contains("te_timeout_ms"))
+    b.te_timeout_ms = int(r.integer_in(g["te_timeout_ms"], "/gpio/te_timeout_ms", 1, 10000));
   if (j.contains("fps")) b.fps = r.number_in(j["fps"], "/fps", 0.1, 1000);
   return b;
 }

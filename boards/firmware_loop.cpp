@@ -18,12 +18,14 @@ void pack_frame(const scene::Frame& f, const platform::DisplayGeometry& g, uint8
   for (int32_t y = 0; y < h; ++y) {
     uint8_t* row = pixels + size_t(y) * g.stride;
     for (int32_t x = 0; x < w; ++x) {
-      platform::pack_pixel(g.format, x, y, &f.rgb[3 * (size_t(y) * f.width + x)], row + size_t(x) * bpp);
+      platform::pack_pixel(g.format, x, y, &f.rgb[3 * (size_t(y) * f.width + x)],
+                           row + size_t(x) * bpp);
     }
   }
 }
 
-std::string run_frame(scene::Renderer& renderer, scene::Frame& frame, const BoardIo& io, FrameTiming* t) {
+std::string run_frame(scene::Renderer& renderer, scene::Frame& frame, const BoardIo& io,
+                      FrameTiming* t) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   if (std::string e = io.frame_start->set(true); !e.empty()) return e;
@@ -35,9 +37,11 @@ std::string run_frame(scene::Renderer& renderer, scene::Frame& frame, const Boar
   t->te_timed_out = false;
   if (io.tearing_effect != nullptr) {
     std::string error;
-    const platform::WaitResult w = io.tearing_effect->wait_rising(std::chrono::milliseconds(io.te_timeout_ms), &error);
+    const platform::WaitResult w =
+        io.tearing_effect->wait_rising(std::chrono::milliseconds(io.te_timeout_ms), &error);
     if (w == platform::WaitResult::kError) return error;
-    t->te_timed_out = w == platform::WaitResult::kTimeout;  // present anyway: a late frame beats none
+    t->te_timed_out =
+        w == platform::WaitResult::kTimeout;  // present anyway: a late frame beats none
   }
   const auto waited = Clock::now();
   if (std::string e = io.display->present(); !e.empty()) return e;

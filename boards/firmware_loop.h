@@ -30,6 +30,7 @@ struct FrameTiming {
 void pack_frame(const scene::Frame& frame, const platform::DisplayGeometry& g, uint8_t* pixels);
 
 // Runs one frame; "" or an error (a line that cannot be driven, a display that failed).
-std::string run_frame(scene::Renderer& renderer, scene::Frame& frame, const BoardIo& io, FrameTiming* timing);
+std::string run_frame(scene::Renderer& renderer, scene::Frame& frame, const BoardIo& io,
+                      FrameTiming* timing);
 
 }  // namespace spectrast::boards

@@ -31,10 +31,11 @@ class Display {
 
 // A file (or device) of stride * height bytes mapped shared: what a panel's buffer or the
 // simulator's headless display is. create: make or resize a regular file.
-std::unique_ptr<Display> open_mapped_display(const std::string& path, const DisplayGeometry& g, bool create,
-                                             std::string* error);
+std::unique_ptr<Display> open_mapped_display(const std::string& path, const DisplayGeometry& g,
+                                             bool create, std::string* error);
 
 // An SDL2 window showing the buffer; nullptr (and why) when no video device is available.
-std::unique_ptr<Display> open_sdl_display(const DisplayGeometry& g, const std::string& title, std::string* error);
+std::unique_ptr<Display> open_sdl_display(const DisplayGeometry& g, const std::string& title,
+                                          std::string* error);
 
 }  // namespace spectrast::platform

@@ -20,9 +20,12 @@ namespace {
 
 Imf::PixelType pixel_type(ExrType t) {
   switch (t) {
-    case ExrType::kHalf: return Imf::HALF;
-    case ExrType::kFloat: return Imf::FLOAT;
-    case ExrType::kUint: return Imf::UINT;
+    case ExrType::kHalf:
+      return Imf::HALF;
+    case ExrType::kFloat:
+      return Imf::FLOAT;
+    case ExrType::kUint:
+      return Imf::UINT;
   }
   return Imf::FLOAT;
 }
@@ -49,7 +52,8 @@ std::string write_exr(const std::string& path, const ExrImage& image) {
     try {
       Imf::Header header(image.width, image.height);
       header.compression() = Imf::ZIP_COMPRESSION;
-      for (const ExrChannel& c : image.channels) header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
+      for (const ExrChannel& c : image.channels)
+        header.channels().insert(c.name, Imf::Channel(pixel_type(c.type)));
       if (image.chromaticities != nullptr) {
         const spectral::RgbColorSpace& s = *image.chromaticities;
         Imf::addChromaticities(header, Imf::Chromaticities({float(s.red.x), float(s.red.y)},
@@ -97,7 +101,9 @@ std::string read_exr(const std::string& path, ExrReadback* out) {
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
       const std::string name = it.name();
       const Imf::PixelType t = it.channel().type;
-      out->types[name] = t == Imf::HALF ? ExrType::kHalf : t == Imf::UINT ? ExrType::kUint : ExrType::kFloat;
+      out->types[name] = t == Imf::HALF   ? ExrType::kHalf
+                         : t == Imf::UINT ? ExrType::kUint
+                                          : ExrType::kFloat;
       if (t == Imf::UINT) {
         auto& v = out->uints[name];
         v.resize(pixels);
@@ -120,7 +126,8 @@ std::string read_exr(const std::string& path, ExrReadback* out) {
     if (Imf::hasChromaticities(file.header())) {
       const Imf::Chromaticities& c = Imf::chromaticities(file.header());
       out->has_chromaticities = true;
-      const float v[8] = {c.red.x, c.red.y, c.green.x, c.green.y, c.blue.x, c.blue.y, c.white.x, c.white.y};
+      const float v[8] = {c.red.x,  c.red.y,  c.green.x, c.green.y,
+                          c.blue.x, c.blue.y, c.white.x, c.white.y};
       for (int i = 0; i < 8; ++i) out->chromaticities[i] = v[i];
     }
   } catch (const std::exception& e) {

@@ -13,7 +13,8 @@ namespace {
 
 class MappedDisplay : public Display {
  public:
-  MappedDisplay(const DisplayGeometry& g, int fd, uint8_t* map, size_t bytes) : fd_(fd), map_(map), bytes_(bytes) {
+  MappedDisplay(const DisplayGeometry& g, int fd, uint8_t* map, size_t bytes)
+      : fd_(fd), map_(map), bytes_(bytes) {
     geometry_ = g;
   }
   ~MappedDisplay() override {
@@ -35,10 +36,11 @@ class MappedDisplay : public Display {
 
 }  // namespace
 
-std::unique_ptr<Display> open_mapped_display(const std::string& path, const DisplayGeometry& g, bool create,
-                                             std::string* error) {
+std::unique_ptr<Display> open_mapped_display(const std::string& path, const DisplayGeometry& g,
+                                             bool create, std::string* error) {
   if (g.width <= 0 || g.height <= 0 || g.stride < g.width * bytes_per_pixel(g.format)) {
-    *error = path + ": stride " + std::to_string(g.stride) + " is smaller than width times bytes per pixel";
+    *error = path + ": stride " + std::to_string(g.stride) +
+             " is smaller than width times bytes per pixel";
     return nullptr;
   }
   const size_t bytes = size_t(g.stride) * g.height;
@@ -49,7 +51,8 @@ std::unique_ptr<Display> open_mapped_display(const std::string& path, const Disp
   }
   struct stat st {};
   fstat(fd, &st);
-  if (create && S_ISREG(st.st_mode) && size_t(st.st_size) != bytes && ftruncate(fd, off_t(bytes)) != 0) {
+  if (create && S_ISREG(st.st_mode) && size_t(st.st_size) != bytes &&
+      ftruncate(fd, off_t(bytes)) != 0) {
     *error = path + ": cannot size to " + std::to_string(bytes) + " bytes: " + std::strerror(errno);
     close(fd);
     return nullptr;

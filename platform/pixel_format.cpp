@@ -25,27 +25,37 @@ uint32_t dither(double v, uint32_t max, double t) {
 
 const char* to_string(PixelFormat f) {
   switch (f) {
-    case PixelFormat::kRgb565: return "RGB565";
-    case PixelFormat::kRgb888: return "RGB888";
-    case PixelFormat::kXrgb8888: return "XRGB8888";
+    case PixelFormat::kRgb565:
+      return "RGB565";
+    case PixelFormat::kRgb888:
+      return "RGB888";
+    case PixelFormat::kXrgb8888:
+      return "XRGB8888";
   }
   return "?";
 }
 
 bool parse_pixel_format(const std::string& name, PixelFormat* out) {
-  if (name == "RGB565") *out = PixelFormat::kRgb565;
-  else if (name == "RGB888") *out = PixelFormat::kRgb888;
-  else if (name == "XRGB8888") *out = PixelFormat::kXrgb8888;
-  else return false;
+  if (name == "RGB565")
+    *out = PixelFormat::kRgb565;
+  else if (name == "RGB888")
+    *out = PixelFormat::kRgb888;
+  else if (name == "XRGB8888")
+    *out = PixelFormat::kXrgb8888;
+  else
+    return false;
   return true;
 }
 
-uint8_t srgb8_of(float linear) { return uint8_t(encode(linear) * 255.0 + 0.5); }
+uint8_t srgb8_of(float linear) {
+  return uint8_t(encode(linear) * 255.0 + 0.5);
+}
 
 void pack_pixel(PixelFormat f, int32_t x, int32_t y, const float rgb[3], uint8_t* out) {
   if (f == PixelFormat::kRgb565) {
     const double t = (kBayer4[y & 3][x & 3] + 0.5) / 16.0;
-    const uint32_t r = dither(encode(rgb[0]), 31, t), g = dither(encode(rgb[1]), 63, t), b = dither(encode(rgb[2]), 31, t);
+    const uint32_t r = dither(encode(rgb[0]), 31, t), g = dither(encode(rgb[1]), 63, t),
+                   b = dither(encode(rgb[2]), 31, t);
     const uint16_t v = uint16_t((r << 11) | (g << 5) | b);
     out[0] = uint8_t(v & 0xff);
     out[1] = uint8_t(v >> 8);

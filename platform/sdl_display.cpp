@@ -42,7 +42,8 @@ class SdlDisplay : public Display {
 
 }  // namespace
 
-std::unique_ptr<Display> open_sdl_display(const DisplayGeometry& g, const std::string& title, std::string* error) {
+std::unique_ptr<Display> open_sdl_display(const DisplayGeometry& g, const std::string& title,
+                                          std::string* error) {
   // Only a real desktop counts: without X11 or Wayland SDL may still start an offscreen or
   // console driver, which shows nothing to anyone.
   if (std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
@@ -56,10 +57,11 @@ std::unique_ptr<Display> open_sdl_display(const DisplayGeometry& g, const std::s
   const uint32_t format = g.format == PixelFormat::kRgb565   ? SDL_PIXELFORMAT_RGB565
                           : g.format == PixelFormat::kRgb888 ? SDL_PIXELFORMAT_RGB24
                                                              : SDL_PIXELFORMAT_XRGB8888;
-  SDL_Window* w = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, g.width * 2,
-                                   g.height * 2, SDL_WINDOW_RESIZABLE);
+  SDL_Window* w = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED,
+                                   g.width * 2, g.height * 2, SDL_WINDOW_RESIZABLE);
   SDL_Renderer* r = w ? SDL_CreateRenderer(w, -1, 0) : nullptr;
-  SDL_Texture* t = r ? SDL_CreateTexture(r, format, SDL_TEXTUREACCESS_STREAMING, g.width, g.height) : nullptr;
+  SDL_Texture* t =
+      r ? SDL_CreateTexture(r, format, SDL_TEXTUREACCESS_STREAMING, g.width, g.height) : nullptr;
   if (t == nullptr) {
     *error = std::string("SDL: ") + SDL_GetError();
     if (r) SDL_DestroyRenderer(r);

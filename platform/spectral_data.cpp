@@ -37,10 +37,12 @@ std::string load_cgats_spectra_from_memory(const std::string& bytes, const std::
   cmsSetLogErrorHandler(capture_lcms_error);
   g_lcms_error.clear();
   if (bytes.empty()) return name + ": empty file";
-  return read_cgats(cmsIT8LoadFromMem(nullptr, bytes.data(), cmsUInt32Number(bytes.size())), name, out);
+  return read_cgats(cmsIT8LoadFromMem(nullptr, bytes.data(), cmsUInt32Number(bytes.size())), name,
+                    out);
 }
 
-std::string read_cgats(cmsHANDLE it8, const std::string& path, std::vector<TabulatedSpectrum>* out) {
+std::string read_cgats(cmsHANDLE it8, const std::string& path,
+                       std::vector<TabulatedSpectrum>* out) {
   if (it8 == nullptr) {
     return path + ": not a readable CGATS file" + (g_lcms_error.empty() ? "" : ": " + g_lcms_error);
   }
@@ -60,8 +62,10 @@ std::string read_cgats(cmsHANDLE it8, const std::string& path, std::vector<Tabul
   // Range checks before any conversion to int (out of range it would be undefined).
   if (!std::isfinite(start) || !std::isfinite(end) || !(end > start) || !(bands_value >= 2) ||
       !(bands_value <= 100000)) {
-    return path + ": SPECTRAL_START_NM, SPECTRAL_END_NM and SPECTRAL_BANDS must describe a grid of 2 to 100000 "
-                  "increasing wavelengths";
+    return path +
+           ": SPECTRAL_START_NM, SPECTRAL_END_NM and SPECTRAL_BANDS must describe a grid of 2 to "
+           "100000 "
+           "increasing wavelengths";
   }
   const int bands = int(bands_value);
   char** fields = nullptr;
@@ -76,7 +80,8 @@ std::string read_cgats(cmsHANDLE it8, const std::string& path, std::vector<Tabul
     return path + ": expected " + std::to_string(bands) + " SPEC_ fields";
   }
   const double sets_value = cmsIT8GetPropertyDbl(it8, "NUMBER_OF_SETS");
-  if (!(sets_value >= 0) || !(sets_value <= 100000)) return path + ": NUMBER_OF_SETS must be 0 to 100000";
+  if (!(sets_value >= 0) || !(sets_value <= 100000))
+    return path + ": NUMBER_OF_SETS must be 0 to 100000";
   const int sets = int(sets_value);
   const char* display = cmsIT8GetProperty(it8, "DISPLAY");
   for (int row = 0; row < sets; ++row) {

@@ -21,7 +21,8 @@ std::string identifier(int wire) {
 
 class SimOutput : public GpioOutput {
  public:
-  SimOutput(VcdRecorder& vcd, std::string name) : vcd_(vcd), name_(std::move(name)), wire_(vcd.add_wire(name_)) {}
+  SimOutput(VcdRecorder& vcd, std::string name)
+      : vcd_(vcd), name_(std::move(name)), wire_(vcd.add_wire(name_)) {}
   std::string set(bool high) override {
     vcd_.change(wire_, high);
     return {};
@@ -37,7 +38,10 @@ class SimOutput : public GpioOutput {
 class SimTearingEffect : public GpioInput {
  public:
   SimTearingEffect(VcdRecorder& vcd, std::string name, std::chrono::microseconds period)
-      : vcd_(vcd), name_(std::move(name)), wire_(vcd.add_wire(name_)), period_ns_(uint64_t(period.count()) * 1000) {}
+      : vcd_(vcd),
+        name_(std::move(name)),
+        wire_(vcd.add_wire(name_)),
+        period_ns_(uint64_t(period.count()) * 1000) {}
   WaitResult wait_rising(std::chrono::milliseconds timeout, std::string*) override {
     const uint64_t now = vcd_.now_ns();
     const uint64_t next = (now / period_ns_ + 1) * period_ns_;
@@ -69,10 +73,14 @@ int VcdRecorder::add_wire(const std::string& name) {
 }
 
 uint64_t VcdRecorder::now_ns() const {
-  return uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start_).count());
+  return uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::steady_clock::now() - start_)
+                      .count());
 }
 
-void VcdRecorder::change(int wire, bool high) { changes_.push_back({now_ns(), wire, high}); }
+void VcdRecorder::change(int wire, bool high) {
+  changes_.push_back({now_ns(), wire, high});
+}
 
 std::string VcdRecorder::write(const std::string& path) const {
   return write_atomically(path, [&](const std::string& temp) -> std::string {
@@ -94,7 +102,8 @@ std::string VcdRecorder::write(const std::string& path) const {
       // A change in the same nanosecond as the previous one gets the next nanosecond: every
       // pulse stays visible to readers that collapse equal timestamps.
       const uint64_t t = c.t_ns <= last ? last + 1 : c.t_ns;
-      std::fprintf(f, "#%llu\n%d%s\n", static_cast<unsigned long long>(t), c.high ? 1 : 0, identifier(c.wire).c_str());
+      std::fprintf(f, "#%llu\n%d%s\n", static_cast<unsigned long long>(t), c.high ? 1 : 0,
+                   identifier(c.wire).c_str());
       last = t;
     }
     return std::fclose(f) == 0 ? "" : "cannot close";

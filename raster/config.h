@@ -38,8 +38,10 @@ struct RasterConfig {
 // Capacities for a scene of `triangles` triangles over `vertices` vertices drawn in one submit:
 // room for every triangle to be clipped into two, and bins for a typical spread over the tiles
 // (a host that runs out grows them and renders again; firmware sizes its arena from this).
-inline void size_for_scene(RasterConfig& c, uint32_t vertices, uint32_t triangles, int32_t tile_px) {
-  const uint32_t tiles = uint32_t((c.width + tile_px - 1) / tile_px) * uint32_t((c.height + tile_px - 1) / tile_px);
+inline void size_for_scene(RasterConfig& c, uint32_t vertices, uint32_t triangles,
+                           int32_t tile_px) {
+  const uint32_t tiles =
+      uint32_t((c.width + tile_px - 1) / tile_px) * uint32_t((c.height + tile_px - 1) / tile_px);
   c.max_vertices_per_submit = vertices > 3 ? vertices : 3;
   c.max_triangles = 2 * triangles + 1024;
   c.max_clipped = (triangles < (1u << 16) ? triangles : (1u << 16)) + 16;

@@ -21,7 +21,8 @@ double median_ms(Renderer& r, Frame& f, int repeats) {
   for (int i = 0; i < repeats; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     r.render(f);
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    t.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(t.begin(), t.end());
   return t.empty() ? 0 : t[t.size() / 2];
@@ -59,7 +60,8 @@ std::vector<ReportRow> run_report(const ReportConfig& cfg, const platform::Spect
     ro.mode = spectral::ModeSpec{spectral::Mode::kReference, 0};
     Renderer reference(*scene, ro);
     Frame truth;
-    ReportRow ref_row{stem(path), "reference", Numeric::kFloat, 0, median_ms(reference, truth, cfg.repeats), {}};
+    ReportRow ref_row{
+        stem(path), "reference", Numeric::kFloat, 0, median_ms(reference, truth, cfg.repeats), {}};
     ref_row.error.pixels = truth.primid.size();
     rows.push_back(ref_row);
     if (progress) progress(++done, total);
@@ -69,8 +71,12 @@ std::vector<ReportRow> run_report(const ReportConfig& cfg, const platform::Spect
       o.numeric = j.numeric;
       Renderer r(*scene, o);
       Frame f;
-      ReportRow row{stem(path), j.mode.mode == spectral::Mode::kBaked ? "baked" : "sampled", j.numeric,
-                    j.mode.mode == spectral::Mode::kSampled ? j.mode.bands : 0, median_ms(r, f, cfg.repeats), {}};
+      ReportRow row{stem(path),
+                    j.mode.mode == spectral::Mode::kBaked ? "baked" : "sampled",
+                    j.numeric,
+                    j.mode.mode == spectral::Mode::kSampled ? j.mode.bands : 0,
+                    median_ms(r, f, cfg.repeats),
+                    {}};
       row.error = frame_error(*scene, f, truth);
       rows.push_back(row);
       if (progress) progress(++done, total);
@@ -86,8 +92,10 @@ std::vector<bool> pareto_front(const std::vector<ReportRow>& rows) {
     bool dominated = false;
     for (size_t k = 0; k < rows.size() && !dominated; ++k) {
       if (k == i || rows[k].scene != rows[i].scene || rows[k].mode == "reference") continue;
-      const bool no_worse = rows[k].median_ms <= rows[i].median_ms && rows[k].error.mean_de <= rows[i].error.mean_de;
-      const bool better = rows[k].median_ms < rows[i].median_ms || rows[k].error.mean_de < rows[i].error.mean_de;
+      const bool no_worse =
+          rows[k].median_ms <= rows[i].median_ms && rows[k].error.mean_de <= rows[i].error.mean_de;
+      const bool better =
+          rows[k].median_ms < rows[i].median_ms || rows[k].error.mean_de < rows[i].error.mean_de;
       dominated = no_worse && better;
     }
     front[i] = !dominated;
@@ -97,14 +105,16 @@ std::vector<bool> pareto_front(const std::vector<ReportRow>& rows) {
 
 std::string to_csv(const std::vector<ReportRow>& rows) {
   std::ostringstream out;
-  out << "scene,mode,numeric,bands,median_ms,mean_de2000,p95_de2000,max_de2000,xyz_relative,pixels,pareto\n";
+  out << "scene,mode,numeric,bands,median_ms,mean_de2000,p95_de2000,max_de2000,xyz_relative,pixels,"
+         "pareto\n";
   const std::vector<bool> front = pareto_front(rows);
   char buf[256];
   for (size_t i = 0; i < rows.size(); ++i) {
     const ReportRow& r = rows[i];
-    std::snprintf(buf, sizeof buf, "%s,%s,%s,%u,%.4f,%.6f,%.6f,%.6f,%.6e,%zu,%d\n", r.scene.c_str(), r.mode.c_str(),
-                  r.numeric == Numeric::kFixed ? "fixed" : "float", r.bands, r.median_ms, r.error.mean_de,
-                  r.error.p95_de, r.error.max_de, r.error.xyz_rel, r.error.pixels, front[i] ? 1 : 0);
+    std::snprintf(buf, sizeof buf, "%s,%s,%s,%u,%.4f,%.6f,%.6f,%.6f,%.6e,%zu,%d\n", r.scene.c_str(),
+                  r.mode.c_str(), r.numeric == Numeric::kFixed ? "fixed" : "float", r.bands,
+                  r.median_ms, r.error.mean_de, r.error.p95_de, r.error.max_de, r.error.xyz_rel,
+                  r.error.pixels, front[i] ? 1 : 0);
     out << buf;
   }
   return out.str();
@@ -113,8 +123,10 @@ std::string to_csv(const std::vector<ReportRow>& rows) {
 std::string to_markdown(const std::vector<ReportRow>& rows, const ReportConfig& cfg) {
   std::ostringstream out;
   out << "# spectrast accuracy report\n\n"
-      << cfg.width << "x" << cfg.height << " pixels, " << cfg.threads << " thread(s), median of " << cfg.repeats
-      << " frames after a warm-up. Error against `reference` (double precision on the native 5 nm grid): "
+      << cfg.width << "x" << cfg.height << " pixels, " << cfg.threads << " thread(s), median of "
+      << cfg.repeats
+      << " frames after a warm-up. Error against `reference` (double precision on the native 5 nm "
+         "grid): "
          "CIEDE2000 per pixel over the pixels either frame covers, and the relative error of XYZ. "
          "**P** marks the Pareto front of time and mean error.\n\n";
   const std::vector<bool> front = pareto_front(rows);
@@ -134,12 +146,15 @@ std::string to_markdown(const std::vector<ReportRow>& rows, const ReportConfig& 
   };
   const Use uses[] = {
       {"any configuration", [](const ReportRow& r) { return r.mode != "reference"; }},
-      {"spectral outputs (`sampled:N`, float)", [](const ReportRow& r) { return r.mode == "sampled" && r.numeric == Numeric::kFloat; }},
-      {"no FPU (fixed point)", [](const ReportRow& r) { return r.mode != "reference" && r.numeric == Numeric::kFixed; }},
+      {"spectral outputs (`sampled:N`, float)",
+       [](const ReportRow& r) { return r.mode == "sampled" && r.numeric == Numeric::kFloat; }},
+      {"no FPU (fixed point)",
+       [](const ReportRow& r) { return r.mode != "reference" && r.numeric == Numeric::kFixed; }},
   };
   out << "## What to pick\n\nThe fastest configuration whose mean CIEDE2000 is below the target.\n";
   for (const Use& use : uses) {
-    out << "\n### For " << use.title << "\n\n| scene | < 2.0 | < 1.0 | < 0.5 | < 0.1 |\n|---|---|---|---|---|\n";
+    out << "\n### For " << use.title
+        << "\n\n| scene | < 2.0 | < 1.0 | < 0.5 | < 0.1 |\n|---|---|---|---|---|\n";
     for (const std::string& s : order) {
       out << "| " << s;
       for (double t : targets) {
@@ -150,7 +165,8 @@ std::string to_markdown(const std::vector<ReportRow>& rows, const ReportConfig& 
           if (!best || r.median_ms < best->median_ms) best = &r;
         }
         if (best) {
-          std::snprintf(buf, sizeof buf, " | %s (%.2f ms)", best->config().c_str(), best->median_ms);
+          std::snprintf(buf, sizeof buf, " | %s (%.2f ms)", best->config().c_str(),
+                        best->median_ms);
           out << buf;
         } else {
           out << " | reference";
@@ -168,9 +184,9 @@ std::string to_markdown(const std::vector<ReportRow>& rows, const ReportConfig& 
       if (r.mode == "reference") {
         std::snprintf(buf, sizeof buf, "| reference | %.3f | 0 | 0 | 0 | 0 | |\n", r.median_ms);
       } else {
-        std::snprintf(buf, sizeof buf, "| %s | %.3f | %.4f | %.4f | %.4f | %.2e | %s |\n", r.config().c_str(),
-                      r.median_ms, r.error.mean_de, r.error.p95_de, r.error.max_de, r.error.xyz_rel,
-                      front[i] ? "**P**" : "");
+        std::snprintf(buf, sizeof buf, "| %s | %.3f | %.4f | %.4f | %.4f | %.2e | %s |\n",
+                      r.config().c_str(), r.median_ms, r.error.mean_de, r.error.p95_de,
+                      r.error.max_de, r.error.xyz_rel, front[i] ? "**P**" : "");
       }
       out << buf;
     }

@@ -11,7 +11,8 @@ FrameError frame_error(const Scene& scene, const Frame& f, const Frame& ref) {
   const spectral::Xyz w0 = scene.scene_white();
   double y = 0;
   for (const spectral::Light& l : scene.lights) y += l.irradiance;
-  const spectral::Xyz white = w0.y > 0 ? spectral::Xyz{w0.x / w0.y * y, y, w0.z / w0.y * y} : spectral::Xyz{0.95, 1, 1.09};
+  const spectral::Xyz white =
+      w0.y > 0 ? spectral::Xyz{w0.x / w0.y * y, y, w0.z / w0.y * y} : spectral::Xyz{0.95, 1, 1.09};
   std::vector<double> des;
   double diff = 0, total = 0;
   const size_t n = size_t(f.width) * f.height;

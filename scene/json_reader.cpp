@@ -27,15 +27,22 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 
 const char* type_name(const Json& j) {
   switch (j.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::object: return "an object";
-    case Json::value_t::array: return "an array";
-    case Json::value_t::string: return "a string";
-    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::null:
+      return "null";
+    case Json::value_t::object:
+      return "an object";
+    case Json::value_t::array:
+      return "an array";
+    case Json::value_t::string:
+      return "a string";
+    case Json::value_t::boolean:
+      return "a boolean";
     case Json::value_t::number_integer:
     case Json::value_t::number_unsigned:
-    case Json::value_t::number_float: return "a number";
-    default: return "something else";
+    case Json::value_t::number_float:
+      return "a number";
+    default:
+      return "something else";
   }
 }
 
@@ -54,8 +61,12 @@ std::string nearest(const std::string& name, const std::vector<std::string>& can
   return best;
 }
 
-std::string child(const std::string& path, const std::string& key) { return path + "/" + key; }
-std::string child(const std::string& path, size_t index) { return path + "/" + std::to_string(index); }
+std::string child(const std::string& path, const std::string& key) {
+  return path + "/" + key;
+}
+std::string child(const std::string& path, size_t index) {
+  return path + "/" + std::to_string(index);
+}
 
 void JsonReader::fail(const std::string& path, const std::string& what) const {
   throw SceneError(file_ + ": " + (path.empty() ? "/" : path) + ": " + what);
@@ -100,12 +111,15 @@ double JsonReader::number_in(const Json& j, const std::string& path, double lo, 
   return v;
 }
 
-int64_t JsonReader::integer_in(const Json& j, const std::string& path, int64_t lo, int64_t hi) const {
+int64_t JsonReader::integer_in(const Json& j, const std::string& path, int64_t lo,
+                               int64_t hi) const {
   if (!j.is_number_integer() && !j.is_number_unsigned()) {
-    fail(path, std::string("expected a whole number, found ") + (j.is_number() ? j.dump() : type_name(j)));
+    fail(path, std::string("expected a whole number, found ") +
+                   (j.is_number() ? j.dump() : type_name(j)));
   }
-  const int64_t v = j.is_number_unsigned() ? int64_t(std::min<uint64_t>(j.get<uint64_t>(), INT64_MAX))
-                                           : j.get<int64_t>();
+  const int64_t v = j.is_number_unsigned()
+                        ? int64_t(std::min<uint64_t>(j.get<uint64_t>(), INT64_MAX))
+                        : j.get<int64_t>();
   if (v < lo || v > hi) {
     fail(path, "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
                    ", found " + std::to_string(v));
@@ -136,7 +150,8 @@ std::string JsonReader::choice(const Json& j, const std::string& path,
   const std::string guess = nearest(v, choices);
   std::string list;
   for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
-  fail(path, "unknown value \"" + v + "\"" + (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)") +
+  fail(path, "unknown value \"" + v + "\"" +
+                 (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)") +
                  "; expected one of: " + list);
 }
 

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
+#include <glm/geometric.hpp>
 
 namespace spectrast::scene {
 namespace {
@@ -28,10 +28,13 @@ void quad(geometry::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d)
 
 }  // namespace
 
-geometry::Mesh load_obj(const std::string& file, const std::string& json_path, const JsonReader& r) {
+geometry::Mesh load_obj(const std::string& file, const std::string& json_path,
+                        const JsonReader& r) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) r.fail(json_path, "cannot read OBJ file " + file + ": not a regular file");
-  if (std::filesystem::file_size(file, ec) > (1u << 30)) r.fail(json_path, file + ": larger than 1 GiB");
+  if (!std::filesystem::is_regular_file(file, ec))
+    r.fail(json_path, "cannot read OBJ file " + file + ": not a regular file");
+  if (std::filesystem::file_size(file, ec) > (1u << 30))
+    r.fail(json_path, file + ": larger than 1 GiB");
   std::ifstream in(file, std::ios::binary);
   if (!in) r.fail(json_path, "cannot read OBJ file " + file + ": no such file or no permission");
   std::ostringstream text;
@@ -39,20 +42,22 @@ geometry::Mesh load_obj(const std::string& file, const std::string& json_path, c
   return load_obj_text(text.str(), file, json_path, r);
 }
 
-geometry::Mesh load_obj_text(const std::string& text, const std::string& file, const std::string& json_path,
-                             const JsonReader& r) {
+geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
+                             const std::string& json_path, const JsonReader& r) {
   tinyobj::ObjReader reader;
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   if (!reader.ParseFromString(text, "", config)) {
-    r.fail(json_path, "cannot read OBJ file " + file + (reader.Error().empty() ? "" : ": " + reader.Error()));
+    r.fail(json_path,
+           "cannot read OBJ file " + file + (reader.Error().empty() ? "" : ": " + reader.Error()));
   }
   const tinyobj::attrib_t& a = reader.GetAttrib();
   geometry::Mesh m;
   bool has_normals = !a.normals.empty();
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     for (const tinyobj::index_t& idx : shape.mesh.indices) {
-      // Indices as size_t before any arithmetic: a face may name vertex 2^31 - 1 (found by fuzzing).
+      // Indices as size_t before any arithmetic: a face may name vertex 2^31 - 1 (found by
+      // fuzzing).
       const size_t v = size_t(idx.vertex_index) * 3, n = size_t(idx.normal_index) * 3;
       if (idx.vertex_index < 0 || v + 2 >= a.vertices.size()) {
         r.fail(json_path, file + ": a face refers to a vertex that does not exist");
@@ -70,7 +75,8 @@ geometry::Mesh load_obj_text(const std::string& text, const std::string& file, c
   if (!has_normals || m.normals.size() != m.positions.size()) {
     m.normals.assign(m.positions.size(), glm::vec3(0));
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-      const glm::vec3 n = glm::cross(m.positions[t + 1] - m.positions[t], m.positions[t + 2] - m.positions[t]);
+      const glm::vec3 n =
+          glm::cross(m.positions[t + 1] - m.positions[t], m.positions[t + 2] - m.positions[t]);
       for (int k = 0; k < 3; ++k) m.normals[t + k] = n;
     }
     for (auto& n : m.normals) n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
@@ -81,22 +87,32 @@ geometry::Mesh load_obj_text(const std::string& text, const std::string& file, c
 geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& p,
                          const SpectrumParser& files) {
   r.expect_object(j, p);
-  if (j.size() != 1) r.fail(p, "expected exactly one of: sphere, torus, plane, box, triangles, obj");
+  if (j.size() != 1)
+    r.fail(p, "expected exactly one of: sphere, torus, plane, box, triangles, obj");
   const std::string kind = j.begin().key();
   const Json& v = j.begin().value();
   const std::string q = child(p, kind);
   if (kind == "sphere") {
     r.expect_keys(v, q, {"radius", "segments"});
-    const double radius = v.contains("radius") ? r.number_in(v["radius"], child(q, "radius"), 1e-6, 1e6) : 1.0;
-    const int64_t seg = v.contains("segments") ? r.integer_in(v["segments"], child(q, "segments"), 4, 4096) : 32;
-    return geometry::uv_sphere(float(radius), uint32_t(seg), uint32_t(std::max<int64_t>(2, seg / 2)));
+    const double radius =
+        v.contains("radius") ? r.number_in(v["radius"], child(q, "radius"), 1e-6, 1e6) : 1.0;
+    const int64_t seg =
+        v.contains("segments") ? r.integer_in(v["segments"], child(q, "segments"), 4, 4096) : 32;
+    return geometry::uv_sphere(float(radius), uint32_t(seg),
+                               uint32_t(std::max<int64_t>(2, seg / 2)));
   }
   if (kind == "torus") {
     r.expect_keys(v, q, {"major_radius", "minor_radius", "segments", "sides"});
-    const double big = v.contains("major_radius") ? r.number_in(v["major_radius"], child(q, "major_radius"), 1e-6, 1e6) : 1.0;
-    const double small = v.contains("minor_radius") ? r.number_in(v["minor_radius"], child(q, "minor_radius"), 1e-6, 1e6) : 0.3;
-    const int64_t seg = v.contains("segments") ? r.integer_in(v["segments"], child(q, "segments"), 3, 4096) : 48;
-    const int64_t sides = v.contains("sides") ? r.integer_in(v["sides"], child(q, "sides"), 3, 4096) : 24;
+    const double big = v.contains("major_radius")
+                           ? r.number_in(v["major_radius"], child(q, "major_radius"), 1e-6, 1e6)
+                           : 1.0;
+    const double small = v.contains("minor_radius")
+                             ? r.number_in(v["minor_radius"], child(q, "minor_radius"), 1e-6, 1e6)
+                             : 0.3;
+    const int64_t seg =
+        v.contains("segments") ? r.integer_in(v["segments"], child(q, "segments"), 3, 4096) : 48;
+    const int64_t sides =
+        v.contains("sides") ? r.integer_in(v["sides"], child(q, "sides"), 3, 4096) : 24;
     return geometry::torus(float(big), float(small), uint32_t(seg), uint32_t(sides));
   }
   geometry::Mesh m;
@@ -104,7 +120,8 @@ geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& 
     r.expect_keys(v, q, {"size"});
     float w = 1, h = 1;
     if (v.contains("size")) {
-      if (!v["size"].is_array() || v["size"].size() != 2) r.fail(child(q, "size"), "expected [width, height]");
+      if (!v["size"].is_array() || v["size"].size() != 2)
+        r.fail(child(q, "size"), "expected [width, height]");
       w = float(r.number_in(v["size"][0], child(child(q, "size"), size_t{0}), 1e-9, 1e9));
       h = float(r.number_in(v["size"][1], child(child(q, "size"), 1), 1e-9, 1e9));
     }
@@ -115,8 +132,9 @@ geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& 
     r.expect_keys(v, q, {"size"});
     const glm::vec3 s = v.contains("size") ? r.vec3(v["size"], child(q, "size")) : glm::vec3(1);
     const glm::vec3 h = s * 0.5f;
-    const glm::vec3 c[8] = {{-h.x, -h.y, -h.z}, {h.x, -h.y, -h.z}, {h.x, h.y, -h.z}, {-h.x, h.y, -h.z},
-                            {-h.x, -h.y, h.z},  {h.x, -h.y, h.z},  {h.x, h.y, h.z},  {-h.x, h.y, h.z}};
+    const glm::vec3 c[8] = {{-h.x, -h.y, -h.z}, {h.x, -h.y, -h.z}, {h.x, h.y, -h.z},
+                            {-h.x, h.y, -h.z},  {-h.x, -h.y, h.z}, {h.x, -h.y, h.z},
+                            {h.x, h.y, h.z},    {-h.x, h.y, h.z}};
     quad(m, c[4], c[5], c[6], c[7]);  // +z
     quad(m, c[1], c[0], c[3], c[2]);  // -z
     quad(m, c[5], c[1], c[2], c[6]);  // +x
@@ -130,7 +148,8 @@ geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& 
       r.fail(q, "expected an array of vertices [x, y, z], three per triangle");
     }
     for (size_t i = 0; i < v.size(); i += 3) {
-      flat_triangle(m, r.vec3(v[i], child(q, i)), r.vec3(v[i + 1], child(q, i + 1)), r.vec3(v[i + 2], child(q, i + 2)));
+      flat_triangle(m, r.vec3(v[i], child(q, i)), r.vec3(v[i + 1], child(q, i + 1)),
+                    r.vec3(v[i + 2], child(q, i + 2)));
     }
     return m;
   }
@@ -138,7 +157,8 @@ geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& 
     const std::string file = files.resolve(r.string(v, q));
     return load_obj(file, q, r);
   }
-  r.fail(q, "unknown mesh \"" + kind + "\"; expected one of: sphere, torus, plane, box, triangles, obj");
+  r.fail(q, "unknown mesh \"" + kind +
+                "\"; expected one of: sphere, torus, plane, box, triangles, obj");
 }
 
 }  // namespace spectrast::scene

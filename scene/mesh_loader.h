@@ -14,7 +14,7 @@ geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& 
 // Reads an OBJ file; normals from the file, else averaged from the faces. Throws SceneError.
 geometry::Mesh load_obj(const std::string& file, const std::string& json_path, const JsonReader& r);
 // The same from the file's text (`file` names it in messages).
-geometry::Mesh load_obj_text(const std::string& text, const std::string& file, const std::string& json_path,
-                             const JsonReader& r);
+geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
+                             const std::string& json_path, const JsonReader& r);
 
 }  // namespace spectrast::scene

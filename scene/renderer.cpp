@@ -100,7 +100,8 @@ struct SceneShader {
     c.xyz[2] = float(xyz.z);
     // View depth from window z of the zero-to-one perspective: d = n f / (f - z (f - n)).
     c.depth = x.screen ? f.depth
-                       : x.near_plane * x.far_plane / (x.far_plane - f.depth * (x.far_plane - x.near_plane));
+                       : x.near_plane * x.far_plane /
+                             (x.far_plane - f.depth * (x.far_plane - x.near_plane));
     c.prim = f.prim;
     return c;
   }
@@ -111,13 +112,16 @@ struct SceneShader {
     const ShadeContext& x = *ctx;
     int32_t w[3];
     fx::bary_q30(f.bary, w);
-    const fx::ShadingInput in{fx::interpolate(w, (*x.positions_q16)[v[0]], (*x.positions_q16)[v[1]], (*x.positions_q16)[v[2]]),
-                              fx::interpolate(w, (*x.normals_q30)[v[0]], (*x.normals_q30)[v[1]], (*x.normals_q30)[v[2]]),
-                              x.eye_q16};
+    const fx::ShadingInput in{
+        fx::interpolate(w, (*x.positions_q16)[v[0]], (*x.positions_q16)[v[1]],
+                        (*x.positions_q16)[v[2]]),
+        fx::interpolate(w, (*x.normals_q30)[v[0]], (*x.normals_q30)[v[1]], (*x.normals_q30)[v[2]]),
+        x.eye_q16};
     const fx::Rgb24 q = x.fixed->shade((*x.material_of)[f.prim], in);
     Color c{};
     c.rgb24[0] = q.r, c.rgb24[1] = q.g, c.rgb24[2] = q.b;
-    const spectral::Xyz rgb{fx::from_fixed(q.r, 24), fx::from_fixed(q.g, 24), fx::from_fixed(q.b, 24)};
+    const spectral::Xyz rgb{fx::from_fixed(q.r, 24), fx::from_fixed(q.g, 24),
+                            fx::from_fixed(q.b, 24)};
     const spectral::Xyz xyz = x.xyz_from_rgb * rgb;
     const double vals[6] = {rgb.x, rgb.y, rgb.z, xyz.x, xyz.y, xyz.z};
     for (int k = 0; k < 3; ++k) {
@@ -146,7 +150,8 @@ struct SceneShader {
         r.prim = s[i].prim;
       }
     }
-    for (int k = 0; k < 3; ++k) r.rgb24[k] = int32_t(q[k] / count);  // integer mean, as firmware does
+    for (int k = 0; k < 3; ++k)
+      r.rgb24[k] = int32_t(q[k] / count);  // integer mean, as firmware does
     const float inv = 1.0f / float(count);
     for (int k = 0; k < 3; ++k) {
       r.rgb[k] *= inv;
@@ -175,7 +180,8 @@ struct FrameTarget {
     if (!frame->depth.empty()) frame->depth[i] = c.depth;
     if (!frame->primid.empty()) frame->primid[i] = c.prim;
     if constexpr (std::is_same_v<Color, SpectralPixel>) {
-      for (uint32_t b = 0; b < sample_count; ++b) frame->spectral[i * sample_count + b] = c.radiance[b];
+      for (uint32_t b = 0; b < sample_count; ++b)
+        frame->spectral[i * sample_count + b] = c.radiance[b];
     }
   }
 };
@@ -194,28 +200,37 @@ raster::RasterConfig make_raster_config(const Scene& s, const RenderOptions& o, 
 }  // namespace
 
 spectral::fixed::Vec3 fixed_position(const glm::vec3& p) {
-  return {spectral::fixed::to_fixed(p.x, 16), spectral::fixed::to_fixed(p.y, 16), spectral::fixed::to_fixed(p.z, 16)};
+  return {spectral::fixed::to_fixed(p.x, 16), spectral::fixed::to_fixed(p.y, 16),
+          spectral::fixed::to_fixed(p.z, 16)};
 }
 
 spectral::fixed::Vec3 fixed_normal(const glm::vec3& n) {
-  return {spectral::fixed::to_fixed(n.x, 30), spectral::fixed::to_fixed(n.y, 30), spectral::fixed::to_fixed(n.z, 30)};
+  return {spectral::fixed::to_fixed(n.x, 30), spectral::fixed::to_fixed(n.y, 30),
+          spectral::fixed::to_fixed(n.z, 30)};
 }
 
 Renderer::Renderer(const Scene& scene, const RenderOptions& options)
-    : scene_(scene), options_(options), mode_(options.mode.value_or(scene.mode)), eye_(scene.camera.eye) {
+    : scene_(scene),
+      options_(options),
+      mode_(options.mode.value_or(scene.mode)),
+      eye_(scene.camera.eye) {
   if (options.numeric == Numeric::kFixed && mode_.mode == spectral::Mode::kReference) {
-    throw SceneError("--numeric fixed runs the sampled and baked modes; reference is double precision");
+    throw SceneError(
+        "--numeric fixed runs the sampled and baked modes; reference is double precision");
   }
-  if (options.spectral_channels && (mode_.mode == spectral::Mode::kBaked || options.numeric == Numeric::kFixed)) {
-    throw SceneError("--spectral-channels needs per-band radiance: use --spectral reference or sampled:N with "
-                     "--numeric float (baked sums over wavelength before the frame)");
+  if (options.spectral_channels &&
+      (mode_.mode == spectral::Mode::kBaked || options.numeric == Numeric::kFixed)) {
+    throw SceneError(
+        "--spectral-channels needs per-band radiance: use --spectral reference or sampled:N with "
+        "--numeric float (baked sums over wavelength before the frame)");
   }
   plan_ = std::make_unique<spectral::FramePlan>();
-  const spectral::PlanError e = plan_->build(*scene.observer, scene.materials.data(), uint32_t(scene.materials.size()),
-                                             scene.lights.data(), uint32_t(scene.lights.size()), mode_, options.specialize);
+  const spectral::PlanError e =
+      plan_->build(*scene.observer, scene.materials.data(), uint32_t(scene.materials.size()),
+                   scene.lights.data(), uint32_t(scene.lights.size()), mode_, options.specialize);
   if (e != spectral::PlanError::kOk) throw SceneError(scene.path + ": " + spectral::to_string(e));
-  output_ = spectral::OutputTransform::make(*scene.image.color_space, scene.image.exposure, scene.image.adapt,
-                                            scene.scene_white());
+  output_ = spectral::OutputTransform::make(*scene.image.color_space, scene.image.exposure,
+                                            scene.image.adapt, scene.scene_white());
   if (options.numeric == Numeric::kFixed) {
     fixed_ = std::make_unique<spectral::fixed::FixedPlan>();
     fixed_->build(*plan_, output_.rgb_from_xyz, 1.0, options.specialize);
@@ -231,7 +246,8 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
     for (const glm::vec3& p : positions_) positions_q16_.push_back(fixed_position(p));
     for (const glm::vec3& n : normals_) normals_q30_.push_back(fixed_normal(n));
   }
-  config_ = make_raster_config(scene, options, uint32_t(positions_.size()), uint32_t(indices_.size() / 3));
+  config_ = make_raster_config(scene, options, uint32_t(positions_.size()),
+                               uint32_t(indices_.size() / 3));
   arena_.resize(raster::Rasterizer::arena_bytes(config_));
   const raster::ConfigError ce = rasterizer_.init(config_, arena_.data(), arena_.size());
   if (ce != raster::ConfigError::kOk) throw SceneError(scene.path + ": " + raster::to_string(ce));
@@ -240,10 +256,13 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
 
 Renderer::~Renderer() = default;
 
-void Renderer::set_eye(glm::vec3 eye) { eye_ = eye; }
+void Renderer::set_eye(glm::vec3 eye) {
+  eye_ = eye;
+}
 
 template <class Shader>
-void Renderer::run(const Shader& shader, Frame& frame, const std::function<void(uint32_t, uint32_t)>& progress) {
+void Renderer::run(const Shader& shader, Frame& frame,
+                   const std::function<void(uint32_t, uint32_t)>& progress) {
   using Color = typename Shader::Color;
   const size_t stride = raster::tile_workspace_bytes<Color>(config_);
   if (workspaces_.size() < stride * pool_->size()) workspaces_.resize(stride * pool_->size());
@@ -277,11 +296,13 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   const bool screen = scene_.camera.type == CameraType::kScreen;
   if (screen) {
     window_.resize(positions_.size());
-    for (size_t i = 0; i < positions_.size(); ++i) window_[i] = {positions_[i].x, positions_[i].y, positions_[i].z};
+    for (size_t i = 0; i < positions_.size(); ++i)
+      window_[i] = {positions_[i].x, positions_[i].y, positions_[i].z};
   } else {
     const Camera& c = scene_.camera;
     const glm::mat4 view = glm::lookAt(eye_, c.target, c.up);
-    const glm::mat4 proj = glm::perspective(glm::radians(c.fov_y_deg), float(w) / float(h), c.near_plane, c.far_plane);
+    const glm::mat4 proj =
+        glm::perspective(glm::radians(c.fov_y_deg), float(w) / float(h), c.near_plane, c.far_plane);
     const glm::mat4 vp = proj * view;
     clip_.resize(positions_.size());
     for (size_t i = 0; i < positions_.size(); ++i) {
@@ -296,7 +317,8 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   for (int attempt = 0;; ++attempt) {
     rasterizer_.begin_frame();
     if (screen) {
-      rasterizer_.submit_window(window_.data(), uint32_t(window_.size()), indices_.data(), triangles, 0);
+      rasterizer_.submit_window(window_.data(), uint32_t(window_.size()), indices_.data(),
+                                triangles, 0);
     } else {
       rasterizer_.submit_clip(clip_.data(), uint32_t(clip_.size()), indices_.data(), triangles, 0);
     }
@@ -309,12 +331,25 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   }
   times_.setup_ms = ms_since(t0);
   t0 = Clock::now();
-  const spectral::fixed::Vec3 eye_q16{spectral::fixed::to_fixed(eye_.x, 16), spectral::fixed::to_fixed(eye_.y, 16),
+  const spectral::fixed::Vec3 eye_q16{spectral::fixed::to_fixed(eye_.x, 16),
+                                      spectral::fixed::to_fixed(eye_.y, 16),
                                       spectral::fixed::to_fixed(eye_.z, 16)};
-  ShadeContext ctx{&positions_, &normals_, &positions_q16_, &normals_q30_, eye_q16, &indices_, &material_of_,
-                   plan_.get(), fixed_.get(),
-                   output_.rgb_from_xyz.inverse(), output_, eye_, screen, scene_.camera.near_plane,
-                   scene_.camera.far_plane, samples};
+  ShadeContext ctx{&positions_,
+                   &normals_,
+                   &positions_q16_,
+                   &normals_q30_,
+                   eye_q16,
+                   &indices_,
+                   &material_of_,
+                   plan_.get(),
+                   fixed_.get(),
+                   output_.rgb_from_xyz.inverse(),
+                   output_,
+                   eye_,
+                   screen,
+                   scene_.camera.near_plane,
+                   scene_.camera.far_plane,
+                   samples};
   if (fixed_) {
     run(SceneShader<false, true>{&ctx}, frame, progress);
   } else if (options_.spectral_channels) {

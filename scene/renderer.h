@@ -35,13 +35,13 @@ inline constexpr uint32_t kNoPrimitive = 0xffffffffu;
 
 struct Frame {
   int32_t width = 0, height = 0;
-  std::vector<float> rgb;            // linear display RGB, exposure applied, 3 per pixel
-  std::vector<int32_t> rgb24;        // --numeric fixed: the same in Q8.24, as the kernels made it
-  std::vector<float> xyz;            // absolute XYZ, never adapted, 3 per pixel (when asked)
-  std::vector<float> spectral;       // per-pixel radiance per spectral sample (when asked)
-  std::vector<double> wavelengths;   // the spectral samples' wavelengths (band centres, lines)
-  std::vector<float> depth;          // view depth (screen camera: window z); inf where empty
-  std::vector<uint32_t> primid;      // scene triangle that won the pixel, kNoPrimitive where none
+  std::vector<float> rgb;           // linear display RGB, exposure applied, 3 per pixel
+  std::vector<int32_t> rgb24;       // --numeric fixed: the same in Q8.24, as the kernels made it
+  std::vector<float> xyz;           // absolute XYZ, never adapted, 3 per pixel (when asked)
+  std::vector<float> spectral;      // per-pixel radiance per spectral sample (when asked)
+  std::vector<double> wavelengths;  // the spectral samples' wavelengths (band centres, lines)
+  std::vector<float> depth;         // view depth (screen camera: window z); inf where empty
+  std::vector<uint32_t> primid;     // scene triangle that won the pixel, kNoPrimitive where none
 };
 
 struct StageTimes {
@@ -83,7 +83,8 @@ class Renderer {
 
  private:
   template <class Shader>
-  void run(const Shader& shader, Frame& frame, const std::function<void(uint32_t, uint32_t)>& progress);
+  void run(const Shader& shader, Frame& frame,
+           const std::function<void(uint32_t, uint32_t)>& progress);
 
   const Scene& scene_;
   RenderOptions options_;

@@ -24,16 +24,20 @@ class Parser {
     if (!root.contains("lights") || !root["lights"].is_array() || root["lights"].empty()) {
       r_.fail("/lights", "expected an array of at least one light");
     }
-    for (size_t i = 0; i < root["lights"].size(); ++i) light(root["lights"][i], child("/lights", i));
+    for (size_t i = 0; i < root["lights"].size(); ++i)
+      light(root["lights"][i], child("/lights", i));
     if (root["lights"].size() > spectral::kMaxLights) r_.fail("/lights", "at most 8 lights");
     if (!root.contains("materials")) r_.fail("/materials", "expected an object of named materials");
     r_.expect_object(root["materials"], "/materials");
-    for (const auto& [name, m] : root["materials"].items()) material(name, m, child("/materials", name));
-    if (scene_.materials.size() > spectral::kMaxMaterials) r_.fail("/materials", "at most 32 materials");
+    for (const auto& [name, m] : root["materials"].items())
+      material(name, m, child("/materials", name));
+    if (scene_.materials.size() > spectral::kMaxMaterials)
+      r_.fail("/materials", "at most 32 materials");
     if (!root.contains("objects") || !root["objects"].is_array()) {
       r_.fail("/objects", "expected an array of objects");
     }
-    for (size_t i = 0; i < root["objects"].size(); ++i) object(root["objects"][i], child("/objects", i));
+    for (size_t i = 0; i < root["objects"].size(); ++i)
+      object(root["objects"][i], child("/objects", i));
   }
 
  private:
@@ -45,24 +49,31 @@ class Parser {
   void image(const Json& j, const std::string& p) {
     r_.expect_keys(j, p, {"width", "height", "samples", "exposure", "color_space", "adapt"});
     Image& im = scene_.image;
-    if (j.contains("width")) im.width = int32_t(r_.integer_in(j["width"], child(p, "width"), 1, 4096));
-    if (j.contains("height")) im.height = int32_t(r_.integer_in(j["height"], child(p, "height"), 1, 4096));
+    if (j.contains("width"))
+      im.width = int32_t(r_.integer_in(j["width"], child(p, "width"), 1, 4096));
+    if (j.contains("height"))
+      im.height = int32_t(r_.integer_in(j["height"], child(p, "height"), 1, 4096));
     if (j.contains("samples")) {
       im.samples = int32_t(r_.integer_in(j["samples"], child(p, "samples"), 1, 4));
       if (im.samples != 1 && im.samples != 4) r_.fail(child(p, "samples"), "expected 1 or 4");
     }
-    if (j.contains("exposure")) im.exposure = r_.number_in(j["exposure"], child(p, "exposure"), 1e-12, 1e12);
+    if (j.contains("exposure"))
+      im.exposure = r_.number_in(j["exposure"], child(p, "exposure"), 1e-12, 1e12);
     if (j.contains("color_space")) {
-      const std::string cs = r_.choice(j["color_space"], child(p, "color_space"), {"srgb", "rec2020", "display-p3"});
-      im.color_space = cs == "srgb" ? &spectral::kSrgb : cs == "rec2020" ? &spectral::kRec2020 : &spectral::kDisplayP3;
+      const std::string cs =
+          r_.choice(j["color_space"], child(p, "color_space"), {"srgb", "rec2020", "display-p3"});
+      im.color_space = cs == "srgb"      ? &spectral::kSrgb
+                       : cs == "rec2020" ? &spectral::kRec2020
+                                         : &spectral::kDisplayP3;
     }
     if (j.contains("adapt")) im.adapt = r_.boolean(j["adapt"], child(p, "adapt"));
   }
 
   void camera(const Json& j, const std::string& p) {
     r_.expect_object(j, p);
-    const std::string type = j.contains("type") ? r_.choice(j["type"], child(p, "type"), {"perspective", "screen"})
-                                                : std::string("perspective");
+    const std::string type = j.contains("type")
+                                 ? r_.choice(j["type"], child(p, "type"), {"perspective", "screen"})
+                                 : std::string("perspective");
     Camera& c = scene_.camera;
     if (type == "screen") {
       r_.expect_keys(j, p, {"type"});
@@ -73,11 +84,14 @@ class Parser {
     if (j.contains("eye")) c.eye = r_.vec3(j["eye"], child(p, "eye"));
     if (j.contains("target")) c.target = r_.vec3(j["target"], child(p, "target"));
     if (j.contains("up")) c.up = r_.vec3(j["up"], child(p, "up"));
-    if (j.contains("fov_y_deg")) c.fov_y_deg = float(r_.number_in(j["fov_y_deg"], child(p, "fov_y_deg"), 1, 179));
-    if (j.contains("near")) c.near_plane = float(r_.number_in(j["near"], child(p, "near"), 1e-6, 1e6));
+    if (j.contains("fov_y_deg"))
+      c.fov_y_deg = float(r_.number_in(j["fov_y_deg"], child(p, "fov_y_deg"), 1, 179));
+    if (j.contains("near"))
+      c.near_plane = float(r_.number_in(j["near"], child(p, "near"), 1e-6, 1e6));
     if (j.contains("far")) c.far_plane = float(r_.number_in(j["far"], child(p, "far"), 1e-5, 1e9));
     if (!(c.far_plane > c.near_plane)) r_.fail(child(p, "far"), "far must exceed near");
-    if (glm::length(c.target - c.eye) == 0) r_.fail(child(p, "target"), "target must differ from eye");
+    if (glm::length(c.target - c.eye) == 0)
+      r_.fail(child(p, "target"), "target must differ from eye");
   }
 
   void mode(const Json& j, const std::string& p) {
@@ -85,11 +99,15 @@ class Parser {
     if (!j.contains("mode")) r_.fail(child(p, "mode"), "expected reference, sampled or baked");
     const std::string m = r_.choice(j["mode"], child(p, "mode"), {"reference", "sampled", "baked"});
     spectral::ModeSpec& s = scene_.mode;
-    s.mode = m == "reference" ? spectral::Mode::kReference : m == "baked" ? spectral::Mode::kBaked : spectral::Mode::kSampled;
-    if (j.contains("bands")) s.bands = uint32_t(r_.integer_in(j["bands"], child(p, "bands"), 1, 95));
+    s.mode = m == "reference" ? spectral::Mode::kReference
+             : m == "baked"   ? spectral::Mode::kBaked
+                              : spectral::Mode::kSampled;
+    if (j.contains("bands"))
+      s.bands = uint32_t(r_.integer_in(j["bands"], child(p, "bands"), 1, 95));
     if (j.contains("range_nm")) {
       const Json& r = j["range_nm"];
-      if (!r.is_array() || r.size() != 2) r_.fail(child(p, "range_nm"), "expected [low, high] in nm");
+      if (!r.is_array() || r.size() != 2)
+        r_.fail(child(p, "range_nm"), "expected [low, high] in nm");
       s.lo_nm = r_.number_in(r[0], child(child(p, "range_nm"), size_t{0}), 300, 900);
       s.hi_nm = r_.number_in(r[1], child(child(p, "range_nm"), 1), 300, 900);
       if (!(s.hi_nm > s.lo_nm)) r_.fail(child(p, "range_nm"), "high must exceed low");
@@ -99,8 +117,9 @@ class Parser {
   void light(const Json& j, const std::string& p) {
     r_.expect_object(j, p);
     spectral::Light l;
-    const std::string type = j.contains("type") ? r_.choice(j["type"], child(p, "type"), {"directional", "point"})
-                                                : std::string("directional");
+    const std::string type = j.contains("type")
+                                 ? r_.choice(j["type"], child(p, "type"), {"directional", "point"})
+                                 : std::string("directional");
     if (type == "point") {
       r_.expect_keys(j, p, {"type", "position", "spectrum", "irradiance"});
       l.type = spectral::LightType::kPoint;
@@ -109,32 +128,42 @@ class Parser {
       l.position = {v.x, v.y, v.z};
     } else {
       r_.expect_keys(j, p, {"type", "direction", "spectrum", "irradiance"});
-      if (!j.contains("direction")) r_.fail(child(p, "direction"), "a directional light needs a direction");
+      if (!j.contains("direction"))
+        r_.fail(child(p, "direction"), "a directional light needs a direction");
       const glm::vec3 v = r_.vec3(j["direction"], child(p, "direction"));
       if (glm::length(v) == 0) r_.fail(child(p, "direction"), "direction must not be zero");
       l.direction = {v.x, v.y, v.z};
     }
-    l.spectrum = j.contains("spectrum") ? spectra_.parse(j["spectrum"], child(p, "spectrum"), SpectrumUse::kLight)
-                                        : spectral::Spectrum::constant(1);
+    l.spectrum = j.contains("spectrum")
+                     ? spectra_.parse(j["spectrum"], child(p, "spectrum"), SpectrumUse::kLight)
+                     : spectral::Spectrum::constant(1);
     if (l.spectrum.is_zero()) r_.fail(child(p, "spectrum"), "a light's spectrum must not be zero");
-    if (j.contains("irradiance")) l.irradiance = r_.number_in(j["irradiance"], child(p, "irradiance"), 0, 1e12);
+    if (j.contains("irradiance"))
+      l.irradiance = r_.number_in(j["irradiance"], child(p, "irradiance"), 0, 1e12);
     scene_.lights.push_back(l);
   }
 
   spectral::Specular specular(const Json& j, const std::string& p) {
-    if (!j.is_object() || j.contains("nm") || j.contains("file") || j.contains("blackbody") || j.contains("gaussian")) {
-      return {spectral::SpecularKind::kConstant, spectra_.parse(j, p, SpectrumUse::kReflectance), {}};
+    if (!j.is_object() || j.contains("nm") || j.contains("file") || j.contains("blackbody") ||
+        j.contains("gaussian")) {
+      return {
+          spectral::SpecularKind::kConstant, spectra_.parse(j, p, SpectrumUse::kReflectance), {}};
     }
     if (j.contains("schlick")) {
       r_.expect_keys(j, p, {"schlick"});
-      return {spectral::SpecularKind::kSchlick, spectra_.parse(j["schlick"], child(p, "schlick"), SpectrumUse::kReflectance), {}};
+      return {spectral::SpecularKind::kSchlick,
+              spectra_.parse(j["schlick"], child(p, "schlick"), SpectrumUse::kReflectance),
+              {}};
     }
-    if (!j.contains("fresnel")) r_.fail(p, "expected a spectrum, {\"schlick\": F0} or {\"fresnel\": ...}");
-    const std::string kind = r_.choice(j["fresnel"], child(p, "fresnel"), {"conductor", "dielectric"});
+    if (!j.contains("fresnel"))
+      r_.fail(p, "expected a spectrum, {\"schlick\": F0} or {\"fresnel\": ...}");
+    const std::string kind =
+        r_.choice(j["fresnel"], child(p, "fresnel"), {"conductor", "dielectric"});
     if (kind == "dielectric") {
       r_.expect_keys(j, p, {"fresnel", "eta"});
       if (!j.contains("eta")) r_.fail(child(p, "eta"), "a dielectric needs eta");
-      const spectral::Spectrum eta = spectra_.parse(j["eta"], child(p, "eta"), SpectrumUse::kOpticalConstant);
+      const spectral::Spectrum eta =
+          spectra_.parse(j["eta"], child(p, "eta"), SpectrumUse::kOpticalConstant);
       return {spectral::SpecularKind::kDielectric, eta, {}};
     }
     r_.expect_keys(j, p, {"fresnel", "metal", "eta", "kappa"});
@@ -144,7 +173,8 @@ class Parser {
       return {spectral::SpecularKind::kConductor, spectral::Spectrum::table(m->n.view()),
               spectral::Spectrum::table(m->k.view())};
     }
-    if (!j.contains("eta") || !j.contains("kappa")) r_.fail(p, "a conductor needs \"metal\", or \"eta\" and \"kappa\"");
+    if (!j.contains("eta") || !j.contains("kappa"))
+      r_.fail(p, "a conductor needs \"metal\", or \"eta\" and \"kappa\"");
     return {spectral::SpecularKind::kConductor,
             spectra_.parse(j["eta"], child(p, "eta"), SpectrumUse::kOpticalConstant),
             spectra_.parse(j["kappa"], child(p, "kappa"), SpectrumUse::kOpticalConstant)};
@@ -153,20 +183,25 @@ class Parser {
   void material(const std::string& name, const Json& j, const std::string& p) {
     r_.expect_keys(j, p, {"model", "kd", "ks", "shininess"});
     spectral::Material m;
-    const std::string model = j.contains("model") ? r_.choice(j["model"], child(p, "model"), {"lambert", "phong", "blinn"})
+    const std::string model = j.contains("model") ? r_.choice(j["model"], child(p, "model"),
+                                                              {"lambert", "phong", "blinn"})
                                                   : std::string("lambert");
-    m.model = model == "phong" ? spectral::Model::kPhong : model == "blinn" ? spectral::Model::kBlinn : spectral::Model::kLambert;
+    m.model = model == "phong"   ? spectral::Model::kPhong
+              : model == "blinn" ? spectral::Model::kBlinn
+                                 : spectral::Model::kLambert;
     m.kd = j.contains("kd") ? spectra_.parse(j["kd"], child(p, "kd"), SpectrumUse::kReflectance)
                             : spectral::Spectrum::constant(0);
     if (j.contains("ks")) m.ks = specular(j["ks"], child(p, "ks"));
-    if (j.contains("shininess")) m.shininess = r_.number_in(j["shininess"], child(p, "shininess"), 1, 1e6);
+    if (j.contains("shininess"))
+      m.shininess = r_.number_in(j["shininess"], child(p, "shininess"), 1, 1e6);
     scene_.material_names.push_back(name);
     scene_.materials.push_back(m);
   }
 
   glm::mat4 transform(const Json& j, const std::string& p) {
     glm::mat4 t(1);
-    if (j.contains("translate")) t = glm::translate(t, r_.vec3(j["translate"], child(p, "translate")));
+    if (j.contains("translate"))
+      t = glm::translate(t, r_.vec3(j["translate"], child(p, "translate")));
     if (j.contains("rotate_deg")) {
       const glm::vec3 r = r_.vec3(j["rotate_deg"], child(p, "rotate_deg"));
       t = glm::rotate(t, glm::radians(r.z), {0, 0, 1});
@@ -175,7 +210,8 @@ class Parser {
     }
     if (j.contains("scale")) {
       const Json& s = j["scale"];
-      const glm::vec3 v = s.is_number() ? glm::vec3(float(r_.number(s, child(p, "scale")))) : r_.vec3(s, child(p, "scale"));
+      const glm::vec3 v = s.is_number() ? glm::vec3(float(r_.number(s, child(p, "scale"))))
+                                        : r_.vec3(s, child(p, "scale"));
       if (v.x == 0 || v.y == 0 || v.z == 0) r_.fail(child(p, "scale"), "scale must not be zero");
       t = glm::scale(t, v);
     }
@@ -189,8 +225,9 @@ class Parser {
     const auto it = std::find(scene_.material_names.begin(), scene_.material_names.end(), name);
     if (it == scene_.material_names.end()) {
       const std::string guess = nearest(name, scene_.material_names);
-      r_.fail(child(p, "material"), "unknown material \"" + name + "\"" +
-                                        (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
+      r_.fail(child(p, "material"),
+              "unknown material \"" + name + "\"" +
+                  (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
     }
     if (!j.contains("mesh")) r_.fail(child(p, "mesh"), "expected a mesh");
     Object o;
@@ -242,15 +279,18 @@ std::unique_ptr<Scene> parse_scene(const std::string& text, const std::string& p
   } catch (const Json::parse_error& e) {
     const std::string what = e.what();
     const size_t at = what.find("syntax error");
-    throw SceneError(place(e.byte) + ": JSON " + (at == std::string::npos ? what : what.substr(at)));
+    throw SceneError(place(e.byte) + ": JSON " +
+                     (at == std::string::npos ? what : what.substr(at)));
   } catch (const Json::exception& e) {  // e.g. a number too large for a double: 1e999
     const std::string what = e.what();
     const size_t quote = what.find('\''), end = what.rfind('\'');
-    const std::string token = quote != std::string::npos && end > quote ? what.substr(quote + 1, end - quote - 1) : "";
+    const std::string token =
+        quote != std::string::npos && end > quote ? what.substr(quote + 1, end - quote - 1) : "";
     const size_t at = token.empty() ? std::string::npos : text.find(token);
     const size_t bracket = what.find("] ");
     throw SceneError((at == std::string::npos ? path : place(at + 1)) + ": JSON " +
-                     (bracket == std::string::npos ? what : what.substr(bracket + 2)) + " (not a finite number)");
+                     (bracket == std::string::npos ? what : what.substr(bracket + 2)) +
+                     " (not a finite number)");
   }
   auto scene = std::make_unique<Scene>();
   scene->path = path;

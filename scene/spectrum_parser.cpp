@@ -1,10 +1,10 @@
 #include "scene/spectrum_parser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <algorithm>
 
 namespace spectrast::scene {
 
@@ -22,18 +22,21 @@ spectral::Spectrum SpectrumParser::table(std::vector<double> nm, std::vector<dou
   uint32_t where = 0;
   const spectral::TableError e = spectral::validate_table(t.view(), &where);
   if (e != spectral::TableError::kOk) {
-    r_.fail(path, std::string(spectral::to_string(e)) + " (at entry " + std::to_string(where) + ": " +
-                      std::to_string(t.nm.size() > where ? t.nm[where] : 0) + " nm, value " +
+    r_.fail(path, std::string(spectral::to_string(e)) + " (at entry " + std::to_string(where) +
+                      ": " + std::to_string(t.nm.size() > where ? t.nm[where] : 0) + " nm, value " +
                       std::to_string(t.value.size() > where ? t.value[where] : 0) + ")");
   }
   return spectral::Spectrum::table(t.view());
 }
 
-spectral::Spectrum SpectrumParser::from_file(const std::string& file, const std::string& path) const {
+spectral::Spectrum SpectrumParser::from_file(const std::string& file,
+                                             const std::string& path) const {
   const std::string resolved = resolve(file);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(resolved, ec)) r_.fail(path, "cannot open spectrum file " + resolved + " (not a regular file)");
-  if (std::filesystem::file_size(resolved, ec) > (64u << 20)) r_.fail(path, resolved + ": larger than 64 MiB");
+  if (!std::filesystem::is_regular_file(resolved, ec))
+    r_.fail(path, "cannot open spectrum file " + resolved + " (not a regular file)");
+  if (std::filesystem::file_size(resolved, ec) > (64u << 20))
+    r_.fail(path, resolved + ": larger than 64 MiB");
   std::ifstream in(resolved, std::ios::binary);
   if (!in) r_.fail(path, "cannot open spectrum file " + resolved);
   std::ostringstream text;
@@ -57,13 +60,15 @@ spectral::Spectrum SpectrumParser::from_text(const std::string& text, const std:
   int number = 0;
   while (std::getline(lines, line)) {
     ++number;
-    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos)
+      continue;
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream fields(line);
     double a, b;
     if (!(fields >> a >> b)) {
       if (nm.empty() && number == 1) continue;  // a header row
-      r_.fail(path, resolved + ":" + std::to_string(number) + ": expected two numbers, nm and value");
+      r_.fail(path,
+              resolved + ":" + std::to_string(number) + ": expected two numbers, nm and value");
     }
     if (!std::isfinite(a) || !std::isfinite(b)) {
       r_.fail(path, resolved + ":" + std::to_string(number) + ": values must be finite");
@@ -93,7 +98,8 @@ spectral::Spectrum SpectrumParser::parse(const Json& j, const std::string& path,
   r_.expect_object(j, path);
   if (j.contains("blackbody")) {
     r_.expect_keys(j, path, {"blackbody"});
-    return spectral::Spectrum::blackbody(r_.number_in(j["blackbody"], child(path, "blackbody"), 100, 1e6));
+    return spectral::Spectrum::blackbody(
+        r_.number_in(j["blackbody"], child(path, "blackbody"), 100, 1e6));
   }
   if (j.contains("gaussian")) {
     r_.expect_keys(j, path, {"gaussian"});
@@ -104,30 +110,35 @@ spectral::Spectrum SpectrumParser::parse(const Json& j, const std::string& path,
     }
     const double c = r_.number_in(j["gaussian"]["center_nm"], child(p, "center_nm"), 300, 900);
     const double w = r_.number(j["gaussian"]["fwhm_nm"], child(p, "fwhm_nm"));
-    if (!(w > 0)) r_.fail(child(p, "fwhm_nm"), "expected a width above 0 (a zero width is a {\"line\"})");
+    if (!(w > 0))
+      r_.fail(child(p, "fwhm_nm"), "expected a width above 0 (a zero width is a {\"line\"})");
     return spectral::Spectrum::gaussian(c, w);
   }
   if (j.contains("line") || j.contains("lines")) {
-    if (use != SpectrumUse::kLight) r_.fail(path, "lines are light spectra; a surface needs a continuous spectrum");
+    if (use != SpectrumUse::kLight)
+      r_.fail(path, "lines are light spectra; a surface needs a continuous spectrum");
     r_.expect_keys(j, path, {"line", "lines"});
     std::vector<spectral::Line>& lines = scene_.lines.emplace_back();
     auto one = [&](const Json& l, const std::string& p) {
       r_.expect_keys(l, p, {"nm", "power"});
       if (!l.contains("nm")) r_.fail(p, "expected nm");
       const double nm = r_.number_in(l["nm"], child(p, "nm"), 300, 900);
-      const double power = l.contains("power") ? r_.number_in(l["power"], child(p, "power"), 0, 1e30) : 1.0;
+      const double power =
+          l.contains("power") ? r_.number_in(l["power"], child(p, "power"), 0, 1e30) : 1.0;
       lines.push_back({nm, power});
     };
     if (j.contains("line")) one(j["line"], child(path, "line"));
     if (j.contains("lines")) {
       if (!j["lines"].is_array()) r_.fail(child(path, "lines"), "expected an array");
-      for (size_t i = 0; i < j["lines"].size(); ++i) one(j["lines"][i], child(child(path, "lines"), i));
+      for (size_t i = 0; i < j["lines"].size(); ++i)
+        one(j["lines"][i], child(child(path, "lines"), i));
     }
     return spectral::Spectrum::lines({lines.data(), uint32_t(lines.size())});
   }
   if (j.contains("nm") || j.contains("value")) {
     r_.expect_keys(j, path, {"nm", "value"});
-    if (!j.contains("nm") || !j.contains("value") || !j["nm"].is_array() || !j["value"].is_array()) {
+    if (!j.contains("nm") || !j.contains("value") || !j["nm"].is_array() ||
+        !j["value"].is_array()) {
       r_.fail(path, "a table needs arrays \"nm\" and \"value\"");
     }
     if (j["nm"].size() != j["value"].size()) {
@@ -145,8 +156,9 @@ spectral::Spectrum SpectrumParser::parse(const Json& j, const std::string& path,
     r_.expect_keys(j, path, {"file"});
     return from_file(r_.string(j["file"], child(path, "file")), child(path, "file"));
   }
-  r_.fail(path, "expected a spectrum: a number, a name, {\"blackbody\"}, {\"gaussian\"}, {\"line\"}, "
-                "{\"nm\", \"value\"} or {\"file\"}");
+  r_.fail(path,
+          "expected a spectrum: a number, a name, {\"blackbody\"}, {\"gaussian\"}, {\"line\"}, "
+          "{\"nm\", \"value\"} or {\"file\"}");
 }
 
 }  // namespace spectrast::scene

@@ -18,7 +18,8 @@ class SpectrumParser {
   spectral::Spectrum parse(const Json& j, const std::string& path, SpectrumUse use) const;
   std::string resolve(const std::string& relative) const;
   // A spectrum file's contents: two columns (nm, value) or CGATS. `resolved` names it in messages.
-  spectral::Spectrum from_text(const std::string& text, const std::string& resolved, const std::string& path) const;
+  spectral::Spectrum from_text(const std::string& text, const std::string& resolved,
+                               const std::string& path) const;
 
  private:
   spectral::Spectrum table(std::vector<double> nm, std::vector<double> value,

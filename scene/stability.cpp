@@ -12,8 +12,8 @@
 #include "raster/rasterizer.h"
 #include "raster/tile_renderer.h"
 #include "spectral/fixed/fixed_plan.h"
-#include "spectral/fresnel.h"
 #include "spectral/frame_plan.h"
+#include "spectral/fresnel.h"
 
 namespace spectrast::scene {
 namespace {
@@ -22,8 +22,8 @@ namespace fx = spectral::fixed;
 using spectral::Light;
 using spectral::Material;
 using spectral::Mode;
-using spectral::ModeSpec;
 using spectral::Model;
+using spectral::ModeSpec;
 using spectral::SpecularKind;
 
 struct Plans {
@@ -50,19 +50,24 @@ Plans plans(const platform::SpectralLibrary& lib, const Material& m, const Light
 }
 
 spectral::ShadingInput<float> input(spectral::V3<double> n, spectral::V3<double> eye) {
-  return {{0, 0, 0}, {float(n.x), float(n.y), float(n.z)}, {float(eye.x), float(eye.y), float(eye.z)}};
+  return {
+      {0, 0, 0}, {float(n.x), float(n.y), float(n.z)}, {float(eye.x), float(eye.y), float(eye.z)}};
 }
 
 double fixed_y(const Plans& p, const spectral::ShadingInput<float>& in) {
   const fx::Rgb24 c = p.fixed->shade(0, fx::to_fixed(in));
-  return (p.to_xyz * spectral::Xyz{fx::from_fixed(c.r, 24), fx::from_fixed(c.g, 24), fx::from_fixed(c.b, 24)}).y;
+  return (p.to_xyz *
+          spectral::Xyz{fx::from_fixed(c.r, 24), fx::from_fixed(c.g, 24), fx::from_fixed(c.b, 24)})
+      .y;
 }
 
 StabilityCase make(std::string name, std::string measure, double worst, double tolerance) {
-  return {std::move(name), std::move(measure), worst, tolerance, std::isfinite(worst) && worst <= tolerance};
+  return {std::move(name), std::move(measure), worst, tolerance,
+          std::isfinite(worst) && worst <= tolerance};
 }
 
-Light light_of(const platform::SpectralLibrary& lib, const char* name, spectral::Vec3 dir, double e = 1) {
+Light light_of(const platform::SpectralLibrary& lib, const char* name, spectral::Vec3 dir,
+               double e = 1) {
   Light l;
   l.direction = dir;
   l.spectrum = spectral::Spectrum::table(lib.find(name)->view());
@@ -78,8 +83,11 @@ void shininess(std::vector<StabilityCase>& out) {
   for (double n : {1.0, 10.0, 100.0, 1e3, 1e4, 1e5, 1e6}) {
     for (int e = -60; e <= 0; ++e) {
       const uint64_t d = uint64_t(std::ldexp(1.0L, e) * 4611686018427387904.0L);
-      const long double want = std::exp((long double)n * std::log1p(-(long double)d / 4611686018427387904.0L)) * 1073741824.0L;
-      worst_steps = std::max<double>(worst_steps, std::fabs((long double)fx::pow_q30(d, fx::shininess_q8(n)) - want));
+      const long double want =
+          std::exp((long double)n * std::log1p(-(long double)d / 4611686018427387904.0L)) *
+          1073741824.0L;
+      worst_steps = std::max<double>(
+          worst_steps, std::fabs((long double)fx::pow_q30(d, fx::shininess_q8(n)) - want));
     }
   }
   const spectral::V3<float> nrm{0, 0, 1}, l{0.3f / 1.0440307f, 0, 1 / 1.0440307f};
@@ -93,7 +101,8 @@ void shininess(std::vector<StabilityCase>& out) {
       previous = s;
     }
   }
-  out.push_back(make("shininess 1..1e6, fixed cos^n", "Q2.30 steps from long double", worst_steps, 4));
+  out.push_back(
+      make("shininess 1..1e6, fixed cos^n", "Q2.30 steps from long double", worst_steps, 4));
   out.push_back(make("shininess 1..1e6, float: finite and monotone", "violations", violations, 0));
 }
 
@@ -110,9 +119,12 @@ void mirror_peak(const platform::SpectralLibrary& lib, std::vector<StabilityCase
   const double ref = p.reference->shade(0, in).y / w.reference->shade(0, in).y;
   const double sam = p.sampled->shade(0, in).y / w.sampled->shade(0, in).y;
   const double fix = fixed_y(p, in) / fixed_y(w, in);
-  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (reference)", "|Y/Y_white - k_s|", std::fabs(ref - 0.5), 1e-12));
-  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (sampled:16 float)", "|Y/Y_white - k_s|", std::fabs(sam - 0.5), 1e-6));
-  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fixed)", "|Y/Y_white - k_s|", std::fabs(fix - 0.5), 1e-6));
+  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (reference)", "|Y/Y_white - k_s|",
+                     std::fabs(ref - 0.5), 1e-12));
+  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (sampled:16 float)", "|Y/Y_white - k_s|",
+                     std::fabs(sam - 0.5), 1e-6));
+  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fixed)", "|Y/Y_white - k_s|",
+                     std::fabs(fix - 0.5), 1e-6));
 }
 
 void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
@@ -126,8 +138,9 @@ void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
     const double s = std::sqrt(1 - c * c);
     const Light l = light_of(lib, "CIE-D65", {-s, 0, -c});  // light at grazing incidence
     const Plans p = plans(lib, m, l);
-    for (const spectral::V3<double> eye : {spectral::V3<double>{-s * 5, 0, c * 5}, spectral::V3<double>{s * 5, 0, c * 5},
-                                           spectral::V3<double>{0, 0, 5}}) {
+    for (const spectral::V3<double> eye :
+         {spectral::V3<double>{-s * 5, 0, c * 5}, spectral::V3<double>{s * 5, 0, c * 5},
+          spectral::V3<double>{0, 0, 5}}) {
       const auto in = input({0, 0, 1}, eye);
       const double ref = p.reference->shade(0, in).y;
       // Relative to the head-on scale (irradiance 1): the error a viewer could see.
@@ -138,8 +151,10 @@ void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
   }
   // Stated tolerance 1e-3 of the head-on value (about 0.01 CIEDE2000): at the grazing mirror
   // direction L and V cancel in x, and the float half vector keeps only ~1e-4 of its direction.
-  out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked float)", "|Y - Y_ref| / E", worst_float, 1e-3));
-  out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked fixed)", "|Y - Y_ref| / E", worst_fixed, 1e-3));
+  out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked float)",
+                     "|Y - Y_ref| / E", worst_float, 1e-3));
+  out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked fixed)",
+                     "|Y - Y_ref| / E", worst_fixed, 1e-3));
 }
 
 void degenerate_vectors(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
@@ -167,7 +182,8 @@ void degenerate_vectors(const platform::SpectralLibrary& lib, std::vector<Stabil
   const fx::Rgb24 z = p.fixed->shade(0, fx::to_fixed(zero));
   bad += z.r != 0 || z.g != 0 || z.b != 0;
   bad += std::fabs(fixed_y(p, opposite) - fixed_y(q, opposite)) > 1e-6;
-  out.push_back(make("L = -V (diffuse only) and zero-length normals (black), all modes", "wrong or NaN results", bad, 0));
+  out.push_back(make("L = -V (diffuse only) and zero-length normals (black), all modes",
+                     "wrong or NaN results", bad, 0));
 }
 
 // --- Fresnel ---------------------------------------------------------------------------------
@@ -181,7 +197,8 @@ void fresnel(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
     worst = std::max({worst, std::fabs(spectral::fresnel_conductor(1, n, k) - r0),
                       std::fabs(spectral::fresnel_conductor(0, n, k) - 1)});
   }
-  out.push_back(make("Fresnel, aluminium (kappa up to 9), 0 and 90 degrees", "|R - closed form|", worst, 1e-14));
+  out.push_back(make("Fresnel, aluminium (kappa up to 9), 0 and 90 degrees", "|R - closed form|",
+                     worst, 1e-14));
   const double eta = 1 + 1e-6;
   const double r0 = (eta - 1) * (eta - 1) / ((eta + 1) * (eta + 1));
   out.push_back(make("Fresnel, dielectric eta = 1 + 1e-6, 0 and 90 degrees", "|R - closed form|",
@@ -205,24 +222,29 @@ double patch_error(const platform::SpectralLibrary& lib, const Light& l, ModeSpe
 
 void spectra(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
   const Light f11 = light_of(lib, "CIE-F11", {0, 0, -1});
-  out.push_back(make("F11 (spiky), baked", "relative Y error", patch_error(lib, f11, {Mode::kBaked, 0}), 1e-6));
+  out.push_back(make("F11 (spiky), baked", "relative Y error",
+                     patch_error(lib, f11, {Mode::kBaked, 0}), 1e-6));
   double worst = 0;
   const double power = f11.spectrum.integral(360, 830);
   for (uint32_t n = 1; n <= 95; ++n) {  // band averages times widths give back the whole integral
-    const spectral::SpectralSamples s = spectral::SpectralSamples::bands(lib.observer(), n, 360, 830);
+    const spectral::SpectralSamples s =
+        spectral::SpectralSamples::bands(lib.observer(), n, 360, 830);
     double sum = 0;
-    for (uint32_t i = 0; i < s.count(); ++i) sum += s.light_value(f11.spectrum, i) * (s[i].hi - s[i].lo);
+    for (uint32_t i = 0; i < s.count(); ++i)
+      sum += s.light_value(f11.spectrum, i) * (s[i].hi - s[i].lo);
     worst = std::max(worst, std::fabs(sum - power) / power);
     if (!std::isfinite(patch_error(lib, f11, {Mode::kSampled, n}))) worst = INFINITY;
   }
-  out.push_back(make("F11 (spiky), sampled:1..95: bands keep all its power", "relative power error", worst, 1e-12));
+  out.push_back(make("F11 (spiky), sampled:1..95: bands keep all its power", "relative power error",
+                     worst, 1e-12));
   static const spectral::Line narrow[] = {{532.05, 1.0}};  // a 0.1 nm laser: a line
   static const spectral::Line on_edge[] = {{530.0, 1.0}};  // 47 bands of 10 nm: an edge at 530
   Light l;
   l.direction = {0, 0, -1};
   l.spectrum = spectral::Spectrum::lines({narrow, 1});
   worst = 0;
-  for (uint32_t n : {1u, 2u, 7u, 16u, 95u}) worst = std::max(worst, patch_error(lib, l, {Mode::kSampled, n}));
+  for (uint32_t n : {1u, 2u, 7u, 16u, 95u})
+    worst = std::max(worst, patch_error(lib, l, {Mode::kSampled, n}));
   out.push_back(make("0.1 nm laser line, sampled:1..95", "relative Y error", worst, 1e-5));
   l.spectrum = spectral::Spectrum::lines({on_edge, 1});
   out.push_back(make("line exactly on a band edge (530 nm, 47 bands)", "relative Y error",
@@ -236,15 +258,16 @@ void spectra(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
     out.push_back(make(name, "relative Y error", patch_error(lib, b, {Mode::kBaked, 0}), 1e-6));
   }
   // The Planckian locus at 1000 K (CIE 15:2004 / Wyszecki & Stiles): x = 0.6528, y = 0.3444.
-  const spectral::Chromaticity c =
-      spectral::chromaticity_of(spectral::reference_xyz(lib.observer(), spectral::Spectrum::blackbody(1000)));
+  const spectral::Chromaticity c = spectral::chromaticity_of(
+      spectral::reference_xyz(lib.observer(), spectral::Spectrum::blackbody(1000)));
   out.push_back(make("blackbody 1000 K chromaticity", "|xy - Planckian locus|",
                      std::max(std::fabs(c.x - 0.6528), std::fabs(c.y - 0.3444)), 1e-3));
   Material black;
   const Light d65 = light_of(lib, "CIE-D65", {0, 0, -1});
   const Plans p = plans(lib, black, d65);
   const double y = std::fabs(p.reference->shade(0, input({0, 0, 1}, {0, 0, 5})).y) +
-                   std::fabs(p.baked->shade(0, input({0, 0, 1}, {0, 0, 5})).y) + std::fabs(fixed_y(p, input({0, 0, 1}, {0, 0, 5})));
+                   std::fabs(p.baked->shade(0, input({0, 0, 1}, {0, 0, 5})).y) +
+                   std::fabs(fixed_y(p, input({0, 0, 1}, {0, 0, 5})));
   out.push_back(make("zero spectra (k_d = k_s = 0): black in every mode", "|Y|", y, 0));
 }
 
@@ -260,8 +283,10 @@ void irradiance(const platform::SpectralLibrary& lib, std::vector<StabilityCase>
     if (q.g < 0 || double(q.g) < previous) ++wraps;  // saturates, never wraps or falls
     previous = q.g;
   }
-  out.push_back(make("irradiance 1e-6..1e9, baked float: Y = irradiance", "relative error", worst_float, 1e-6));
-  out.push_back(make("irradiance 1e-6..1e9, baked fixed: saturates, never wraps", "wraps or falls", wraps, 0));
+  out.push_back(make("irradiance 1e-6..1e9, baked float: Y = irradiance", "relative error",
+                     worst_float, 1e-6));
+  out.push_back(make("irradiance 1e-6..1e9, baked fixed: saturates, never wraps", "wraps or falls",
+                     wraps, 0));
 }
 
 // --- Geometry --------------------------------------------------------------------------------
@@ -295,8 +320,10 @@ struct PrimTarget {
 
 // Renders window-space (or clip-space) triangles counting hits per pixel; returns the counts.
 template <class Vertex>
-std::vector<uint32_t> count(int32_t w, int32_t h, const std::vector<Vertex>& v, raster::FrameStats* stats,
-                            raster::DepthFunc func = raster::DepthFunc::kAlways, std::vector<uint32_t>* winners = nullptr) {
+std::vector<uint32_t> count(int32_t w, int32_t h, const std::vector<Vertex>& v,
+                            raster::FrameStats* stats,
+                            raster::DepthFunc func = raster::DepthFunc::kAlways,
+                            std::vector<uint32_t>* winners = nullptr) {
   raster::RasterConfig c;
   c.width = w;
   c.height = h;
@@ -319,11 +346,13 @@ std::vector<uint32_t> count(int32_t w, int32_t h, const std::vector<Vertex>& v, 
   std::vector<unsigned char> ws(raster::tile_workspace_bytes<uint32_t>(c));
   CountShader shader{&hits, w};
   NoTarget t;
-  for (uint32_t tile = 0; tile < r.tile_count(); ++tile) raster::render_tile(r, tile, ws.data(), shader, t);
+  for (uint32_t tile = 0; tile < r.tile_count(); ++tile)
+    raster::render_tile(r, tile, ws.data(), shader, t);
   if (winners != nullptr) {
     winners->assign(size_t(w) * h, 0);
     PrimTarget pt{winners, w};
-    for (uint32_t tile = 0; tile < r.tile_count(); ++tile) raster::render_tile(r, tile, ws.data(), PrimShader{}, pt);
+    for (uint32_t tile = 0; tile < r.tile_count(); ++tile)
+      raster::render_tile(r, tile, ws.data(), PrimShader{}, pt);
   }
   *stats = r.stats();
   return hits;
@@ -353,7 +382,8 @@ void geometry(std::vector<StabilityCase>& out) {
         if (h > 1) ++bad;
       }
     }
-    out.push_back(make("1M-triangle fan: every pixel inside hit once", "pixels hit 0 or 2+ times", bad, 0));
+    out.push_back(
+        make("1M-triangle fan: every pixel inside hit once", "pixels hit 0 or 2+ times", bad, 0));
   }
   {  // sub-pixel triangles tiling a square: 0.3-pixel cells
     std::vector<raster::WindowVertex> v;
@@ -361,7 +391,12 @@ void geometry(std::vector<StabilityCase>& out) {
     for (int j = 0; j < 100; ++j) {
       for (int i = 0; i < 100; ++i) {
         const float x = 10 + i * s, y = 10 + j * s;
-        v.insert(v.end(), {{x, y, 0.5f}, {x + s, y, 0.5f}, {x + s, y + s, 0.5f}, {x, y, 0.5f}, {x + s, y + s, 0.5f}, {x, y + s, 0.5f}});
+        v.insert(v.end(), {{x, y, 0.5f},
+                           {x + s, y, 0.5f},
+                           {x + s, y + s, 0.5f},
+                           {x, y, 0.5f},
+                           {x + s, y + s, 0.5f},
+                           {x, y + s, 0.5f}});
       }
     }
     const auto hits = count(64, 64, v, &stats);
@@ -370,20 +405,25 @@ void geometry(std::vector<StabilityCase>& out) {
     size_t inside = 0;
     for (int32_t y = 11; y < 39; ++y)
       for (int32_t x = 11; x < 39; ++x) inside += hits[size_t(y) * 64 + x] == 1;
-    out.push_back(make("sub-pixel triangles (0.3 px) tiling a square: no holes, no doubles", "pixels wrong",
-                       bad + double(28 * 28 - inside), 0));
+    out.push_back(make("sub-pixel triangles (0.3 px) tiling a square: no holes, no doubles",
+                       "pixels wrong", bad + double(28 * 28 - inside), 0));
   }
   {  // slivers thinner than a subpixel and vertices 1e7 pixels away: nothing spurious
-    std::vector<raster::WindowVertex> v = {{1, 1, 0.5f}, {60, 60, 0.5f}, {60.001f, 60.001f, 0.5f},
-                                           {-1e7f, -1e7f, 0.5f}, {1e7f, -1e7f, 0.5f}, {0, 1e7f, 0.5f}};
+    std::vector<raster::WindowVertex> v = {
+        {1, 1, 0.5f},         {60, 60, 0.5f},      {60.001f, 60.001f, 0.5f},
+        {-1e7f, -1e7f, 0.5f}, {1e7f, -1e7f, 0.5f}, {0, 1e7f, 0.5f}};
     const auto hits = count(64, 64, v, &stats);
     double bad = 0;
-    for (uint32_t h : hits) bad += h != 1;  // the huge triangle covers everything once; the sliver nothing
-    out.push_back(make("sliver below 1/256 px and a triangle reaching 1e7 px", "pixels not hit exactly once", bad, 0));
+    for (uint32_t h : hits)
+      bad += h != 1;  // the huge triangle covers everything once; the sliver nothing
+    out.push_back(make("sliver below 1/256 px and a triangle reaching 1e7 px",
+                       "pixels not hit exactly once", bad, 0));
   }
   {  // a vertex at w = 1e-7 (almost at the eye) and one behind it: clipped, finite, bounded
-    const std::vector<raster::ClipVertex> near_eye = {{-0.5f, -0.5f, 0.5f, 1}, {0.5f, -0.5f, 0.5f, 1}, {0, 0.5f, 0.5e-7f, 1e-7f}};
-    const std::vector<raster::ClipVertex> behind = {{-0.5f, 0.6f, 0.5f, 1}, {0.5f, 0.6f, 0.5f, 1}, {0, 0.9f, 0.5f, -1}};
+    const std::vector<raster::ClipVertex> near_eye = {
+        {-0.5f, -0.5f, 0.5f, 1}, {0.5f, -0.5f, 0.5f, 1}, {0, 0.5f, 0.5e-7f, 1e-7f}};
+    const std::vector<raster::ClipVertex> behind = {
+        {-0.5f, 0.6f, 0.5f, 1}, {0.5f, 0.6f, 0.5f, 1}, {0, 0.9f, 0.5f, -1}};
     double bad = 0;
     size_t covered = 0;
     for (const auto* tri : {&near_eye, &behind}) {
@@ -395,7 +435,8 @@ void geometry(std::vector<StabilityCase>& out) {
       }
     }
     bad += covered < 64 * 64 / 4;  // the near-eye triangle reaches far up the frame
-    out.push_back(make("w near 0 and behind the eye: clipped, no NaN, no doubles", "violations", bad, 0));
+    out.push_back(
+        make("w near 0 and behind the eye: clipped, no NaN, no doubles", "violations", bad, 0));
   }
   {  // depth ties: the same triangle twice; kLess keeps the first, kLessEqual the second
     const std::vector<raster::WindowVertex> v = {{2, 2, 0.4f}, {60, 4, 0.4f}, {30, 60, 0.4f},
@@ -411,7 +452,8 @@ void geometry(std::vector<StabilityCase>& out) {
       bad += less[i] != 0 || less_equal[i] != 1;
     }
     bad += covered < 1000;
-    out.push_back(make("depth ties: less keeps the first, less-equal the second", "pixels wrong", bad, 0));
+    out.push_back(
+        make("depth ties: less keeps the first, less-equal the second", "pixels wrong", bad, 0));
   }
 }
 
@@ -434,8 +476,8 @@ std::string stability_table(const std::vector<StabilityCase>& cases) {
   std::string s = "| case | measure | worst | tolerance | holds |\n|---|---|---|---|---|\n";
   char buf[512];
   for (const StabilityCase& c : cases) {
-    std::snprintf(buf, sizeof buf, "| %s | %s | %.3g | %.3g | %s |\n", c.name.c_str(), c.measure.c_str(), c.worst,
-                  c.tolerance, c.holds ? "yes" : "NO");
+    std::snprintf(buf, sizeof buf, "| %s | %s | %.3g | %.3g | %s |\n", c.name.c_str(),
+                  c.measure.c_str(), c.worst, c.tolerance, c.holds ? "yes" : "NO");
     s += buf;
   }
   return s;

@@ -131,20 +131,35 @@ void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T
     if (!light_direction(light, in.position, &l, &atten)) continue;
     LightTerms t;
     switch (m.model) {
-      case Model::kLambert: t = light_terms<Model::kLambert>(n, l, v, m.shininess); break;
-      case Model::kPhong: t = light_terms<Model::kPhong>(n, l, v, m.shininess); break;
-      default: t = light_terms<Model::kBlinn>(n, l, v, m.shininess); break;
+      case Model::kLambert:
+        t = light_terms<Model::kLambert>(n, l, v, m.shininess);
+        break;
+      case Model::kPhong:
+        t = light_terms<Model::kPhong>(n, l, v, m.shininess);
+        break;
+      default:
+        t = light_terms<Model::kBlinn>(n, l, v, m.shininess);
+        break;
     }
     if (!(t.cos_in > 0)) continue;
     const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
     for (uint32_t i = 0; i < count; ++i) {
       double ks = 0;
       switch (m.specular) {
-        case SpecularKind::kNone: break;
-        case SpecularKind::kConstant: ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in); break;
-        case SpecularKind::kSchlick: ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in); break;
-        case SpecularKind::kDielectric: ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in); break;
-        case SpecularKind::kConductor: ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in); break;
+        case SpecularKind::kNone:
+          break;
+        case SpecularKind::kConstant:
+          ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in);
+          break;
+        case SpecularKind::kSchlick:
+          ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in);
+          break;
+        case SpecularKind::kDielectric:
+          ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in);
+          break;
+        case SpecularKind::kConductor:
+          ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in);
+          break;
       }
       out[i] += light.power[i] * (m.kd[i] * cd + T(ks) * cs);
     }

@@ -24,9 +24,9 @@ extern const uint32_t kArenaBytes;
 extern const raster::ClipVertex kClip[];
 extern const uint32_t kIndices[];
 extern const uint16_t kMaterialOf[];
-extern const fx::Vec3 kPositions[];  // Q16.16
-extern const fx::Vec3 kNormals[];    // Q2.30
-extern const fx::Vec3 kEye;          // Q16.16
+extern const fx::Vec3 kPositions[];    // Q16.16
+extern const fx::Vec3 kNormals[];      // Q2.30
+extern const fx::Vec3 kEye;            // Q16.16
 extern const uint16_t kSrgbLut[4097];  // sRGB encode of linear i / 4096, in 1/65535
 
 fx::Rgb24 shade(uint32_t material, const fx::ShadingInput& in);

@@ -15,8 +15,9 @@ struct Shader {
     const uint32_t* v = &kIndices[3 * f.prim];
     int32_t w[3];
     fx::bary_q30(f.bary, w);
-    const fx::ShadingInput in{fx::interpolate(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),
-                              fx::interpolate(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};
+    const fx::ShadingInput in{
+        fx::interpolate(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),
+        fx::interpolate(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};
     return firmware::shade(kMaterialOf[f.prim], in);
   }
   Color resolve(const Color* s, int n) const {  // integer mean, as the host renderer's fixed path
@@ -28,7 +29,9 @@ struct Shader {
 
 struct Target {
   uint16_t* fb;
-  void store(int32_t x, int32_t y, const fx::Rgb24& c) { fb[y * kScene.width + x] = pack565(c, x, y); }
+  void store(int32_t x, int32_t y, const fx::Rgb24& c) {
+    fb[y * kScene.width + x] = pack565(c, x, y);
+  }
 };
 
 raster::RasterConfig config() {
@@ -46,7 +49,8 @@ raster::RasterConfig config() {
 
 // g_arena is sized at build time by the generator; init() refuses one that is too small, so a
 // mismatch is a reported error, never an overrun.
-alignas(8) uint8_t g_workspace[raster::kTilePx * raster::kTilePx * 4 * (sizeof(fx::Rgb24) + 4) + 64];
+alignas(8) uint8_t
+    g_workspace[raster::kTilePx * raster::kTilePx * 4 * (sizeof(fx::Rgb24) + 4) + 64];
 
 }  // namespace
 
@@ -60,7 +64,8 @@ FrameResult render_frame(uint16_t* fb) {
   r.submit_clip(kClip, kScene.vertex_count, kIndices, kScene.triangle_count, 0);
   Target target{fb};
   const Shader shader;
-  for (uint32_t t = 0; t < r.tile_count(); ++t) raster::render_tile(r, t, g_workspace, shader, target);
+  for (uint32_t t = 0; t < r.tile_count(); ++t)
+    raster::render_tile(r, t, g_workspace, shader, target);
   result.stats = r.stats();
   result.ok = result.stats.complete();
   result.hash = frame_hash(fb, uint32_t(kScene.width * kScene.height));

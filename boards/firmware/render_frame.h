@@ -9,8 +9,8 @@
 namespace spectrast::firmware {
 
 struct FrameResult {
-  bool ok;             // the arena fitted and the frame is complete
-  uint64_t hash;       // FNV-1a of the framebuffer bytes
+  bool ok;        // the arena fitted and the frame is complete
+  uint64_t hash;  // FNV-1a of the framebuffer bytes
   raster::FrameStats stats;
 };
 

@@ -14,7 +14,8 @@ auto baked_spec(BakedSpecular s, bool diffuse) {
 }
 auto pick_baked(Model model, BakedSpecular s, bool diffuse) {
   if (s == BakedSpecular::kNone) return baked_for<Model::kLambert, BakedSpecular::kNone>(diffuse);
-  return model == Model::kPhong ? baked_spec<Model::kPhong>(s, diffuse) : baked_spec<Model::kBlinn>(s, diffuse);
+  return model == Model::kPhong ? baked_spec<Model::kPhong>(s, diffuse)
+                                : baked_spec<Model::kBlinn>(s, diffuse);
 }
 
 template <Model kModel, SpecularKind kSpec>
@@ -29,7 +30,8 @@ auto sampled_spec(SpecularKind s, bool diffuse) {
 }
 auto pick_sampled(Model model, SpecularKind s, bool diffuse) {
   if (s == SpecularKind::kNone) return sampled_for<Model::kLambert, SpecularKind::kNone>(diffuse);
-  return model == Model::kPhong ? sampled_spec<Model::kPhong>(s, diffuse) : sampled_spec<Model::kBlinn>(s, diffuse);
+  return model == Model::kPhong ? sampled_spec<Model::kPhong>(s, diffuse)
+                                : sampled_spec<Model::kBlinn>(s, diffuse);
 }
 
 }  // namespace
@@ -51,9 +53,10 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
                                              BakedSpecular::kTable, true);
     } else {
       prepare_sampled(pm, &sampled_[i], plan.prepared_samples().count);
-      sampled_fn_[i] = specialize ? pick_sampled(pm.model, pm.specular, pm.has_diffuse)
-                                  : pick_sampled(pm.model == Model::kLambert ? Model::kBlinn : pm.model,
-                                                 SpecularKind::kConductor, true);
+      sampled_fn_[i] = specialize
+                           ? pick_sampled(pm.model, pm.specular, pm.has_diffuse)
+                           : pick_sampled(pm.model == Model::kLambert ? Model::kBlinn : pm.model,
+                                          SpecularKind::kConductor, true);
     }
   }
   return true;

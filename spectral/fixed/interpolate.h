@@ -18,7 +18,8 @@ inline void bary_q30(const float bary[3], int32_t out[3]) {
 
 // sum_k w_k v_k with Q2.30 weights; |v| < 2^32 per component keeps each product below 2^63.
 inline Vec3 interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, const Vec3& c) {
-  return {(w[0] * a.x + w[1] * b.x + w[2] * c.x) / kOne30, (w[0] * a.y + w[1] * b.y + w[2] * c.y) / kOne30,
+  return {(w[0] * a.x + w[1] * b.x + w[2] * c.x) / kOne30,
+          (w[0] * a.y + w[1] * b.y + w[2] * c.y) / kOne30,
           (w[0] * a.z + w[1] * b.z + w[2] * c.z) / kOne30};
 }
 

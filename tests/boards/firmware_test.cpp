@@ -56,13 +56,14 @@ TEST(Firmware, FrameHashEqualsTheHostRenderersFixedFrame) {
 TEST(Firmware, LinksOnlyTheKernelsItsSceneUses) {
   const std::string symbols = output_of(std::string("nm -C ") + SPECTRAST_FIRMWARE_HOST);
   std::set<std::string> kernels;
-  for (size_t at = symbols.find("shade_baked<"); at != std::string::npos; at = symbols.find("shade_baked<", at + 1)) {
+  for (size_t at = symbols.find("shade_baked<"); at != std::string::npos;
+       at = symbols.find("shade_baked<", at + 1)) {
     kernels.insert(symbols.substr(at, symbols.find('>', at) - at + 1));
   }
   // The default scene: Lambert patches and floor, Blinn gold and copper, Phong aluminium.
   EXPECT_EQ(kernels.size(), 3u) << symbols.substr(0, 2000);
   EXPECT_EQ(symbols.find("shade_sampled<"), std::string::npos);
-  EXPECT_EQ(symbols.find("shade_spectral"), std::string::npos);  // no float spectral kernels
+  EXPECT_EQ(symbols.find("shade_spectral"), std::string::npos);   // no float spectral kernels
   EXPECT_EQ(symbols.find("FramePlan"), std::string::npos);        // no run-time plan
   EXPECT_EQ(symbols.find("SpectralLibrary"), std::string::npos);  // no data files
 }

@@ -37,8 +37,8 @@ fs::path temp(const std::string& name) {
 const std::string kScene = std::string(SPECTRAST_SOURCE) + "/scenes/tcs-metals-d65.json";
 
 std::string board_json(const std::string& format, int stride) {
-  return R"({"name": "t", "display": {"width": 96, "height": 64, "format": ")" + format + R"(", "stride": )" +
-         std::to_string(stride) +
+  return R"({"name": "t", "display": {"width": 96, "height": 64, "format": ")" + format +
+         R"(", "stride": )" + std::to_string(stride) +
          R"(}, "gpio": {"frame_start": {"chip": "sim", "name": "fs"}, "frame_done": {"chip": "sim", "name": "fd"},
          "tearing_effect": {"chip": "sim", "name": "te"}, "te_period_us": 2000, "te_timeout_ms": 20}, "fps": 30})";
 }
@@ -61,10 +61,14 @@ TEST_P(Framebuffer, HoldsTheRenderedFrameInTheBoardsFormat) {
   const fs::path board = temp(format + ".json"), fb = temp(format + ".fb");
   std::ofstream(board) << board_json(format, stride);
   std::string out;
-  ASSERT_EQ(run("--board " + board.string() + " " + kScene + " --headless --frames 1 --threads 1 --fb " + fb.string(), &out), 0)
+  ASSERT_EQ(run("--board " + board.string() + " " + kScene +
+                    " --headless --frames 1 --threads 1 --fb " + fb.string(),
+                &out),
+            0)
       << out;
   std::ifstream in(fb, std::ios::binary);
-  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
   ASSERT_EQ(bytes.size(), size_t(stride) * 64);
 
   const auto lib = apps::load_library();
@@ -82,18 +86,23 @@ TEST_P(Framebuffer, HoldsTheRenderedFrameInTheBoardsFormat) {
       const uint8_t* p = &bytes[size_t(y) * stride + size_t(x) * bpp];
       std::vector<uint8_t> want;
       if (format == "RGB565") {
-        const uint32_t v = (quantise(encode(c[0]), 31, x, y) << 11) | (quantise(encode(c[1]), 63, x, y) << 5) |
+        const uint32_t v = (quantise(encode(c[0]), 31, x, y) << 11) |
+                           (quantise(encode(c[1]), 63, x, y) << 5) |
                            quantise(encode(c[2]), 31, x, y);
         want = {uint8_t(v & 0xff), uint8_t(v >> 8)};
       } else {
-        const uint8_t rr = uint8_t(encode(c[0]) * 255 + 0.5), gg = uint8_t(encode(c[1]) * 255 + 0.5),
+        const uint8_t rr = uint8_t(encode(c[0]) * 255 + 0.5),
+                      gg = uint8_t(encode(c[1]) * 255 + 0.5),
                       bb = uint8_t(encode(c[2]) * 255 + 0.5);
-        want = format == "RGB888" ? std::vector<uint8_t>{rr, gg, bb} : std::vector<uint8_t>{bb, gg, rr, 0};
+        want = format == "RGB888" ? std::vector<uint8_t>{rr, gg, bb}
+                                  : std::vector<uint8_t>{bb, gg, rr, 0};
       }
-      for (int k = 0; k < bpp; ++k) ASSERT_EQ(p[k], want[k]) << format << " at " << x << "," << y << " byte " << k;
+      for (int k = 0; k < bpp; ++k)
+        ASSERT_EQ(p[k], want[k]) << format << " at " << x << "," << y << " byte " << k;
       nonzero += p[0] != 0;
     }
-    for (int k = 96 * bpp; k < stride; ++k) ASSERT_EQ(bytes[size_t(y) * stride + k], 0) << "stride padding";
+    for (int k = 96 * bpp; k < stride; ++k)
+      ASSERT_EQ(bytes[size_t(y) * stride + k], 0) << "stride padding";
   }
   EXPECT_GT(nonzero, 1000u);
   fs::remove(board);
@@ -101,7 +110,8 @@ TEST_P(Framebuffer, HoldsTheRenderedFrameInTheBoardsFormat) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, Framebuffer,
-                         ::testing::Values(std::make_tuple("RGB565", 2, 200), std::make_tuple("RGB888", 3, 300),
+                         ::testing::Values(std::make_tuple("RGB565", 2, 200),
+                                           std::make_tuple("RGB888", 3, 300),
                                            std::make_tuple("XRGB8888", 4, 384)));
 
 struct Edge {
@@ -130,7 +140,8 @@ std::vector<Edge> read_vcd(const fs::path& path) {
       body = true;
     } else if (body && !tok.empty() && tok[0] == '#') {
       t = std::stoull(tok.substr(1));
-    } else if (body && !tok.empty() && (tok[0] == '0' || tok[0] == '1') && names.count(tok.substr(1))) {
+    } else if (body && !tok.empty() && (tok[0] == '0' || tok[0] == '1') &&
+               names.count(tok.substr(1))) {
       edges.push_back({t, names[tok.substr(1)], tok[0] - '0'});
     }
   }
@@ -142,8 +153,11 @@ TEST(Simulator, VcdRecordsEveryFrame) {
   std::ofstream(board) << board_json("RGB565", 192);
   constexpr int kFrames = 4;
   std::string out;
-  ASSERT_EQ(run("--board " + board.string() + " " + kScene + " --headless --frames " + std::to_string(kFrames) +
-                    " --vcd " + vcd.string() + " --fb " + fb.string(), &out), 0) << out;
+  ASSERT_EQ(run("--board " + board.string() + " " + kScene + " --headless --frames " +
+                    std::to_string(kFrames) + " --vcd " + vcd.string() + " --fb " + fb.string(),
+                &out),
+            0)
+      << out;
   const std::vector<Edge> edges = read_vcd(vcd);
   int starts = 0, dones = 0, te = 0;
   uint64_t last = 0;
@@ -189,11 +203,14 @@ TEST(Simulator, VcdRecordsEveryFrame) {
 
 TEST(Simulator, BadBoardProfileIsAClearError) {
   const fs::path board = temp("bad.json");
-  std::ofstream(board) << R"({"display": {"width": 96, "height": 64, "format": "RGB556"}, "gpio": {}})";
+  std::ofstream(board)
+      << R"({"display": {"width": 96, "height": 64, "format": "RGB556"}, "gpio": {}})";
   std::string out;
   EXPECT_NE(run("--board " + board.string() + " " + kScene + " --headless --frames 1", &out), 0);
-  EXPECT_NE(out.find(board.string() + ": /display/format: unknown value \"RGB556\" (did you mean \"RGB565\"?)"),
-            std::string::npos) << out;
+  EXPECT_NE(out.find(board.string() +
+                     ": /display/format: unknown value \"RGB556\" (did you mean \"RGB565\"?)"),
+            std::string::npos)
+      << out;
   fs::remove(board);
 }
 

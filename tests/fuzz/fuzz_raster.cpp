@@ -54,7 +54,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   r.begin_frame();
   if (clip) {
     std::vector<ClipVertex> v(floats / 4);
-    for (size_t i = 0; i < v.size(); ++i) v[i] = {f[4 * i], f[4 * i + 1], f[4 * i + 2], f[4 * i + 3]};
+    for (size_t i = 0; i < v.size(); ++i)
+      v[i] = {f[4 * i], f[4 * i + 1], f[4 * i + 2], f[4 * i + 3]};
     for (uint32_t i = 0; i + 2 < v.size(); i += 3) idx.insert(idx.end(), {i, i + 1, i + 2});
     r.submit_clip(v.data(), uint32_t(v.size()), idx.data(), uint32_t(idx.size() / 3), 0);
   } else {

@@ -35,8 +35,9 @@ CommandResult run(const std::string& args) {
 class BadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("spectrast-bad-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("spectrast-bad-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -46,10 +47,12 @@ class BadInput : public ::testing::Test {
     const fs::path file = dir_ / "scene.json";
     std::ofstream(file) << scene;
     const fs::path exr = dir_ / "out.exr", png = dir_ / "out.png";
-    const CommandResult r = run("render " + file.string() + " -o " + exr.string() + " --png " + png.string());
+    const CommandResult r =
+        run("render " + file.string() + " -o " + exr.string() + " --png " + png.string());
     EXPECT_NE(r.status, 0) << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << "got: " << r.output;
-    EXPECT_NE(r.output.find(file.string()), std::string::npos) << "the message names the file: " << r.output;
+    EXPECT_NE(r.output.find(file.string()), std::string::npos)
+        << "the message names the file: " << r.output;
     EXPECT_FALSE(fs::exists(exr));
     EXPECT_FALSE(fs::exists(png));
     for (const auto& e : fs::directory_iterator(dir_)) {
@@ -58,13 +61,18 @@ class BadInput : public ::testing::Test {
   }
 
   // A valid scene with one fragment replaced.
-  static std::string scene(const std::string& lights, const std::string& materials, const std::string& objects) {
-    return R"({"image": {"width": 32, "height": 24}, "lights": [)" + lights + R"(], "materials": {)" + materials +
-           R"(}, "objects": [)" + objects + "]}";
+  static std::string scene(const std::string& lights, const std::string& materials,
+                           const std::string& objects) {
+    return R"({"image": {"width": 32, "height": 24}, "lights": [)" + lights +
+           R"(], "materials": {)" + materials + R"(}, "objects": [)" + objects + "]}";
   }
-  static std::string light() { return R"({"type": "directional", "direction": [0, 0, -1], "spectrum": "CIE-D65"})"; }
+  static std::string light() {
+    return R"({"type": "directional", "direction": [0, 0, -1], "spectrum": "CIE-D65"})";
+  }
   static std::string paper() { return R"("paper": {"model": "lambert", "kd": "CIE-TCS01"})"; }
-  static std::string ball() { return R"({"mesh": {"sphere": {"radius": 1}}, "material": "paper"})"; }
+  static std::string ball() {
+    return R"({"mesh": {"sphere": {"radius": 1}}, "material": "paper"})";
+  }
 
   fs::path dir_;
 };
@@ -72,7 +80,8 @@ class BadInput : public ::testing::Test {
 TEST_F(BadInput, ValidSceneRendersAndWritesBoth) {
   const fs::path file = dir_ / "scene.json";
   std::ofstream(file) << scene(light(), paper(), ball());
-  const CommandResult r = run("render " + file.string() + " -o " + (dir_ / "a.exr").string() + " --png " + (dir_ / "a.png").string());
+  const CommandResult r = run("render " + file.string() + " -o " + (dir_ / "a.exr").string() +
+                              " --png " + (dir_ / "a.png").string());
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "a.exr"));
   EXPECT_TRUE(fs::exists(dir_ / "a.png"));
@@ -88,8 +97,8 @@ TEST_F(BadInput, UnknownKeyHasPathAndNearestName) {
 }
 
 TEST_F(BadInput, WrongTypeHasPathAndExpectation) {
-  expect_error(R"({"image": {"width": "wide"}, "lights": [)" + light() + R"(], "materials": {)" + paper() +
-                   R"(}, "objects": [)" + ball() + "]}",
+  expect_error(R"({"image": {"width": "wide"}, "lights": [)" + light() + R"(], "materials": {)" +
+                   paper() + R"(}, "objects": [)" + ball() + "]}",
                "/image/width: expected a whole number, found a string");
 }
 
@@ -104,13 +113,15 @@ TEST_F(BadInput, UnknownMaterialHasNearestName) {
 }
 
 TEST_F(BadInput, MissingMeshFileHasItsResolvedPath) {
-  expect_error(scene(light(), paper(), R"({"mesh": {"obj": "meshes/part.obj"}, "material": "paper"})"),
-               (dir_ / "meshes/part.obj").string());
+  expect_error(
+      scene(light(), paper(), R"({"mesh": {"obj": "meshes/part.obj"}, "material": "paper"})"),
+      (dir_ / "meshes/part.obj").string());
 }
 
 TEST_F(BadInput, MissingSpectrumFileHasItsResolvedPath) {
-  expect_error(scene(R"({"direction": [0, 0, -1], "spectrum": {"file": "led.csv"}})", paper(), ball()),
-               "cannot open spectrum file " + (dir_ / "led.csv").string());
+  expect_error(
+      scene(R"({"direction": [0, 0, -1], "spectrum": {"file": "led.csv"}})", paper(), ball()),
+      "cannot open spectrum file " + (dir_ / "led.csv").string());
 }
 
 TEST_F(BadInput, NanLiteralIsASyntaxError) {
@@ -123,28 +134,37 @@ TEST_F(BadInput, InfiniteNumberIsRefused) {
 }
 
 TEST_F(BadInput, NegativeSpectrumIsRefused) {
-  expect_error(scene(light(), R"("paper": {"kd": {"nm": [400, 500, 600], "value": [0.2, -0.1, 0.3]}})", ball()),
-               "/materials/paper/kd: values must not be negative (at entry 1");
+  expect_error(
+      scene(light(), R"("paper": {"kd": {"nm": [400, 500, 600], "value": [0.2, -0.1, 0.3]}})",
+            ball()),
+      "/materials/paper/kd: values must not be negative (at entry 1");
 }
 
 TEST_F(BadInput, UnsortedTableIsRefused) {
-  expect_error(scene(light(), R"("paper": {"kd": {"nm": [400, 600, 500], "value": [0.2, 0.1, 0.3]}})", ball()),
-               "/materials/paper/kd: wavelengths must increase strictly (at entry 2");
+  expect_error(
+      scene(light(), R"("paper": {"kd": {"nm": [400, 600, 500], "value": [0.2, 0.1, 0.3]}})",
+            ball()),
+      "/materials/paper/kd: wavelengths must increase strictly (at entry 2");
 }
 
 TEST_F(BadInput, WavelengthOutsideRangeIsRefused) {
-  expect_error(scene(light(), R"("paper": {"kd": {"nm": [250, 500, 600], "value": [0.2, 0.1, 0.3]}})", ball()),
-               "/materials/paper/kd: wavelengths must lie within 300-900 nm (at entry 0");
-  expect_error(scene(R"({"direction": [0, 0, -1], "spectrum": {"line": {"nm": 1064}}})", paper(), ball()),
-               "/lights/0/spectrum/line/nm: expected a number from 300 to 900, found 1064");
+  expect_error(
+      scene(light(), R"("paper": {"kd": {"nm": [250, 500, 600], "value": [0.2, 0.1, 0.3]}})",
+            ball()),
+      "/materials/paper/kd: wavelengths must lie within 300-900 nm (at entry 0");
+  expect_error(
+      scene(R"({"direction": [0, 0, -1], "spectrum": {"line": {"nm": 1064}}})", paper(), ball()),
+      "/lights/0/spectrum/line/nm: expected a number from 300 to 900, found 1064");
 }
 
 TEST_F(BadInput, BadCommandLineValuesAreRefused) {
   const fs::path file = dir_ / "scene.json";
   std::ofstream(file) << scene(light(), paper(), ball());
-  const CommandResult r = run("render " + file.string() + " -o " + (dir_ / "a.exr").string() + " --spectral sampled:96");
+  const CommandResult r = run("render " + file.string() + " -o " + (dir_ / "a.exr").string() +
+                              " --spectral sampled:96");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("--spectral: expected reference, baked or sampled:N with N from 1 to 95"), std::string::npos)
+  EXPECT_NE(r.output.find("--spectral: expected reference, baked or sampled:N with N from 1 to 95"),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "a.exr"));
 }

@@ -81,7 +81,8 @@ TEST(ExrRoundTrip, ChannelsAttributesAndValuesReadBack) {
   for (size_t b = 0; b < 8; ++b) {
     const std::string name = platform::spectral_channel_name(f.wavelengths[b]);
     ASSERT_TRUE(back.values.count(name)) << name;
-    for (size_t i = 0; i < size_t(64 * 48); i += 97) EXPECT_EQ(back.values[name][i], f.spectral[i * 8 + b]);
+    for (size_t i = 0; i < size_t(64 * 48); i += 97)
+      EXPECT_EQ(back.values[name][i], f.spectral[i * 8 + b]);
   }
 }
 
@@ -92,8 +93,9 @@ TEST(ExrRoundTrip, SpectralChannelNamesFollowTheLayout) {
 }
 
 TEST(ExrRoundTrip, HalfOverflowSwitchesToFloatAndSaysSo) {
-  auto s = parse(std::string(kSphereScene).replace(std::string(kSphereScene).find("\"irradiance\": 2"), 15,
-                                                   "\"irradiance\": 1e6"));
+  auto s = parse(
+      std::string(kSphereScene)
+          .replace(std::string(kSphereScene).find("\"irradiance\": 2"), 15, "\"irradiance\": 1e6"));
   scene::Renderer r(*s, {});
   scene::Frame f;
   r.render(f);
@@ -134,8 +136,9 @@ TEST(ScreenCamera, MatchesTheWindowSpaceEntry) {
   c.width = 96;
   c.height = 64;
   TestRasterizer direct(c);
-  const std::vector<raster::WindowVertex> v = {{3.5f, 2.25f, 0.5f}, {90.125f, 10, 0.5f}, {40, 60.5f, 0.5f},
-                                               {10, 50, 0.25f},     {80, 5, 0.25f},      {95, 63, 0.75f}};
+  const std::vector<raster::WindowVertex> v = {{3.5f, 2.25f, 0.5f}, {90.125f, 10, 0.5f},
+                                               {40, 60.5f, 0.5f},   {10, 50, 0.25f},
+                                               {80, 5, 0.25f},      {95, 63, 0.75f}};
   const std::vector<uint32_t> idx = {0, 1, 2, 3, 4, 5};
   struct PrimShader {
     using Color = uint32_t;
@@ -174,7 +177,8 @@ TEST(Renderer, FixedAndFloatAgreeOnAScene) {
     a.render(fa);
     b.render(fb);
     double worst = 0;
-    for (size_t i = 0; i < fa.rgb.size(); ++i) worst = std::max(worst, double(std::fabs(fa.rgb[i] - fb.rgb[i])));
+    for (size_t i = 0; i < fa.rgb.size(); ++i)
+      worst = std::max(worst, double(std::fabs(fa.rgb[i] - fb.rgb[i])));
     EXPECT_LT(worst, 2e-3) << mode;
   }
 }

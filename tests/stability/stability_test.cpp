@@ -20,7 +20,8 @@ class CaseTest : public ::testing::Test {
   explicit CaseTest(size_t index) : index_(index) {}
   void TestBody() override {
     const auto& c = cases()[index_];
-    EXPECT_TRUE(c.holds) << c.name << ": " << c.measure << " = " << c.worst << ", tolerance " << c.tolerance;
+    EXPECT_TRUE(c.holds) << c.name << ": " << c.measure << " = " << c.worst << ", tolerance "
+                         << c.tolerance;
   }
 
  private:
@@ -38,7 +39,8 @@ std::string test_name(const std::string& text) {
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (size_t i = 0; i < cases().size(); ++i) {
-    ::testing::RegisterTest("Stability", test_name(cases()[i].name).c_str(), nullptr, nullptr, __FILE__, __LINE__,
+    ::testing::RegisterTest("Stability", test_name(cases()[i].name).c_str(), nullptr, nullptr,
+                            __FILE__, __LINE__,
                             [i]() -> ::testing::Test* { return new CaseTest(i); });
   }
   return RUN_ALL_TESTS();
