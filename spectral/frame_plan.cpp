@@ -172,7 +172,7 @@ Xyz FramePlan::shade_radiance(uint32_t m, const ShadingInput<float>& in, float* 
   const ShadingInput<double> d{{in.position.x, in.position.y, in.position.z},
                                {in.normal.x, in.normal.y, in.normal.z},
                                {in.eye.x, in.eye.y, in.eye.z}};
-  shade_spectral_radiance(d, materials_d_[m], lights_d_, radiance);
+  shade_spectral_radiance(d, materials_d_[m], lights_d_, materials_d_[m].specular, radiance);
   Xyz xyz;
   for (uint32_t i = 0; i < s.count; ++i) {
     out[i] = float(radiance[i]);

@@ -63,63 +63,11 @@ Xyz shade_spectral(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
   return {double(x), double(y), double(z)};
 }
 
-template <class T>
-Xyz shade_spectral_general(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
-                           const PreparedLights<T>& lights, const PreparedSamples<T>& s) {
-  V3<T> n = in.normal, v = in.eye - in.position;
-  if (!normalize(n) || !normalize(v)) return {};
-  T x = 0, y = 0, z = 0;
-  for (uint32_t li = 0; li < lights.count; ++li) {
-    const PreparedLight<T>& light = lights.light[li];
-    V3<T> l;
-    T atten;
-    if (!light_direction(light, in.position, &l, &atten)) continue;
-    LightTerms t;
-    switch (m.model) {
-      case Model::kLambert:
-        t = light_terms<Model::kLambert>(n, l, v, m.shininess);
-        break;
-      case Model::kPhong:
-        t = light_terms<Model::kPhong>(n, l, v, m.shininess);
-        break;
-      default:
-        t = light_terms<Model::kBlinn>(n, l, v, m.shininess);
-        break;
-    }
-    if (!(t.cos_in > 0)) continue;
-    const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
-    for (uint32_t i = 0; i < s.count; ++i) {
-      double ks = 0;
-      switch (m.declared_specular) {
-        case SpecularKind::kNone:
-          ks = 0;
-          break;
-        case SpecularKind::kConstant:
-          ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in);
-          break;
-        case SpecularKind::kSchlick:
-          ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in);
-          break;
-        case SpecularKind::kDielectric:
-          ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in);
-          break;
-        case SpecularKind::kConductor:
-          ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in);
-          break;
-      }
-      const T e = light.power[i] * (m.kd[i] * cd + T(ks) * cs);
-      x += e * s.wx[i];
-      y += e * s.wy[i];
-      z += e * s.wz[i];
-    }
-  }
-  return {double(x), double(y), double(z)};
-}
-
-// The per-sample radiance I_i behind the general kernel's XYZ, written to out[0 .. samples).
+// The per-sample radiance I_i of the general kernel, written to out[0 .. samples): every term
+// computed for `specular` (the material's declared kind) whatever the material needs.
 template <class T>
 void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
-                             const PreparedLights<T>& lights, T* out) {
+                             const PreparedLights<T>& lights, SpecularKind specular, T* out) {
   const uint32_t count = m.sample_count;
   for (uint32_t i = 0; i < count; ++i) out[i] = 0;
   V3<T> n = in.normal, v = in.eye - in.position;
@@ -131,39 +79,38 @@ void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T
     if (!light_direction(light, in.position, &l, &atten)) continue;
     LightTerms t;
     switch (m.model) {
-      case Model::kLambert:
-        t = light_terms<Model::kLambert>(n, l, v, m.shininess);
-        break;
-      case Model::kPhong:
-        t = light_terms<Model::kPhong>(n, l, v, m.shininess);
-        break;
-      default:
-        t = light_terms<Model::kBlinn>(n, l, v, m.shininess);
-        break;
+      case Model::kLambert: t = light_terms<Model::kLambert>(n, l, v, m.shininess); break;
+      case Model::kPhong: t = light_terms<Model::kPhong>(n, l, v, m.shininess); break;
+      default: t = light_terms<Model::kBlinn>(n, l, v, m.shininess); break;
     }
     if (!(t.cos_in > 0)) continue;
     const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
     for (uint32_t i = 0; i < count; ++i) {
       double ks = 0;
-      switch (m.specular) {
-        case SpecularKind::kNone:
-          break;
-        case SpecularKind::kConstant:
-          ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in);
-          break;
-        case SpecularKind::kSchlick:
-          ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in);
-          break;
-        case SpecularKind::kDielectric:
-          ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in);
-          break;
-        case SpecularKind::kConductor:
-          ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in);
-          break;
+      switch (specular) {
+        case SpecularKind::kNone: break;
+        case SpecularKind::kConstant: ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in); break;
+        case SpecularKind::kSchlick: ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in); break;
+        case SpecularKind::kDielectric: ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in); break;
+        case SpecularKind::kConductor: ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in); break;
       }
       out[i] += light.power[i] * (m.kd[i] * cd + T(ks) * cs);
     }
   }
+}
+
+template <class T>
+Xyz shade_spectral_general(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
+                           const PreparedLights<T>& lights, const PreparedSamples<T>& s) {
+  T radiance[kMaxSamples];
+  shade_spectral_radiance(in, m, lights, m.declared_specular, radiance);
+  T x = 0, y = 0, z = 0;
+  for (uint32_t i = 0; i < s.count; ++i) {
+    x += radiance[i] * s.wx[i];
+    y += radiance[i] * s.wy[i];
+    z += radiance[i] * s.wz[i];
+  }
+  return {double(x), double(y), double(z)};
 }
 
 }  // namespace spectrast::spectral

@@ -8,19 +8,12 @@
 
 #include "apps/cli_common.h"
 #include "boards/firmware/pack565.h"
+#include "tests/support/process.h"
 
 namespace spectrast::test {
 namespace {
 
-std::string output_of(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  pclose(p);
-  return out;
-}
+std::string output_of(const std::string& cmd) { return run_command(cmd).output; }
 
 TEST(Firmware, FrameHashEqualsTheHostRenderersFixedFrame) {
   const std::string out = output_of(SPECTRAST_FIRMWARE_HOST);

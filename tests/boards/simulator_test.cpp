@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "apps/cli_common.h"
+#include "tests/support/process.h"
 
 namespace spectrast::test {
 namespace {
@@ -19,15 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string(SPECTRAST_SIM) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const CommandResult r = run_command(std::string(SPECTRAST_SIM) + " " + args);
+  if (output) *output = r.output;
+  return r.status;
 }
 
 fs::path temp(const std::string& name) {
@@ -186,13 +181,9 @@ TEST(Simulator, VcdRecordsEveryFrame) {
   EXPECT_NE(out.find("the board would reach"), std::string::npos) << out;
   // sigrok-cli (installed by scripts/bootstrap.sh) reads the same file as a logic capture.
   {
-    const std::string cmd = "sigrok-cli -I vcd -i " + vcd.string() + " --show 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string shown;
-    char buf[1024];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, p)) > 0) shown.append(buf, n);
-    EXPECT_EQ(pclose(p), 0) << shown;
+    const CommandResult sigrok = run_command("sigrok-cli -I vcd -i " + vcd.string() + " --show");
+    const std::string& shown = sigrok.output;
+    EXPECT_EQ(sigrok.status, 0) << shown;
     EXPECT_NE(shown.find("frame_start"), std::string::npos) << shown;
     EXPECT_NE(shown.find("frame_done"), std::string::npos) << shown;
   }

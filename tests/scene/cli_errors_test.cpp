@@ -2,6 +2,8 @@
 // the place, a non-zero exit, and no output file.
 #include <gtest/gtest.h>
 
+#include "tests/support/process.h"
+
 #include <sys/wait.h>
 
 #include <unistd.h>
@@ -16,21 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int status;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run(const std::string& args) {
-  const std::string cmd = std::string(SPECTRAST_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CommandResult run(const std::string& args) { return run_command(std::string(SPECTRAST_BINARY) + " " + args); }
 
 class BadInput : public ::testing::Test {
  protected:
