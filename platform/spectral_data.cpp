@@ -64,14 +64,15 @@ std::string read_cgats(cmsHANDLE it8, const std::string& path,
       !(bands_value <= 100000)) {
     return path +
            ": SPECTRAL_START_NM, SPECTRAL_END_NM and SPECTRAL_BANDS must describe a grid of 2 to "
-           "100000 "
-           "increasing wavelengths";
+           "100000 increasing wavelengths";
   }
   const int bands = int(bands_value);
   char** fields = nullptr;
   const int field_count = cmsIT8EnumDataFormat(it8, &fields);
   int first_spec = -1, id_col = -1;
-  for (int f = 0; f < field_count; ++f) {
+  for (int f = 0; f < field_count && fields != nullptr; ++f) {
+    // A DATA_FORMAT shorter than NUMBER_OF_FIELDS leaves null names (found by fuzzing).
+    if (fields[f] == nullptr) return path + ": field " + std::to_string(f + 1) + " of the data format has no name";
     const std::string name = fields[f];
     if (name == "SAMPLE_ID" || name == "SAMPLE_NAME") id_col = f;
     if (first_spec < 0 && name.rfind("SPEC_", 0) == 0) first_spec = f;
