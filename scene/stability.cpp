@@ -209,6 +209,16 @@ void fresnel(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
 
 // --- Spectra ---------------------------------------------------------------------------------
 
+// The same patch through the baked fixed-point kernel, against reference.
+double patch_error_fixed(const platform::SpectralLibrary& lib, const Light& l) {
+  Material m;
+  m.kd = spectral::Spectrum::table(lib.find("CIE-TCS08")->view());
+  const Plans p = plans(lib, m, l);
+  const auto in = input({0, 0.2, 1}, {0, 0, 5});
+  const double ref = p.reference->shade(0, in).y, got = fixed_y(p, in);
+  return ref > 0 ? std::fabs(got - ref) / ref : (got == 0 ? 0 : INFINITY);
+}
+
 double patch_error(const platform::SpectralLibrary& lib, const Light& l, ModeSpec mode) {
   Material m;
   m.kd = spectral::Spectrum::table(lib.find("CIE-TCS08")->view());
@@ -222,8 +232,8 @@ double patch_error(const platform::SpectralLibrary& lib, const Light& l, ModeSpe
 
 void spectra(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
   const Light f11 = light_of(lib, "CIE-F11", {0, 0, -1});
-  out.push_back(make("F11 (spiky), baked", "relative Y error",
-                     patch_error(lib, f11, {Mode::kBaked, 0}), 1e-6));
+  out.push_back(make("F11 (spiky), baked float", "relative Y error", patch_error(lib, f11, {Mode::kBaked, 0}), 1e-6));
+  out.push_back(make("F11 (spiky), baked fixed", "relative Y error", patch_error_fixed(lib, f11), 1e-5));
   double worst = 0;
   const double power = f11.spectrum.integral(360, 830);
   for (uint32_t n = 1; n <= 95; ++n) {  // band averages times widths give back the whole integral
@@ -246,6 +256,7 @@ void spectra(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
   for (uint32_t n : {1u, 2u, 7u, 16u, 95u})
     worst = std::max(worst, patch_error(lib, l, {Mode::kSampled, n}));
   out.push_back(make("0.1 nm laser line, sampled:1..95", "relative Y error", worst, 1e-5));
+  out.push_back(make("0.1 nm laser line, baked fixed", "relative Y error", patch_error_fixed(lib, l), 1e-5));
   l.spectrum = spectral::Spectrum::lines({on_edge, 1});
   out.push_back(make("line exactly on a band edge (530 nm, 47 bands)", "relative Y error",
                      patch_error(lib, l, {Mode::kSampled, 47}), 1e-5));
@@ -254,8 +265,10 @@ void spectra(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
     b.direction = {0, 0, -1};
     b.spectrum = spectral::Spectrum::blackbody(k);
     char name[64];
-    std::snprintf(name, sizeof name, "blackbody %.0f K, baked", k);
+    std::snprintf(name, sizeof name, "blackbody %.0f K, baked float", k);
     out.push_back(make(name, "relative Y error", patch_error(lib, b, {Mode::kBaked, 0}), 1e-6));
+    std::snprintf(name, sizeof name, "blackbody %.0f K, baked fixed", k);
+    out.push_back(make(name, "relative Y error", patch_error_fixed(lib, b), 1e-5));
   }
   // The Planckian locus at 1000 K (CIE 15:2004 / Wyszecki & Stiles): x = 0.6528, y = 0.3444.
   const spectral::Chromaticity c = spectral::chromaticity_of(
