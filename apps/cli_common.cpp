@@ -83,13 +83,11 @@ void ProgressBar::finish() {
   if (shown_) std::fprintf(stderr, "\r%60s\r", "");
 }
 
-std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Renderer& renderer,
-                           const scene::Frame& f) {
+std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& f) {
   // Display RGB -> XYZ (undoing exposure too) -> sRGB, times exposure again.
   const spectral::Mat3 to_srgb = spectral::rgb_from_xyz(spectral::kSrgb) *
                                  spectral::rgb_from_xyz(*scene.image.color_space).inverse();
   const bool identity = scene.image.color_space == &spectral::kSrgb;
-  (void)renderer;
   std::vector<uint8_t> out(size_t(f.width) * f.height * 3);
   for (size_t i = 0; i < size_t(f.width) * f.height; ++i) {
     spectral::Xyz c{f.rgb[3 * i], f.rgb[3 * i + 1], f.rgb[3 * i + 2]};
@@ -100,9 +98,8 @@ std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Renderer& ren
   return out;
 }
 
-std::string write_outputs(const scene::Scene& scene, const scene::Renderer& renderer,
-                          const scene::Frame& f, const std::string& exr, const std::string& png,
-                          bool full_float, std::string* note) {
+std::string write_outputs(const scene::Scene& scene, const scene::Frame& f, const std::string& exr,
+                          const std::string& png, bool full_float, std::string* note) {
   platform::ExrImage image;
   image.width = f.width;
   image.height = f.height;
@@ -147,8 +144,7 @@ std::string write_outputs(const scene::Scene& scene, const scene::Renderer& rend
     image.channels.push_back({"primid", platform::ExrType::kUint, {}, f.primid});
   std::string error = platform::write_exr(exr, image);
   if (!error.empty()) return error;
-  if (!png.empty())
-    error = platform::write_png_rgb8(png, f.width, f.height, srgb8(scene, renderer, f));
+  if (!png.empty()) error = platform::write_png_rgb8(png, f.width, f.height, srgb8(scene, f));
   return error;
 }
 

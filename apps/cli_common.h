@@ -38,12 +38,11 @@ class ProgressBar {
 };
 
 // EXR (always) and PNG (when png is not empty). `note` says what was adapted (half overflow).
-std::string write_outputs(const scene::Scene& scene, const scene::Renderer& renderer,
-                          const scene::Frame& frame, const std::string& exr, const std::string& png,
-                          bool full_float, std::string* note);
+std::string write_outputs(const scene::Scene& scene, const scene::Frame& frame,
+                          const std::string& exr, const std::string& png, bool full_float,
+                          std::string* note);
 
 // 8-bit sRGB of a frame's linear display RGB (converted to sRGB primaries when they differ).
-std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Renderer& renderer,
-                           const scene::Frame& frame);
+std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& frame);
 
 }  // namespace spectrast::apps

@@ -70,8 +70,7 @@ int render_command(const RenderArgs& a) {
 
   const auto w0 = std::chrono::steady_clock::now();
   std::string note;
-  const std::string error =
-      apps::write_outputs(*scene, renderer, frame, a.exr, a.png, a.full_float, &note);
+  const std::string error = apps::write_outputs(*scene, frame, a.exr, a.png, a.full_float, &note);
   if (!error.empty()) throw scene::SceneError(error);
   const double write_ms = apps::ms_since(w0);
 
