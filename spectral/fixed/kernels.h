@@ -119,8 +119,25 @@ inline Rgb24 finish(const int64_t acc[3]) {
   return {saturate_i32(acc[0]), saturate_i32(acc[1]), saturate_i32(acc[2])};
 }
 
-template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
-Rgb24 shade_baked(const ShadingInput& in, const BakedMaterial& m, const Lights& lights) {
+// Where a cosine falls in a table of `nodes` entries over [0, 1]: node j and the Q2.30 fraction.
+struct TableStep {
+  int64_t j, f;
+};
+inline TableStep table_step(int32_t cos_in, int nodes) {
+  const int64_t u = int64_t{cos_in} * (nodes - 1);
+  int64_t j = u >> 30;
+  j = j > nodes - 2 ? nodes - 2 : j;
+  return {j, u - (j << 30)};
+}
+inline int32_t lerp_q30(int64_t a, int64_t b, int64_t f) {
+  return saturate_i32(a + ((b - a) * f >> 30));
+}
+
+// The loop both kernels share: normalise N and V, then for every light that lights the point
+// call per_light(light index, terms, diffuse factor, specular factor, acc), factors attenuated.
+template <Model kModel, class PerLight>
+Rgb24 over_lit_lights(const ShadingInput& in, const Lights& lights, uint32_t shininess_q8,
+                      PerLight&& per_light) {
   Vec3 n = in.normal, v = in.eye - in.position;
   if (!normalize(n) || !normalize(v)) return {0, 0, 0};
   int64_t acc[3] = {0, 0, 0};
@@ -128,62 +145,55 @@ Rgb24 shade_baked(const ShadingInput& in, const BakedMaterial& m, const Lights& 
     Vec3 l;
     int32_t atten;
     if (!light_vector(lights.light[li], in.position, &l, &atten)) continue;
-    const FixedTerms t = fixed_terms<kModel>(n, l, v, m.shininess_q8);
+    const FixedTerms t = fixed_terms<kModel>(n, l, v, shininess_q8);
     if (t.cos_in <= 0) continue;
-    const BakedPair& p = m.pair[li];
-    const int64_t cd = attenuate(t.cos_in, atten), cs = attenuate(t.specular, atten);
-    for (int c = 0; c < 3; ++c) {
-      int64_t sum = 0;
-      if constexpr (kDiffuse) sum += mul_shift_sat(cd, p.kd[c], 30);
-      if constexpr (kSpec == BakedSpecular::kConstant) {
-        sum += mul_shift_sat(cs, p.ks[c], 30);
-      } else if constexpr (kSpec == BakedSpecular::kTable) {
-        // Node j at cos = j / (N - 1): index and Q2.30 fraction from cos * (N - 1).
-        const int64_t u = int64_t{t.cos_in} * (kBakedTableSize - 1);
-        int64_t j = u >> 30;
-        j = j > kBakedTableSize - 2 ? kBakedTableSize - 2 : j;
-        const int64_t f = u - (j << 30);
-        const int64_t a = p.table[j][c], b = p.table[j + 1][c];
-        const int32_t ks = saturate_i32(a + ((b - a) * f >> 30));
-        sum += mul_shift_sat(cs, ks, 30);
-      }
-      acc[c] = saturate_acc(acc[c] + sum);
-    }
+    per_light(li, t, attenuate(t.cos_in, atten), attenuate(t.specular, atten), acc);
   }
   return finish(acc);
+}
+
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
+Rgb24 shade_baked(const ShadingInput& in, const BakedMaterial& m, const Lights& lights) {
+  return over_lit_lights<kModel>(
+      in, lights, m.shininess_q8,
+      [&](uint32_t li, const FixedTerms& t, int64_t cd, int64_t cs, int64_t* acc) {
+        const BakedPair& p = m.pair[li];
+        const TableStep step =
+            table_step(t.cos_in, kBakedTableSize);  // node j at cos = j / (N - 1)
+        for (int c = 0; c < 3; ++c) {
+          int64_t sum = 0;
+          if constexpr (kDiffuse) sum += mul_shift_sat(cd, p.kd[c], 30);
+          if constexpr (kSpec == BakedSpecular::kConstant) {
+            sum += mul_shift_sat(cs, p.ks[c], 30);
+          } else if constexpr (kSpec == BakedSpecular::kTable) {
+            sum +=
+                mul_shift_sat(cs, lerp_q30(p.table[step.j][c], p.table[step.j + 1][c], step.f), 30);
+          }
+          acc[c] = saturate_acc(acc[c] + sum);
+        }
+      });
 }
 
 template <Model kModel, SpecularKind kSpec, bool kDiffuse>
 Rgb24 shade_sampled(const ShadingInput& in, const SampledMaterial& m, const SampledLights& w,
                     const Lights& lights) {
-  Vec3 n = in.normal, v = in.eye - in.position;
-  if (!normalize(n) || !normalize(v)) return {0, 0, 0};
-  int64_t acc[3] = {0, 0, 0};
-  for (uint32_t li = 0; li < lights.count; ++li) {
-    Vec3 l;
-    int32_t atten;
-    if (!light_vector(lights.light[li], in.position, &l, &atten)) continue;
-    const FixedTerms t = fixed_terms<kModel>(n, l, v, m.shininess_q8);
-    if (t.cos_in <= 0) continue;
-    const int64_t cd = attenuate(t.cos_in, atten), cs = attenuate(t.specular, atten);
-    const int64_t u = int64_t{t.cos_in} * (kFresnelNodes - 1);
-    int64_t j = u >> 30;
-    j = j > kFresnelNodes - 2 ? kFresnelNodes - 2 : j;
-    const int64_t f = u - (j << 30);
-    for (uint32_t i = 0; i < m.count; ++i) {
-      int64_t r = 0;  // reflected fraction for this sample, Q2.30 scale
-      if constexpr (kDiffuse) r += mul_shift_sat(cd, m.kd[i], 30);
-      if constexpr (kSpec == SpecularKind::kConstant) {
-        r += mul_shift_sat(cs, m.ks[i], 30);
-      } else if constexpr (kSpec != SpecularKind::kNone) {
-        const int64_t a = m.fresnel[i][j], b = m.fresnel[i][j + 1];
-        r += mul_shift_sat(cs, saturate_i32(a + ((b - a) * f >> 30)), 30);
-      }
-      for (int c = 0; c < 3; ++c)
-        acc[c] = saturate_acc(acc[c] + mul_shift_sat(r, w.weight[li][i][c], 30));
-    }
-  }
-  return finish(acc);
+  return over_lit_lights<kModel>(
+      in, lights, m.shininess_q8,
+      [&](uint32_t li, const FixedTerms& t, int64_t cd, int64_t cs, int64_t* acc) {
+        const TableStep step = table_step(t.cos_in, kFresnelNodes);
+        for (uint32_t i = 0; i < m.count; ++i) {
+          int64_t r = 0;  // reflected fraction for this sample, Q2.30 scale
+          if constexpr (kDiffuse) r += mul_shift_sat(cd, m.kd[i], 30);
+          if constexpr (kSpec == SpecularKind::kConstant) {
+            r += mul_shift_sat(cs, m.ks[i], 30);
+          } else if constexpr (kSpec != SpecularKind::kNone) {
+            r += mul_shift_sat(cs, lerp_q30(m.fresnel[i][step.j], m.fresnel[i][step.j + 1], step.f),
+                               30);
+          }
+          for (int c = 0; c < 3; ++c)
+            acc[c] = saturate_acc(acc[c] + mul_shift_sat(r, w.weight[li][i][c], 30));
+        }
+      });
 }
 
 }  // namespace spectrast::spectral::fixed
