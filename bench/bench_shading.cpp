@@ -121,30 +121,39 @@ void BM_BakedResolution(benchmark::State& state, bool lasers) {
 BENCHMARK_CAPTURE(BM_BakedResolution, daylight_95_samples, false);
 BENCHMARK_CAPTURE(BM_BakedResolution, two_laser_lines, true);
 
-// Fixed point.
+// Fixed point: the double-precision preparation its tables come from, on the given samples.
+struct Prepared {
+  std::unique_ptr<spectral::PreparedSamples<double>> weights =
+      std::make_unique<spectral::PreparedSamples<double>>();
+  std::unique_ptr<spectral::PreparedLights<double>> lights =
+      std::make_unique<spectral::PreparedLights<double>>();
+  std::unique_ptr<spectral::PreparedMaterial<double>> material =
+      std::make_unique<spectral::PreparedMaterial<double>>();
+  spectral::fixed::Lights fixed_lights{};
+  std::vector<spectral::fixed::ShadingInput> inputs;
+};
+
+Prepared prepare(const spectral::SpectralSamples& s, Model model) {
+  Prepared p;
+  const auto ls = lights();
+  spectral::prepare_samples(s, p.weights.get());
+  p.lights->count = 1;
+  spectral::prepare_light(library().observer(), s, ls[0], &p.lights->light[0]);
+  spectral::prepare_material(s, material(model), p.material.get());
+  spectral::fixed::prepare_lights(*p.lights, &p.fixed_lights);
+  for (const auto& f : inputs()) p.inputs.push_back(spectral::fixed::to_fixed(f));
+  return p;
+}
+
 template <Model kModel, spectral::BakedSpecular kSpec>
 void BM_FixedBaked(benchmark::State& state) {
-  const spectral::Material m = material(kModel);
-  const auto ls = lights();
-  auto plan = std::make_unique<spectral::FramePlan>();
-  plan->build(library().observer(), &m, 1, ls.data(), 1, {spectral::Mode::kReference, 0}, true);
-  // Bake from a reference preparation.
-  const spectral::SpectralSamples s = spectral::SpectralSamples::native_grid(library().observer());
-  auto w = std::make_unique<spectral::PreparedSamples<double>>();
-  auto pl = std::make_unique<spectral::PreparedLights<double>>();
-  auto pm = std::make_unique<spectral::PreparedMaterial<double>>();
-  spectral::prepare_samples(s, w.get());
-  pl->count = 1;
-  spectral::prepare_light(library().observer(), s, ls[0], &pl->light[0]);
-  spectral::prepare_material(s, m, pm.get());
+  const Prepared p = prepare(spectral::SpectralSamples::native_grid(library().observer()), kModel);
   auto baked = std::make_unique<spectral::BakedMaterial>();
-  spectral::bake_material(*pm, *pl, *w, baked.get());
+  spectral::bake_material(*p.material, *p.lights, *p.weights, baked.get());
   auto x = std::make_unique<spectral::fixed::BakedMaterial>();
   spectral::fixed::prepare_baked(*baked, spectral::rgb_from_xyz(spectral::kSrgb), 1, x.get());
-  spectral::fixed::Lights lx;
-  spectral::fixed::prepare_lights(*pl, &lx);
-  std::vector<spectral::fixed::ShadingInput> in;
-  for (const auto& f : inputs()) in.push_back(spectral::fixed::to_fixed(f));
+  const auto& in = p.inputs;
+  const spectral::fixed::Lights& lx = p.fixed_lights;
   size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(
@@ -161,27 +170,16 @@ BENCHMARK(BM_FixedBaked<Model::kBlinn, spectral::BakedSpecular::kTable>)
 
 template <Model kModel, spectral::SpecularKind kSpec>
 void BM_FixedSampled(benchmark::State& state) {
-  const uint32_t bands = uint32_t(state.range(0));
-  const spectral::Material m = material(kModel);
-  const auto ls = lights();
   const spectral::SpectralSamples s =
-      spectral::SpectralSamples::bands(library().observer(), bands, 360, 830);
-  auto w = std::make_unique<spectral::PreparedSamples<double>>();
-  auto pl = std::make_unique<spectral::PreparedLights<double>>();
-  auto pm = std::make_unique<spectral::PreparedMaterial<double>>();
-  spectral::prepare_samples(s, w.get());
-  pl->count = 1;
-  spectral::prepare_light(library().observer(), s, ls[0], &pl->light[0]);
-  spectral::prepare_material(s, m, pm.get());
+      spectral::SpectralSamples::bands(library().observer(), uint32_t(state.range(0)), 360, 830);
+  const Prepared p = prepare(s, kModel);
   auto xm = std::make_unique<spectral::fixed::SampledMaterial>();
-  spectral::fixed::prepare_sampled(*pm, xm.get(), s.count());
+  spectral::fixed::prepare_sampled(*p.material, xm.get(), s.count());
   auto xw = std::make_unique<spectral::fixed::SampledLights>();
-  spectral::fixed::prepare_sampled_lights(*pl, *w, spectral::rgb_from_xyz(spectral::kSrgb), 1,
-                                          xw.get());
-  spectral::fixed::Lights lx;
-  spectral::fixed::prepare_lights(*pl, &lx);
-  std::vector<spectral::fixed::ShadingInput> in;
-  for (const auto& f : inputs()) in.push_back(spectral::fixed::to_fixed(f));
+  spectral::fixed::prepare_sampled_lights(*p.lights, *p.weights,
+                                          spectral::rgb_from_xyz(spectral::kSrgb), 1, xw.get());
+  const auto& in = p.inputs;
+  const spectral::fixed::Lights& lx = p.fixed_lights;
   size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(
