@@ -34,22 +34,11 @@ struct SimArgs {
 // What the display shows, as 8-bit RGB (for --snapshot).
 std::vector<uint8_t> unpack(const platform::DisplayGeometry& g, const uint8_t* pixels) {
   std::vector<uint8_t> rgb(size_t(g.width) * g.height * 3);
+  const int bpp = g.layout.bytes_per_pixel();
   for (int32_t y = 0; y < g.height; ++y) {
     for (int32_t x = 0; x < g.width; ++x) {
-      const uint8_t* p =
-          pixels + size_t(y) * g.stride + size_t(x) * platform::bytes_per_pixel(g.format);
-      uint8_t* o = &rgb[3 * (size_t(y) * g.width + x)];
-      if (g.format == platform::PixelFormat::kRgb565) {
-        const uint16_t v = uint16_t(p[0] | (p[1] << 8));
-        const uint8_t r = (v >> 11) & 31, gg = (v >> 5) & 63, b = v & 31;
-        o[0] = uint8_t((r << 3) | (r >> 2));
-        o[1] = uint8_t((gg << 2) | (gg >> 4));
-        o[2] = uint8_t((b << 3) | (b >> 2));
-      } else if (g.format == platform::PixelFormat::kRgb888) {
-        o[0] = p[0], o[1] = p[1], o[2] = p[2];
-      } else {
-        o[0] = p[2], o[1] = p[1], o[2] = p[0];
-      }
+      platform::unpack_pixel_rgb8(g.layout, pixels + size_t(y) * g.stride + size_t(x) * bpp,
+                                  &rgb[3 * (size_t(y) * g.width + x)]);
     }
   }
   return rgb;
@@ -127,7 +116,7 @@ int simulate(const SimArgs& a) {
     const auto s = stats(totals), r = stats(renders);
     std::printf("spectrast-sim: board %s, %dx%d %s (stride %d), %s, %zu frames, %s, %s\n",
                 board.name.c_str(), board.display.width, board.display.height,
-                platform::to_string(board.display.format), board.display.stride,
+                platform::describe(board.display.layout).c_str(), board.display.stride,
                 why_headless.empty() ? "SDL2 window" : ("headless framebuffer " + fb).c_str(),
                 totals.size(), apps::mode_name(renderer.mode()).c_str(), a.numeric.c_str());
     if (!why_headless.empty() && !a.headless)

@@ -55,8 +55,10 @@ BoardProfile load_board(const std::string& path) {
   b.display.height = int32_t(r.integer_in(d["height"], "/display/height", 1, 4096));
   const std::string format =
       r.choice(d["format"], "/display/format", {"RGB565", "RGB888", "XRGB8888"});
-  platform::parse_pixel_format(format, &b.display.format);
-  const int32_t minimum = b.display.width * platform::bytes_per_pixel(b.display.format);
+  platform::PixelFormat named{};
+  platform::parse_pixel_format(format, &named);
+  b.display.layout = platform::layout_of(named);
+  const int32_t minimum = b.display.width * b.display.layout.bytes_per_pixel();
   b.display.stride = d.contains("stride")
                          ? int32_t(r.integer_in(d["stride"], "/display/stride", minimum, 1 << 20))
                          : minimum;

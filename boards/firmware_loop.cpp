@@ -13,12 +13,12 @@ double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::ti
 }  // namespace
 
 void pack_frame(const scene::Frame& f, const platform::DisplayGeometry& g, uint8_t* pixels) {
-  const int bpp = platform::bytes_per_pixel(g.format);
+  const int bpp = g.layout.bytes_per_pixel();
   const int32_t w = std::min(f.width, g.width), h = std::min(f.height, g.height);
   for (int32_t y = 0; y < h; ++y) {
     uint8_t* row = pixels + size_t(y) * g.stride;
     for (int32_t x = 0; x < w; ++x) {
-      platform::pack_pixel(g.format, x, y, &f.rgb[3 * (size_t(y) * f.width + x)],
+      platform::pack_pixel(g.layout, x, y, &f.rgb[3 * (size_t(y) * f.width + x)],
                            row + size_t(x) * bpp);
     }
   }

@@ -1,6 +1,7 @@
 // A display the firmware loop draws into: a linear buffer of `stride` bytes per row in a pixel
 // format, shown by present(). Implementations: a memory-mapped file or device region
-// (MappedDisplay, the simulator's headless display), an SDL2 window (SdlDisplay).
+// (MappedDisplay, the simulator's headless display), a Linux framebuffer (fbdev_display.h), an
+// SDL2 window (SdlDisplay).
 #pragma once
 
 #include <cstdint>
@@ -14,7 +15,7 @@ namespace spectrast::platform {
 struct DisplayGeometry {
   int32_t width = 0, height = 0;
   int32_t stride = 0;  // bytes per row, >= width * bytes per pixel
-  PixelFormat format = PixelFormat::kRgb565;
+  PixelLayout layout = kLayoutRgb565;
 };
 
 class Display {

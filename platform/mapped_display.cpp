@@ -38,7 +38,7 @@ class MappedDisplay : public Display {
 
 std::unique_ptr<Display> open_mapped_display(const std::string& path, const DisplayGeometry& g,
                                              bool create, std::string* error) {
-  if (g.width <= 0 || g.height <= 0 || g.stride < g.width * bytes_per_pixel(g.format)) {
+  if (g.width <= 0 || g.height <= 0 || g.stride < g.width * g.layout.bytes_per_pixel()) {
     *error = path + ": stride " + std::to_string(g.stride) +
              " is smaller than width times bytes per pixel";
     return nullptr;

@@ -1,26 +1,28 @@
-// Display pixel formats and packing linear RGB into them: the sRGB transfer function, then
-// 8 bits per channel, or 5-6-5 with 4x4 ordered (Bayer) dithering so gradients do not band.
+// The named pixel formats a board profile may give, and packing linear RGB into any pixel layout:
+// the sRGB transfer function (IEC 61966-2-1) to a 16-bit code, then pixel_layout.h's packer.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
+#include "platform/pixel_layout.h"
+
 namespace spectrast::platform {
 
 enum class PixelFormat { kRgb565, kRgb888, kXrgb8888 };
 
-inline int bytes_per_pixel(PixelFormat f) {
-  return f == PixelFormat::kRgb565 ? 2 : f == PixelFormat::kRgb888 ? 3 : 4;
-}
-const char* to_string(PixelFormat f);
+PixelLayout layout_of(PixelFormat f);
 bool parse_pixel_format(const std::string& name, PixelFormat* out);
+// "RGB565", "RGB888", "XRGB8888", or the bitfields ("32 bpp, R 0:8 G 8:8 B 16:8").
+std::string describe(const PixelLayout& l);
 
-// Packs one pixel at (x, y) (the position selects the dither threshold). rgb is linear, [0, 1]
-// after clamping. Byte order in memory: RGB565 little-endian (R in bits 15-11), RGB888 as R, G, B,
-// XRGB8888 as a little-endian word 0x00RRGGBB (bytes B, G, R, 0).
-void pack_pixel(PixelFormat f, int32_t x, int32_t y, const float rgb[3], uint8_t* out);
+// The 16-bit sRGB code of a linear value, clamped to [0, 1].
+uint16_t srgb16_of(float linear);
 
-// The 8-bit sRGB code of a linear value.
-uint8_t srgb8_of(float linear);
+// Packs one linear RGB pixel at (x, y) (the position selects the dither threshold).
+void pack_pixel(const PixelLayout& l, int32_t x, int32_t y, const float rgb[3], uint8_t* out);
+
+// What a stored pixel shows, as 8-bit RGB.
+void unpack_pixel_rgb8(const PixelLayout& l, const uint8_t* in, uint8_t rgb[3]);
 
 }  // namespace spectrast::platform

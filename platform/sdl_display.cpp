@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "platform/display.h"
+#include "platform/pixel_format.h"
 
 namespace spectrast::platform {
 namespace {
@@ -54,9 +55,13 @@ std::unique_ptr<Display> open_sdl_display(const DisplayGeometry& g, const std::s
     *error = std::string("no video device (") + SDL_GetError() + ")";
     return nullptr;
   }
-  const uint32_t format = g.format == PixelFormat::kRgb565   ? SDL_PIXELFORMAT_RGB565
-                          : g.format == PixelFormat::kRgb888 ? SDL_PIXELFORMAT_RGB24
-                                                             : SDL_PIXELFORMAT_XRGB8888;
+  auto mask = [](Bitfield b) { return ((1u << b.length) - 1) << b.offset; };
+  const uint32_t format = SDL_MasksToPixelFormatEnum(g.layout.bits_per_pixel, mask(g.layout.red),
+                                                     mask(g.layout.green), mask(g.layout.blue), 0);
+  if (format == SDL_PIXELFORMAT_UNKNOWN) {
+    *error = "SDL has no texture format for " + describe(g.layout);
+    return nullptr;
+  }
   SDL_Window* w = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED,
                                    g.width * 2, g.height * 2, SDL_WINDOW_RESIZABLE);
   SDL_Renderer* r = w ? SDL_CreateRenderer(w, -1, 0) : nullptr;

@@ -12,7 +12,19 @@ packages=(
   clang clang-format clang-tidy
   binutils
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user-static
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
+  libgpiod-dev libgpiod-dev:arm64 cpio kmod
+  libosmesa6-dev
 )
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+# The aarch64 board firmware links libgpiod statically from Debian's arm64 package (multiarch),
+# and the virtual board's kernel and busybox are downloaded as arm64 packages.
+if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+  $SUDO dpkg --add-architecture arm64
+  added_arch=1
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -21,14 +33,14 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
+if [ ${#missing[@]} -eq 0 ] && [ -z "${added_arch:-}" ]; then
   echo "bootstrap: all ${#packages[@]} packages present"
   exit 0
 fi
 
 echo "bootstrap: installing ${missing[*]}"
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

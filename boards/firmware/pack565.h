@@ -1,10 +1,12 @@
-// The firmware's display packer: linear Q8.24 RGB -> sRGB through a 4097-entry table -> RGB565
-// with 4x4 ordered dithering, all in integers (same bits everywhere).
+// The firmware's display packer: linear Q8.24 RGB -> 16-bit sRGB code through a 4097-entry table
+// -> any pixel layout (platform/pixel_layout.h: RGB565 with 4x4 ordered dithering), all in integers
+// (same bits everywhere).
 #pragma once
 
 #include <cstdint>
 
 #include "boards/firmware/firmware_scene.h"
+#include "platform/pixel_layout.h"
 
 namespace spectrast::firmware {
 
@@ -13,19 +15,15 @@ inline uint32_t encode_q16(int32_t linear_q24) {
   return kSrgbLut[i];
 }
 
-// Quantises v / 65535 to `max` steps: up when the fraction exceeds the Bayer threshold (b + 1/2)
-// / 16.
-inline uint32_t dither(uint32_t v, uint32_t max, uint32_t bayer) {
-  const uint32_t s = v * max, q = s / 65535, frac = s % 65535;
-  return q + (frac * 32 > (2 * bayer + 1) * 65535u && q < max ? 1 : 0);
+inline uint32_t pack_layout(const platform::PixelLayout& l, const fx::Rgb24& c, int32_t x,
+                            int32_t y) {
+  const uint16_t code[3] = {uint16_t(encode_q16(c.r)), uint16_t(encode_q16(c.g)),
+                            uint16_t(encode_q16(c.b))};
+  return platform::pack_pixel(l, code, x, y);
 }
 
 inline uint16_t pack565(const fx::Rgb24& c, int32_t x, int32_t y) {
-  static constexpr uint8_t kBayer4[4][4] = {
-      {0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
-  const uint32_t b = kBayer4[y & 3][x & 3];
-  return uint16_t((dither(encode_q16(c.r), 31, b) << 11) | (dither(encode_q16(c.g), 63, b) << 5) |
-                  dither(encode_q16(c.b), 31, b));
+  return uint16_t(pack_layout(platform::kLayoutRgb565, c, x, y));
 }
 
 // FNV-1a over a framebuffer's bytes.

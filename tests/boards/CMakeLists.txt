@@ -19,3 +19,7 @@ add_test(NAME simulator_opens_an_sdl2_window_under_xvfb
 # checking is off for this one test (AddressSanitizer's other checks stay on).
 set_tests_properties(simulator_opens_an_sdl2_window_under_xvfb PROPERTIES LABELS "sim" TIMEOUT 180
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+
+add_executable(fbdev_tests fbdev_test.cpp)
+target_link_libraries(fbdev_tests PRIVATE spectrast_platform GTest::gtest_main spectrast_warnings)
+gtest_discover_tests(fbdev_tests PROPERTIES LABELS "unit;boards")

@@ -38,10 +38,12 @@ std::string board_json(const std::string& format, int stride) {
          "tearing_effect": {"chip": "sim", "name": "te"}, "te_period_us": 2000, "te_timeout_ms": 20}, "fps": 30})";
 }
 
-// Independent packing: IEC 61966-2-1 encode; 8-bit rounds, 5/6-bit uses a 4x4 Bayer threshold.
+// Independent packing: IEC 61966-2-1 encode to a 16-bit code; 8-bit rounds, 5/6-bit uses a 4x4
+// Bayer threshold.
 double encode(double c) {
   c = std::clamp(c, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+  const double e = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+  return std::floor(e * 65535 + 0.5) / 65535;
 }
 uint32_t quantise(double v, uint32_t max, int x, int y) {
   static const int bayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
