@@ -13,6 +13,39 @@ option(SPECTRAST_WERROR "Treat warnings as errors in our code" ON)
 option(SPECTRAST_FUZZ "Build the libFuzzer targets (clang)" OFF)
 set(SPECTRAST_TILE_SIZE 32 CACHE STRING "Tile edge in pixels (16, 32 or 64)")
 
+# What this build is for (cmake/toolchains/ and the presets choose it):
+#   host        everything: the tools, the command, the simulator, the tests and benches;
+#   Linux cross (aarch64, armhf) the freestanding layers, platform_core, the board firmware and
+#               the unit tests that need no desktop libraries, run under qemu-user;
+#   bare metal  (cortex-m3, cortex-m7) raster/, spectral/ and the firmware image.
+# Cross builds take the build-time generated sources (builtin spectra, the baked firmware scene)
+# from a host build, which makes them with host tools.
+if(CMAKE_CROSSCOMPILING)
+  set(SPECTRAST_HOST_TOOLS OFF)
+else()
+  set(SPECTRAST_HOST_TOOLS ON)
+endif()
+set(SPECTRAST_BARE_METAL OFF)
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(SPECTRAST_BARE_METAL ON)
+endif()
+set(SPECTRAST_HOST_BUILD ${PROJECT_SOURCE_DIR}/build CACHE PATH
+    "The host build whose generated sources a cross build compiles")
+if(SPECTRAST_HOST_TOOLS)
+  set(SPECTRAST_GENERATED ${CMAKE_BINARY_DIR}/generated)
+else()
+  set(SPECTRAST_GENERATED ${SPECTRAST_HOST_BUILD}/generated)
+  foreach(f builtin_tables.cpp firmware_scene.cpp)
+    if(NOT EXISTS ${SPECTRAST_GENERATED}/${f})
+      message(FATAL_ERROR "${SPECTRAST_GENERATED}/${f} is missing: build the host first "
+                          "(cmake --preset default && cmake --build build), or set "
+                          "SPECTRAST_HOST_BUILD to a host build")
+    endif()
+  endforeach()
+  # Without the host's tests and benches (they need the desktop libraries).
+  set(SPECTRAST_BUILD_BENCH OFF CACHE BOOL "" FORCE)
+endif()
+
 # Float results must not depend on whether the compiler fuses a*b+c: the same source gives the
 # same bits on x86-64, aarch64 and armhf.
 add_compile_options(-ffp-contract=off)
@@ -39,12 +72,24 @@ target_compile_options(spectrast_freestanding INTERFACE
 
 add_subdirectory(raster)
 add_subdirectory(spectral)
+if(SPECTRAST_BARE_METAL)
+  add_subdirectory(boards/mps2)
+  return()
+endif()
 add_subdirectory(platform)
 add_subdirectory(geometry)
-add_subdirectory(tools)
 add_subdirectory(scene)
+if(SPECTRAST_HOST_TOOLS)
+  add_subdirectory(tools)
+else()
+  add_library(spectrast_builtin_tables STATIC ${SPECTRAST_GENERATED}/builtin_tables.cpp)
+  target_include_directories(spectrast_builtin_tables PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(spectrast_builtin_tables PRIVATE spectrast_freestanding)
+endif()
 add_subdirectory(boards)
-add_subdirectory(apps)
+if(SPECTRAST_HOST_TOOLS)
+  add_subdirectory(apps)
+endif()
 
 if(SPECTRAST_BUILD_TESTS)
   enable_testing()

@@ -31,6 +31,20 @@ struct SimArgs {
   unsigned threads = 0;
 };
 
+// The top-left part of the frame when sizes differ, in the display's layout and stride.
+void pack_frame(const scene::Frame& f, platform::Display& d) {
+  const platform::DisplayGeometry& g = d.geometry();
+  const int bpp = g.layout.bytes_per_pixel();
+  const int32_t w = std::min(f.width, g.width), h = std::min(f.height, g.height);
+  for (int32_t y = 0; y < h; ++y) {
+    uint8_t* row = d.pixels() + size_t(y) * g.stride;
+    for (int32_t x = 0; x < w; ++x) {
+      platform::pack_pixel(g.layout, x, y, &f.rgb[3 * (size_t(y) * f.width + x)],
+                           row + size_t(x) * bpp);
+    }
+  }
+}
+
 // What the display shows, as 8-bit RGB (for --snapshot).
 std::vector<uint8_t> unpack(const platform::DisplayGeometry& g, const uint8_t* pixels) {
   std::vector<uint8_t> rgb(size_t(g.width) * g.height * 3);
@@ -80,6 +94,8 @@ int simulate(const SimArgs& a) {
   std::vector<double> totals, renders;
   int te_timeouts = 0;
   scene::Frame frame;
+  const boards::FrameWork work{[&] { renderer.render(frame); },
+                               [&](platform::Display& d) { pack_frame(frame, d); }};
   const glm::vec3 target = scene->camera.target, offset = scene->camera.eye - target;
   for (int i = 0; i < a.frames; ++i) {
     if (a.orbit) {
@@ -89,7 +105,7 @@ int simulate(const SimArgs& a) {
       renderer.set_eye(target + e);
     }
     boards::FrameTiming t;
-    if (std::string e = boards::run_frame(renderer, frame, io, &t); !e.empty()) {
+    if (std::string e = boards::run_frame(work, io, &t); !e.empty()) {
       if (e == "window closed") break;
       throw scene::SceneError(e);
     }

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "scene/json_reader.h"
-#include "scene/scene.h"
+#include "scene/scene_error.h"
 
 namespace spectrast::boards {
 namespace {
@@ -22,11 +22,6 @@ LineRef line(const scene::JsonReader& r, const scene::Json& j, const std::string
 }
 
 }  // namespace
-
-std::string LineRef::describe() const {
-  return name.empty() ? chip + " line " + std::to_string(offset)
-                      : "line \"" + name + "\"" + (chip.empty() ? "" : " on " + chip);
-}
 
 BoardProfile load_board(const std::string& path) {
   std::ifstream in(path);
@@ -47,14 +42,42 @@ BoardProfile load_board(const std::string& path) {
   if (!j.contains("display"))
     r.fail("/display", "expected the display's width, height, format and stride");
   const scene::Json& d = j["display"];
-  r.expect_keys(d, "/display", {"width", "height", "format", "stride", "device"});
-  if (!d.contains("width") || !d.contains("height") || !d.contains("format")) {
-    r.fail("/display", "expected width, height and format");
-  }
+  r.expect_keys(d, "/display",
+                {"type", "width", "height", "format", "stride", "device", "double_buffer",
+                 "vsync_timeout_ms"});
+  if (d.contains("type") && r.choice(d["type"], "/display/type", {"mapped", "fbdev"}) == "fbdev")
+    b.display_kind = DisplayKind::kFbdev;
+  if (!d.contains("width") || !d.contains("height"))
+    r.fail("/display", "expected width and height");
   b.display.width = int32_t(r.integer_in(d["width"], "/display/width", 1, 4096));
   b.display.height = int32_t(r.integer_in(d["height"], "/display/height", 1, 4096));
+  if (d.contains("device")) b.display_device = r.string(d["device"], "/display/device");
+  if (b.display_kind == DisplayKind::kFbdev) {
+    // The driver reports the layout and stride; a profile that gives them would be ignored.
+    for (const char* key : {"format", "stride"}) {
+      if (d.contains(key))
+        r.fail(scene::child("/display", key), "an fbdev display takes this from the driver");
+    }
+    if (b.display_device.empty())
+      r.fail("/display", "an fbdev display needs \"device\" (/dev/fb0)");
+    if (d.contains("double_buffer")) {
+      if (!d["double_buffer"].is_boolean())
+        r.fail("/display/double_buffer", "expected true or false");
+      b.double_buffer = d["double_buffer"].get<bool>();
+    }
+    if (d.contains("vsync_timeout_ms"))
+      b.vsync_timeout_ms =
+          int(r.integer_in(d["vsync_timeout_ms"], "/display/vsync_timeout_ms", 1, 10000));
+  } else {
+    for (const char* key : {"double_buffer", "vsync_timeout_ms"}) {
+      if (d.contains(key)) r.fail(scene::child("/display", key), "only an fbdev display has this");
+    }
+    if (!d.contains("format")) r.fail("/display", "expected width, height and format");
+  }
   const std::string format =
-      r.choice(d["format"], "/display/format", {"RGB565", "RGB888", "XRGB8888"});
+      b.display_kind == DisplayKind::kFbdev
+          ? "RGB565"
+          : r.choice(d["format"], "/display/format", {"RGB565", "RGB888", "XRGB8888"});
   platform::PixelFormat named{};
   platform::parse_pixel_format(format, &named);
   b.display.layout = platform::layout_of(named);
@@ -62,7 +85,6 @@ BoardProfile load_board(const std::string& path) {
   b.display.stride = d.contains("stride")
                          ? int32_t(r.integer_in(d["stride"], "/display/stride", minimum, 1 << 20))
                          : minimum;
-  if (d.contains("device")) b.display_device = r.string(d["device"], "/display/device");
   if (!j.contains("gpio")) r.fail("/gpio", "expected frame_start and frame_done lines");
   const scene::Json& g = j["gpio"];
   r.expect_keys(g, "/gpio",
@@ -73,6 +95,16 @@ BoardProfile load_board(const std::string& path) {
   b.frame_done = line(r, g["frame_done"], "/gpio/frame_done");
   if (g.contains("tearing_effect"))
     b.tearing_effect = line(r, g["tearing_effect"], "/gpio/tearing_effect");
+  auto same = [](const LineRef& a, const LineRef& c) {
+    return a.chip == c.chip && a.offset == c.offset && a.name == c.name;
+  };
+  if (same(b.frame_start, b.frame_done))
+    r.fail("/gpio/frame_done", "the same line as frame_start; each role needs its own line");
+  if (b.tearing_effect &&
+      (same(*b.tearing_effect, b.frame_start) || same(*b.tearing_effect, b.frame_done))) {
+    r.fail("/gpio/tearing_effect",
+           "an input cannot be a line the profile drives as an output (frame_start, frame_done)");
+  }
   if (g.contains("te_period_us"))
     b.te_period_us = int(r.integer_in(g["te_period_us"], "/gpio/te_period_us", 100, 1000000));
   if (g.contains("te_timeout_ms"))

@@ -6,21 +6,25 @@
 #include <string>
 
 #include "platform/display.h"
+#include "platform/gpio_line.h"
 
 namespace spectrast::boards {
 
-// A GPIO line by chip and offset, or by its line name.
-struct LineRef {
-  std::string chip;  // "sim" for the simulator, "gpiochip0" on Linux boards
-  int offset = -1;
-  std::string name;  // a line name (instead of an offset)
-  std::string describe() const;
+// A GPIO line by chip and offset, or by its line name; chip "sim" is the simulator's VCD.
+using LineRef = platform::GpioLineRef;
+
+enum class DisplayKind {
+  kMapped,  // a file or device region of the profile's geometry and format
+  kFbdev,   // /dev/fbN: geometry and layout from the driver; width, height: the frame rendered
 };
 
 struct BoardProfile {
   std::string path, name;
-  std::string display_device;  // "" for the simulator's file, "/dev/fb0" on fbdev boards
+  DisplayKind display_kind = DisplayKind::kMapped;
+  std::string display_device;  // mapped: "" for the simulator's file; fbdev: "/dev/fb0"
   platform::DisplayGeometry display;
+  bool double_buffer = true;   // fbdev: pan between two buffers when the driver allows
+  int vsync_timeout_ms = 100;  // fbdev: the longest wait in FBIO_WAITFORVSYNC
   LineRef frame_start, frame_done;
   std::optional<LineRef> tearing_effect;
   int te_period_us = 16667;  // simulated tearing-effect rate

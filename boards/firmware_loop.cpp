@@ -1,6 +1,5 @@
 #include "boards/firmware_loop.h"
 
-#include <algorithm>
 #include <chrono>
 
 namespace spectrast::boards {
@@ -12,26 +11,13 @@ double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::ti
 
 }  // namespace
 
-void pack_frame(const scene::Frame& f, const platform::DisplayGeometry& g, uint8_t* pixels) {
-  const int bpp = g.layout.bytes_per_pixel();
-  const int32_t w = std::min(f.width, g.width), h = std::min(f.height, g.height);
-  for (int32_t y = 0; y < h; ++y) {
-    uint8_t* row = pixels + size_t(y) * g.stride;
-    for (int32_t x = 0; x < w; ++x) {
-      platform::pack_pixel(g.layout, x, y, &f.rgb[3 * (size_t(y) * f.width + x)],
-                           row + size_t(x) * bpp);
-    }
-  }
-}
-
-std::string run_frame(scene::Renderer& renderer, scene::Frame& frame, const BoardIo& io,
-                      FrameTiming* t) {
+std::string run_frame(const FrameWork& work, const BoardIo& io, FrameTiming* t) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   if (std::string e = io.frame_start->set(true); !e.empty()) return e;
-  renderer.render(frame);
+  work.render();
   const auto rendered = Clock::now();
-  pack_frame(frame, io.display->geometry(), io.display->pixels());
+  work.pack(*io.display);
   const auto packed = Clock::now();
   if (std::string e = io.frame_start->set(false); !e.empty()) return e;
   t->te_timed_out = false;

@@ -1,18 +1,37 @@
 # platform/: everything that touches the OS (threads, files, devices).
+#
+# spectrast_platform_core needs only Linux and libgpiod, so the aarch64 and armhf cross builds
+# have it too: threads, atomic files, the displays (mapped region, fbdev), GPIO (libgpiod, the
+# simulator's VCD). spectrast_platform adds what the desktop tools use from Debian's libraries:
+# PNG, OpenEXR, lcms2, SDL2.
 find_package(Threads REQUIRED)
+find_path(GPIOD_INCLUDE_DIR gpiod.h REQUIRED)
+# The static archive where there is one: a board's firmware image carries its GPIO library.
+find_library(GPIOD_LIBRARY NAMES libgpiod.a gpiod REQUIRED)
+
+add_library(spectrast_platform_core STATIC thread_pool.cpp atomic_file.cpp plan_report.cpp
+            pixel_format.cpp mapped_display.cpp fbdev_display.cpp vcd.cpp gpiod_lines.cpp)
+target_include_directories(spectrast_platform_core PUBLIC ${PROJECT_SOURCE_DIR}
+                           PRIVATE ${GPIOD_INCLUDE_DIR})
+target_link_libraries(spectrast_platform_core PUBLIC Threads::Threads spectrast_spectral
+                      ${GPIOD_LIBRARY} PRIVATE spectrast_warnings)
+
+if(NOT SPECTRAST_HOST_TOOLS)
+  return()
+endif()
+
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(SDL2 REQUIRED)
 pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
 
-add_library(spectrast_platform STATIC thread_pool.cpp png_writer.cpp atomic_file.cpp
-            spectral_data.cpp plan_report.cpp exr_file.cpp pixel_format.cpp mapped_display.cpp
-            sdl_display.cpp vcd.cpp color_difference.cpp fbdev_display.cpp)
+add_library(spectrast_platform STATIC png_writer.cpp spectral_data.cpp exr_file.cpp
+            sdl_display.cpp color_difference.cpp)
 target_compile_definitions(spectrast_platform PRIVATE SPECTRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(spectrast_platform PUBLIC ${PROJECT_SOURCE_DIR})
 # platform/ uses raster/ headers only where they do not depend on the tile size, so programs
 # choose which build of the rasterizer (spectrast_raster, or a tile-size variant) they link.
-target_link_libraries(spectrast_platform PUBLIC Threads::Threads PNG::PNG PkgConfig::LCMS2
+target_link_libraries(spectrast_platform PUBLIC spectrast_platform_core PNG::PNG PkgConfig::LCMS2
                       OpenEXR::OpenEXR SDL2::SDL2
                       spectrast_spectral PRIVATE spectrast_warnings)

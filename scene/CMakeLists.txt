@@ -1,10 +1,20 @@
 # scene/: the JSON scene format (nlohmann-json), meshes (tinyobjloader) and the host renderer.
 find_package(nlohmann_json REQUIRED)
-find_package(tinyobjloader REQUIRED)
+find_package(glm REQUIRED)
 
-add_library(spectrast_scene STATIC json_reader.cpp mesh_loader.cpp scene_parser.cpp
+# The JSON reader is shared with the board profiles, which cross builds have too.
+add_library(spectrast_json STATIC json_reader.cpp)
+target_include_directories(spectrast_json PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spectrast_json PUBLIC nlohmann_json::nlohmann_json glm::glm
+                      PRIVATE spectrast_warnings)
+if(NOT SPECTRAST_HOST_TOOLS)
+  return()
+endif()
+
+find_package(tinyobjloader REQUIRED)
+add_library(spectrast_scene STATIC mesh_loader.cpp scene_parser.cpp
             spectrum_parser.cpp renderer.cpp frame_error.cpp accuracy_report.cpp stability.cpp)
 target_include_directories(spectrast_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spectrast_scene PUBLIC spectrast_raster spectrast_platform spectrast_geometry spectrast_spectral
+target_link_libraries(spectrast_scene PUBLIC spectrast_json spectrast_raster spectrast_platform spectrast_geometry spectrast_spectral
                       nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader
                       spectrast_warnings)

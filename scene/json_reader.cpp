@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "scene/scene.h"
+#include "scene/scene_error.h"
 
 namespace spectrast::scene {
 namespace {

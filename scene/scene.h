@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/mesh.h"
+#include "scene/scene_error.h"
 #include "platform/spectral_data.h"
 #include "spectral/color_space.h"
 #include "spectral/frame_plan.h"
@@ -56,11 +57,6 @@ struct Scene {
 
   uint32_t triangle_count() const;
   spectral::Xyz scene_white() const;  // XYZ of the first light alone (for adaptation)
-};
-
-// Thrown with a message that names the file and the place (line:column or JSON path).
-struct SceneError : std::runtime_error {
-  using std::runtime_error::runtime_error;
 };
 
 // Parses a scene file; relative paths inside resolve against its folder.

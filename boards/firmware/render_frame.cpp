@@ -28,11 +28,24 @@ struct Shader {
 };
 
 struct Target {
-  uint16_t* fb;
+  const FrameTarget& to;
   void store(int32_t x, int32_t y, const fx::Rgb24& c) {
-    fb[y * kScene.width + x] = pack565(c, x, y);
+    const int bytes = to.layout.bytes_per_pixel();
+    platform::store_pixel(to.layout, pack_layout(to.layout, c, x, y),
+                          to.pixels + y * to.stride + x * bytes);
   }
 };
+
+// FNV-1a over the frame's bytes.
+uint64_t hash_bytes(const FrameTarget& t) {
+  uint64_t h = 1469598103934665603ull;
+  const int32_t row = kScene.width * t.layout.bytes_per_pixel();
+  for (int32_t y = 0; y < kScene.height; ++y) {
+    const uint8_t* p = t.pixels + y * t.stride;
+    for (int32_t i = 0; i < row; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  }
+  return h;
+}
 
 raster::RasterConfig config() {
   raster::RasterConfig c;
@@ -54,7 +67,7 @@ alignas(8) uint8_t
 
 }  // namespace
 
-FrameResult render_frame(uint16_t* fb) {
+FrameResult render_frame(const FrameTarget& to) {
   static raster::Rasterizer r;
   const raster::RasterConfig c = config();
   FrameResult result{false, 0, {}};
@@ -62,14 +75,19 @@ FrameResult render_frame(uint16_t* fb) {
   if (raster::tile_workspace_bytes<fx::Rgb24>(c) > sizeof g_workspace) return result;
   r.begin_frame();
   r.submit_clip(kClip, kScene.vertex_count, kIndices, kScene.triangle_count, 0);
-  Target target{fb};
+  Target target{to};
   const Shader shader;
   for (uint32_t t = 0; t < r.tile_count(); ++t)
     raster::render_tile(r, t, g_workspace, shader, target);
   result.stats = r.stats();
   result.ok = result.stats.complete();
-  result.hash = frame_hash(fb, uint32_t(kScene.width * kScene.height));
+  result.hash = hash_bytes(to);
   return result;
+}
+
+FrameResult render_frame(uint16_t* fb) {
+  return render_frame(
+      FrameTarget{reinterpret_cast<uint8_t*>(fb), kScene.width * 2, platform::kLayoutRgb565});
 }
 
 }  // namespace spectrast::firmware

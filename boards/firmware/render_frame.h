@@ -4,17 +4,27 @@
 
 #include <cstdint>
 
+#include "platform/pixel_layout.h"
 #include "raster/stats.h"
 
 namespace spectrast::firmware {
 
 struct FrameResult {
   bool ok;        // the arena fitted and the frame is complete
-  uint64_t hash;  // FNV-1a of the framebuffer bytes
+  uint64_t hash;  // FNV-1a of the frame's bytes, row by row (no stride padding)
   raster::FrameStats stats;
 };
 
-// fb holds kScene.width * kScene.height pixels.
+// Where the frame goes: kScene.width x kScene.height pixels of `layout`, rows `stride` bytes apart.
+struct FrameTarget {
+  uint8_t* pixels;
+  int32_t stride;
+  platform::PixelLayout layout;
+};
+
+FrameResult render_frame(const FrameTarget& target);
+
+// fb holds kScene.width * kScene.height RGB565 pixels.
 FrameResult render_frame(uint16_t* fb);
 
 }  // namespace spectrast::firmware

@@ -8,12 +8,15 @@
 
 #include "apps/cli_common.h"
 #include "boards/firmware/pack565.h"
+#include "tests/support/firmware_reference.h"
 #include "tests/support/process.h"
 
 namespace spectrast::test {
 namespace {
 
-std::string output_of(const std::string& cmd) { return run_command(cmd).output; }
+std::string output_of(const std::string& cmd) {
+  return run_command(cmd).output;
+}
 
 TEST(Firmware, FrameHashEqualsTheHostRenderersFixedFrame) {
   const std::string out = output_of(SPECTRAST_FIRMWARE_HOST);
@@ -22,25 +25,12 @@ TEST(Firmware, FrameHashEqualsTheHostRenderersFixedFrame) {
   const uint64_t firmware_hash = std::stoull(out.substr(at + 5, 16), nullptr, 16);
   EXPECT_EQ(out.find("INCOMPLETE"), std::string::npos) << out;
 
-  const auto lib = apps::load_library();
-  auto s = scene::load_scene(SPECTRAST_FIRMWARE_SCENE, *lib);
-  scene::RenderOptions o;
-  o.mode = spectral::ModeSpec{spectral::Mode::kBaked, 0};
-  o.numeric = scene::Numeric::kFixed;
-  o.width = firmware::kScene.width;
-  o.height = firmware::kScene.height;
-  o.threads = 2;  // the firmware runs one tile at a time; the frame must not care
-  scene::Renderer r(*s, o);
-  scene::Frame f;
-  r.render(f);
+  const PackedFrame f = host_firmware_frame(SPECTRAST_FIRMWARE_SCENE, platform::kLayoutRgb565);
   std::vector<uint16_t> fb(size_t(f.width) * f.height);
   size_t lit = 0;
-  for (int32_t y = 0; y < f.height; ++y) {
-    for (int32_t x = 0; x < f.width; ++x) {
-      const size_t i = size_t(y) * f.width + x;
-      fb[i] = firmware::pack565({f.rgb24[3 * i], f.rgb24[3 * i + 1], f.rgb24[3 * i + 2]}, x, y);
-      lit += fb[i] != 0;
-    }
+  for (size_t i = 0; i < fb.size(); ++i) {
+    fb[i] = uint16_t(f.bytes[2 * i] | (f.bytes[2 * i + 1] << 8));
+    lit += fb[i] != 0;
   }
   EXPECT_GT(lit, fb.size() / 2);
   EXPECT_EQ(firmware::frame_hash(fb.data(), uint32_t(fb.size())), firmware_hash) << out;
