@@ -13,18 +13,22 @@ packages=(
   binutils
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user-static
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
-  libgpiod-dev libgpiod-dev:arm64 cpio kmod
+  libgpiod-dev libgpiod-dev:arm64 libgpiod-dev:armhf liblcms2-dev:arm64 liblcms2-dev:armhf
+  libstdc++6:arm64 libstdc++6:armhf
+  cpio kmod
   libosmesa6-dev
 )
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-# The aarch64 board firmware links libgpiod statically from Debian's arm64 package (multiarch),
-# and the virtual board's kernel and busybox are downloaded as arm64 packages.
-if ! dpkg --print-foreign-architectures | grep -qx arm64; then
-  $SUDO dpkg --add-architecture arm64
-  added_arch=1
-fi
+# The aarch64 and armhf board firmware link libgpiod statically from Debian's arm64 and armhf
+# packages (multiarch), and the virtual board's kernel and busybox are downloaded as arm64 packages.
+for arch in arm64 armhf; do
+  if ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
+    $SUDO dpkg --add-architecture "$arch"
+    added_arch=1
+  fi
+done
 
 missing=()
 for p in "${packages[@]}"; do

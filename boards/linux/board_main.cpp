@@ -85,6 +85,10 @@ int run(const Args& a) {
                       platform::describe(g.layout) + ", stride " + std::to_string(g.stride);
   if (auto* fb = dynamic_cast<platform::FbdevDisplay*>(dev.display.get())) shown = fb->describe();
   std::printf("spectrast-board: %s, display %s\n", board.name.c_str(), shown.c_str());
+  // For a host that checks the screen: the layout as numbers.
+  std::printf("FB-LAYOUT %d %d %d %d %d %d %d %d %d\n", g.width, g.height, g.layout.bits_per_pixel,
+              g.layout.red.offset, g.layout.red.length, g.layout.green.offset,
+              g.layout.green.length, g.layout.blue.offset, g.layout.blue.length);
   int status = 0;
   if (a.check_gpio_errors) status = check_gpio_errors(board, dev.frame_done.get());
 

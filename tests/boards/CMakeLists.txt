@@ -1,3 +1,18 @@
+# Host and cross builds: the fbdev display against a fake driver, the firmware against the host.
+add_executable(fbdev_tests fbdev_test.cpp)
+target_link_libraries(fbdev_tests PRIVATE spectrast_platform_core GTest::gtest_main spectrast_warnings)
+gtest_discover_tests(fbdev_tests PROPERTIES LABELS "unit;boards")
+
+if(NOT SPECTRAST_HOST_TOOLS)
+  # The cross-built firmware image under qemu-user prints the frame hash of the host's image.
+  add_test(NAME firmware_hash_equals_the_hosts
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/determinism/same_output.sh
+                   ${SPECTRAST_HOST_BUILD}/boards/firmware_host --
+                   ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:firmware_host>)
+  set_tests_properties(firmware_hash_equals_the_hosts PROPERTIES LABELS "cross;firmware" TIMEOUT 600)
+  return()
+endif()
+
 add_executable(board_tests simulator_test.cpp)
 target_compile_definitions(board_tests PRIVATE SPECTRAST_SIM="$<TARGET_FILE:spectrast-sim>"
                            SPECTRAST_SOURCE="${PROJECT_SOURCE_DIR}")
@@ -19,10 +34,6 @@ add_test(NAME simulator_opens_an_sdl2_window_under_xvfb
 # checking is off for this one test (AddressSanitizer's other checks stay on).
 set_tests_properties(simulator_opens_an_sdl2_window_under_xvfb PROPERTIES LABELS "sim" TIMEOUT 180
                      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-
-add_executable(fbdev_tests fbdev_test.cpp)
-target_link_libraries(fbdev_tests PRIVATE spectrast_platform GTest::gtest_main spectrast_warnings)
-gtest_discover_tests(fbdev_tests PROPERTIES LABELS "unit;boards")
 
 add_executable(board_app_tests board_app_test.cpp)
 target_compile_definitions(board_app_tests PRIVATE SPECTRAST_BOARD="$<TARGET_FILE:spectrast-board>"

@@ -16,12 +16,16 @@ function(spectrast_raster_suite suffix raster_lib)
 
   add_executable(raster_tests${suffix} ${RASTER_TEST_SOURCES})
   target_link_libraries(raster_tests${suffix} PRIVATE raster_test_support${suffix}
-                        spectrast_geometry spectrast_platform GTest::gtest_main spectrast_warnings)
+                        spectrast_geometry spectrast_platform_core spectrast_spectral_data GTest::gtest_main spectrast_warnings)
   gtest_discover_tests(raster_tests${suffix} TEST_PREFIX "tile${suffix}." PROPERTIES LABELS "raster")
 endfunction()
 
 spectrast_raster_suite("" spectrast_raster)
+# (Cross builds run the configured size only: qemu-user makes each suite minutes long.)
 foreach(tile 16 64)
+  if(NOT SPECTRAST_HOST_TOOLS)
+    break()
+  endif()
   if(NOT tile EQUAL SPECTRAST_TILE_SIZE)
     spectrast_add_raster(spectrast_raster_t${tile} ${tile})
     spectrast_raster_suite("_t${tile}" spectrast_raster_t${tile})
@@ -29,6 +33,6 @@ foreach(tile 16 64)
 endforeach()
 
 add_executable(raster_unit_tests unit_test.cpp)
-target_link_libraries(raster_unit_tests PRIVATE raster_test_support spectrast_platform
+target_link_libraries(raster_unit_tests PRIVATE raster_test_support spectrast_platform_core
                       GTest::gtest_main spectrast_warnings)
 gtest_discover_tests(raster_unit_tests PROPERTIES LABELS "unit")
