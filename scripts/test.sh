@@ -1,24 +1,33 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs every test: the default (Release) preset, then the whole suite again
-# under the asan preset (AddressSanitizer + UndefinedBehaviorSanitizer, no recovery).
-# Exits non-zero on any failure.
+# Sets up, builds and runs every test: the host (Release) build; the aarch64 and armhf cross
+# builds, whose unit tests run under qemu-user; the Cortex-M3 and Cortex-M7 images under
+# qemu-system-arm; the host suite, with the virtual board (Debian's arm64 kernel under
+# qemu-system-aarch64); the host suite again under AddressSanitizer + UndefinedBehaviorSanitizer;
+# and the fuzz targets. Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
 jobs="$(nproc)"
 
-for preset in default asan; do
-  echo "== preset ${preset}: configure and build"
-  cmake --preset "${preset}" >/dev/null
-  cmake --build --preset "${preset}" -j "${jobs}"
+build() {
+  echo "== preset $1: configure and build"
+  cmake --preset "$1" >/dev/null
+  cmake --build --preset "$1" -j "${jobs}"
+}
+
+# The host build first: the cross builds compile its generated sources and compare against it.
+build default
+for preset in aarch64 armhf cortex-m3 cortex-m7; do
+  build "${preset}"
   echo "== preset ${preset}: ctest"
-  if [ "${preset}" = asan ]; then
-    # The cross-architecture check compiles and runs non-sanitized cross binaries: once is enough.
-    ctest --preset "${preset}" -j "${jobs}" -LE cross
-  else
-    ctest --preset "${preset}" -j "${jobs}"
-  fi
+  ctest --preset "${preset}" -j "${jobs}"
 done
+echo "== preset default: ctest"
+ctest --preset default -j "${jobs}"
+build asan
+echo "== preset asan: ctest"
+# The virtual board runs the aarch64 build's firmware, not sanitized code: once is enough.
+ctest --preset asan -j "${jobs}" -LE board
 echo "== fuzzing: every target, a fixed number of runs from a fixed seed (scripts/fuzz.sh)"
 scripts/fuzz.sh --runs 4000
 echo "test: every preset passed, and the fuzz targets found nothing"

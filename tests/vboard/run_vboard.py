@@ -67,7 +67,7 @@ def main():
     cmd = ["qemu-system-aarch64", "-M", "virt", "-cpu", "cortex-a53", "-accel", "tcg", "-m", "512M",
            "-smp", "1", "-no-reboot", "-display", "none", "-monitor", "none", "-nic", "none",
            "-qmp", "unix:%s,server=on,wait=off" % qmp, "-serial", "file:%s" % serial,
-           "-device", "bochs-display", "-kernel", a.kernel, "-initrd", a.initrd,
+           "-device", "bochs-display,romfile=", "-kernel", a.kernel, "-initrd", a.initrd,
            "-append", "console=ttyAMA0 panic=-1 loglevel=4 vt.global_cursor_default=0",
            "-trace", "pl061_set_output", "-D", trace]
     log(" ".join(cmd))

@@ -29,7 +29,7 @@ fetch() {  # fetch PACKAGE:ARCH -> path of its .deb in dl/
   local name=${1%%:*} f
   f=$(ls "$work/dl/${name}_"*_arm64.deb 2> /dev/null | head -1 || true)
   if [ -z "$f" ]; then
-    (cd "$work/dl" && timeout 900 apt-get -q download "$1" > /dev/null) || die "apt-get download $1 failed"
+    (cd "$work/dl" && timeout 900 apt-get -q -o APT::Sandbox::User=root download "$1" > /dev/null) || die "apt-get download $1 failed"
     f=$(ls "$work/dl/${name}_"*_arm64.deb | head -1)
   fi
   echo "$f"
