@@ -9,3 +9,6 @@ set(CMAKE_CXX_COMPILER arm-linux-gnueabihf-g++)
 set(CMAKE_LIBRARY_ARCHITECTURE arm-linux-gnueabihf)
 find_program(SPECTRAST_QEMU_USER qemu-arm-static REQUIRED)
 set(CMAKE_CROSSCOMPILING_EMULATOR ${SPECTRAST_QEMU_USER})
+# GCC 12's -Wrestrict misfires on std::string concatenation inlined for 32-bit targets (GCC bug
+# 105651, fixed in GCC 13); with -Werror it would stop the build over libstdc++'s own code.
+set(CMAKE_CXX_FLAGS_INIT "-Wno-restrict")

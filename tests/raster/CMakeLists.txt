@@ -1,3 +1,14 @@
+# The reference rasterizer computes edge functions in 128-bit integers (__int128), which 32-bit
+# targets (armhf) do not have: there the raster suites are left out, and the rasterizer's bits are
+# checked against the host's by the determinism digests (tests/determinism) instead.
+include(CheckCXXSourceCompiles)
+check_cxx_source_compiles("int main() { __int128 x = 1; return int(x >> 64); }"
+                          SPECTRAST_HAVE_INT128)
+if(NOT SPECTRAST_HAVE_INT128)
+  message(STATUS "No __int128 on this target: the reference raster suites are not built")
+  return()
+endif()
+
 set(RASTER_TEST_SOURCES
   reference_agreement_test.cpp
   watertight_test.cpp
