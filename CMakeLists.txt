@@ -76,6 +76,7 @@ endif()
 
 add_subdirectory(raster)
 if(SPECTRAST_BARE_METAL)
+  add_subdirectory(boards/firmware)
   add_subdirectory(boards/mps2)
   return()
 endif()

@@ -15,6 +15,7 @@
 #include <glm/geometric.hpp>
 
 #include "apps/cli_common.h"
+#include "boards/board_io.h"
 #include "boards/board_profile.h"
 #include "boards/firmware_loop.h"
 #include "platform/png_writer.h"
@@ -71,25 +72,21 @@ int simulate(const SimArgs& a) {
   scene::Renderer renderer(*scene, o);
 
   std::string error, why_headless = a.headless ? "--headless" : "";
-  std::unique_ptr<platform::Display> display;
+  boards::BoardDevices dev;
   if (!a.headless) {
-    display = platform::open_sdl_display(board.display, "spectrast-sim: " + board.name, &error);
-    if (!display) why_headless = error;
+    dev.display = platform::open_sdl_display(board.display, "spectrast-sim: " + board.name, &error);
+    if (!dev.display) why_headless = error;
   }
   const std::string fb = a.fb.empty() ? "out/" + board.name + ".fb" : a.fb;
-  if (!display) {
-    display = platform::open_mapped_display(fb, board.display, true, &error);
-    if (!display) throw scene::SceneError(error);
+  if (!dev.display) {
+    dev.display = platform::open_mapped_display(fb, board.display, true, &error);
+    if (!dev.display) throw scene::SceneError(error);
   }
   platform::VcdRecorder vcd;
-  auto frame_start = platform::make_sim_output(vcd, "frame_start");
-  auto frame_done = platform::make_sim_output(vcd, "frame_done");
-  std::unique_ptr<platform::GpioInput> te;
-  if (board.tearing_effect)
-    te = platform::make_sim_tearing_effect(vcd, "tearing_effect",
-                                           std::chrono::microseconds(board.te_period_us));
-  boards::BoardIo io{display.get(), frame_start.get(), frame_done.get(), te.get(),
-                     board.te_timeout_ms};
+  if (std::string e = boards::open_board_lines(board, vcd, &dev); !e.empty())
+    throw scene::SceneError(e);
+  const boards::BoardIo io = dev.io(board.te_timeout_ms);
+  platform::Display* display = dev.display.get();
 
   std::vector<double> totals, renders;
   int te_timeouts = 0;

@@ -21,8 +21,13 @@ struct BoardDevices {
   }
 };
 
-// "" or the first error (naming the device or line and the profile's role for it). `vcd`
-// records the simulated lines; `mapped_path` is the file a mapped display without a device uses.
+// Each returns "" or the first error (naming the device or line and the profile's role for it).
+// `mapped_path` is the file a mapped display without a device uses; `vcd` records the simulated
+// lines.
+std::string open_board_display(const BoardProfile& board, const std::string& mapped_path,
+                               std::unique_ptr<platform::Display>* out);
+std::string open_board_lines(const BoardProfile& board, platform::VcdRecorder& vcd,
+                             BoardDevices* out);
 std::string open_board_devices(const BoardProfile& board, platform::VcdRecorder& vcd,
                                const std::string& mapped_path, BoardDevices* out);
 

@@ -21,6 +21,36 @@ LineRef line(const scene::JsonReader& r, const scene::Json& j, const std::string
   return l;
 }
 
+// The driver reports an fbdev display's layout and stride; a profile that gave them would be
+// ignored, so it may not.
+void read_fbdev_display(const scene::JsonReader& r, const scene::Json& d, BoardProfile* b) {
+  for (const char* key : {"format", "stride"}) {
+    if (d.contains(key))
+      r.fail(scene::child("/display", key), "an fbdev display takes this from the driver");
+  }
+  if (b->display_device.empty()) r.fail("/display", "an fbdev display needs \"device\" (/dev/fb0)");
+  if (d.contains("double_buffer"))
+    b->double_buffer = r.boolean(d["double_buffer"], "/display/double_buffer");
+  if (d.contains("vsync_timeout_ms"))
+    b->vsync_timeout_ms =
+        int(r.integer_in(d["vsync_timeout_ms"], "/display/vsync_timeout_ms", 1, 10000));
+}
+
+void read_mapped_display(const scene::JsonReader& r, const scene::Json& d, BoardProfile* b) {
+  for (const char* key : {"double_buffer", "vsync_timeout_ms"}) {
+    if (d.contains(key)) r.fail(scene::child("/display", key), "only an fbdev display has this");
+  }
+  if (!d.contains("format")) r.fail("/display", "expected width, height and format");
+  platform::PixelFormat named{};
+  platform::parse_pixel_format(
+      r.choice(d["format"], "/display/format", {"RGB565", "RGB888", "XRGB8888"}), &named);
+  b->display.layout = platform::layout_of(named);
+  const int32_t minimum = b->display.width * b->display.layout.bytes_per_pixel();
+  b->display.stride = d.contains("stride")
+                          ? int32_t(r.integer_in(d["stride"], "/display/stride", minimum, 1 << 20))
+                          : minimum;
+}
+
 }  // namespace
 
 BoardProfile load_board(const std::string& path) {
@@ -52,39 +82,10 @@ BoardProfile load_board(const std::string& path) {
   b.display.width = int32_t(r.integer_in(d["width"], "/display/width", 1, 4096));
   b.display.height = int32_t(r.integer_in(d["height"], "/display/height", 1, 4096));
   if (d.contains("device")) b.display_device = r.string(d["device"], "/display/device");
-  if (b.display_kind == DisplayKind::kFbdev) {
-    // The driver reports the layout and stride; a profile that gives them would be ignored.
-    for (const char* key : {"format", "stride"}) {
-      if (d.contains(key))
-        r.fail(scene::child("/display", key), "an fbdev display takes this from the driver");
-    }
-    if (b.display_device.empty())
-      r.fail("/display", "an fbdev display needs \"device\" (/dev/fb0)");
-    if (d.contains("double_buffer")) {
-      if (!d["double_buffer"].is_boolean())
-        r.fail("/display/double_buffer", "expected true or false");
-      b.double_buffer = d["double_buffer"].get<bool>();
-    }
-    if (d.contains("vsync_timeout_ms"))
-      b.vsync_timeout_ms =
-          int(r.integer_in(d["vsync_timeout_ms"], "/display/vsync_timeout_ms", 1, 10000));
-  } else {
-    for (const char* key : {"double_buffer", "vsync_timeout_ms"}) {
-      if (d.contains(key)) r.fail(scene::child("/display", key), "only an fbdev display has this");
-    }
-    if (!d.contains("format")) r.fail("/display", "expected width, height and format");
-  }
-  const std::string format =
-      b.display_kind == DisplayKind::kFbdev
-          ? "RGB565"
-          : r.choice(d["format"], "/display/format", {"RGB565", "RGB888", "XRGB8888"});
-  platform::PixelFormat named{};
-  platform::parse_pixel_format(format, &named);
-  b.display.layout = platform::layout_of(named);
-  const int32_t minimum = b.display.width * b.display.layout.bytes_per_pixel();
-  b.display.stride = d.contains("stride")
-                         ? int32_t(r.integer_in(d["stride"], "/display/stride", minimum, 1 << 20))
-                         : minimum;
+  if (b.display_kind == DisplayKind::kFbdev)
+    read_fbdev_display(r, d, &b);
+  else
+    read_mapped_display(r, d, &b);
   if (!j.contains("gpio")) r.fail("/gpio", "expected frame_start and frame_done lines");
   const scene::Json& g = j["gpio"];
   r.expect_keys(g, "/gpio",

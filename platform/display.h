@@ -25,6 +25,11 @@ class Display {
   virtual uint8_t* pixels() = 0;  // the buffer to draw the next frame into
   // Shows the frame; "" or an error.
   virtual std::string present() = 0;
+  // What the display is, for a status line: size, layout, stride (and how frames reach it).
+  virtual std::string describe() const {
+    return std::to_string(geometry_.width) + "x" + std::to_string(geometry_.height) + " " +
+           platform::describe(geometry_.layout) + ", stride " + std::to_string(geometry_.stride);
+  }
 
  protected:
   DisplayGeometry geometry_;

@@ -161,10 +161,10 @@ VsyncState FbdevDisplay::vsync() const {
   return vsync_->state;
 }
 
-std::string FbdevDisplay::wait_vsync() {
-  if (!vsync_) return {};
+void FbdevDisplay::wait_vsync() {
+  if (!vsync_) return;
   std::unique_lock lock(vsync_->mutex);
-  if (vsync_->state != VsyncState::kWorking) return {};
+  if (vsync_->state != VsyncState::kWorking) return;
   const uint64_t ticket = ++vsync_->requested;
   vsync_->changed.notify_all();
   if (!vsync_->changed.wait_for(lock, options_.vsync_timeout,
@@ -172,13 +172,12 @@ std::string FbdevDisplay::wait_vsync() {
     vsync_->state = VsyncState::kTimedOut;
     vsync_->failure = "FBIO_WAITFORVSYNC did not return within " +
                       std::to_string(options_.vsync_timeout.count()) + " ms";
-    return {};
+    return;
   }
   if (vsync_->result != 0) {
     vsync_->state = VsyncState::kUnsupported;
     vsync_->failure = "FBIO_WAITFORVSYNC: " + errno_text(vsync_->result);
   }
-  return {};
 }
 
 std::string FbdevDisplay::present() {
@@ -192,11 +191,12 @@ std::string FbdevDisplay::present() {
              errno_text(e);
     }
     shown_ = back;
-    return wait_vsync();  // the flip lands at vertical blank; draw on only after it
+    wait_vsync();  // the flip lands at vertical blank; draw on only after it
+    return {};
   }
-  std::string e = wait_vsync();
+  wait_vsync();
   std::memcpy(map_, shadow_.get(), frame_bytes_);
-  return e;
+  return {};
 }
 
 std::string FbdevDisplay::describe() const {
@@ -277,7 +277,11 @@ std::unique_ptr<FbdevDisplay> open_fbdev_display(std::shared_ptr<FbDevice> devic
     return nullptr;
   }
   d->double_buffered_ = double_buffered;
-  if (!double_buffered) d->shadow_ = std::make_unique<uint8_t[]>(frame);
+  // Both buffers start black, so a frame smaller than the screen shows on black.
+  if (double_buffered)
+    std::memset(d->map_, 0, d->map_bytes_);
+  else
+    d->shadow_ = std::make_unique<uint8_t[]>(frame);  // zeroed
   if (options.wait_vsync) {
     d->vsync_ = std::make_shared<FbdevDisplay::VsyncWaiter>();
     d->vsync_->device = device;

@@ -56,14 +56,14 @@ class FbdevDisplay : public Display {
   int shown_buffer() const { return shown_; }  // 0 or 1 (always 0 when single-buffered)
   VsyncState vsync() const;
   const fb_var_screeninfo& var() const { return var_; }
-  std::string describe() const;
+  std::string describe() const override;
 
  private:
   friend std::unique_ptr<FbdevDisplay> open_fbdev_display(std::shared_ptr<FbDevice>,
                                                           const FbdevOptions&, std::string*);
   struct VsyncWaiter;
   FbdevDisplay() = default;
-  std::string wait_vsync();
+  void wait_vsync();
 
   std::shared_ptr<FbDevice> device_;
   FbdevOptions options_;

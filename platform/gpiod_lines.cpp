@@ -25,12 +25,13 @@ std::string chips_here() {
                       : "chips here: " + list + "; `gpioinfo` lists their lines";
 }
 
-// A requested line and the chip handle it came from (closed with it).
+// A line, the chip handle it came from (closed with it), and whether it is requested.
 struct Held {
   gpiod_chip* chip = nullptr;
   gpiod_line* line = nullptr;
+  bool requested = false;
   ~Held() {
-    if (line != nullptr) gpiod_line_release(line);
+    if (requested) gpiod_line_release(line);
     if (chip != nullptr) gpiod_chip_close(chip);
   }
 };
@@ -143,23 +144,33 @@ class GpiodEdgeInput : public GpioInput {
   std::string label_;
 };
 
+// Finds and requests the line (`request` is gpiod's call for the direction); the held line and
+// its label ("frame_done (gpiochip0 line 3)"), or nullptr and the error.
+template <typename Request>
+std::unique_ptr<Held> request_line(const GpioLineRef& line, const std::string& role,
+                                   const char* direction, Request request, std::string* label,
+                                   std::string* error) {
+  auto held = std::make_unique<Held>();
+  if (!find_line(line, role + " (" + line.describe() + ")", held.get(), error)) return nullptr;
+  if (request(held->line) != 0) {
+    *error = request_failure(role, *held, direction);
+    return nullptr;
+  }
+  held->requested = true;
+  *label = role + " (" + where(*held) + ")";
+  return held;
+}
+
 }  // namespace
 
 std::unique_ptr<GpioOutput> open_gpiod_output(const GpioLineRef& line, const std::string& role,
                                               const std::string& consumer, std::string* error) {
-  auto held = std::make_unique<Held>();
-  const std::string what = role + " (" + line.describe() + ")";
-  if (!find_line(line, what, held.get(), error)) return nullptr;
-  gpiod_line* l = held->line;
-  held->line = nullptr;  // not requested yet: nothing to release on failure
-  if (gpiod_line_request_output(l, consumer.c_str(), 0) != 0) {
-    held->line = l;
-    *error = request_failure(role, *held, "an output");
-    held->line = nullptr;
-    return nullptr;
-  }
-  held->line = l;
-  std::string label = role + " (" + where(*held) + ")";
+  std::string label;
+  auto held = request_line(
+      line, role, "an output",
+      [&](gpiod_line* l) { return gpiod_line_request_output(l, consumer.c_str(), 0); }, &label,
+      error);
+  if (!held) return nullptr;
   return std::make_unique<GpiodOutput>(std::move(held), std::move(label));
 }
 
@@ -167,19 +178,12 @@ std::unique_ptr<GpioInput> open_gpiod_rising_edge_input(const GpioLineRef& line,
                                                         const std::string& role,
                                                         const std::string& consumer,
                                                         std::string* error) {
-  auto held = std::make_unique<Held>();
-  const std::string what = role + " (" + line.describe() + ")";
-  if (!find_line(line, what, held.get(), error)) return nullptr;
-  gpiod_line* l = held->line;
-  held->line = nullptr;
-  if (gpiod_line_request_rising_edge_events(l, consumer.c_str()) != 0) {
-    held->line = l;
-    *error = request_failure(role, *held, "a rising-edge input");
-    held->line = nullptr;
-    return nullptr;
-  }
-  held->line = l;
-  std::string label = role + " (" + where(*held) + ")";
+  std::string label;
+  auto held = request_line(
+      line, role, "a rising-edge input",
+      [&](gpiod_line* l) { return gpiod_line_request_rising_edge_events(l, consumer.c_str()); },
+      &label, error);
+  if (!held) return nullptr;
   return std::make_unique<GpiodEdgeInput>(std::move(held), std::move(label));
 }
 

@@ -1,6 +1,6 @@
 #include "boards/firmware/render_frame.h"
 
-#include "boards/firmware/pack565.h"
+#include "boards/firmware/pixel_pack.h"
 #include "raster/rasterizer.h"
 #include "raster/tile_renderer.h"
 #include "spectral/fixed/interpolate.h"
@@ -36,14 +36,11 @@ struct Target {
   }
 };
 
-// FNV-1a over the frame's bytes.
-uint64_t hash_bytes(const FrameTarget& t) {
-  uint64_t h = 1469598103934665603ull;
-  const int32_t row = kScene.width * t.layout.bytes_per_pixel();
-  for (int32_t y = 0; y < kScene.height; ++y) {
-    const uint8_t* p = t.pixels + y * t.stride;
-    for (int32_t i = 0; i < row; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  }
+// The frame's rows without their stride padding.
+uint64_t hash_rows(const FrameTarget& t) {
+  uint64_t h = kFnvOffset;
+  const uint32_t row = uint32_t(kScene.width * t.layout.bytes_per_pixel());
+  for (int32_t y = 0; y < kScene.height; ++y) h = fnv1a(h, t.pixels + y * t.stride, row);
   return h;
 }
 
@@ -81,7 +78,7 @@ FrameResult render_frame(const FrameTarget& to) {
     raster::render_tile(r, t, g_workspace, shader, target);
   result.stats = r.stats();
   result.ok = result.stats.complete();
-  result.hash = hash_bytes(to);
+  result.hash = hash_rows(to);
   return result;
 }
 

@@ -5,13 +5,11 @@
 //   spectrast-board BOARD.json [--frames N] [--vcd OUT.vcd] [--check-gpio-errors]
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 
 #include "boards/board_io.h"
 #include "boards/firmware/firmware_scene.h"
 #include "boards/firmware/render_frame.h"
-#include "platform/fbdev_display.h"
 #include "platform/gpiod_lines.h"
 #include "scene/scene_error.h"
 
@@ -81,10 +79,8 @@ int run(const Args& a) {
                  g.width, g.height, s.width, s.height);
     return 1;
   }
-  std::string shown = std::to_string(g.width) + "x" + std::to_string(g.height) + " " +
-                      platform::describe(g.layout) + ", stride " + std::to_string(g.stride);
-  if (auto* fb = dynamic_cast<platform::FbdevDisplay*>(dev.display.get())) shown = fb->describe();
-  std::printf("spectrast-board: %s, display %s\n", board.name.c_str(), shown.c_str());
+  std::printf("spectrast-board: %s, display %s\n", board.name.c_str(),
+              dev.display->describe().c_str());
   // For a host that checks the screen: the layout as numbers.
   std::printf("FB-LAYOUT %d %d %d %d %d %d %d %d %d\n", g.width, g.height, g.layout.bits_per_pixel,
               g.layout.red.offset, g.layout.red.length, g.layout.green.offset,
@@ -93,13 +89,8 @@ int run(const Args& a) {
   if (a.check_gpio_errors) status = check_gpio_errors(board, dev.frame_done.get());
 
   firmware::FrameResult result{};
-  int cleared = 0;  // both buffers of a double-buffered display start black
   const boards::FrameWork work{
       [&] {
-        if (cleared < 2) {
-          std::memset(dev.display->pixels(), 0, size_t(g.stride) * g.height);
-          ++cleared;
-        }
         result = firmware::render_frame({dev.display->pixels(), g.stride, g.layout});
       },
       [](platform::Display&) {}};  // the firmware packs as it resolves each tile
@@ -115,8 +106,7 @@ int run(const Args& a) {
                 result.ok ? "" : " INCOMPLETE", t.te_timed_out ? " te-timeout" : "");
     if (!result.ok) status = 1;
   }
-  if (auto* fb = dynamic_cast<platform::FbdevDisplay*>(dev.display.get()))
-    std::printf("spectrast-board: vsync %s\n", platform::to_string(fb->vsync()));
+  std::printf("spectrast-board: after %d frames: %s\n", a.frames, dev.display->describe().c_str());
   if (!a.vcd.empty()) {
     if (std::string e = vcd.write(a.vcd); !e.empty()) {
       std::fprintf(stderr, "spectrast-board: %s\n", e.c_str());

@@ -1,10 +1,5 @@
 # The bare-metal firmware image for QEMU's MPS2 boards (cortex-m3: mps2-an385, cortex-m7:
 # mps2-an500). Newlib with librdimon carries stdio over semihosting.
-set(firmware_scene_cpp ${SPECTRAST_GENERATED}/firmware_scene.cpp)
-add_library(spectrast_firmware_scene STATIC ${firmware_scene_cpp}
-            ${PROJECT_SOURCE_DIR}/boards/firmware/render_frame.cpp)
-target_include_directories(spectrast_firmware_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spectrast_firmware_scene PUBLIC spectrast_raster PRIVATE spectrast_freestanding)
 
 add_executable(firmware_mps2 startup.cpp main.cpp)
 set_target_properties(firmware_mps2 PROPERTIES SUFFIX ".elf")

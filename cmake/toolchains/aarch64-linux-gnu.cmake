@@ -1,11 +1,5 @@
-# Linux on aarch64 with Debian's cross compiler (aarch64-linux-gnu-g++). CTest runs the
-# programs on the build machine under qemu-aarch64-static against Debian's multiarch aarch64-linux-gnu
-# libraries (libc6, libstdc++6, liblcms2, libgpiod from /usr/lib/aarch64-linux-gnu, which
-# scripts/bootstrap.sh installs). Board images link statically (boards/CMakeLists.txt).
-set(CMAKE_SYSTEM_NAME Linux)
-set(CMAKE_SYSTEM_PROCESSOR aarch64)
-set(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
-set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
-set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
-find_program(SPECTRAST_QEMU_USER qemu-aarch64-static REQUIRED)
-set(CMAKE_CROSSCOMPILING_EMULATOR ${SPECTRAST_QEMU_USER})
+# aarch64 Linux (aarch64-linux-gnu-g++), tests under qemu-aarch64-static.
+set(SPECTRAST_TRIPLE aarch64-linux-gnu)
+set(SPECTRAST_PROCESSOR aarch64)
+set(SPECTRAST_QEMU_USER_NAME qemu-aarch64-static)
+include(${CMAKE_CURRENT_LIST_DIR}/linux-cross.cmake)

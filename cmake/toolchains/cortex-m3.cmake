@@ -1,11 +1,4 @@
-# Bare-metal cortex-m3 with Debian's arm-none-eabi GCC and newlib, for QEMU's mps2-an385
-# (boards/mps2/). Output goes over Arm semihosting (librdimon).
-set(CMAKE_SYSTEM_NAME Generic)
-set(CMAKE_SYSTEM_PROCESSOR arm)
-set(CMAKE_C_COMPILER arm-none-eabi-gcc)
-set(CMAKE_CXX_COMPILER arm-none-eabi-g++)
-set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
-set(CMAKE_C_FLAGS_INIT "-mcpu=cortex-m3 -mthumb -mfloat-abi=soft")
-set(CMAKE_CXX_FLAGS_INIT "-mcpu=cortex-m3 -mthumb -mfloat-abi=soft")
-set(CMAKE_EXE_LINKER_FLAGS_INIT "-mcpu=cortex-m3 -mthumb -mfloat-abi=soft")
+# Cortex-M3, no FPU: QEMU's mps2-an385.
+set(SPECTRAST_MCU_FLAGS "-mcpu=cortex-m3 -mthumb -mfloat-abi=soft")
 set(SPECTRAST_MPS2_BOARD mps2-an385)
+include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

@@ -2,6 +2,7 @@
 // bitfield packer against pixels computed by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <condition_variable>
 #include <cstring>
@@ -218,6 +219,8 @@ TEST(FbdevDisplay, TwoBuffersFlipByPanning) {
   ASSERT_TRUE(d->double_buffered()) << d->describe();
   const size_t frame = size_t(fb->fix.line_length) * 10;
   EXPECT_EQ(fb->pans, std::vector<uint32_t>{0});  // the front buffer is the first frame
+  EXPECT_EQ(std::count(fb->memory.begin(), fb->memory.begin() + 2 * frame, 0), 2 * frame)
+      << "both buffers start black";
   EXPECT_EQ(d->pixels(), fb->memory.data() + frame);
   EXPECT_EQ(d->present(), "");
   EXPECT_EQ(d->shown_buffer(), 1);

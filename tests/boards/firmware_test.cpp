@@ -7,7 +7,7 @@
 #include <string>
 
 #include "apps/cli_common.h"
-#include "boards/firmware/pack565.h"
+#include "boards/firmware/pixel_pack.h"
 #include "tests/support/firmware_reference.h"
 #include "tests/support/process.h"
 
@@ -26,14 +26,12 @@ TEST(Firmware, FrameHashEqualsTheHostRenderersFixedFrame) {
   EXPECT_EQ(out.find("INCOMPLETE"), std::string::npos) << out;
 
   const PackedFrame f = host_firmware_frame(SPECTRAST_FIRMWARE_SCENE, platform::kLayoutRgb565);
-  std::vector<uint16_t> fb(size_t(f.width) * f.height);
   size_t lit = 0;
-  for (size_t i = 0; i < fb.size(); ++i) {
-    fb[i] = uint16_t(f.bytes[2 * i] | (f.bytes[2 * i + 1] << 8));
-    lit += fb[i] != 0;
-  }
-  EXPECT_GT(lit, fb.size() / 2);
-  EXPECT_EQ(firmware::frame_hash(fb.data(), uint32_t(fb.size())), firmware_hash) << out;
+  for (size_t i = 0; i < f.bytes.size(); i += 2) lit += (f.bytes[i] | f.bytes[i + 1]) != 0;
+  EXPECT_GT(lit, f.bytes.size() / 4);  // more than half the pixels
+  EXPECT_EQ(firmware::fnv1a(firmware::kFnvOffset, f.bytes.data(), uint32_t(f.bytes.size())),
+            firmware_hash)
+      << out;
 }
 
 TEST(Firmware, LinksOnlyTheKernelsItsSceneUses) {

@@ -7,7 +7,7 @@
 
 #include "apps/cli_common.h"
 #include "boards/firmware/firmware_scene.h"
-#include "boards/firmware/pack565.h"
+#include "boards/firmware/pixel_pack.h"
 
 namespace spectrast::test {
 

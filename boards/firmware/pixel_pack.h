@@ -22,17 +22,10 @@ inline uint32_t pack_layout(const platform::PixelLayout& l, const fx::Rgb24& c, 
   return platform::pack_pixel(l, code, x, y);
 }
 
-inline uint16_t pack565(const fx::Rgb24& c, int32_t x, int32_t y) {
-  return uint16_t(pack_layout(platform::kLayoutRgb565, c, x, y));
-}
-
-// FNV-1a over a framebuffer's bytes.
-inline uint64_t frame_hash(const uint16_t* fb, uint32_t pixels) {
-  uint64_t h = 1469598103934665603ull;
-  for (uint32_t i = 0; i < pixels; ++i) {
-    h = (h ^ (fb[i] & 0xff)) * 1099511628211ull;
-    h = (h ^ (fb[i] >> 8)) * 1099511628211ull;
-  }
+// FNV-1a, continued over `n` more bytes: the frame hash every image prints.
+constexpr uint64_t kFnvOffset = 1469598103934665603ull;
+inline uint64_t fnv1a(uint64_t h, const uint8_t* bytes, uint32_t n) {
+  for (uint32_t i = 0; i < n; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
   return h;
 }
 
