@@ -62,14 +62,26 @@ raster::RasterConfig config() {
 alignas(8) uint8_t
     g_workspace[raster::kTilePx * raster::kTilePx * 4 * (sizeof(fx::Rgb24) + 4) + 64];
 
+raster::Rasterizer g_rasterizer;
+
+// The scene's limits never change: the rasterizer is set up on the first frame only.
+bool ready() {
+  static enum { kUnknown, kReady, kRefused } state = kUnknown;
+  if (state == kUnknown) {
+    const raster::RasterConfig c = config();
+    const bool fits = g_rasterizer.init(c, g_arena, kArenaBytes) == raster::ConfigError::kOk &&
+                      raster::tile_workspace_bytes<fx::Rgb24>(c) <= sizeof g_workspace;
+    state = fits ? kReady : kRefused;
+  }
+  return state == kReady;
+}
+
 }  // namespace
 
 FrameResult render_frame(const FrameTarget& to) {
-  static raster::Rasterizer r;
-  const raster::RasterConfig c = config();
+  raster::Rasterizer& r = g_rasterizer;
   FrameResult result{false, 0, {}};
-  if (r.init(c, g_arena, kArenaBytes) != raster::ConfigError::kOk) return result;
-  if (raster::tile_workspace_bytes<fx::Rgb24>(c) > sizeof g_workspace) return result;
+  if (!ready()) return result;
   r.begin_frame();
   r.submit_clip(kClip, kScene.vertex_count, kIndices, kScene.triangle_count, 0);
   Target target{to};
