@@ -1,0 +1,217 @@
+#include "bench/llvmpipe_peer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace spectrast::bench {
+namespace {
+
+constexpr int kMaxPeerLights = 4;
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_view_projection;
+out vec3 v_position;
+out vec3 v_normal;
+void main() {
+  v_position = a_position;
+  v_normal = a_normal;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
+)";
+
+// spectrast's baked Blinn (spectral/bake.h) with constant k_s, then the sRGB transfer.
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec3 v_position;
+in vec3 v_normal;
+out vec4 o_color;
+uniform vec3 u_eye;
+uniform float u_shininess;
+uniform int u_light_count;
+uniform vec3 u_to_light[4];
+uniform vec3 u_kd[4];
+uniform vec3 u_ks[4];
+vec3 srgb_encode(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+}
+void main() {
+  vec3 n = normalize(v_normal);
+  vec3 v = normalize(u_eye - v_position);
+  vec3 rgb = vec3(0.0);
+  for (int i = 0; i < u_light_count; ++i) {
+    float cos_in = dot(n, u_to_light[i]);
+    if (cos_in <= 0.0) continue;
+    vec3 h = normalize(u_to_light[i] + v);
+    float cos_h = dot(n, h);
+    float specular = cos_h > 0.0 ? pow(cos_h, u_shininess) : 0.0;
+    rgb += cos_in * u_kd[i] + specular * u_ks[i];
+  }
+  o_color = vec4(srgb_encode(rgb), 1.0);
+}
+)";
+
+GLuint compile(GLenum kind, const char* source) {
+  const GLuint shader = glCreateShader(kind);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("llvmpipe peer: GLSL compile failed: ") + log);
+  }
+  return shader;
+}
+
+}  // namespace
+
+struct LlvmpipePeer::State {
+  OSMesaContext context = nullptr;
+  std::vector<uint8_t> rgba;  // OSMesa's colour buffer, bottom row first
+  int32_t width = 0, height = 0;
+  GLuint program = 0, vao = 0, buffers[3] = {0, 0, 0};
+  GLsizei index_count = 0;
+  std::string mesh_key;
+};
+
+LlvmpipePeer::LlvmpipePeer() : s_(std::make_unique<State>()) {
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
+  s_->context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (s_->context == nullptr) {
+    throw std::runtime_error(
+        "llvmpipe peer: OSMesa could not create a GL 3.3 core context (is libosmesa6 from Mesa "
+        "with llvmpipe installed? scripts/bootstrap.sh installs libosmesa6-dev)");
+  }
+  s_->width = s_->height = 16;
+  s_->rgba.assign(size_t(4) * 16 * 16, 0);
+  if (!OSMesaMakeCurrent(s_->context, s_->rgba.data(), GL_UNSIGNED_BYTE, 16, 16)) {
+    throw std::runtime_error("llvmpipe peer: OSMesaMakeCurrent failed");
+  }
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  s_->program = glCreateProgram();
+  glAttachShader(s_->program, vs);
+  glAttachShader(s_->program, fs);
+  glLinkProgram(s_->program);
+  GLint ok = 0;
+  glGetProgramiv(s_->program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("llvmpipe peer: GLSL link failed");
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  glGenVertexArrays(1, &s_->vao);
+  glGenBuffers(3, s_->buffers);
+}
+
+LlvmpipePeer::~LlvmpipePeer() {
+  if (s_->context != nullptr) OSMesaDestroyContext(s_->context);
+}
+
+void LlvmpipePeer::set_mesh(const std::string& key, const std::vector<glm::vec3>& positions,
+                            const std::vector<glm::vec3>& normals,
+                            const std::vector<uint32_t>& indices) {
+  if (key == s_->mesh_key) return;
+  s_->mesh_key = key;
+  glBindVertexArray(s_->vao);
+  const GLuint attributes[2] = {s_->buffers[0], s_->buffers[1]};
+  const std::vector<glm::vec3>* data[2] = {&positions, &normals};
+  for (GLuint a = 0; a < 2; ++a) {
+    glBindBuffer(GL_ARRAY_BUFFER, attributes[a]);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data[a]->size() * sizeof(glm::vec3)),
+                 data[a]->data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glEnableVertexAttribArray(a);
+  }
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s_->buffers[2]);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(uint32_t)),
+               indices.data(), GL_STATIC_DRAW);
+  s_->index_count = GLsizei(indices.size());
+}
+
+void LlvmpipePeer::set_frame(const PeerFrame& f) {
+  if (f.lights.size() > size_t(kMaxPeerLights)) {
+    throw std::runtime_error("llvmpipe peer: at most 4 lights");
+  }
+  if (f.width != s_->width || f.height != s_->height) {
+    s_->width = f.width;
+    s_->height = f.height;
+    s_->rgba.assign(size_t(4) * f.width * f.height, 0);
+    if (!OSMesaMakeCurrent(s_->context, s_->rgba.data(), GL_UNSIGNED_BYTE, f.width, f.height)) {
+      throw std::runtime_error("llvmpipe peer: OSMesaMakeCurrent failed at the frame size");
+    }
+  }
+  glViewport(0, 0, f.width, f.height);
+  glUseProgram(s_->program);
+  const GLuint p = s_->program;
+  glUniformMatrix4fv(glGetUniformLocation(p, "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(f.view_projection));
+  glUniform3fv(glGetUniformLocation(p, "u_eye"), 1, glm::value_ptr(f.eye));
+  glUniform1f(glGetUniformLocation(p, "u_shininess"), f.shininess);
+  glUniform1i(glGetUniformLocation(p, "u_light_count"), GLint(f.lights.size()));
+  auto element = [p](const char* array, size_t i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s[%zu]", array, i);
+    return glGetUniformLocation(p, name);
+  };
+  for (size_t i = 0; i < f.lights.size(); ++i) {
+    glUniform3fv(element("u_to_light", i), 1, glm::value_ptr(f.lights[i].to_light));
+    glUniform3fv(element("u_kd", i), 1, glm::value_ptr(f.lights[i].kd_rgb));
+    glUniform3fv(element("u_ks", i), 1, glm::value_ptr(f.lights[i].ks_rgb));
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glClearColor(0, 0, 0, 1);
+  glClearDepth(1.0);
+}
+
+void LlvmpipePeer::render() {
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glBindVertexArray(s_->vao);
+  glDrawElements(GL_TRIANGLES, s_->index_count, GL_UNSIGNED_INT, nullptr);
+  glFinish();
+}
+
+std::vector<uint8_t> LlvmpipePeer::read_srgb8() const {
+  const int32_t w = s_->width, h = s_->height;
+  std::vector<uint8_t> out(size_t(3) * w * h);
+  for (int32_t y = 0; y < h; ++y) {
+    const uint8_t* row = &s_->rgba[size_t(4) * w * (h - 1 - y)];  // GL's rows run bottom-up
+    for (int32_t x = 0; x < w; ++x) {
+      for (int c = 0; c < 3; ++c) out[(size_t(y) * w + x) * 3 + c] = row[4 * x + c];
+    }
+  }
+  return out;
+}
+
+std::string LlvmpipePeer::renderer_name() const {
+  const GLubyte* name = glGetString(GL_RENDERER);
+  return name != nullptr ? reinterpret_cast<const char*>(name) : "unknown";
+}
+
+}  // namespace spectrast::bench

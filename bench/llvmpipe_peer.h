@@ -1,0 +1,59 @@
+// The peer renderer: Mesa's llvmpipe through OSMesa (an off-screen GL 3.3 core context), drawing
+// the same mesh with a GLSL Blinn-Phong fragment shader whose colours are spectrast's baked
+// per-light coefficients in display RGB, so both renderers do equal work for an equal image:
+//   rgb = sum_l  (N.L) K_d,l  +  (N.H)^n K_s,l        (spectral/bake.h, constant k_s)
+//   output = sRGB-encoded rgb, 8 bits per channel (IEC 61966-2-1)
+// llvmpipe's thread count is read once, from LP_NUM_THREADS, when the first context is made
+// (0: rasterise on the calling thread); set it before constructing the peer.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace spectrast::bench {
+
+struct PeerLight {
+  glm::vec3 to_light;  // unit vector towards a directional light
+  glm::vec3 kd_rgb;    // K_d,l in linear display RGB, exposure applied
+  glm::vec3 ks_rgb;    // K_s,l likewise
+};
+
+struct PeerFrame {
+  int32_t width = 0, height = 0;
+  glm::mat4 view_projection{1};
+  glm::vec3 eye{0};
+  float shininess = 1;
+  std::vector<PeerLight> lights;  // at most 4
+};
+
+class LlvmpipePeer {
+ public:
+  // Throws std::runtime_error when OSMesa cannot make a GL 3.3 core context.
+  LlvmpipePeer();
+  ~LlvmpipePeer();
+  LlvmpipePeer(const LlvmpipePeer&) = delete;
+  LlvmpipePeer& operator=(const LlvmpipePeer&) = delete;
+
+  // Uploads a mesh (positions and normals per vertex, three indices per triangle), unless the
+  // mesh named `key` is already there.
+  void set_mesh(const std::string& key, const std::vector<glm::vec3>& positions,
+                const std::vector<glm::vec3>& normals, const std::vector<uint32_t>& indices);
+  // Sizes the colour and depth buffers and sets the uniforms.
+  void set_frame(const PeerFrame& frame);
+  // Clears, draws with depth test and back-face culling, and waits for the GPU thread(s).
+  void render();
+  // The last frame as sRGB8, three bytes per pixel, top row first (spectrast's order).
+  std::vector<uint8_t> read_srgb8() const;
+  // "llvmpipe (LLVM 15.0.6, 256 bits)" and the like, from GL_RENDERER.
+  std::string renderer_name() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace spectrast::bench

@@ -1,0 +1,219 @@
+#include "bench/peer_scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "platform/color_difference.h"
+#include "spectral/color_space.h"
+#include "spectral/frame_plan.h"
+#include "spectral/output.h"
+
+namespace spectrast::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_of(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Triangles of the UV sphere with `s` segments and s / 2 rings: 2 s (s / 2 - 1).
+const PeerMesh kSphere2k{"sphere-2k", R"({"sphere": {"radius": 1.0, "segments": 46}})", false};
+const PeerMesh kSphere100k{"sphere-100k", R"({"sphere": {"radius": 1.0, "segments": 318}})",
+                           false};
+const PeerMesh kSphere1m{"sphere-1m", R"({"sphere": {"radius": 1.0, "segments": 1001}})", false};
+const PeerMesh kTorus{
+    "torus-65k",
+    R"({"torus": {"major_radius": 0.8, "minor_radius": 0.3, "segments": 256, "sides": 128}})",
+    true};
+
+const PeerVariant kBakedFloat{"baked float", {spectral::Mode::kBaked, 0}, scene::Numeric::kFloat};
+const PeerVariant kBakedFixed{"baked fixed", {spectral::Mode::kBaked, 0}, scene::Numeric::kFixed};
+const PeerVariant kSampledFloat{
+    "sampled:16 float", {spectral::Mode::kSampled, 16}, scene::Numeric::kFloat};
+const PeerVariant kSampledFixed{
+    "sampled:16 fixed", {spectral::Mode::kSampled, 16}, scene::Numeric::kFixed};
+
+struct Size {
+  int32_t w, h;
+};
+
+std::vector<uint8_t> srgb8_of(const scene::Frame& f) {
+  std::vector<uint8_t> out(f.rgb.size());
+  for (size_t i = 0; i < f.rgb.size(); ++i)
+    out[i] = uint8_t(std::lround(spectral::srgb_encode(f.rgb[i]) * 255.0));
+  return out;
+}
+
+double srgb_decode(double encoded) {
+  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
+}
+
+// Mean and largest CIEDE2000 between two sRGB8 images (D65 white, Y = 1).
+void compare(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b, PeerResult* r) {
+  const spectral::Mat3 xyz_from_rgb = spectral::rgb_from_xyz(spectral::kSrgb).inverse();
+  const spectral::Xyz white = xyz_from_rgb * spectral::Xyz{1, 1, 1};
+  auto xyz = [&](const uint8_t* p) {
+    return xyz_from_rgb *
+           spectral::Xyz{srgb_decode(p[0] / 255.0), srgb_decode(p[1] / 255.0),
+                         srgb_decode(p[2] / 255.0)};
+  };
+  double sum = 0, worst = 0;
+  const size_t pixels = a.size() / 3;
+  for (size_t i = 0; i < pixels; ++i) {
+    const double d = platform::delta_e2000(xyz(&a[3 * i]), xyz(&b[3 * i]), white);
+    sum += d;
+    worst = std::max(worst, d);
+  }
+  r->delta_e_mean = sum / double(pixels);
+  r->delta_e_max = worst;
+}
+
+// The peer's colours: spectrast's baked coefficients of the scene's one material, per light,
+// in display RGB (what the baked kernel sums; bake.h).
+PeerFrame peer_frame(const scene::Scene& s, int32_t w, int32_t h) {
+  spectral::FramePlan plan;
+  const spectral::PlanError e =
+      plan.build(*s.observer, s.materials.data(), uint32_t(s.materials.size()), s.lights.data(),
+                 uint32_t(s.lights.size()), {spectral::Mode::kBaked, 0}, true);
+  if (e != spectral::PlanError::kOk) throw std::runtime_error(spectral::to_string(e));
+  const spectral::OutputTransform out = spectral::OutputTransform::make(
+      *s.image.color_space, s.image.exposure, s.image.adapt, s.scene_white());
+  const spectral::BakedMaterial& m = plan.baked(0);
+  if (m.model != spectral::Model::kBlinn || m.specular == spectral::BakedSpecular::kTable) {
+    throw std::runtime_error("the peer draws Blinn with a constant k_s only");
+  }
+  PeerFrame f;
+  f.width = w;
+  f.height = h;
+  const scene::Camera& c = s.camera;
+  f.view_projection =
+      glm::perspective(glm::radians(c.fov_y_deg), float(w) / float(h), c.near_plane, c.far_plane) *
+      glm::lookAt(c.eye, c.target, c.up);
+  f.eye = c.eye;
+  f.shininess = float(m.shininess);
+  for (size_t i = 0; i < s.lights.size(); ++i) {
+    const spectral::Light& l = s.lights[i];
+    if (l.type != spectral::LightType::kDirectional) {
+      throw std::runtime_error("the peer draws directional lights only");
+    }
+    const glm::vec3 to_light =
+        -glm::normalize(glm::vec3(l.direction.x, l.direction.y, l.direction.z));
+    const spectral::BakedPair& p = m.pair[i];
+    const spectral::Xyz kd = m.has_diffuse ? out.rgb({p.kd[0], p.kd[1], p.kd[2]}) : spectral::Xyz{};
+    const spectral::Xyz ks = m.specular == spectral::BakedSpecular::kConstant
+                                 ? out.rgb({p.ks[0], p.ks[1], p.ks[2]})
+                                 : spectral::Xyz{};
+    f.lights.push_back({to_light, glm::vec3(kd.x, kd.y, kd.z), glm::vec3(ks.x, ks.y, ks.z)});
+  }
+  return f;
+}
+
+}  // namespace
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::vector<PeerCase> cases_of(const std::string& set) {
+  const PeerVariant variants[] = {kBakedFloat, kBakedFixed, kSampledFloat, kSampledFixed};
+  std::vector<PeerCase> out;
+  auto add = [&](const PeerMesh& m, Size s) {
+    for (const PeerVariant& v : variants) out.push_back({m, s.w, s.h, v});
+  };
+  if (set == "goal") {
+    add(kSphere100k, {1280, 720});
+  } else if (set == "quick") {
+    add(kSphere2k, {320, 240});
+  } else if (set == "full") {
+    for (const PeerMesh& m : {kSphere2k, kSphere100k, kSphere1m, kTorus}) {
+      for (Size s : {Size{320, 240}, Size{1280, 720}, Size{1920, 1080}}) add(m, s);
+    }
+  } else {
+    throw std::runtime_error("--set: expected goal, quick or full, got " + set);
+  }
+  return out;
+}
+
+std::string scene_json(const PeerCase& c) {
+  const char* eye = c.mesh.tilted ? "[0, 2.2, 2.4]" : "[0, 0, 3.2]";
+  char text[2048];
+  std::snprintf(text, sizeof text, R"({
+  "image": {"width": %d, "height": %d},
+  "camera": {"type": "perspective", "eye": %s, "target": [0, 0, 0], "up": [0, 1, 0],
+             "fov_y_deg": 40},
+  "spectral": {"mode": "baked"},
+  "lights": [{"type": "directional", "direction": [-0.3, -0.5, -1.0], "spectrum": "CIE-D65",
+              "irradiance": 1.0}],
+  "materials": {"paint": {"model": "blinn", "kd": "CIE-TCS09", "ks": 0.04, "shininess": 60}},
+  "objects": [{"mesh": %s, "material": "paint"}]
+})",
+                c.width, c.height, eye, c.mesh.json.c_str());
+  return text;
+}
+
+PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, LlvmpipePeer& peer,
+                   unsigned threads, int rounds) {
+  const auto scene = scene::parse_scene(scene_json(c), "<" + c.mesh.name + ">", lib);
+  const geometry::Mesh& mesh = scene->objects.at(0).mesh;
+  peer.set_mesh(c.mesh.name, mesh.positions, mesh.normals, mesh.indices);
+  peer.set_frame(peer_frame(*scene, c.width, c.height));
+  scene::RenderOptions o;
+  o.mode = c.variant.mode;
+  o.numeric = c.variant.numeric;
+  o.threads = threads;
+  scene::Renderer renderer(*scene, o);
+  scene::Frame frame;
+  renderer.render(frame);  // warm-up: first-touch of the frame and the tile buffers
+  peer.render();
+  std::vector<double> ours, theirs;
+  for (int i = 0; i < rounds; ++i) {
+    auto t0 = Clock::now();
+    renderer.render(frame);
+    ours.push_back(ms_of(t0));
+    t0 = Clock::now();
+    peer.render();
+    theirs.push_back(ms_of(t0));
+  }
+  PeerResult r;
+  r.what = c;
+  r.triangles = uint32_t(mesh.triangle_count());
+  r.spectrast_ms = median(ours);
+  r.peer_ms = median(theirs);
+  compare(srgb8_of(frame), peer.read_srgb8(), &r);
+  return r;
+}
+
+void print_goals(const std::vector<PeerResult>& results) {
+  const PeerResult* row[4] = {nullptr, nullptr, nullptr, nullptr};
+  const PeerVariant* names[4] = {&kBakedFloat, &kBakedFixed, &kSampledFloat, &kSampledFixed};
+  for (const PeerResult& r : results) {
+    if (r.what.mesh.name != kSphere100k.name || r.what.width != 1280 || r.what.height != 720)
+      continue;
+    for (int k = 0; k < 4; ++k) {
+      if (r.what.variant.name == names[k]->name) row[k] = &r;
+    }
+  }
+  if (row[0] == nullptr) return;
+  for (int k = 0; k < 2; ++k) {
+    if (row[k] == nullptr) continue;
+    const double speedup = row[k]->peer_ms / row[k]->spectrast_ms;
+    std::printf("goal: %s %.2fx llvmpipe on the 100k sphere at 1280x720 (goal >= 1.5x): %s\n",
+                names[k]->name.c_str(), speedup, speedup >= 1.5 ? "met" : "NOT met");
+  }
+  for (int k = 0; k < 2; ++k) {
+    if (row[k] == nullptr || row[k + 2] == nullptr) continue;
+    const double cost = row[k + 2]->spectrast_ms / row[k]->spectrast_ms;
+    std::printf("goal: %s costs %.2fx %s (goal <= 3x): %s\n", names[k + 2]->name.c_str(), cost,
+                names[k]->name.c_str(), cost <= 3 ? "met" : "NOT met");
+  }
+}
+
+}  // namespace spectrast::bench

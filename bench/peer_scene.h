@@ -1,0 +1,59 @@
+// The frames of the llvmpipe comparison (a UV sphere of 2k, 100k and 1M triangles and a torus, at
+// 320x240, 1280x720 and 1920x1080, spectrast baked and sampled:16, float and fixed) and the
+// measurement of one: both renderers alternate frame by frame, medians are compared, and the two
+// images are compared in CIEDE2000 so the comparison is of equal work.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bench/llvmpipe_peer.h"
+#include "platform/spectral_data.h"
+#include "scene/renderer.h"
+
+namespace spectrast::bench {
+
+struct PeerMesh {
+  std::string name;  // "sphere-100k"
+  std::string json;  // the scene's "mesh" object
+  bool tilted;       // seen from above (the torus), else head-on
+};
+
+struct PeerVariant {
+  std::string name;  // "baked float"
+  spectral::ModeSpec mode;
+  scene::Numeric numeric;
+};
+
+struct PeerCase {
+  PeerMesh mesh;
+  int32_t width, height;
+  PeerVariant variant;
+};
+
+struct PeerResult {
+  PeerCase what;
+  uint32_t triangles = 0;
+  double spectrast_ms = 0, peer_ms = 0;  // medians
+  double delta_e_mean = 0, delta_e_max = 0;
+};
+
+// "goal": the 100k sphere at 1280x720 in every variant; "quick": the 2k sphere at 320x240;
+// "full": every mesh, size and variant. Throws on another name.
+std::vector<PeerCase> cases_of(const std::string& set);
+
+// The scene file of a case (mode and numeric come from the variant at render time).
+std::string scene_json(const PeerCase& c);
+
+// Renders the case with spectrast (`threads`: 1, or 0 for every core) and with the peer, one
+// warm-up each, then `rounds` frames alternating.
+PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, LlvmpipePeer& peer,
+                   unsigned threads, int rounds);
+
+// Where the goals stand, from the rows of the 100k sphere at 1280x720.
+void print_goals(const std::vector<PeerResult>& results);
+
+double median(std::vector<double> v);
+
+}  // namespace spectrast::bench
