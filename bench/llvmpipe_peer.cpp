@@ -1,9 +1,9 @@
 #include "bench/llvmpipe_peer.h"
 
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <cstdio>
 #include <stdexcept>
@@ -140,8 +140,8 @@ void LlvmpipePeer::set_mesh(const std::string& key, const std::vector<glm::vec3>
   const std::vector<glm::vec3>* data[2] = {&positions, &normals};
   for (GLuint a = 0; a < 2; ++a) {
     glBindBuffer(GL_ARRAY_BUFFER, attributes[a]);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data[a]->size() * sizeof(glm::vec3)),
-                 data[a]->data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data[a]->size() * sizeof(glm::vec3)), data[a]->data(),
+                 GL_STATIC_DRAW);
     glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     glEnableVertexAttribArray(a);
   }

@@ -24,8 +24,7 @@ double ms_of(Clock::time_point t0) {
 
 // Triangles of the UV sphere with `s` segments and s / 2 rings: 2 s (s / 2 - 1).
 const PeerMesh kSphere2k{"sphere-2k", R"({"sphere": {"radius": 1.0, "segments": 46}})", false};
-const PeerMesh kSphere100k{"sphere-100k", R"({"sphere": {"radius": 1.0, "segments": 318}})",
-                           false};
+const PeerMesh kSphere100k{"sphere-100k", R"({"sphere": {"radius": 1.0, "segments": 318}})", false};
 const PeerMesh kSphere1m{"sphere-1m", R"({"sphere": {"radius": 1.0, "segments": 1001}})", false};
 const PeerMesh kTorus{
     "torus-65k",
@@ -59,9 +58,8 @@ void compare(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b, PeerR
   const spectral::Mat3 xyz_from_rgb = spectral::rgb_from_xyz(spectral::kSrgb).inverse();
   const spectral::Xyz white = xyz_from_rgb * spectral::Xyz{1, 1, 1};
   auto xyz = [&](const uint8_t* p) {
-    return xyz_from_rgb *
-           spectral::Xyz{srgb_decode(p[0] / 255.0), srgb_decode(p[1] / 255.0),
-                         srgb_decode(p[2] / 255.0)};
+    return xyz_from_rgb * spectral::Xyz{srgb_decode(p[0] / 255.0), srgb_decode(p[1] / 255.0),
+                                        srgb_decode(p[2] / 255.0)};
   };
   double sum = 0, worst = 0;
   const size_t pixels = a.size() / 3;

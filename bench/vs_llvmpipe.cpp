@@ -49,8 +49,10 @@ Options parse(int argc, char** argv) {
       if (o.rounds < 1) throw std::runtime_error("--rounds: expected a positive count");
       ++i;
     } else {
-      throw std::runtime_error("usage: vs_llvmpipe --threads one|all [--set goal|quick|full] "
-                               "[--rounds N]; unknown argument " + a);
+      throw std::runtime_error(
+          "usage: vs_llvmpipe --threads one|all [--set goal|quick|full] "
+          "[--rounds N]; unknown argument " +
+          a);
     }
   }
   return o;
@@ -70,12 +72,13 @@ int main(int argc, char** argv) {
     const auto lib = apps::load_library();
     bench::LlvmpipePeer peer;
     const std::vector<bench::PeerCase> cases = bench::cases_of(o.set);
-    std::printf("peer: %s, %s; spectrast: %s; median of %d alternating frames after one warm-up\n\n",
-                peer.renderer_name().c_str(),
-                o.one_thread ? "LP_NUM_THREADS=0" : "default threads",
-                o.one_thread ? "1 thread" : "every core", o.rounds);
-    std::printf("| mesh | triangles | size | spectrast | spectrast ms | llvmpipe ms | speedup | "
-                "CIEDE2000 mean | max |\n|---|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "peer: %s, %s; spectrast: %s; median of %d alternating frames after one warm-up\n\n",
+        peer.renderer_name().c_str(), o.one_thread ? "LP_NUM_THREADS=0" : "default threads",
+        o.one_thread ? "1 thread" : "every core", o.rounds);
+    std::printf(
+        "| mesh | triangles | size | spectrast | spectrast ms | llvmpipe ms | speedup | "
+        "CIEDE2000 mean | max |\n|---|---|---|---|---|---|---|---|---|\n");
     std::vector<bench::PeerResult> results;
     for (const bench::PeerCase& c : cases) {
       const bench::PeerResult r = bench::measure(c, *lib, peer, o.one_thread ? 1 : 0, o.rounds);

@@ -164,6 +164,40 @@ struct SceneShader {
   }
 };
 
+// The colour alone, when the frame asks for no AOV: a quarter of Pixel's bytes to clear, shade
+// into and resolve per sample.
+struct RgbPixel {
+  float rgb[3];
+};
+
+template <class Full>
+struct RgbShader {
+  using Color = RgbPixel;
+  Full full;
+  Color clear_color() const { return {{0, 0, 0}}; }
+  Color shade(const raster::Fragment& f) const {
+    const typename Full::Color c = full.shade(f);
+    return {{c.rgb[0], c.rgb[1], c.rgb[2]}};
+  }
+  Color resolve(const Color* s, int count) const {
+    Color r = s[0];
+    for (int i = 1; i < count; ++i) {
+      for (int k = 0; k < 3; ++k) r.rgb[k] += s[i].rgb[k];
+    }
+    const float inv = 1.0f / float(count);
+    for (float& v : r.rgb) v *= inv;
+    return r;
+  }
+};
+
+struct RgbTarget {
+  Frame* frame;
+  void store(int32_t x, int32_t y, const RgbPixel& c) {
+    float* to = &frame->rgb[3 * (size_t(y) * frame->width + x)];
+    to[0] = c.rgb[0], to[1] = c.rgb[1], to[2] = c.rgb[2];
+  }
+};
+
 template <class Color>
 struct FrameTarget {
   Frame* frame;
@@ -260,17 +294,17 @@ void Renderer::set_eye(glm::vec3 eye) {
   eye_ = eye;
 }
 
-template <class Shader>
-void Renderer::run(const Shader& shader, Frame& frame,
+template <class Shader, class Target>
+void Renderer::run(const Shader& shader, Target target,
                    const std::function<void(uint32_t, uint32_t)>& progress) {
   using Color = typename Shader::Color;
   const size_t stride = raster::tile_workspace_bytes<Color>(config_);
   if (workspaces_.size() < stride * pool_->size()) workspaces_.resize(stride * pool_->size());
-  FrameTarget<Color> target{&frame, plan_->sample_count()};
   std::atomic<uint32_t> done{0};
   const uint32_t total = rasterizer_.tile_count();
   pool_->run(total, [&](unsigned worker, uint32_t tile) {
-    raster::render_tile(rasterizer_, tile, workspaces_.data() + stride * worker, shader, target);
+    Target to = target;
+    raster::render_tile(rasterizer_, tile, workspaces_.data() + stride * worker, shader, to);
     const uint32_t n = ++done;
     if (progress) progress(n, total);
   });
@@ -281,13 +315,14 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   const size_t pixels = size_t(w) * h;
   frame.width = w;
   frame.height = h;
-  frame.rgb.assign(3 * pixels, 0);
-  frame.rgb24.assign(fixed_ ? 3 * pixels : 0, 0);
-  frame.xyz.assign(options_.xyz ? 3 * pixels : 0, 0);
-  frame.depth.assign(options_.depth ? pixels : 0, 0);
-  frame.primid.assign(options_.primid ? pixels : 0, 0);
+  // Every tile stores each of its pixels (tile_renderer.h), so no buffer needs clearing first.
+  frame.rgb.resize(3 * pixels);
+  frame.rgb24.resize(fixed_ ? 3 * pixels : 0);
+  frame.xyz.resize(options_.xyz ? 3 * pixels : 0);
+  frame.depth.resize(options_.depth ? pixels : 0);
+  frame.primid.resize(options_.primid ? pixels : 0);
   const uint32_t samples = plan_->sample_count();
-  frame.spectral.assign(options_.spectral_channels ? pixels * samples : 0, 0);
+  frame.spectral.resize(options_.spectral_channels ? pixels * samples : 0);
   frame.wavelengths.clear();
   for (uint32_t i = 0; i < samples; ++i) frame.wavelengths.push_back(plan_->samples()[i].nm);
 
@@ -350,12 +385,15 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
                    scene_.camera.near_plane,
                    scene_.camera.far_plane,
                    samples};
+  const bool aovs = options_.xyz || options_.depth || options_.primid;
   if (fixed_) {
-    run(SceneShader<false, true>{&ctx}, frame, progress);
+    run(SceneShader<false, true>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
   } else if (options_.spectral_channels) {
-    run(SceneShader<true, false>{&ctx}, frame, progress);
+    run(SceneShader<true, false>{&ctx}, FrameTarget<SpectralPixel>{&frame, samples}, progress);
+  } else if (aovs) {
+    run(SceneShader<false, false>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
   } else {
-    run(SceneShader<false, false>{&ctx}, frame, progress);
+    run(RgbShader<SceneShader<false, false>>{{&ctx}}, RgbTarget{&frame}, progress);
   }
   times_.raster_ms = ms_since(t0);
 }

@@ -82,8 +82,8 @@ class Renderer {
   unsigned threads() const { return pool_->size(); }
 
  private:
-  template <class Shader>
-  void run(const Shader& shader, Frame& frame,
+  template <class Shader, class Target>
+  void run(const Shader& shader, Target target,
            const std::function<void(uint32_t, uint32_t)>& progress);
 
   const Scene& scene_;

@@ -55,11 +55,46 @@ inline T one_minus_cos(V3<T> a, V3<T> b) {
   return r > T(1) ? T(1) : r;  // the half-space beyond is clamped to cos = 0 by the callers
 }
 
-// cos^n given 1 - cos, in double for every precision: n up to 1e6 needs it near cos = 1.
+// cos^n given 1 - cos, in double (the reference's).
 inline double pow_from_one_minus(double one_minus, double n) {
   if (one_minus <= 0) return 1.0;
   if (one_minus >= 1) return 0.0;
   return __builtin_exp(n * __builtin_log1p(-one_minus));
+}
+
+// The float kernels' cos^n: the exponent n ln(1 - (1 - cos)) keeps float's relative error
+// (2^-24) on a magnitude below 104 wherever the result is a normal float, so the result is
+// within ~1e-5 relative of the double one (tests: geometry_terms_test), at a fraction of the
+// cost. Exactly 1 at cos = 1, exactly 0 from cos = 0 and once expf underflows.
+// ln(1 - x) for x in (0, 1) in float. Below 1/2 by ln(1 - x) = -2 atanh(u), u = x / (2 - x) <= 1/3:
+// the odd series to u^15 leaves a relative truncation below (1/9)^8 / 17 < 2e-9. From 1/2 on,
+// 1 - x is exact in float (Sterbenz) and logf has no cancellation to suffer.
+inline float log_one_minus(float x) {
+  if (x >= 0.5f) return __builtin_logf(1.0f - x);
+  const float u = x / (2.0f - x), u2 = u * u;
+  const float series =
+      1.0f +
+      u2 * (1.0f / 3 +
+            u2 * (1.0f / 5 +
+                  u2 * (1.0f / 7 +
+                        u2 * (1.0f / 9 + u2 * (1.0f / 11 + u2 * (1.0f / 13 + u2 * (1.0f / 15)))))));
+  return -2.0f * u * series;
+}
+
+inline float pow_from_one_minus(float one_minus, float n) {
+  if (one_minus <= 0) return 1.0f;
+  if (one_minus >= 1) return 0.0f;
+  return __builtin_expf(n * log_one_minus(one_minus));
+}
+
+// cos^n in the precision of the kernel: double for the reference, float for float kernels.
+template <class T>
+inline double pow_cos(T one_minus, double n) {
+  if constexpr (sizeof(T) == sizeof(float)) {
+    return double(pow_from_one_minus(one_minus, float(n)));
+  } else {
+    return pow_from_one_minus(double(one_minus), n);
+  }
 }
 
 struct LightTerms {
@@ -79,13 +114,13 @@ inline LightTerms light_terms(V3<T> n, V3<T> l, V3<T> v, double shininess) {
     const V3<T> r = scale(n, T(2) * cos_in) - l;
     const T rv = dot(r, v);
     if (!(rv > T(0))) return {double(cos_in), 0};
-    return {double(cos_in), pow_from_one_minus(double(one_minus_cos(r, v)), shininess)};
+    return {double(cos_in), pow_cos(one_minus_cos(r, v), shininess)};
   } else {
     V3<T> h = l + v;
     if (!normalize(h)) return {double(cos_in), 0};  // L = -V: no half vector
     const T nh = dot(n, h);
     if (!(nh > T(0))) return {double(cos_in), 0};
-    return {double(cos_in), pow_from_one_minus(double(one_minus_cos(n, h)), shininess)};
+    return {double(cos_in), pow_cos(one_minus_cos(n, h), shininess)};
   }
 }
 

@@ -5,7 +5,7 @@
 set -euo pipefail
 nm_tool="$1"
 library="$2"
-allowed='^(memcpy|memset|memmove|memcmp|strcmp|floor|floorf|sqrt|sqrtf|exp|expm1|log1p|erf|pow|__stack_chk_fail|__stack_chk_guard|__aeabi_[a-z0-9_]+|__(asan|ubsan|sanitizer|tsan)_[A-Za-z0-9_]+|_GLOBAL_OFFSET_TABLE_)$'
+allowed='^(memcpy|memset|memmove|memcmp|strcmp|floor|floorf|sqrt|sqrtf|exp|expf|expm1|log1p|logf|erf|pow|__stack_chk_fail|__stack_chk_guard|__aeabi_[a-z0-9_]+|__(asan|ubsan|sanitizer|tsan)_[A-Za-z0-9_]+|_GLOBAL_OFFSET_TABLE_)$'
 # Symbols one member of the archive takes from another are not external needs.
 defined=$("$nm_tool" --defined-only --format=posix "$library" | awk 'NF >= 2 {print $1}' | sort -u)
 undefined=$("$nm_tool" --undefined-only --format=posix "$library" | awk 'NF >= 2 && $2 == "U" {print $1}' |

@@ -2,6 +2,7 @@
 // direction, grazing light and view, L = -V, zero-length normals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "spectral/geometry_terms.h"
@@ -46,6 +47,27 @@ void shininess_sweep() {
 TEST(Stability, ShininessFromOneToAMillionIsFiniteAndMonotone) {
   shininess_sweep<float>();
   shininess_sweep<double>();
+}
+
+// The float kernels' cos^n against the double one on the same float input: the error budget is
+// float's 2^-24 on an exponent below 104, about 2e-5 relative, wherever the result is normal.
+TEST(Stability, FloatCosPowerTracksDoubleWithinItsErrorBudget) {
+  double worst = 0;
+  for (double n : {1.0, 7.5, 60.0, 1e3, 1e4, 1e6}) {
+    for (double e = -9; e < 0; e += 0.125) {
+      const float one_minus = float(std::pow(10.0, e));
+      const double want = spectral::pow_from_one_minus(double(one_minus), n);
+      const double got = spectral::pow_from_one_minus(one_minus, float(n));
+      if (want < 1e-36) {
+        EXPECT_LT(got, 1e-35);
+        continue;
+      }
+      worst = std::max(worst, std::abs(got - want) / want);
+    }
+  }
+  EXPECT_LT(worst, 2e-5);
+  EXPECT_EQ(spectral::pow_from_one_minus(0.0f, 1e6f), 1.0f);
+  EXPECT_EQ(spectral::pow_from_one_minus(1.0f, 1.0f), 0.0f);
 }
 
 TEST(Stability, PeakIsExactlyOneAtTheMirrorDirection) {
