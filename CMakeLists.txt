@@ -35,7 +35,7 @@ if(SPECTRAST_HOST_TOOLS)
   set(SPECTRAST_GENERATED ${CMAKE_BINARY_DIR}/generated)
 else()
   set(SPECTRAST_GENERATED ${SPECTRAST_HOST_BUILD}/generated)
-  foreach(f builtin_tables.cpp firmware_scene.cpp)
+  foreach(f builtin_tables.cpp firmware_scene.cpp firmware_budget.cpp)
     if(NOT EXISTS ${SPECTRAST_GENERATED}/${f})
       message(FATAL_ERROR "${SPECTRAST_GENERATED}/${f} is missing: build the host first "
                           "(cmake --preset default && cmake --build build), or set "

@@ -11,3 +11,7 @@ target_link_libraries(bench_shading PRIVATE spectrast_spectral spectrast_platfor
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_executable(vs_llvmpipe vs_llvmpipe.cpp peer_scene.cpp llvmpipe_peer.cpp)
 target_link_libraries(vs_llvmpipe PRIVATE spectrast_cli ${OSMESA_LIBRARY} spectrast_warnings)
+
+# Frame time against triangles, pixels, bands and threads, with stage times and slopes.
+add_executable(scaling scaling.cpp peer_scene.cpp llvmpipe_peer.cpp)
+target_link_libraries(scaling PRIVATE spectrast_cli ${OSMESA_LIBRARY} spectrast_warnings)

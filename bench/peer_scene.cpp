@@ -114,6 +114,13 @@ PeerFrame peer_frame(const scene::Scene& s, int32_t w, int32_t h) {
 
 }  // namespace
 
+PeerMesh sphere_mesh(uint32_t segments) {
+  const uint32_t triangles = 2 * segments * (segments / 2 - 1);
+  char json[96];
+  std::snprintf(json, sizeof json, R"({"sphere": {"radius": 1.0, "segments": %u}})", segments);
+  return {"sphere-" + std::to_string(triangles), json, false};
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();

@@ -39,6 +39,9 @@ struct PeerResult {
   double delta_e_mean = 0, delta_e_max = 0;
 };
 
+// A UV sphere of 2 s (s / 2 - 1) triangles, named by its triangle count.
+PeerMesh sphere_mesh(uint32_t segments);
+
 // "goal": the 100k sphere at 1280x720 in every variant; "quick": the 2k sphere at 320x240;
 // "full": every mesh, size and variant. Throws on another name.
 std::vector<PeerCase> cases_of(const std::string& set);

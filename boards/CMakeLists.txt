@@ -7,6 +7,8 @@ target_link_libraries(spectrast_boards PUBLIC spectrast_json spectrast_platform_
 add_subdirectory(firmware)
 add_executable(firmware_host firmware/host_main.cpp)
 target_link_libraries(firmware_host PRIVATE spectrast_firmware_scene)
+add_executable(firmware_host_budget firmware/host_main.cpp)
+target_link_libraries(firmware_host_budget PRIVATE spectrast_firmware_budget)
 
 # The firmware on a Linux board: fbdev display, libgpiod lines. Cross builds link it statically
 # so the image runs from an initramfs with nothing else in it.
@@ -16,4 +18,5 @@ target_link_libraries(spectrast-board PRIVATE spectrast_boards spectrast_firmwar
 if(CMAKE_CROSSCOMPILING)
   target_link_options(spectrast-board PRIVATE -static)
   target_link_options(firmware_host PRIVATE -static)
+  target_link_options(firmware_host_budget PRIVATE -static)
 endif()
