@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
 
 #include "platform/color_difference.h"
 #include "spectral/color_space.h"
@@ -148,20 +150,16 @@ std::vector<PeerCase> cases_of(const std::string& set) {
 }
 
 std::string scene_json(const PeerCase& c) {
-  const char* eye = c.mesh.tilted ? "[0, 2.2, 2.4]" : "[0, 0, 3.2]";
-  char text[2048];
-  std::snprintf(text, sizeof text, R"({
-  "image": {"width": %d, "height": %d},
-  "camera": {"type": "perspective", "eye": %s, "target": [0, 0, 0], "up": [0, 1, 0],
-             "fov_y_deg": 40},
-  "spectral": {"mode": "baked"},
-  "lights": [{"type": "directional", "direction": [-0.3, -0.5, -1.0], "spectrum": "CIE-D65",
-              "irradiance": 1.0}],
-  "materials": {"paint": {"model": "blinn", "kd": "CIE-TCS09", "ks": 0.04, "shininess": 60}},
-  "objects": [{"mesh": %s, "material": "paint"}]
-})",
-                c.width, c.height, eye, c.mesh.json.c_str());
-  return text;
+  // scenes/bench/sphere-100k.json with the case's mesh, size and (for the torus) a higher eye.
+  const std::string path = std::string(SPECTRAST_SOURCE_DIR) + "/scenes/bench/sphere-100k.json";
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the benchmark scene");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["image"]["width"] = c.width;
+  j["image"]["height"] = c.height;
+  if (c.mesh.tilted) j["camera"]["eye"] = {0, 2.2, 2.4};
+  j["objects"][0]["mesh"] = nlohmann::json::parse(c.mesh.json);
+  return j.dump();
 }
 
 PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, LlvmpipePeer& peer,

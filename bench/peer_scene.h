@@ -46,7 +46,8 @@ PeerMesh sphere_mesh(uint32_t segments);
 // "full": every mesh, size and variant. Throws on another name.
 std::vector<PeerCase> cases_of(const std::string& set);
 
-// The scene file of a case (mode and numeric come from the variant at render time).
+// The scene file of a case: scenes/bench/sphere-100k.json with the case's mesh and size (mode
+// and numeric come from the variant at render time).
 std::string scene_json(const PeerCase& c);
 
 // Renders the case with spectrast (`threads`: 1, or 0 for every core) and with the peer, one

@@ -1,7 +1,7 @@
 // spectrast against Mesa's llvmpipe on the same frames, in one process, alternating frame by
 // frame, with the ratio of median frame times and the CIEDE2000 between the two images.
 //
-//   vs_llvmpipe --threads one [--set goal|quick|full] [--rounds N]
+//   vs_llvmpipe --threads one [--set goal|quick|full] [--rounds N] [--check-equal-image DE]
 //     one: llvmpipe with LP_NUM_THREADS=0 (draws on the calling thread), spectrast on 1 thread
 //     all: llvmpipe's default thread count, spectrast on every core
 //
@@ -28,6 +28,7 @@ struct Options {
   bool one_thread = true;
   std::string set = "goal";
   int rounds = 7;
+  double equal_image_bound = -1;  // --check-equal-image: largest mean CIEDE2000 of a baked row
 };
 
 Options parse(int argc, char** argv) {
@@ -48,10 +49,13 @@ Options parse(int argc, char** argv) {
       o.rounds = std::atoi(value);
       if (o.rounds < 1) throw std::runtime_error("--rounds: expected a positive count");
       ++i;
+    } else if (a == "--check-equal-image" && value != nullptr) {
+      o.equal_image_bound = std::atof(value);
+      ++i;
     } else {
       throw std::runtime_error(
           "usage: vs_llvmpipe --threads one|all [--set goal|quick|full] "
-          "[--rounds N]; unknown argument " +
+          "[--rounds N] [--check-equal-image MEAN_DE]; unknown argument " +
           a);
     }
   }
@@ -91,7 +95,21 @@ int main(int argc, char** argv) {
     }
     std::printf("\n");
     bench::print_goals(results);
-    return 0;
+    // Baked is the peer's own colour model (the same coefficients), so only rasterisation and
+    // 8-bit rounding may separate the two images.
+    int status = 0;
+    for (const bench::PeerResult& r : results) {
+      if (o.equal_image_bound >= 0 && r.what.variant.mode.mode == spectral::Mode::kBaked &&
+          !(r.delta_e_mean <= o.equal_image_bound)) {
+        std::fprintf(stderr,
+                     "vs_llvmpipe: %s %s differs from llvmpipe by %.4f mean CIEDE2000 "
+                     "(bound %.4f)\n",
+                     r.what.mesh.name.c_str(), r.what.variant.name.c_str(), r.delta_e_mean,
+                     o.equal_image_bound);
+        status = 1;
+      }
+    }
+    return status;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vs_llvmpipe: %s\n", e.what());
     return 1;

@@ -26,8 +26,9 @@ echo "== preset default: ctest"
 ctest --preset default -j "${jobs}"
 build asan
 echo "== preset asan: ctest"
-# The virtual board runs the aarch64 build's firmware, not sanitized code: once is enough.
-ctest --preset asan -j "${jobs}" -LE board
+# The virtual board runs the aarch64 build's firmware, not sanitized code, and the llvmpipe
+# comparison runs Mesa (not ours, and not leak-free): once is enough.
+ctest --preset asan -j "${jobs}" -LE "board|bench"
 echo "== fuzzing: every target, a fixed number of runs from a fixed seed (scripts/fuzz.sh)"
 scripts/fuzz.sh --runs 4000
 echo "test: every preset passed, and the fuzz targets found nothing"

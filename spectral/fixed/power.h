@@ -36,8 +36,8 @@ inline uint64_t div_q62(uint64_t num, uint64_t den) {
 inline uint64_t neg_log1m_q56(uint64_t d) {
   if (d < (kOne62 >> 8)) {
     uint64_t power = d, sum = 0;
-    for (uint64_t k = 1; k <= 9 && power != 0; ++k) {
-      sum += power / k;
+    for (uint32_t k = 1; k <= 9 && power != 0; ++k) {
+      sum += div_small(power, k);
       power = mul_shift_u64(power, d, 62);
     }
     return sum >> 6;
@@ -51,8 +51,8 @@ inline uint64_t neg_log1m_q56(uint64_t d) {
   const uint64_t u = div_q62(kOne62 - c, kOne62 + c);  // (1 - c) / (1 + c), Q0.62
   const uint64_t u2 = mul_shift_u64(u, u, 62);
   uint64_t power = u, sum = 0;
-  for (uint64_t j = 0; j < 20 && power != 0; ++j) {
-    sum += power / (2 * j + 1);
+  for (uint32_t j = 0; j < 20 && power != 0; ++j) {
+    sum += div_small(power, 2 * j + 1);
     power = mul_shift_u64(power, u2, 62);
   }
   return (2 * sum >> 6) + uint64_t(k) * (kLn2Q62 >> 6);
@@ -66,8 +66,8 @@ inline uint32_t exp_neg_q30(uint64_t t) {
   const uint64_t x = mul_shift_u64((y & (kOne56 - 1)) << 6, kLn2Q62, 62);  // f ln 2, Q0.62
   // e^-x = sum (-x)^k / k!, x < 0.7: terms fall fast; positive and negative sums kept apart.
   uint64_t term = kOne62, plus = kOne62, minus = 0;
-  for (uint64_t k = 1; k <= 20 && term != 0; ++k) {
-    term = mul_shift_u64(term, x, 62) / k;
+  for (uint32_t k = 1; k <= 20 && term != 0; ++k) {
+    term = div_small(mul_shift_u64(term, x, 62), k);
     (k % 2 ? minus : plus) += term;
   }
   const uint64_t r = plus - minus;  // Q0.62, in (0.5, 1]
@@ -80,9 +80,14 @@ inline uint32_t exp_neg_q30(uint64_t t) {
 inline uint32_t pow_q30(uint64_t d, uint32_t n_q8) {
   if (d == 0) return uint32_t(kOne30);
   if (d >= kOne62) return 0;
+  // -ln(1 - d) > d, and the Q8.56 logarithm below never falls under floor(d / 64): when n d alone
+  // reaches the underflow bound, so does n * -ln(1 - d), and the result is the same zero without
+  // the logarithm. Most of a surface lies far outside its highlight and ends here.
+  constexpr uint64_t kUnderflow = uint64_t{22} << 56;
+  const U128 lower = mul_full(d >> 6, n_q8);
+  if ((lower.hi >> 8) != 0 || ((lower.hi << 56) | (lower.lo >> 8)) >= kUnderflow) return 0;
   const uint64_t ln = neg_log1m_q56(d);  // Q8.56, < 2^62
   // t = ln * n / 256; past 22 (2^-31.7) the result rounds to zero, so test before multiplying.
-  constexpr uint64_t kUnderflow = uint64_t{22} << 56;
   const U128 p = mul_full(ln, n_q8);
   if ((p.hi >> 8) != 0) return 0;
   const uint64_t t = (p.hi << 56) | (p.lo >> 8);

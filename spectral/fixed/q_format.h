@@ -35,15 +35,22 @@ inline int64_t saturate_acc(int64_t v) {
                                : (v < -kAccumulatorLimit ? -kAccumulatorLimit : v);
 }
 
-// The full 128-bit product of two uint64, as high and low words, from 32-bit halves.
+// The full 128-bit product of two uint64, as high and low words: one instruction where the
+// compiler has a 128-bit type (x86-64, aarch64), else from 32-bit halves. Both are exact, so
+// the bits are the same either way.
 struct U128 {
   uint64_t hi, lo;
 };
 inline U128 mul_full(uint64_t a, uint64_t b) {
+#ifdef __SIZEOF_INT128__
+  const unsigned __int128 p = static_cast<unsigned __int128>(a) * b;
+  return {static_cast<uint64_t>(p >> 64), static_cast<uint64_t>(p)};
+#else
   const uint64_t al = a & 0xffffffffu, ah = a >> 32, bl = b & 0xffffffffu, bh = b >> 32;
   const uint64_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
   const uint64_t mid = (ll >> 32) + (lh & 0xffffffffu) + (hl & 0xffffffffu);
   return {hh + (lh >> 32) + (hl >> 32) + (mid >> 32), (mid << 32) | (ll & 0xffffffffu)};
+#endif
 }
 // (a * b) >> shift, 0 < shift < 64, assuming the result fits 64 bits.
 inline uint64_t mul_shift_u64(uint64_t a, uint64_t b, int shift) {
@@ -63,6 +70,34 @@ inline int64_t mul_shift_sat(int64_t a, int32_t b, int shift) {
       (p.hi >> shift) != 0 ? uint64_t(kAccumulatorLimit) : (p.hi << (64 - shift)) | (p.lo >> shift);
   if (r > uint64_t(kAccumulatorLimit)) r = uint64_t(kAccumulatorLimit);
   return negative ? -int64_t(r) : int64_t(r);
+}
+
+// Exact division by a reciprocal: floor(a / d) for any a and any d >= 2, given
+// recip = floor((2^64 - 1) / d). Then a * recip / 2^64 lies in (a / d - 1, a / d], so the high
+// word of the product is the quotient or one less, and one remainder test settles it. A 64-bit
+// division is a library call of a hundred instructions or more on 32-bit cores; this is a 64x64
+// multiply, a multiply and a compare, with the same result bit for bit.
+inline uint64_t reciprocal_of(uint64_t d) {
+  return ~uint64_t{0} / d;
+}
+inline uint64_t div_by_reciprocal(uint64_t a, uint64_t d, uint64_t recip) {
+  uint64_t q = mul_full(a, recip).hi;
+  if (a - q * d >= d) ++q;
+  return q;
+}
+
+// floor(a / k) for the small constant divisors of the power series (k = 2 .. kMaxSmallDivisor),
+// from a table of reciprocals made at compile time.
+inline constexpr uint32_t kMaxSmallDivisor = 64;
+struct SmallReciprocals {
+  uint64_t r[kMaxSmallDivisor + 1];
+  constexpr SmallReciprocals() : r() {
+    for (uint32_t k = 2; k <= kMaxSmallDivisor; ++k) r[k] = ~uint64_t{0} / k;
+  }
+};
+inline constexpr SmallReciprocals kSmallReciprocals{};
+inline uint64_t div_small(uint64_t a, uint32_t k) {
+  return k == 1 ? a : div_by_reciprocal(a, k, kSmallReciprocals.r[k]);
 }
 
 // floor(sqrt(v)), bit by bit.

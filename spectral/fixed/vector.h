@@ -40,11 +40,14 @@ inline bool normalize(Vec3& v) {
   const uint64_t len2 = uint64_t(c[0] * c[0]) + uint64_t(c[1] * c[1]) + uint64_t(c[2] * c[2]);
   uint64_t root = isqrt64(len2);
   if (len2 - root * root > root) ++root;  // round to nearest: (root + 1/2)^2 = root^2 + root + 1/4
-  const int64_t len = int64_t(root);
-  if (len == 0) return false;
+  if (root == 0) return false;
+  // Each component: (num + len / 2) / len rounded half away from zero, num = e * 2^30; by one
+  // reciprocal for the three quotients (q_format.h, exact).
+  const uint64_t recip = reciprocal_of(root);
   for (int64_t& e : c) {
-    const int64_t num = e * kOne30;
-    e = (num + (num < 0 ? -len / 2 : len / 2)) / len;
+    const uint64_t num = abs_u(e) << 30;  // |e| < 2^31
+    const int64_t q = int64_t(div_by_reciprocal(num + root / 2, root, recip));
+    e = e < 0 ? -q : q;
   }
   v = {c[0], c[1], c[2]};
   return true;
