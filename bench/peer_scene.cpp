@@ -24,6 +24,24 @@ double ms_of(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// The peer has settled when, after at least kMinWarmUpFrames, three frames in a row each lie
+// within 3% of the one before; at most kMaxWarmUpFrames. Measured here: llvmpipe's first frames
+// after a new mesh fall from 83 to 33 ms over about ten frames (100k sphere at 1280x720,
+// LP_NUM_THREADS=0).
+constexpr int kMinWarmUpFrames = 10, kMaxWarmUpFrames = 80;
+
+void warm_up(LlvmpipePeer& peer) {
+  double previous = 0;
+  int steady = 0;
+  for (int i = 0; i < kMaxWarmUpFrames && (i < kMinWarmUpFrames || steady < 3); ++i) {
+    const auto t0 = Clock::now();
+    peer.render();
+    const double ms = ms_of(t0);
+    steady = std::abs(ms - previous) <= 0.03 * previous ? steady + 1 : 0;
+    previous = ms;
+  }
+}
+
 // Triangles of the UV sphere with `s` segments and s / 2 rings: 2 s (s / 2 - 1).
 const PeerMesh kSphere2k{"sphere-2k", R"({"sphere": {"radius": 1.0, "segments": 46}})", false};
 const PeerMesh kSphere100k{"sphere-100k", R"({"sphere": {"radius": 1.0, "segments": 318}})", false};
@@ -174,8 +192,11 @@ PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, Llvm
   o.threads = threads;
   scene::Renderer renderer(*scene, o);
   scene::Frame frame;
-  renderer.render(frame);  // warm-up: first-touch of the frame and the tile buffers
-  peer.render();
+  // Warm-up: spectrast's first frame touches its buffers; llvmpipe's first frames after a new
+  // mesh or size run up to twice as slow as its later ones, for longer than a few frames, so it
+  // draws until its frame time settles (kWarmUp).
+  renderer.render(frame);
+  warm_up(peer);
   std::vector<double> ours, theirs;
   for (int i = 0; i < rounds; ++i) {
     auto t0 = Clock::now();

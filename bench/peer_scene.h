@@ -50,8 +50,8 @@ std::vector<PeerCase> cases_of(const std::string& set);
 // and numeric come from the variant at render time).
 std::string scene_json(const PeerCase& c);
 
-// Renders the case with spectrast (`threads`: 1, or 0 for every core) and with the peer, one
-// warm-up each, then `rounds` frames alternating.
+// Renders the case with spectrast (`threads`: 1, or 0 for every core) and with the peer: a
+// warm-up (the peer's until its frame time settles), then `rounds` frames alternating.
 PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, LlvmpipePeer& peer,
                    unsigned threads, int rounds);
 

@@ -75,8 +75,9 @@ Affine affine(const std::vector<Point>& p) {
 
 void fits(const char* unit, const std::vector<Point>& p) {
   const Affine a = affine(p);
-  std::printf("\nslope (log-log) against %s: %.2f; linear fit: %.2f ms + %.1f ns per %s\n", unit,
-              slope(p), a.fixed_ms, a.per_unit_ms * 1e6, unit);
+  const bool micro = a.per_unit_ms >= 1e-3;
+  std::printf("\nslope (log-log) against %ss: %.2f; linear fit: %.2f ms + %.2f %s per %s\n", unit,
+              slope(p), a.fixed_ms, a.per_unit_ms * (micro ? 1e3 : 1e6), micro ? "us" : "ns", unit);
 }
 
 void header(const char* what) {
@@ -110,6 +111,9 @@ int main(int argc, char** argv) {
     const auto lib = apps::load_library();
     const bench::PeerMesh sphere100k = bench::sphere_mesh(318);
     std::printf("spectrast frame time, median of %d frames, 1 thread unless said\n", rounds);
+    // The process's first frames run slower than any later ones (memory first-touched): one
+    // untimed sweep point first.
+    time_frames({sphere100k, 1280, 720, kBaked}, *lib, 1, rounds);
 
     header("triangles (1280x720)");
     std::vector<Point> p;

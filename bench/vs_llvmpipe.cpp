@@ -76,13 +76,16 @@ int main(int argc, char** argv) {
     const auto lib = apps::load_library();
     bench::LlvmpipePeer peer;
     const std::vector<bench::PeerCase> cases = bench::cases_of(o.set);
-    std::printf(
-        "peer: %s, %s; spectrast: %s; median of %d alternating frames after one warm-up\n\n",
-        peer.renderer_name().c_str(), o.one_thread ? "LP_NUM_THREADS=0" : "default threads",
-        o.one_thread ? "1 thread" : "every core", o.rounds);
+    std::printf("peer: %s, %s; spectrast: %s; median of %d alternating frames after warm-up\n\n",
+                peer.renderer_name().c_str(), o.one_thread ? "LP_NUM_THREADS=0" : "default threads",
+                o.one_thread ? "1 thread" : "every core", o.rounds);
     std::printf(
         "| mesh | triangles | size | spectrast | spectrast ms | llvmpipe ms | speedup | "
         "CIEDE2000 mean | max |\n|---|---|---|---|---|---|---|---|---|\n");
+    // The process's first measurement runs llvmpipe half again slower than every later one (its
+    // first second: memory first-touched, buffers grown), however many frames it warms up: the
+    // first case is measured once more, untimed, before the table.
+    bench::measure(cases.front(), *lib, peer, o.one_thread ? 1 : 0, o.rounds);
     std::vector<bench::PeerResult> results;
     for (const bench::PeerCase& c : cases) {
       const bench::PeerResult r = bench::measure(c, *lib, peer, o.one_thread ? 1 : 0, o.rounds);
