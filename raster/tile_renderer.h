@@ -7,6 +7,8 @@
 //           Color shade(const Fragment&) const;
 //           Color resolve(const Color* samples, int count) const;  // MSAA average
 //   Target: void store(int32_t x, int32_t y, const Color&);          // one call per pixel
+//           optional, without MSAA:
+//           void store_row(int32_t x, int32_t y, const Color* c, int32_t n);  // n pixels from x
 //
 // Tiles share nothing writable, so any number of threads may render distinct tiles at once and
 // the frame is the same bit for bit.
@@ -48,18 +50,23 @@ class TileJob {
     p += n * sizeof(Color);
     p = (p + alignof(Stored) - 1) & ~(uintptr_t{alignof(Stored)} - 1);
     depth_ = reinterpret_cast<Stored*>(p);
-    const Color clear = shader_.clear_color();
-    const Stored clear_depth = Depth::encode(cfg_.depth_clear);
-    for (size_t i = 0; i < n; ++i) {
-      color_[i] = clear;
-      depth_[i] = clear_depth;
-    }
   }
 
   void run(Target& target) {
     const BinPool& bins = r_.bins();
     const uint32_t tile = static_cast<uint32_t>(ty0_ / kTilePx) * r_.tiles_x() +
                           static_cast<uint32_t>(tx0_ / kTilePx);
+    const Color clear = shader_.clear_color();
+    if (bins.head(tile) == kNoChunk) {  // no triangle: every pixel is the clear colour
+      store_clear(target, clear);
+      return;
+    }
+    const size_t n = static_cast<size_t>(kTilePx) * kTilePx * cfg_.samples;
+    const Stored clear_depth = Depth::encode(cfg_.depth_clear);
+    for (size_t i = 0; i < n; ++i) {
+      color_[i] = clear;
+      depth_[i] = clear_depth;
+    }
     for (uint32_t c = bins.head(tile); c != kNoChunk; c = bins.chunk(c).next) {
       const BinChunk& chunk = bins.chunk(c);
       for (uint32_t i = 0; i < chunk.count; ++i) {
@@ -212,10 +219,36 @@ class TileJob {
     }
   }
 
+  // An empty tile skips its buffers: a resolve of clear samples is the clear colour itself.
+  void store_clear(Target& target, const Color& clear) {
+    const int32_t x1 = tx0_ + kTilePx < cfg_.width ? tx0_ + kTilePx : cfg_.width;
+    const int32_t y1 = ty0_ + kTilePx < cfg_.height ? ty0_ + kTilePx : cfg_.height;
+    const Color pixel = cfg_.samples == 1 ? clear : shader_.resolve(clear_run(clear), cfg_.samples);
+    if constexpr (requires(Target & to, const Color* c) { to.store_row(0, 0, c, 0); }) {
+      for (int32_t x = tx0_; x < x1; ++x) color_[x - tx0_] = pixel;
+      for (int32_t y = ty0_; y < y1; ++y) target.store_row(tx0_, y, color_, x1 - tx0_);
+    } else {
+      for (int32_t y = ty0_; y < y1; ++y) {
+        for (int32_t x = tx0_; x < x1; ++x) target.store(x, y, pixel);
+      }
+    }
+  }
+  const Color* clear_run(const Color& clear) {
+    for (int s = 0; s < cfg_.samples; ++s) color_[s] = clear;
+    return color_;
+  }
+
   void resolve(Target& target) const {
     const int32_t x1 = tx0_ + kTilePx < cfg_.width ? tx0_ + kTilePx : cfg_.width;
     const int32_t y1 = ty0_ + kTilePx < cfg_.height ? ty0_ + kTilePx : cfg_.height;
     const int samples = cfg_.samples;
+    if constexpr (requires(Target & to, const Color* c) { to.store_row(0, 0, c, 0); }) {
+      if (samples == 1) {
+        for (int32_t y = ty0_; y < y1; ++y)
+          target.store_row(tx0_, y, &color_[static_cast<size_t>(y - ty0_) * kTilePx], x1 - tx0_);
+        return;
+      }
+    }
     for (int32_t y = ty0_; y < y1; ++y) {
       for (int32_t x = tx0_; x < x1; ++x) {
         const Color* c = &color_[(static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_)) * samples];

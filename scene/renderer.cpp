@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -195,6 +196,11 @@ struct RgbTarget {
   void store(int32_t x, int32_t y, const RgbPixel& c) {
     float* to = &frame->rgb[3 * (size_t(y) * frame->width + x)];
     to[0] = c.rgb[0], to[1] = c.rgb[1], to[2] = c.rgb[2];
+  }
+  // RgbPixel is the frame's own layout: a tile row is one copy.
+  void store_row(int32_t x, int32_t y, const RgbPixel* c, int32_t n) {
+    static_assert(sizeof(RgbPixel) == 3 * sizeof(float));
+    std::memcpy(&frame->rgb[3 * (size_t(y) * frame->width + x)], c, size_t(n) * sizeof(RgbPixel));
   }
 };
 
