@@ -54,8 +54,8 @@ TEST(Stability, ShininessFromOneToAMillionIsFiniteAndMonotone) {
 TEST(Stability, FloatCosPowerTracksDoubleWithinItsErrorBudget) {
   double worst = 0;
   for (double n : {1.0, 7.5, 60.0, 1e3, 1e4, 1e6}) {
-    for (double e = -9; e < 0; e += 0.125) {
-      const float one_minus = float(std::pow(10.0, e));
+    for (int step = 0; step < 72; ++step) {  // 1 - cos from 1e-9 to 0.87, 8 steps a decade
+      const float one_minus = float(std::pow(10.0, -9 + step / 8.0));
       const double want = spectral::pow_from_one_minus(double(one_minus), n);
       const double got = spectral::pow_from_one_minus(one_minus, float(n));
       if (want < 1e-36) {
