@@ -62,10 +62,6 @@ inline double pow_from_one_minus(double one_minus, double n) {
   return __builtin_exp(n * __builtin_log1p(-one_minus));
 }
 
-// The float kernels' cos^n: the exponent n ln(1 - (1 - cos)) keeps float's relative error
-// (2^-24) on a magnitude below 104 wherever the result is a normal float, so the result is
-// within ~1e-5 relative of the double one (tests: geometry_terms_test), at a fraction of the
-// cost. Exactly 1 at cos = 1, exactly 0 from cos = 0 and once expf underflows.
 // ln(1 - x) for x in (0, 1) in float. Below 1/2 by ln(1 - x) = -2 atanh(u), u = x / (2 - x) <= 1/3:
 // the odd series to u^15 leaves a relative truncation below (1/9)^8 / 17 < 2e-9. From 1/2 on,
 // 1 - x is exact in float (Sterbenz) and logf has no cancellation to suffer.
@@ -81,6 +77,10 @@ inline float log_one_minus(float x) {
   return -2.0f * u * series;
 }
 
+// The float kernels' cos^n: the exponent n ln(1 - (1 - cos)) keeps float's relative error
+// (2^-24) on a magnitude below 104 wherever the result is a normal float, so the result is
+// within ~2e-5 relative of the double one (stability_test.cpp), at a fraction of the cost.
+// Exactly 1 at cos = 1, exactly 0 from cos = 0 and once expf underflows.
 inline float pow_from_one_minus(float one_minus, float n) {
   if (one_minus <= 0) return 1.0f;
   if (one_minus >= 1) return 0.0f;
