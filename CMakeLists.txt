@@ -49,6 +49,11 @@ endif()
 # Float results must not depend on whether the compiler fuses a*b+c: the same source gives the
 # same bits on x86-64, aarch64 and armhf.
 add_compile_options(-ffp-contract=off)
+# Nothing reads errno or the floating-point exception flags: without these, sqrt keeps a call to
+# libm beside its instruction and a division may not be computed on both sides of a select,
+# which stops loops from vectorising (spectral/bake_block.h). The results are the same IEEE
+# operations either way.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 
 if(SPECTRAST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

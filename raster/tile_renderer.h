@@ -6,6 +6,9 @@
 //           Color clear_color() const;
 //           Color shade(const Fragment&) const;
 //           Color resolve(const Color* samples, int count) const;  // MSAA average
+//           optional: void shade_block(const Fragment* f, int n, Color* out) const;
+//             n <= kFragmentBlock fragments of one triangle at once (SIMD shading); when the
+//             shader has it, fragments shaded once per pixel are queued and shaded in blocks
 //   Target: void store(int32_t x, int32_t y, const Color&);          // one call per pixel
 //           optional, without MSAA:
 //           void store_row(int32_t x, int32_t y, const Color* c, int32_t n);  // n pixels from x
@@ -30,6 +33,9 @@ constexpr size_t tile_workspace_bytes(const RasterConfig& config) {
   const size_t depth = config.depth_format == DepthFormat::kUnorm16 ? 2 : 4;
   return samples * sizeof(Color) + alignof(Color) + samples * depth + 4;
 }
+
+// Fragments a block-shading shader receives per call, at most.
+inline constexpr int kFragmentBlock = 16;
 
 namespace detail {
 
@@ -72,6 +78,7 @@ class TileJob {
       for (uint32_t i = 0; i < chunk.count; ++i) {
         t_ = &r_.setup(chunk.setup[i]);
         traverse(tx0_, ty0_, kTilePx, 0x7);
+        if constexpr (kBlocks) flush();  // a block holds one triangle's fragments
       }
     }
     resolve(target);
@@ -179,6 +186,28 @@ class TileJob {
     return f;
   }
 
+  static constexpr bool kBlocks = requires(const Shader& s, const Fragment* f, Color* c) {
+    s.shade_block(f, 0, c);
+  };
+
+  // Queues a fragment shaded once for the samples in `passed` at colour_[base ...].
+  void queue(const Fragment& f, size_t base, uint32_t passed) {
+    pending_[pending_count_] = f;
+    pending_at_[pending_count_] = {base, passed};
+    if (++pending_count_ == kFragmentBlock) flush();
+  }
+  void flush() {
+    if (pending_count_ == 0) return;
+    Color shaded[kFragmentBlock];
+    shader_.shade_block(pending_, pending_count_, shaded);
+    for (int i = 0; i < pending_count_; ++i) {
+      for (int s = 0; s < cfg_.samples; ++s) {
+        if ((pending_at_[i].passed & (1u << s)) != 0) color_[pending_at_[i].base + s] = shaded[i];
+      }
+    }
+    pending_count_ = 0;
+  }
+
   void pixel(int32_t x, int32_t y, uint32_t covered) {
     const int64_t cx = int64_t{x} * kSubpixelOne + kSubpixelHalf;
     const int64_t cy = int64_t{y} * kSubpixelOne + kSubpixelHalf;
@@ -197,6 +226,10 @@ class TileJob {
       if (cfg_.depth_write) depth_[base + s] = incoming;
     }
     if (passed == 0) return;
+    if (samples == 1 && kBlocks) {
+      if constexpr (kBlocks) queue(fragment(x, y, e[0], z[0], 0), base, 1);
+      return;
+    }
     if (samples == 1 || cfg_.shading_rate == ShadingRate::kPerSample) {
       for (int s = 0; s < samples; ++s) {
         if ((passed & (1u << s)) != 0)
@@ -212,8 +245,13 @@ class TileJob {
         ((centre[0] - t_->bias[0]) | (centre[1] - t_->bias[1]) | (centre[2] - t_->bias[2])) >= 0;
     int first = 0;
     while ((covered & (1u << first)) == 0) ++first;
-    const Color c = centre_inside ? shader_.shade(fragment(x, y, centre, depth_at(centre), 0))
-                                  : shader_.shade(fragment(x, y, e[first], z[first], 0));
+    const Fragment f = centre_inside ? fragment(x, y, centre, depth_at(centre), 0)
+                                     : fragment(x, y, e[first], z[first], 0);
+    if constexpr (kBlocks) {
+      queue(f, base, passed);
+      return;
+    }
+    const Color c = shader_.shade(f);
     for (int s = 0; s < samples; ++s) {
       if ((passed & (1u << s)) != 0) color_[base + s] = c;
     }
@@ -269,6 +307,13 @@ class TileJob {
   int32_t tx0_ = 0, ty0_ = 0;
   Color* color_ = nullptr;
   Stored* depth_ = nullptr;
+  struct Slot {
+    size_t base;
+    uint32_t passed;
+  };
+  Fragment pending_[kBlocks ? kFragmentBlock : 1];
+  Slot pending_at_[kBlocks ? kFragmentBlock : 1];
+  int pending_count_ = 0;
 };
 
 }  // namespace detail

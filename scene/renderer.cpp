@@ -171,10 +171,12 @@ struct RgbPixel {
   float rgb[3];
 };
 
-template <class Full>
+// Float shading of the colour alone, one fragment at a time.
 struct RgbShader {
   using Color = RgbPixel;
+  using Full = SceneShader<false, false>;
   Full full;
+
   Color clear_color() const { return {{0, 0, 0}}; }
   Color shade(const raster::Fragment& f) const {
     const typename Full::Color c = full.shade(f);
@@ -188,6 +190,39 @@ struct RgbShader {
     const float inv = 1.0f / float(count);
     for (float& v : r.rgb) v *= inv;
     return r;
+  }
+};
+
+// Baked float, perspective camera: a block of one triangle's fragments at once, through the
+// frame plan's block kernels (bake_block.h), which the compiler vectorises.
+struct RgbBlockShader : RgbShader {
+  float rgb_from_xyz[3][3];  // the output transform, in the block path's precision
+
+  void shade_block(const raster::Fragment* f, int n, Color* out) const {
+    static_assert(raster::kFragmentBlock <= spectral::kShadingBlock);
+    const ShadeContext& x = *full.ctx;
+    spectral::ShadingBlock in;
+    in.count = n;
+    in.ex = x.eye.x, in.ey = x.eye.y, in.ez = x.eye.z;
+    const uint32_t* v = &(*x.indices)[3 * size_t(f[0].prim)];  // one triangle per block
+    const glm::vec3* p = x.positions->data();
+    const glm::vec3* nv = x.normals->data();
+    for (int i = 0; i < n; ++i) {
+      const float* b = f[i].bary;
+      in.px[i] = b[0] * p[v[0]].x + b[1] * p[v[1]].x + b[2] * p[v[2]].x;
+      in.py[i] = b[0] * p[v[0]].y + b[1] * p[v[1]].y + b[2] * p[v[2]].y;
+      in.pz[i] = b[0] * p[v[0]].z + b[1] * p[v[1]].z + b[2] * p[v[2]].z;
+      in.nx[i] = b[0] * nv[v[0]].x + b[1] * nv[v[1]].x + b[2] * nv[v[2]].x;
+      in.ny[i] = b[0] * nv[v[0]].y + b[1] * nv[v[1]].y + b[2] * nv[v[2]].y;
+      in.nz[i] = b[0] * nv[v[0]].z + b[1] * nv[v[1]].z + b[2] * nv[v[2]].z;
+    }
+    spectral::XyzBlock xyz;
+    x.plan->shade_block((*x.material_of)[f[0].prim], in, &xyz);
+    const float(*m)[3] = rgb_from_xyz;
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k)
+        out[i].rgb[k] = m[k][0] * xyz.x[i] + m[k][1] * xyz.y[i] + m[k][2] * xyz.z[i];
+    }
   }
 };
 
@@ -398,8 +433,14 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
     run(SceneShader<true, false>{&ctx}, FrameTarget<SpectralPixel>{&frame, samples}, progress);
   } else if (aovs) {
     run(SceneShader<false, false>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
+  } else if (mode_.mode == spectral::Mode::kBaked && !screen) {
+    RgbBlockShader shader{{{&ctx}}, {}};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) shader.rgb_from_xyz[r][c] = float(output_.rgb_from_xyz.m[r][c]);
+    }
+    run(shader, RgbTarget{&frame}, progress);
   } else {
-    run(RgbShader<SceneShader<false, false>>{{&ctx}}, RgbTarget{&frame}, progress);
+    run(RgbShader{{&ctx}}, RgbTarget{&frame}, progress);
   }
   times_.raster_ms = ms_since(t0);
 }

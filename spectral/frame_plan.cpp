@@ -26,22 +26,48 @@ auto pick_specular(SpecularKind s, bool diffuse) {
   return pick_diffuse<T, Model::kLambert, SpecularKind::kNone>(diffuse);
 }
 
-template <Model kModel, BakedSpecular kSpec>
-BakedKernel pick_baked_diffuse(bool diffuse) {
-  return diffuse ? &shade_baked<kModel, kSpec, true> : &shade_baked<kModel, kSpec, false>;
+// Baked kernels come in two shapes, one point (bake.h) and a block (bake_block.h), picked by
+// the same decisions.
+template <bool kBlock, Model kModel, BakedSpecular kSpec, bool kDiffuse>
+auto baked_entry() {
+  if constexpr (kBlock) {
+    return &shade_baked_block<kModel, kSpec, kDiffuse>;
+  } else {
+    return &shade_baked<kModel, kSpec, kDiffuse>;
+  }
 }
 
-template <Model kModel>
-BakedKernel pick_baked(BakedSpecular s, bool diffuse) {
+template <bool kBlock, Model kModel, BakedSpecular kSpec>
+auto pick_baked_diffuse(bool diffuse) {
+  return diffuse ? baked_entry<kBlock, kModel, kSpec, true>()
+                 : baked_entry<kBlock, kModel, kSpec, false>();
+}
+
+template <bool kBlock, Model kModel>
+auto pick_baked(BakedSpecular s, bool diffuse) {
   switch (s) {
     case BakedSpecular::kConstant:
-      return pick_baked_diffuse<kModel, BakedSpecular::kConstant>(diffuse);
+      return pick_baked_diffuse<kBlock, kModel, BakedSpecular::kConstant>(diffuse);
     case BakedSpecular::kTable:
-      return pick_baked_diffuse<kModel, BakedSpecular::kTable>(diffuse);
+      return pick_baked_diffuse<kBlock, kModel, BakedSpecular::kTable>(diffuse);
     case BakedSpecular::kNone:
       break;
   }
-  return pick_baked_diffuse<Model::kLambert, BakedSpecular::kNone>(diffuse);
+  return pick_baked_diffuse<kBlock, Model::kLambert, BakedSpecular::kNone>(diffuse);
+}
+
+template <bool kBlock>
+auto pick_baked_model(Model model, BakedSpecular specular, bool diffuse) {
+  if (specular == BakedSpecular::kNone) model = Model::kLambert;
+  switch (model) {
+    case Model::kPhong:
+      return pick_baked<kBlock, Model::kPhong>(specular, diffuse);
+    case Model::kBlinn:
+      return pick_baked<kBlock, Model::kBlinn>(specular, diffuse);
+    case Model::kLambert:
+      break;
+  }
+  return pick_baked_diffuse<kBlock, Model::kLambert, BakedSpecular::kNone>(diffuse);
 }
 
 }  // namespace
@@ -72,16 +98,11 @@ template Xyz (*spectral_kernel<double>(Model, SpecularKind, bool))(const Shading
                                                                    const PreparedSamples<double>&);
 
 BakedKernel baked_kernel(Model model, BakedSpecular specular, bool diffuse) {
-  if (specular == BakedSpecular::kNone) model = Model::kLambert;
-  switch (model) {
-    case Model::kPhong:
-      return pick_baked<Model::kPhong>(specular, diffuse);
-    case Model::kBlinn:
-      return pick_baked<Model::kBlinn>(specular, diffuse);
-    case Model::kLambert:
-      break;
-  }
-  return pick_baked_diffuse<Model::kLambert, BakedSpecular::kNone>(diffuse);
+  return pick_baked_model<false>(model, specular, diffuse);
+}
+
+BakedBlockKernel baked_block_kernel(Model model, BakedSpecular specular, bool diffuse) {
+  return pick_baked_model<true>(model, specular, diffuse);
 }
 
 const char* to_string(PlanError error) {
@@ -161,6 +182,8 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
       bake_material(md, lights_d_, weights_d_, &baked_[m]);
       baked_kernels_[m] = specialize ? baked_kernel(md.model, baked_[m].specular, md.has_diffuse)
                                      : &shade_baked_general;
+      baked_block_kernels_[m] =
+          specialize ? baked_block_kernel(md.model, baked_[m].specular, md.has_diffuse) : nullptr;
     }
   }
   return PlanError::kOk;
@@ -197,6 +220,18 @@ Xyz FramePlan::shade(uint32_t m, const ShadingInput<float>& in) const {
       return baked_kernels_[m](in, baked_[m], lights_f_);
   }
   return {};
+}
+
+void FramePlan::shade_block(uint32_t m, const ShadingBlock& in, XyzBlock* out) const {
+  if (mode_.mode == Mode::kBaked && baked_block_kernels_[m] != nullptr) {
+    baked_block_kernels_[m](in, baked_[m], lights_f_, out);
+    return;
+  }
+  for (int i = 0; i < in.count; ++i) {
+    const Xyz xyz = shade(
+        m, {{in.px[i], in.py[i], in.pz[i]}, {in.nx[i], in.ny[i], in.nz[i]}, {in.ex, in.ey, in.ez}});
+    out->x[i] = float(xyz.x), out->y[i] = float(xyz.y), out->z[i] = float(xyz.z);
+  }
 }
 
 }  // namespace spectrast::spectral

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "spectral/bake.h"
+#include "spectral/bake_block.h"
 
 namespace spectrast::spectral {
 
@@ -28,6 +29,8 @@ using SampledKernel = Xyz (*)(const ShadingInput<float>&, const PreparedMaterial
                               const PreparedLights<float>&, const PreparedSamples<float>&);
 using BakedKernel = Xyz (*)(const ShadingInput<float>&, const BakedMaterial&,
                             const PreparedLights<float>&);
+using BakedBlockKernel = void (*)(const ShadingBlock&, const BakedMaterial&,
+                                  const PreparedLights<float>&, XyzBlock*);
 
 // What the plan decided for one material, in words the report prints.
 struct MaterialDecision {
@@ -51,6 +54,9 @@ class FramePlan {
 
   // Shades one point with material m (the plan's kernel for it). Any mode takes float input.
   Xyz shade(uint32_t m, const ShadingInput<float>& in) const;
+  // Shades every point of a block with material m: baked's block kernels (bake_block.h) when
+  // specialised, else shade() point by point.
+  void shade_block(uint32_t m, const ShadingBlock& in, XyzBlock* out) const;
 
   const ModeSpec& mode() const { return mode_; }
   uint32_t material_count() const { return material_count_; }
@@ -80,6 +86,7 @@ class FramePlan {
   ReferenceKernel reference_kernels_[kMaxMaterials];
   SampledKernel sampled_kernels_[kMaxMaterials];
   BakedKernel baked_kernels_[kMaxMaterials];
+  BakedBlockKernel baked_block_kernels_[kMaxMaterials] = {};  // nullptr: not specialised
   PreparedSamples<double> weights_d_;
   PreparedSamples<float> weights_f_;
   PreparedLights<double> lights_d_;
@@ -95,5 +102,6 @@ Xyz (*spectral_kernel(Model model, SpecularKind specular,
                       bool diffuse))(const ShadingInput<T>&, const PreparedMaterial<T>&,
                                      const PreparedLights<T>&, const PreparedSamples<T>&);
 BakedKernel baked_kernel(Model model, BakedSpecular specular, bool diffuse);
+BakedBlockKernel baked_block_kernel(Model model, BakedSpecular specular, bool diffuse);
 
 }  // namespace spectrast::spectral

@@ -1,6 +1,8 @@
 // The frame plan leaves out what the scene does not need, and what it leaves out changes nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <random>
 
 #include "platform/plan_report.h"
@@ -162,6 +164,42 @@ TEST(FramePlan, EveryKernelStaysWithinTheEnergyBound) {
       }
     }
   }
+}
+
+// The block kernels (bake_block.h) against the one-point kernels they vectorise, over every
+// material of the mixed scene, blocks of every size, zero normals and the light's own side.
+TEST(FramePlan, BlockKernelsAgreeWithTheOnePointKernels) {
+  const Scene s = mixed_scene();
+  const auto plan = build(s, {Mode::kBaked, 0}, true);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(-1, 1);
+  double worst = 0;
+  for (uint32_t m = 0; m < s.materials.size(); ++m) {
+    for (int k = 0; k < 400; ++k) {
+      spectral::ShadingBlock in;
+      in.count = 1 + k % spectral::kShadingBlock;
+      in.ex = 2 * u(rng), in.ey = 2 * u(rng), in.ez = 4;
+      for (int i = 0; i < in.count; ++i) {
+        in.px[i] = u(rng), in.py[i] = u(rng), in.pz[i] = u(rng);
+        const bool zero = i == 3;  // a zero normal shades black in both
+        in.nx[i] = zero ? 0 : u(rng), in.ny[i] = zero ? 0 : u(rng);
+        in.nz[i] = zero ? 0 : 1 + u(rng);
+      }
+      spectral::XyzBlock got;
+      plan->shade_block(m, in, &got);
+      for (int i = 0; i < in.count; ++i) {
+        const spectral::Xyz want = plan->shade(m, {{in.px[i], in.py[i], in.pz[i]},
+                                                   {in.nx[i], in.ny[i], in.nz[i]},
+                                                   {in.ex, in.ey, in.ez}});
+        const double tolerance = 2e-5 * (1 + want.y);
+        ASSERT_NEAR(got.x[i], want.x, tolerance) << s.names[m] << " lane " << i;
+        ASSERT_NEAR(got.y[i], want.y, tolerance) << s.names[m] << " lane " << i;
+        ASSERT_NEAR(got.z[i], want.z, tolerance) << s.names[m] << " lane " << i;
+        worst = std::max(worst, std::abs(got.y[i] - want.y) / (1 + want.y));
+      }
+    }
+  }
+  EXPECT_GT(worst, 0.0);  // the block path computes cos^n its own way, so not bit for bit
 }
 
 TEST(FramePlan, RefusesWhatItCannotHold) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spectral/bake_block.h"
 #include "spectral/geometry_terms.h"
 
 namespace spectrast::test {
@@ -49,7 +50,8 @@ TEST(Stability, ShininessFromOneToAMillionIsFiniteAndMonotone) {
   shininess_sweep<double>();
 }
 
-// The float kernels' cos^n against the double one on the same float input: the error budget is
+// The float kernels' cos^n, one point (geometry_terms.h) and block (bake_block.h), against the
+// double one on the same float input: the error budget is
 // float's 2^-24 on an exponent below 104, about 2e-5 relative, wherever the result is normal.
 TEST(Stability, FloatCosPowerTracksDoubleWithinItsErrorBudget) {
   double worst = 0;
@@ -58,16 +60,21 @@ TEST(Stability, FloatCosPowerTracksDoubleWithinItsErrorBudget) {
       const float one_minus = float(std::pow(10.0, -9 + step / 8.0));
       const double want = spectral::pow_from_one_minus(double(one_minus), n);
       const double got = spectral::pow_from_one_minus(one_minus, float(n));
+      const double block = spectral::block::pow_from_one_minus(one_minus, float(n));
       if (want < 1e-36) {
         EXPECT_LT(got, 1e-35);
+        EXPECT_LT(block, 1e-35);
         continue;
       }
       worst = std::max(worst, std::abs(got - want) / want);
+      worst = std::max(worst, std::abs(block - want) / want);
     }
   }
   EXPECT_LT(worst, 2e-5);
   EXPECT_EQ(spectral::pow_from_one_minus(0.0f, 1e6f), 1.0f);
   EXPECT_EQ(spectral::pow_from_one_minus(1.0f, 1.0f), 0.0f);
+  EXPECT_EQ(spectral::block::pow_from_one_minus(0.0f, 1e6f), 1.0f);
+  EXPECT_EQ(spectral::block::pow_from_one_minus(1.0f, 1.0f), 0.0f);
 }
 
 TEST(Stability, PeakIsExactlyOneAtTheMirrorDirection) {
