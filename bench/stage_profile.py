@@ -6,8 +6,8 @@
 Runs one frame of `spectrast render` under valgrind's callgrind, collecting only inside
 Renderer::render (so scene loading, the frame plan and writing the EXR are left out), and sums
 each function's own instructions into the renderer's stages. Inlined code counts where the
-compiler put it: the per-pixel attribute interpolation, for one, is inside TileJob::pixel and so
-counts as rasterisation. Prints a Markdown table. Instruction counts, unlike times, do not depend
+compiler put it: what the tile loop inlines (clearing, queueing, resolving) counts as clear and
+resolve, and attribute interpolation (TileJob::pixel, Shader::shade_block) as rasterisation. Prints a Markdown table. Instruction counts, unlike times, do not depend
 on what else the machine is doing."""
 import os
 import re
@@ -16,11 +16,13 @@ import sys
 import tempfile
 
 STAGES = [
+    ("rasterisation (coverage, depth, interpolation)",
+     r"TileJob<.*>::(traverse|pixel|partial_block|queue)|Shader::shade_block"),
     ("shading (kernels, cos^n)",
      r"shade_baked|shade_sampled|shade_spectral|shade_reference|FramePlan::shade|FixedPlan::|"
-     r"spectral::fixed::|__expf|__logf|__exp|__log|e_expf|e_logf|pow"),
-    ("tile clear and resolve", r"_Function_handler|::resolve|TileJob\(|memset|Target::store"),
-    ("rasterisation (coverage, depth, interpolation)", r"TileJob<.*>::(traverse|pixel|partial_block)"),
+     r"spectral::fixed::|spectral::block::|__expf|__logf|__exp|__log|e_expf|e_logf|pow"),
+    ("tile clear and resolve",
+     r"_Function_handler|render_tile|::resolve|TileJob\(|memset|Target::store"),
     ("binning", r"Rasterizer::bin|BinPool"),
     ("setup (clip, snap, edge functions)",
      r"Rasterizer::(submit|add|snap|outcode|clip_and_add|count)|setup_triangle|clip_triangle"),
