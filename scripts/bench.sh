@@ -60,7 +60,7 @@ trap 'rm -f "${tmp}"' EXIT
   read -r text data bss _ < <(arm-none-eabi-size "${elf}" | tail -1)
   symbol_bytes() {
     local hex
-    hex=$(arm-none-eabi-nm -S -C "${elf}" | awk -v s="$1" '$4 ~ s {print $2; exit}')
+    hex=$(arm-none-eabi-nm -S -C "${elf}" | awk -v s="$1" '$0 ~ s {print $2; exit}')
     echo $((16#${hex}))
   }
   echo "| Cortex-M7 (mps2-an500, -icount shift=0) | value |"
