@@ -136,6 +136,23 @@ class TileJob {
         sample_dx[k][s] = static_cast<Int>(t.a[k] * offsets_[s].dx + t.b[k] * offsets_[s].dy);
       }
     }
+    if (cfg_.samples == 1 && x1 - x0 == kBlockPx && y1 - y0 == kBlockPx) {
+      // One sample per pixel over a whole block: the same tests as below, as one loop over the
+      // block's lanes, which the compiler turns into SIMD.
+      constexpr int kLanes = kBlockPx * kBlockPx;
+      Int inside[kLanes];
+      for (int l = 0; l < kLanes; ++l) {
+        const Int i = static_cast<Int>(l % kBlockPx), j = static_cast<Int>(l / kBlockPx);
+        Int v = 0;
+        for (int k = 0; k < 3; ++k)
+          v |= static_cast<Int>(origin[k] + step_y[k] * j + step_x[k] * i + sample_dx[k][0]);
+        inside[l] = v;
+      }
+      for (int l = 0; l < kLanes; ++l) {
+        if (inside[l] >= 0) pixel(x0 + l % kBlockPx, y0 + l / kBlockPx, 1);
+      }
+      return;
+    }
     for (int32_t j = 0; j < y1 - y0; ++j) {
       for (int32_t i = 0; i < x1 - x0; ++i) {
         uint32_t mask = 0;
