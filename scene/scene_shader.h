@@ -1,0 +1,188 @@
+// The renderer's shaders for the tile renderer (raster/tile_renderer.h): every output a frame
+// can ask for (float or fixed-point RGB, XYZ, depth, primitive id, per-band radiance) per
+// fragment, and the target that stores a resolved pixel of them into the Frame.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "raster/vertex.h"
+#include "scene/renderer.h"
+#include "spectral/fixed/interpolate.h"
+#include "spectral/frame_plan.h"
+
+namespace spectrast::scene::shading {
+
+struct Pixel {
+  int32_t rgb24[3];  // fixed path only
+  float rgb[3];
+  float xyz[3];
+  float depth;
+  uint32_t prim;
+};
+struct SpectralPixel : Pixel {
+  float radiance[spectral::kMaxSamples];
+};
+
+// Everything a shader reads, shared by the four shader variants.
+struct ShadeContext {
+  const std::vector<glm::vec3>* positions;
+  const std::vector<glm::vec3>* normals;
+  const std::vector<spectral::fixed::Vec3>* positions_q16;
+  const std::vector<spectral::fixed::Vec3>* normals_q30;
+  spectral::fixed::Vec3 eye_q16;
+  const std::vector<uint32_t>* indices;
+  const std::vector<uint32_t>* material_of;
+  const spectral::FramePlan* plan;
+  const spectral::fixed::FixedPlan* fixed;
+  spectral::Mat3 xyz_from_rgb;
+  spectral::OutputTransform output;
+  glm::vec3 eye;
+  bool screen;
+  float near_plane, far_plane;
+  uint32_t sample_count;
+};
+
+template <bool kSpectral, bool kFixed>
+struct SceneShader {
+  using Color = std::conditional_t<kSpectral, SpectralPixel, Pixel>;
+  const ShadeContext* ctx;
+
+  Color clear_color() const {
+    Color c{};
+    c.depth = std::numeric_limits<float>::infinity();
+    c.prim = kNoPrimitive;
+    return c;
+  }
+
+  Color shade(const raster::Fragment& f) const {
+    const ShadeContext& x = *ctx;
+    const uint32_t* v = &(*x.indices)[3 * size_t(f.prim)];
+    if constexpr (kFixed) {
+      if (!x.screen) return shade_fixed(f, v);
+    }
+    const glm::vec3 p = f.bary[0] * (*x.positions)[v[0]] + f.bary[1] * (*x.positions)[v[1]] +
+                        f.bary[2] * (*x.positions)[v[2]];
+    glm::vec3 n = f.bary[0] * (*x.normals)[v[0]] + f.bary[1] * (*x.normals)[v[1]] +
+                  f.bary[2] * (*x.normals)[v[2]];
+    glm::vec3 eye = x.eye;
+    if (x.screen) {  // orthographic view along +z: surfaces face the viewer
+      eye = p - glm::vec3(0, 0, 1000);
+      if (n.z > 0) n = -n;
+    }
+    const spectral::ShadingInput<float> in{{p.x, p.y, p.z}, {n.x, n.y, n.z}, {eye.x, eye.y, eye.z}};
+    const uint32_t m = (*x.material_of)[f.prim];
+    Color c{};
+    spectral::Xyz xyz, rgb;
+    if constexpr (kFixed) {
+      const spectral::fixed::Rgb24 q = x.fixed->shade(m, spectral::fixed::to_fixed(in));
+      c.rgb24[0] = q.r, c.rgb24[1] = q.g, c.rgb24[2] = q.b;
+      rgb = {spectral::fixed::from_fixed(q.r, 24), spectral::fixed::from_fixed(q.g, 24),
+             spectral::fixed::from_fixed(q.b, 24)};
+      xyz = x.xyz_from_rgb * rgb;
+    } else if constexpr (kSpectral) {
+      xyz = x.plan->shade_radiance(m, in, c.radiance);
+      rgb = x.output.rgb(xyz);
+    } else {
+      xyz = x.plan->shade(m, in);
+      rgb = x.output.rgb(xyz);
+    }
+    c.rgb[0] = float(rgb.x);
+    c.rgb[1] = float(rgb.y);
+    c.rgb[2] = float(rgb.z);
+    c.xyz[0] = float(xyz.x);
+    c.xyz[1] = float(xyz.y);
+    c.xyz[2] = float(xyz.z);
+    // View depth from window z of the zero-to-one perspective: d = n f / (f - z (f - n)).
+    c.depth = x.screen ? f.depth
+                       : x.near_plane * x.far_plane /
+                             (x.far_plane - f.depth * (x.far_plane - x.near_plane));
+    c.prim = f.prim;
+    return c;
+  }
+
+  // The fixed path interpolates in integers (fixed/interpolate.h), exactly as firmware does.
+  Color shade_fixed(const raster::Fragment& f, const uint32_t* v) const {
+    namespace fx = spectral::fixed;
+    const ShadeContext& x = *ctx;
+    int32_t w[3];
+    fx::bary_q30(f.bary, w);
+    const fx::ShadingInput in{
+        fx::interpolate(w, (*x.positions_q16)[v[0]], (*x.positions_q16)[v[1]],
+                        (*x.positions_q16)[v[2]]),
+        fx::interpolate(w, (*x.normals_q30)[v[0]], (*x.normals_q30)[v[1]], (*x.normals_q30)[v[2]]),
+        x.eye_q16};
+    const fx::Rgb24 q = x.fixed->shade((*x.material_of)[f.prim], in);
+    Color c{};
+    c.rgb24[0] = q.r, c.rgb24[1] = q.g, c.rgb24[2] = q.b;
+    const spectral::Xyz rgb{fx::from_fixed(q.r, 24), fx::from_fixed(q.g, 24),
+                            fx::from_fixed(q.b, 24)};
+    const spectral::Xyz xyz = x.xyz_from_rgb * rgb;
+    const double vals[6] = {rgb.x, rgb.y, rgb.z, xyz.x, xyz.y, xyz.z};
+    for (int k = 0; k < 3; ++k) {
+      c.rgb[k] = float(vals[k]);
+      c.xyz[k] = float(vals[3 + k]);
+    }
+    c.depth = x.near_plane * x.far_plane / (x.far_plane - f.depth * (x.far_plane - x.near_plane));
+    c.prim = f.prim;
+    return c;
+  }
+
+  Color resolve(const Color* s, int count) const {
+    Color r = s[0];
+    int64_t q[3] = {s[0].rgb24[0], s[0].rgb24[1], s[0].rgb24[2]};
+    for (int i = 1; i < count; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        q[k] += s[i].rgb24[k];
+        r.rgb[k] += s[i].rgb[k];
+        r.xyz[k] += s[i].xyz[k];
+      }
+      if constexpr (kSpectral) {
+        for (uint32_t b = 0; b < ctx->sample_count; ++b) r.radiance[b] += s[i].radiance[b];
+      }
+      if (s[i].depth < r.depth) {  // AOVs from the nearest sample
+        r.depth = s[i].depth;
+        r.prim = s[i].prim;
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+      r.rgb24[k] = int32_t(q[k] / count);  // integer mean, as firmware does
+    const float inv = 1.0f / float(count);
+    for (int k = 0; k < 3; ++k) {
+      r.rgb[k] *= inv;
+      r.xyz[k] *= inv;
+    }
+    if constexpr (kSpectral) {
+      for (uint32_t b = 0; b < ctx->sample_count; ++b) r.radiance[b] *= inv;
+    }
+    return r;
+  }
+};
+
+template <class Color>
+struct FrameTarget {
+  Frame* frame;
+  uint32_t sample_count;
+  void store(int32_t x, int32_t y, const Color& c) {
+    const size_t i = size_t(y) * frame->width + x;
+    for (int k = 0; k < 3; ++k) frame->rgb[3 * i + k] = c.rgb[k];
+    if (!frame->rgb24.empty()) {
+      for (int k = 0; k < 3; ++k) frame->rgb24[3 * i + k] = c.rgb24[k];
+    }
+    if (!frame->xyz.empty()) {
+      for (int k = 0; k < 3; ++k) frame->xyz[3 * i + k] = c.xyz[k];
+    }
+    if (!frame->depth.empty()) frame->depth[i] = c.depth;
+    if (!frame->primid.empty()) frame->primid[i] = c.prim;
+    if constexpr (std::is_same_v<Color, SpectralPixel>) {
+      for (uint32_t b = 0; b < sample_count; ++b)
+        frame->spectral[i * sample_count + b] = c.radiance[b];
+    }
+  }
+};
+
+}  // namespace spectrast::scene::shading
