@@ -42,10 +42,9 @@ void warm_up(LlvmpipePeer& peer) {
   }
 }
 
-// Triangles of the UV sphere with `s` segments and s / 2 rings: 2 s (s / 2 - 1).
-const PeerMesh kSphere2k{"sphere-2k", R"({"sphere": {"radius": 1.0, "segments": 46}})", false};
-const PeerMesh kSphere100k{"sphere-100k", R"({"sphere": {"radius": 1.0, "segments": 318}})", false};
-const PeerMesh kSphere1m{"sphere-1m", R"({"sphere": {"radius": 1.0, "segments": 1001}})", false};
+const PeerMesh kSphere2k = sphere_mesh(46, "sphere-2k");
+const PeerMesh kSphere100k = sphere_mesh(318, "sphere-100k");
+const PeerMesh kSphere1m = sphere_mesh(1001, "sphere-1m");
 const PeerMesh kTorus{
     "torus-65k",
     R"({"torus": {"major_radius": 0.8, "minor_radius": 0.3, "segments": 256, "sides": 128}})",
@@ -134,11 +133,23 @@ PeerFrame peer_frame(const scene::Scene& s, int32_t w, int32_t h) {
 
 }  // namespace
 
-PeerMesh sphere_mesh(uint32_t segments) {
+PeerMesh sphere_mesh(uint32_t segments, const std::string& name) {
   const uint32_t triangles = 2 * segments * (segments / 2 - 1);
   char json[96];
   std::snprintf(json, sizeof json, R"({"sphere": {"radius": 1.0, "segments": %u}})", segments);
-  return {"sphere-" + std::to_string(triangles), json, false};
+  return {name.empty() ? "sphere-" + std::to_string(triangles) : name, json, false};
+}
+
+CaseRenderer make_renderer(const PeerCase& c, const platform::SpectralLibrary& lib,
+                           unsigned threads) {
+  CaseRenderer r;
+  r.scene = scene::parse_scene(scene_json(c), "<" + c.mesh.name + ">", lib);
+  scene::RenderOptions o;
+  o.mode = c.variant.mode;
+  o.numeric = c.variant.numeric;
+  o.threads = threads;
+  r.renderer = std::make_unique<scene::Renderer>(*r.scene, o);
+  return r;
 }
 
 double median(std::vector<double> v) {
@@ -182,15 +193,11 @@ std::string scene_json(const PeerCase& c) {
 
 PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, LlvmpipePeer& peer,
                    unsigned threads, int rounds) {
-  const auto scene = scene::parse_scene(scene_json(c), "<" + c.mesh.name + ">", lib);
-  const geometry::Mesh& mesh = scene->objects.at(0).mesh;
+  const CaseRenderer ours_of = make_renderer(c, lib, threads);
+  const geometry::Mesh& mesh = ours_of.scene->objects.at(0).mesh;
   peer.set_mesh(c.mesh.name, mesh.positions, mesh.normals, mesh.indices);
-  peer.set_frame(peer_frame(*scene, c.width, c.height));
-  scene::RenderOptions o;
-  o.mode = c.variant.mode;
-  o.numeric = c.variant.numeric;
-  o.threads = threads;
-  scene::Renderer renderer(*scene, o);
+  peer.set_frame(peer_frame(*ours_of.scene, c.width, c.height));
+  scene::Renderer& renderer = *ours_of.renderer;
   scene::Frame frame;
   // Warm-up: spectrast's first frame touches its buffers; llvmpipe's first frames after a new
   // mesh or size run up to twice as slow as its later ones, for longer than a few frames, so it

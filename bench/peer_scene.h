@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,8 +40,8 @@ struct PeerResult {
   double delta_e_mean = 0, delta_e_max = 0;
 };
 
-// A UV sphere of 2 s (s / 2 - 1) triangles, named by its triangle count.
-PeerMesh sphere_mesh(uint32_t segments);
+// A UV sphere of 2 s (s / 2 - 1) triangles, named `name` or else by its triangle count.
+PeerMesh sphere_mesh(uint32_t segments, const std::string& name = {});
 
 // "goal": the 100k sphere at 1280x720 in every variant; "quick": the 2k sphere at 320x240;
 // "full": every mesh, size and variant. Throws on another name.
@@ -49,6 +50,15 @@ std::vector<PeerCase> cases_of(const std::string& set);
 // The scene file of a case: scenes/bench/sphere-100k.json with the case's mesh and size (mode
 // and numeric come from the variant at render time).
 std::string scene_json(const PeerCase& c);
+
+// The case's scene, parsed, and a spectrast renderer for it in the case's variant (`threads`:
+// 1, or 0 for every core). The renderer reads the scene, so the scene is declared first.
+struct CaseRenderer {
+  std::unique_ptr<scene::Scene> scene;
+  std::unique_ptr<scene::Renderer> renderer;
+};
+CaseRenderer make_renderer(const PeerCase& c, const platform::SpectralLibrary& lib,
+                           unsigned threads);
 
 // Renders the case with spectrast (`threads`: 1, or 0 for every core) and with the peer: a
 // warm-up (the peer's until its frame time settles), then `rounds` frames alternating.

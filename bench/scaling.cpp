@@ -30,12 +30,8 @@ struct Row {
 
 Row time_frames(const bench::PeerCase& c, const platform::SpectralLibrary& lib, unsigned threads,
                 int rounds) {
-  const auto scene = scene::parse_scene(bench::scene_json(c), "<" + c.mesh.name + ">", lib);
-  scene::RenderOptions o;
-  o.mode = c.variant.mode;
-  o.numeric = c.variant.numeric;
-  o.threads = threads;
-  scene::Renderer renderer(*scene, o);
+  const bench::CaseRenderer r = bench::make_renderer(c, lib, threads);
+  scene::Renderer& renderer = *r.renderer;
   scene::Frame frame;
   renderer.render(frame);
   std::vector<double> total, vertex, setup, raster;

@@ -274,10 +274,13 @@ class TileJob {
     }
   }
 
+  // The tile's pixels end here: at the tile's edge, or the frame's where the tile overhangs it.
+  int32_t x_end() const { return tx0_ + kTilePx < cfg_.width ? tx0_ + kTilePx : cfg_.width; }
+  int32_t y_end() const { return ty0_ + kTilePx < cfg_.height ? ty0_ + kTilePx : cfg_.height; }
+
   // An empty tile skips its buffers: a resolve of clear samples is the clear colour itself.
   void store_clear(Target& target, const Color& clear) {
-    const int32_t x1 = tx0_ + kTilePx < cfg_.width ? tx0_ + kTilePx : cfg_.width;
-    const int32_t y1 = ty0_ + kTilePx < cfg_.height ? ty0_ + kTilePx : cfg_.height;
+    const int32_t x1 = x_end(), y1 = y_end();
     const Color pixel = cfg_.samples == 1 ? clear : shader_.resolve(clear_run(clear), cfg_.samples);
     if constexpr (requires(Target & to, const Color* c) { to.store_row(0, 0, c, 0); }) {
       for (int32_t x = tx0_; x < x1; ++x) color_[x - tx0_] = pixel;
@@ -294,8 +297,7 @@ class TileJob {
   }
 
   void resolve(Target& target) const {
-    const int32_t x1 = tx0_ + kTilePx < cfg_.width ? tx0_ + kTilePx : cfg_.width;
-    const int32_t y1 = ty0_ + kTilePx < cfg_.height ? ty0_ + kTilePx : cfg_.height;
+    const int32_t x1 = x_end(), y1 = y_end();
     const int samples = cfg_.samples;
     if constexpr (requires(Target & to, const Color* c) { to.store_row(0, 0, c, 0); }) {
       if (samples == 1) {
