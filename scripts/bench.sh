@@ -60,7 +60,8 @@ trap 'rm -f "${tmp}"' EXIT
   read -r text data bss _ < <(arm-none-eabi-size "${elf}" | tail -1)
   symbol_bytes() {
     local hex
-    hex=$(arm-none-eabi-nm -S -C "${elf}" | awk -v s="$1" '$0 ~ s {print $2; exit}')
+    # awk reads nm's whole output (no early exit): under pipefail nm must not die of SIGPIPE.
+    hex=$(arm-none-eabi-nm -S -C "${elf}" | awk -v s="$1" '$0 ~ s && !found {print $2; found = 1}')
     echo $((16#${hex}))
   }
   echo "| Cortex-M7 (mps2-an500, -icount shift=0) | value |"

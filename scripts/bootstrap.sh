@@ -23,8 +23,11 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 # The aarch64 and armhf board firmware link libgpiod statically from Debian's arm64 and armhf
 # packages (multiarch), and the virtual board's kernel and busybox are downloaded as arm64 packages.
+# The outputs are captured before grep -q reads them: under pipefail a writer killed by SIGPIPE
+# when grep stops early would fail the pipeline at random.
+foreign_archs=$(dpkg --print-foreign-architectures)
 for arch in arm64 armhf; do
-  if ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
+  if ! grep -qx "$arch" <<< "$foreign_archs"; then
     $SUDO dpkg --add-architecture "$arch"
     added_arch=1
   fi
@@ -32,7 +35,9 @@ done
 
 missing=()
 for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+  status=$(dpkg-query -W -f='${Status}' "$p" 2> /dev/null || true)
+  # A multiarch package installed for several architectures prints one status per architecture.
+  if [[ "$status" != *"install ok installed"* ]]; then
     missing+=("$p")
   fi
 done

@@ -18,21 +18,26 @@ die() { echo "vboard: $*" >&2; exit 1; }
 for tool in qemu-system-aarch64 cpio gzip modprobe apt-get dpkg python3; do
   command -v "$tool" > /dev/null || die "$tool is missing; scripts/bootstrap.sh installs it"
 done
-dpkg --print-foreign-architectures | grep -qx arm64 || die "dpkg has no arm64 architecture; scripts/bootstrap.sh adds it"
+# Whole outputs are captured before matching: under pipefail, a reader that stops early (grep -q,
+# head, awk exit) kills the writer with SIGPIPE and fails the pipeline at random.
+foreign_archs=$(dpkg --print-foreign-architectures)
+grep -qx arm64 <<< "$foreign_archs" || die "dpkg has no arm64 architecture; scripts/bootstrap.sh adds it"
 mkdir -p "$work/dl"
 
 # 1. Kernel and busybox from Debian (downloaded once, kept in dl/).
-kpkg=$(apt-cache depends linux-image-arm64:arm64 | awk '/Depends: linux-image-6/ {sub(/:.*/, "", $2); print $2; exit}')
+kdeps=$(timeout 120 apt-cache depends linux-image-arm64:arm64)
+kpkg=$(awk '/Depends: linux-image-6/ && !found {sub(/:.*/, "", $2); print $2; found = 1}' <<< "$kdeps")
 [ -n "$kpkg" ] || die "cannot resolve linux-image-arm64 (apt-get update?)"
 kver=${kpkg#linux-image-}
 fetch() {  # fetch PACKAGE:ARCH -> path of its .deb in dl/
-  local name=${1%%:*} f
-  f=$(ls "$work/dl/${name}_"*_arm64.deb 2> /dev/null | head -1 || true)
-  if [ -z "$f" ]; then
+  local name=${1%%:*} debs
+  debs=("$work/dl/${name}_"*_arm64.deb)
+  if [ ! -f "${debs[0]}" ]; then
     (cd "$work/dl" && timeout 900 apt-get -q -o APT::Sandbox::User=root download "$1" > /dev/null) || die "apt-get download $1 failed"
-    f=$(ls "$work/dl/${name}_"*_arm64.deb | head -1)
+    debs=("$work/dl/${name}_"*_arm64.deb)
+    [ -f "${debs[0]}" ] || die "apt-get download $1 left no .deb in $work/dl"
   fi
-  echo "$f"
+  echo "${debs[0]}"
 }
 kdeb=$(fetch "$kpkg:arm64")
 bdeb=$(fetch busybox-static:arm64)
