@@ -35,7 +35,8 @@ spectral::ModeSpec parse_mode(const std::string& t) {
 scene::Numeric parse_numeric(const std::string& t) {
   if (t == "float") return scene::Numeric::kFloat;
   if (t == "fixed") return scene::Numeric::kFixed;
-  throw scene::SceneError("--numeric: expected float or fixed, got \"" + t + "\"");
+  if (t == "fixed-fast") return scene::Numeric::kFixedFast;
+  throw scene::SceneError("--numeric: expected float, fixed or fixed-fast, got \"" + t + "\"");
 }
 
 void parse_aov(const std::string& text, scene::RenderOptions* o) {

@@ -32,7 +32,7 @@ double median_ms(Renderer& r, Frame& f, int repeats) {
 
 std::string ReportRow::config() const {
   std::string c = mode == "sampled" ? "sampled:" + std::to_string(bands) : mode;
-  return c + (numeric == Numeric::kFixed ? " fixed" : " float");
+  return c + " " + to_string(numeric);
 }
 
 std::vector<ReportRow> run_report(const ReportConfig& cfg, const platform::SpectralLibrary& lib,
@@ -43,7 +43,8 @@ std::vector<ReportRow> run_report(const ReportConfig& cfg, const platform::Spect
   };
   std::vector<Job> jobs;
   for (Numeric n : cfg.numerics) {
-    for (uint32_t b : cfg.bands) jobs.push_back({{spectral::Mode::kSampled, b}, n});
+    if (n != Numeric::kFixedFast)  // the fast tier is baked only
+      for (uint32_t b : cfg.bands) jobs.push_back({{spectral::Mode::kSampled, b}, n});
     if (cfg.baked) jobs.push_back({{spectral::Mode::kBaked, 0}, n});
   }
   const size_t total = cfg.scenes.size() * (jobs.size() + 1);
@@ -112,9 +113,9 @@ std::string to_csv(const std::vector<ReportRow>& rows) {
   for (size_t i = 0; i < rows.size(); ++i) {
     const ReportRow& r = rows[i];
     std::snprintf(buf, sizeof buf, "%s,%s,%s,%u,%.4f,%.6f,%.6f,%.6f,%.6e,%zu,%d\n", r.scene.c_str(),
-                  r.mode.c_str(), r.numeric == Numeric::kFixed ? "fixed" : "float", r.bands,
-                  r.median_ms, r.error.mean_de, r.error.p95_de, r.error.max_de, r.error.xyz_rel,
-                  r.error.pixels, front[i] ? 1 : 0);
+                  r.mode.c_str(), to_string(r.numeric), r.bands, r.median_ms, r.error.mean_de,
+                  r.error.p95_de, r.error.max_de, r.error.xyz_rel, r.error.pixels,
+                  front[i] ? 1 : 0);
     out << buf;
   }
   return out.str();
@@ -149,7 +150,7 @@ std::string to_markdown(const std::vector<ReportRow>& rows, const ReportConfig& 
       {"spectral outputs (`sampled:N`, float)",
        [](const ReportRow& r) { return r.mode == "sampled" && r.numeric == Numeric::kFloat; }},
       {"no FPU (fixed point)",
-       [](const ReportRow& r) { return r.mode != "reference" && r.numeric == Numeric::kFixed; }},
+       [](const ReportRow& r) { return r.mode != "reference" && is_fixed(r.numeric); }},
   };
   out << "## What to pick\n\nThe fastest configuration whose mean CIEDE2000 is below the target.\n";
   for (const Use& use : uses) {

@@ -49,12 +49,15 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
       options_(options),
       mode_(options.mode.value_or(scene.mode)),
       eye_(scene.camera.eye) {
-  if (options.numeric == Numeric::kFixed && mode_.mode == spectral::Mode::kReference) {
+  if (is_fixed(options.numeric) && mode_.mode == spectral::Mode::kReference) {
     throw SceneError(
         "--numeric fixed runs the sampled and baked modes; reference is double precision");
   }
+  if (options.numeric == Numeric::kFixedFast && mode_.mode != spectral::Mode::kBaked) {
+    throw SceneError("--numeric fixed-fast runs the baked mode only (--spectral baked)");
+  }
   if (options.spectral_channels &&
-      (mode_.mode == spectral::Mode::kBaked || options.numeric == Numeric::kFixed)) {
+      (mode_.mode == spectral::Mode::kBaked || is_fixed(options.numeric))) {
     throw SceneError(
         "--spectral-channels needs per-band radiance: use --spectral reference or sampled:N with "
         "--numeric float (baked sums over wavelength before the frame)");
@@ -66,9 +69,11 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
   if (e != spectral::PlanError::kOk) throw SceneError(scene.path + ": " + spectral::to_string(e));
   output_ = spectral::OutputTransform::make(*scene.image.color_space, scene.image.exposure,
                                             scene.image.adapt, scene.scene_white());
-  if (options.numeric == Numeric::kFixed) {
+  if (is_fixed(options.numeric)) {
     fixed_ = std::make_unique<spectral::fixed::FixedPlan>();
-    fixed_->build(*plan_, output_.rgb_from_xyz, 1.0, options.specialize);
+    fixed_->build(*plan_, output_.rgb_from_xyz, 1.0, options.specialize,
+                  options.numeric == Numeric::kFixedFast ? spectral::fixed::FixedTier::kFast
+                                                         : spectral::fixed::FixedTier::kExact);
   }
   for (const Object& o : scene.objects) {
     const uint32_t base = uint32_t(positions_.size());

@@ -17,7 +17,15 @@
 
 namespace spectrast::scene {
 
-enum class Numeric { kFloat, kFixed };
+// kFixed: the exact fixed-point kernels; kFixedFast: the 32-bit table-driven tier
+// (spectral/fixed/fast_kernels.h, baked mode only).
+enum class Numeric { kFloat, kFixed, kFixedFast };
+inline bool is_fixed(Numeric n) {
+  return n != Numeric::kFloat;
+}
+inline const char* to_string(Numeric n) {
+  return n == Numeric::kFixedFast ? "fixed-fast" : (n == Numeric::kFixed ? "fixed" : "float");
+}
 
 struct RenderOptions {
   std::optional<spectral::ModeSpec> mode;  // overrides the scene's

@@ -112,9 +112,10 @@ struct SceneShader {
     int32_t w[3];
     fx::bary_q30(f.bary, w);
     const fx::ShadingInput in{
-        fx::interpolate(w, (*x.positions_q16)[v[0]], (*x.positions_q16)[v[1]],
-                        (*x.positions_q16)[v[2]]),
-        fx::interpolate(w, (*x.normals_q30)[v[0]], (*x.normals_q30)[v[1]], (*x.normals_q30)[v[2]]),
+        x.fixed->interpolate(w, (*x.positions_q16)[v[0]], (*x.positions_q16)[v[1]],
+                             (*x.positions_q16)[v[2]]),
+        x.fixed->interpolate(w, (*x.normals_q30)[v[0]], (*x.normals_q30)[v[1]],
+                             (*x.normals_q30)[v[2]]),
         x.eye_q16};
     const fx::Rgb24 q = x.fixed->shade((*x.material_of)[f.prim], in);
     Color c{};

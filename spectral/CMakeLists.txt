@@ -1,11 +1,11 @@
 # spectral/: spectra, observer, materials, colour and the shading kernels. Freestanding.
 add_library(spectrast_spectral STATIC bake.cpp color_space.cpp frame_plan.cpp observer.cpp spectrum.cpp
-            fixed/prepare.cpp fixed/fixed_plan.cpp)
+            fixed/prepare.cpp fixed/fixed_plan.cpp fixed/power_table.cpp)
 target_include_directories(spectrast_spectral PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectrast_spectral PRIVATE spectrast_warnings spectrast_freestanding)
 
 add_library(spectrast_spectral_freestanding_check STATIC bake.cpp color_space.cpp frame_plan.cpp observer.cpp
-            spectrum.cpp fixed/prepare.cpp fixed/fixed_plan.cpp)
+            spectrum.cpp fixed/prepare.cpp fixed/fixed_plan.cpp fixed/power_table.cpp)
 target_include_directories(spectrast_spectral_freestanding_check PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(spectrast_spectral_freestanding_check PRIVATE -ffreestanding
                        -fno-asynchronous-unwind-tables)

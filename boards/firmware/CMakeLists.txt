@@ -3,18 +3,20 @@
 # links: the host's, the Linux boards', the MPS2 images.
 #   spectrast_firmware_scene   SPECTRAST_FIRMWARE_SCENE (the boards' frame)
 #   spectrast_firmware_budget  scenes/bench/mcu-20k.json: the microcontroller budget's frame
-#                              (20k triangles, 320x240, per-pixel Blinn, baked, fixed point)
+#                              (20k triangles, 320x240, per-pixel Blinn, baked, fixed point in
+#                              the fast tier: spectral/fixed/fast_kernels.h)
 set(SPECTRAST_FIRMWARE_SCENE ${PROJECT_SOURCE_DIR}/scenes/tcs-metals-d65.json CACHE FILEPATH
     "Scene baked into the firmware images")
 set(SPECTRAST_FIRMWARE_SIZE 160 120 CACHE STRING "Firmware frame width and height")
 
-function(spectrast_add_firmware_scene target scene generated width height)
+# NUMERIC: fixed (the exact tier) or fixed-fast.
+function(spectrast_add_firmware_scene target scene generated width height numeric)
   set(scene_cpp ${SPECTRAST_GENERATED}/${generated})
   if(SPECTRAST_HOST_TOOLS)
     add_custom_command(
       OUTPUT ${scene_cpp}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${SPECTRAST_GENERATED}
-      COMMAND bake_firmware_scene ${scene} ${scene_cpp} ${width} ${height}
+      COMMAND bake_firmware_scene ${scene} ${scene_cpp} ${width} ${height} ${numeric}
       DEPENDS bake_firmware_scene ${scene}
       COMMENT "Baking ${scene} into firmware"
       VERBATIM)
@@ -28,6 +30,6 @@ function(spectrast_add_firmware_scene target scene generated width height)
 endfunction()
 
 spectrast_add_firmware_scene(spectrast_firmware_scene ${SPECTRAST_FIRMWARE_SCENE}
-                             firmware_scene.cpp ${SPECTRAST_FIRMWARE_SIZE})
+                             firmware_scene.cpp ${SPECTRAST_FIRMWARE_SIZE} fixed)
 spectrast_add_firmware_scene(spectrast_firmware_budget ${PROJECT_SOURCE_DIR}/scenes/bench/mcu-20k.json
-                             firmware_budget.cpp 320 240)
+                             firmware_budget.cpp 320 240 fixed-fast)

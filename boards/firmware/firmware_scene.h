@@ -1,6 +1,7 @@
 // A scene baked into firmware at build time (tools/bake_firmware_scene.cpp writes the data):
 // clip-space vertices, fixed-point attributes, materials and lights as integer tables, the sRGB
-// table of the display packer, and a shade() that calls only the kernels this scene uses.
+// table of the display packer, and a shade() that calls only the kernels this scene uses, of the
+// fixed-point tier it was baked for (exact, or fast: spectral/fixed/fast_kernels.h).
 #pragma once
 
 #include <cstdint>
@@ -30,5 +31,8 @@ extern const fx::Vec3 kEye;            // Q16.16
 extern const uint16_t kSrgbLut[4097];  // sRGB encode of linear i / 4096, in 1/65535
 
 fx::Rgb24 shade(uint32_t material, const fx::ShadingInput& in);
+// The attributes at Q2.30 weights w, as the scene's fixed-point tier interpolates them
+// (fx::interpolate, or fx::interpolate_fast for the fast tier).
+fx::Vec3 attribute_at(const int32_t w[3], const fx::Vec3& a, const fx::Vec3& b, const fx::Vec3& c);
 
 }  // namespace spectrast::firmware

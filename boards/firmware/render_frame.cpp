@@ -15,9 +15,9 @@ struct Shader {
     const uint32_t* v = &kIndices[3 * f.prim];
     int32_t w[3];
     fx::bary_q30(f.bary, w);
-    const fx::ShadingInput in{
-        fx::interpolate(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),
-        fx::interpolate(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};
+    const fx::ShadingInput in{attribute_at(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),
+                              attribute_at(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]),
+                              kEye};
     return firmware::shade(kMaterialOf[f.prim], in);
   }
   Color resolve(const Color* s, int n) const {  // integer mean, as the host renderer's fixed path

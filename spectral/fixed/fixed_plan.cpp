@@ -1,5 +1,7 @@
 #include "spectral/fixed/fixed_plan.h"
 
+#include "spectral/fixed/interpolate.h"
+
 namespace spectrast::spectral::fixed {
 namespace {
 
@@ -16,6 +18,21 @@ auto pick_baked(Model model, BakedSpecular s, bool diffuse) {
   if (s == BakedSpecular::kNone) return baked_for<Model::kLambert, BakedSpecular::kNone>(diffuse);
   return model == Model::kPhong ? baked_spec<Model::kPhong>(s, diffuse)
                                 : baked_spec<Model::kBlinn>(s, diffuse);
+}
+
+template <Model kModel, BakedSpecular kSpec>
+auto fast_for(bool diffuse) {
+  return diffuse ? &shade_baked_fast<kModel, kSpec, true> : &shade_baked_fast<kModel, kSpec, false>;
+}
+template <Model kModel>
+auto fast_spec(BakedSpecular s, bool diffuse) {
+  return s == BakedSpecular::kConstant ? fast_for<kModel, BakedSpecular::kConstant>(diffuse)
+                                       : fast_for<kModel, BakedSpecular::kTable>(diffuse);
+}
+auto pick_fast(Model model, BakedSpecular s, bool diffuse) {
+  if (s == BakedSpecular::kNone) return fast_for<Model::kLambert, BakedSpecular::kNone>(diffuse);
+  return model == Model::kPhong ? fast_spec<Model::kPhong>(s, diffuse)
+                                : fast_spec<Model::kBlinn>(s, diffuse);
 }
 
 template <Model kModel, SpecularKind kSpec>
@@ -36,9 +53,12 @@ auto pick_sampled(Model model, SpecularKind s, bool diffuse) {
 
 }  // namespace
 
-bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, bool specialize) {
+bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, bool specialize,
+                      FixedTier tier) {
   mode_ = plan.mode().mode;
-  if (mode_ == Mode::kReference) return false;
+  tier_ = tier;
+  if (mode_ == Mode::kReference || (tier == FixedTier::kFast && mode_ != Mode::kBaked))
+    return false;
   count_ = plan.material_count();
   prepare_lights(plan.prepared_lights(), &lights_);
   if (mode_ == Mode::kSampled) {
@@ -48,9 +68,15 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
     const PreparedMaterial<double>& pm = plan.prepared_material(i);
     if (mode_ == Mode::kBaked) {
       prepare_baked(plan.baked(i), m, exposure, &baked_[i]);
-      baked_fn_[i] = specialize ? pick_baked(pm.model, baked_[i].specular, pm.has_diffuse)
-                                : pick_baked(pm.model == Model::kLambert ? Model::kBlinn : pm.model,
-                                             BakedSpecular::kTable, true);
+      const bool general = !specialize;
+      const Model model = general && pm.model == Model::kLambert ? Model::kBlinn : pm.model;
+      const BakedSpecular spec = general ? BakedSpecular::kTable : baked_[i].specular;
+      const bool diffuse = general || pm.has_diffuse;
+      baked_fn_[i] = pick_baked(model, spec, diffuse);
+      if (tier == FixedTier::kFast) {
+        fast_fn_[i] = pick_fast(model, spec, diffuse);
+        make_power_table(baked_[i].shininess_q8, &power_[i]);
+      }
     } else {
       prepare_sampled(pm, &sampled_[i], plan.prepared_samples().count);
       sampled_fn_[i] = specialize
@@ -63,8 +89,13 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
 }
 
 Rgb24 FixedPlan::shade(uint32_t m, const ShadingInput& in) const {
-  return mode_ == Mode::kBaked ? baked_fn_[m](in, baked_[m], lights_)
-                               : sampled_fn_[m](in, sampled_[m], weights_, lights_);
+  if (mode_ != Mode::kBaked) return sampled_fn_[m](in, sampled_[m], weights_, lights_);
+  return tier_ == FixedTier::kFast ? fast_fn_[m](in, baked_[m], power_[m], lights_)
+                                   : baked_fn_[m](in, baked_[m], lights_);
+}
+
+Vec3 FixedPlan::interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, const Vec3& c) const {
+  return tier_ == FixedTier::kFast ? interpolate_fast(w, a, b, c) : fixed::interpolate(w, a, b, c);
 }
 
 }  // namespace spectrast::spectral::fixed

@@ -2,32 +2,48 @@
 // plan (baked or sampled), with the specialised fixed kernel chosen per material the same way.
 #pragma once
 
+#include "spectral/fixed/fast_kernels.h"
 #include "spectral/fixed/prepare.h"
 #include "spectral/frame_plan.h"
 
 namespace spectrast::spectral::fixed {
 
+// kExact: kernels.h (64-bit, exact root and power series). kFast: fast_kernels.h (32-bit, tables;
+// baked mode only), with interpolate_fast for the attributes.
+enum class FixedTier : uint8_t { kExact, kFast };
+
 class FixedPlan {
  public:
-  // false for a reference plan (fixed point runs sampled and baked only).
-  bool build(const FramePlan& plan, const Mat3& rgb_from_xyz, double exposure, bool specialize);
+  // false for a reference plan (fixed point runs sampled and baked only) and for the fast tier
+  // of a sampled plan.
+  bool build(const FramePlan& plan, const Mat3& rgb_from_xyz, double exposure, bool specialize,
+             FixedTier tier = FixedTier::kExact);
   Rgb24 shade(uint32_t m, const ShadingInput& in) const;
+  FixedTier tier() const { return tier_; }
+  // The attributes at Q2.30 weights w, interpolated the way this tier's firmware does.
+  Vec3 interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, const Vec3& c) const;
 
   // The tables, for baking a scene into firmware.
   const Lights& lights() const { return lights_; }
   const BakedMaterial& baked(uint32_t m) const { return baked_[m]; }
+  const PowerTable& power(uint32_t m) const { return power_[m]; }  // fast tier
 
  private:
   using BakedFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const Lights&);
+  using FastFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const PowerTable&,
+                           const Lights&);
   using SampledFn = Rgb24 (*)(const ShadingInput&, const SampledMaterial&, const SampledLights&,
                               const Lights&);
   Mode mode_ = Mode::kBaked;
+  FixedTier tier_ = FixedTier::kExact;
   uint32_t count_ = 0;
   Lights lights_{};
   SampledLights weights_{};
   BakedMaterial baked_[kMaxMaterials];
   SampledMaterial sampled_[kMaxMaterials];
   BakedFn baked_fn_[kMaxMaterials]{};
+  FastFn fast_fn_[kMaxMaterials]{};
+  PowerTable power_[kMaxMaterials];
   SampledFn sampled_fn_[kMaxMaterials]{};
 };
 

@@ -23,4 +23,16 @@ inline Vec3 interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, const 
           (w[0] * a.z + w[1] * b.z + w[2] * c.z) / kOne30};
 }
 
+// The fast tier's interpolation (fast_kernels.h): components read as int32, which the formats
+// guarantee (positions within +-16384 units are below 2^30 in Q16.16, normals below 2^30 in
+// Q2.30), so each product is one 32 x 32 -> 64-bit multiply-accumulate and their sum stays below
+// 3 * 2^61; the sum is floored (an arithmetic shift) rather than truncated.
+inline Vec3 interpolate_fast(const int32_t w[3], const Vec3& a, const Vec3& b, const Vec3& c) {
+  const auto mix = [w](int64_t p, int64_t q, int64_t r) {
+    return (int64_t{w[0]} * int32_t(p) + int64_t{w[1]} * int32_t(q) + int64_t{w[2]} * int32_t(r)) >>
+           30;
+  };
+  return {mix(a.x, b.x, c.x), mix(a.y, b.y, c.y), mix(a.z, b.z, c.z)};
+}
+
 }  // namespace spectrast::spectral::fixed

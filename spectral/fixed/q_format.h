@@ -101,7 +101,7 @@ inline uint64_t div_small(uint64_t a, uint32_t k) {
 }
 
 // floor(sqrt(v)), bit by bit.
-inline uint64_t isqrt64(uint64_t v) {
+inline constexpr uint64_t isqrt64(uint64_t v) {
   uint64_t result = 0, bit = uint64_t{1} << 62;
   while (bit > v) bit >>= 2;
   while (bit != 0) {
@@ -116,7 +116,7 @@ inline uint64_t isqrt64(uint64_t v) {
   return result;
 }
 
-inline int bit_length(uint64_t v) {
+inline constexpr int bit_length(uint64_t v) {
   return v == 0 ? 0 : 64 - __builtin_clzll(v);
 }
 

@@ -1,6 +1,6 @@
-// A reduced accuracy report (three scenes, five band counts, float and fixed), asserting what must
-// hold: baked within 0.05 CIEDE2000 (max) of reference, error falling with N for smooth spectra,
-// laser lines never lost at any N.
+// A reduced accuracy report (three scenes, five band counts, float, fixed and fixed-fast),
+// asserting what must hold: baked within 0.05 CIEDE2000 (max) of reference in every number format,
+// error falling with N for smooth spectra, laser lines never lost at any N.
 #include <gtest/gtest.h>
 
 #include "apps/cli_common.h"
@@ -32,7 +32,7 @@ TEST(Accuracy, BakedIsWithinFiveHundredthsOfReferenceEverywhere) {
     EXPECT_GT(r.error.pixels, 1000u) << r.scene;
     ++checked;
   }
-  EXPECT_EQ(checked, 6);  // three scenes, float and fixed
+  EXPECT_EQ(checked, 9);  // three scenes, float, fixed and fixed-fast
 }
 
 TEST(Accuracy, SampledErrorFallsWithBandsForSmoothSpectra) {
@@ -58,7 +58,7 @@ TEST(Accuracy, LaserLinesAreNeverLost) {
     EXPECT_LT(r.error.xyz_rel, 1e-5) << r.config();
     ++checked;
   }
-  EXPECT_EQ(checked, 12);
+  EXPECT_EQ(checked, 13);  // sampled at five band counts, float and fixed; baked in three formats
 }
 
 TEST(Accuracy, ParetoFrontIsNonEmptyPerScene) {

@@ -22,11 +22,23 @@ gtest_discover_tests(board_tests PROPERTIES LABELS "sim")
 
 add_executable(firmware_tests firmware_test.cpp)
 target_compile_definitions(firmware_tests PRIVATE SPECTRAST_FIRMWARE_HOST="$<TARGET_FILE:firmware_host>"
-                           SPECTRAST_FIRMWARE_SCENE="${SPECTRAST_FIRMWARE_SCENE}")
+                           SPECTRAST_FIRMWARE_SCENE="${SPECTRAST_FIRMWARE_SCENE}"
+                           SPECTRAST_FIRMWARE_NUMERIC="fixed")
 add_dependencies(firmware_tests firmware_host)
 target_link_libraries(firmware_tests PRIVATE spectrast_cli spectrast_firmware_scene GTest::gtest_main
                       spectrast_warnings)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS "firmware")
+
+# The same checks on the microcontroller budget's image (the fast tier).
+add_executable(firmware_budget_tests firmware_test.cpp)
+target_compile_definitions(firmware_budget_tests PRIVATE
+                           SPECTRAST_FIRMWARE_HOST="$<TARGET_FILE:firmware_host_budget>"
+                           SPECTRAST_FIRMWARE_SCENE="${PROJECT_SOURCE_DIR}/scenes/bench/mcu-20k.json"
+                           SPECTRAST_FIRMWARE_NUMERIC="fixed-fast" SPECTRAST_FIRMWARE_BUDGET)
+add_dependencies(firmware_budget_tests firmware_host_budget)
+target_link_libraries(firmware_budget_tests PRIVATE spectrast_cli spectrast_firmware_budget
+                      GTest::gtest_main spectrast_warnings)
+gtest_discover_tests(firmware_budget_tests TEST_PREFIX "budget." PROPERTIES LABELS "firmware")
 
 add_test(NAME simulator_opens_an_sdl2_window_under_xvfb
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_window.sh $<TARGET_FILE:spectrast-sim> ${PROJECT_SOURCE_DIR})

@@ -18,6 +18,8 @@ std::string output_of(const std::string& cmd) {
   return run_command(cmd).output;
 }
 
+// Built twice (tests/boards/CMakeLists.txt): with the boards' scene (the exact tier) and with the
+// microcontroller budget's scene (the fast tier), each linking its own baked scene.
 TEST(Firmware, FrameHashEqualsTheHostRenderersFixedFrame) {
   const std::string out = output_of(SPECTRAST_FIRMWARE_HOST);
   const size_t at = out.find("hash ");
@@ -25,15 +27,17 @@ TEST(Firmware, FrameHashEqualsTheHostRenderersFixedFrame) {
   const uint64_t firmware_hash = std::stoull(out.substr(at + 5, 16), nullptr, 16);
   EXPECT_EQ(out.find("INCOMPLETE"), std::string::npos) << out;
 
-  const PackedFrame f = host_firmware_frame(SPECTRAST_FIRMWARE_SCENE, platform::kLayoutRgb565);
+  const PackedFrame f = host_firmware_frame(SPECTRAST_FIRMWARE_SCENE, platform::kLayoutRgb565, 0,
+                                            apps::parse_numeric(SPECTRAST_FIRMWARE_NUMERIC));
   size_t lit = 0;
   for (size_t i = 0; i < f.bytes.size(); i += 2) lit += (f.bytes[i] | f.bytes[i + 1]) != 0;
-  EXPECT_GT(lit, f.bytes.size() / 4);  // more than half the pixels
+  EXPECT_GT(lit, f.bytes.size() / 8);  // more than a quarter of the pixels: not a blank frame
   EXPECT_EQ(firmware::fnv1a(firmware::kFnvOffset, f.bytes.data(), uint32_t(f.bytes.size())),
             firmware_hash)
       << out;
 }
 
+#ifndef SPECTRAST_FIRMWARE_BUDGET
 TEST(Firmware, LinksOnlyTheKernelsItsSceneUses) {
   const std::string symbols = output_of(std::string("nm -C ") + SPECTRAST_FIRMWARE_HOST);
   std::set<std::string> kernels;
@@ -48,6 +52,14 @@ TEST(Firmware, LinksOnlyTheKernelsItsSceneUses) {
   EXPECT_EQ(symbols.find("FramePlan"), std::string::npos);        // no run-time plan
   EXPECT_EQ(symbols.find("SpectralLibrary"), std::string::npos);  // no data files
 }
+#else
+TEST(Firmware, BudgetImageLinksOnlyTheFastKernel) {
+  const std::string symbols = output_of(std::string("nm -C ") + SPECTRAST_FIRMWARE_HOST);
+  EXPECT_NE(symbols.find("shade_baked_fast<"), std::string::npos);
+  EXPECT_EQ(symbols.find("shade_baked<"), std::string::npos);  // no exact tier
+  EXPECT_EQ(symbols.find("pow_q30"), std::string::npos);       // no power series
+}
+#endif
 
 }  // namespace
 }  // namespace spectrast::test

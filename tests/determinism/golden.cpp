@@ -8,6 +8,8 @@
 
 #include "raster/rasterizer.h"
 #include "raster/tile_renderer.h"
+#include "spectral/fixed/fast_kernels.h"
+#include "spectral/fixed/interpolate.h"
 #include "spectral/fixed/kernels.h"
 
 namespace {
@@ -128,6 +130,12 @@ uint64_t fixed_digest() {
       for (int k = 0; k < 3; ++k)
         weights.weight[l][i][k] = lcg.range(-fx::kOne24 / 8, fx::kOne24 / 4);
   }
+  // The fast tier's table from integers (make_power_table uses libm, which is not the point here).
+  static fx::PowerTable power;
+  power.lo = fx::kOne30 / 2;
+  power.scale = 0x80000000u + lcg.next();
+  power.shift = 29;
+  for (auto& v : power.value) v = lcg.range(0, fx::kOne30);
   fx::Lights lights;
   lights.count = 2;
   lights.light[0] = {spectral::LightType::kDirectional, {0, 0, fx::kOne30}, {0, 0, 0}};
@@ -146,8 +154,20 @@ uint64_t fixed_digest() {
     const fx::Rgb24 b =
         fx::shade_sampled<spectral::Model::kPhong, spectral::SpecularKind::kConductor, true>(
             in, sampled, weights, lights);
+    const fx::Rgb24 c =
+        fx::shade_baked_fast<spectral::Model::kBlinn, spectral::BakedSpecular::kTable, true>(
+            in, baked, power, lights);
+    const fx::Rgb24 e =
+        fx::shade_baked_fast<spectral::Model::kPhong, spectral::BakedSpecular::kConstant, true>(
+            in, baked, power, lights);
+    const int32_t w[3] = {lcg.range(0, fx::kOne30), lcg.range(0, fx::kOne30),
+                          lcg.range(0, fx::kOne30)};
+    const fx::Vec3 m = fx::interpolate_fast(w, in.position, in.normal, in.eye);
     fnv.add(&a, sizeof a);
     fnv.add(&b, sizeof b);
+    fnv.add(&c, sizeof c);
+    fnv.add(&e, sizeof e);
+    fnv.add(&m, sizeof m);
     // Separate statements: the order in which function arguments are evaluated is unspecified.
     const uint64_t d = uint64_t(lcg.next()) << (lcg.next() % 31);
     const uint32_t n = 256 + lcg.next() % (1u << 28);

@@ -1,4 +1,5 @@
-// The firmware scene's frame as the host renderer makes it (fixed point, baked), packed into a
+// The firmware scene's frame as the host renderer makes it (baked, in the fixed-point tier the
+// firmware was baked for), packed into a
 // pixel layout the way a board's display holds it: the independent side of every firmware check.
 #pragma once
 
@@ -17,12 +18,13 @@ struct PackedFrame {
 };
 
 inline PackedFrame host_firmware_frame(const char* scene_path, const platform::PixelLayout& l,
-                                       int32_t stride = 0) {
+                                       int32_t stride = 0,
+                                       scene::Numeric numeric = scene::Numeric::kFixed) {
   const auto lib = apps::load_library();
   auto s = scene::load_scene(scene_path, *lib);
   scene::RenderOptions o;
   o.mode = spectral::ModeSpec{spectral::Mode::kBaked, 0};
-  o.numeric = scene::Numeric::kFixed;
+  o.numeric = numeric;
   o.width = firmware::kScene.width;
   o.height = firmware::kScene.height;
   o.threads = 2;  // the firmware runs one tile at a time; the frame must not care

@@ -1,0 +1,107 @@
+// The fast fixed-point tier of the baked kernels, for microcontrollers: the same inputs, tables
+// and Q8.24 output as kernels.h, in 32-bit arithmetic (32 x 32 -> 64-bit products): unit
+// vectors from a table-seeded reciprocal square root (fast_vector.h) and cos^n from a
+// per-material table (power_table.h) instead of the exact tier's integer root and power series.
+// Integer arithmetic only, so it too gives the same bits on every architecture; what it costs in
+// accuracy is measured against the reference in docs/accuracy.md.
+#pragma once
+
+#include <cstdint>
+
+#include "spectral/fixed/fast_vector.h"
+#include "spectral/fixed/kernels.h"
+#include "spectral/fixed/power_table.h"
+
+namespace spectrast::spectral::fixed {
+
+// Unit vector to the light (Q2.30) and its attenuation (Q8.24, 1 for directional); false at the
+// light itself.
+inline bool light_vector_fast(const Light& light, const Vec3& p, Vec3i* l, int32_t* atten) {
+  if (light.type == LightType::kDirectional) {
+    *l = narrow(light.to_light);
+    *atten = kOne24;
+    return true;
+  }
+  const Vec3 d = light.position - p;  // Q16.16, |d_i| <= 2^31: each square fits, so does the sum
+  const uint64_t r2 = uint64_t(d.x * d.x) + uint64_t(d.y * d.y) + uint64_t(d.z * d.z);  // Q32.32
+  Vec3i u = narrow(d);
+  if (r2 == 0 || !normalize_fast(u)) return false;
+  // 1 / r^2 = 2^32 / r2 = y^2 2^(32 - 2e); in Q8.24 that is y^2 >> (2e - 56), and 2e - 56 >= 6.
+  const Rsqrt r = rsqrt(r2);
+  const int k = 2 * r.e - 56;
+  const uint64_t a = k >= 64 ? 0 : (uint64_t{r.y} * r.y) >> k;
+  *atten = a > uint64_t(INT32_MAX) ? INT32_MAX : int32_t(a);
+  *l = u;
+  return true;
+}
+
+// 2 (N.L) N_i - L_i, clamped to [-1, 1] (|R| = 1; rounding may step past it).
+inline int32_t reflect_component(int32_t n, int32_t cos_in, int32_t l) {
+  const int64_t r = ((int64_t{n} * cos_in) >> 29) - l;
+  return int32_t(r > kOne30 ? kOne30 : (r < -kOne30 ? -kOne30 : r));
+}
+
+template <Model kModel>
+inline FixedTerms fast_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
+                             const PowerTable& power) {
+  const int32_t c = dot_fast(n, l);
+  if (c <= 0) return {0, 0};
+  if constexpr (kModel == Model::kLambert) {
+    return {c, 0};
+  } else if constexpr (kModel == Model::kPhong) {
+    const Vec3i r{reflect_component(n.x, c, l.x), reflect_component(n.y, c, l.y),
+                  reflect_component(n.z, c, l.z)};
+    const int32_t cr = dot_fast(r, v);
+    return {c, cr > 0 ? power_of(power, cr) : 0};
+  } else {
+    // (L + V) / 2: the half vector's direction, and it fits int32.
+    Vec3i h{int32_t((int64_t{l.x} + v.x) >> 1), int32_t((int64_t{l.y} + v.y) >> 1),
+            int32_t((int64_t{l.z} + v.z) >> 1)};
+    if (!normalize_fast(h)) return {c, 0};  // L = -V
+    const int32_t ch = dot_fast(n, h);
+    return {c, ch > 0 ? power_of(power, ch) : 0};
+  }
+}
+
+// A Q2.30 factor times a Q8.24 attenuation, in Q8.24, saturating.
+inline int32_t attenuate_q24(int32_t factor, int32_t atten) {
+  return atten == kOne24 ? factor >> 6 : saturate_i32((int64_t{factor} * atten) >> 30);
+}
+
+// The Fresnel table of a baked pair at cos_in (Q2.30), channel c, Q8.24.
+inline int32_t fresnel_at(const BakedPair& p, int32_t cos_in, int c) {
+  const int64_t u = int64_t{cos_in} * (kBakedTableSize - 1);  // node j at cos = j / (N - 1)
+  int32_t j = int32_t(u >> 30);
+  j = j > kBakedTableSize - 2 ? kBakedTableSize - 2 : j;
+  const int32_t f = int32_t(u - (int64_t{j} << 30));  // Q2.30, in [0, 1]
+  const int64_t a = p.table[j][c], b = p.table[j + 1][c];
+  return saturate_i32(a + (((b - a) * f) >> 30));
+}
+
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
+Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const PowerTable& power,
+                       const Lights& lights) {
+  Vec3i n = narrow(in.normal), v = narrow(in.eye - in.position);
+  if (!normalize_fast(n) || !normalize_fast(v)) return {0, 0, 0};
+  // Q8.24 sums: every term is below 2^38 (cd < 2^31, |coefficient| <= 2^31, shifted by 24), so
+  // 8 lights of two terms cannot overflow and nothing saturates before the end.
+  int64_t acc[3] = {0, 0, 0};
+  for (uint32_t li = 0; li < lights.count; ++li) {
+    Vec3i l;
+    int32_t atten;
+    if (!light_vector_fast(lights.light[li], in.position, &l, &atten)) continue;
+    const FixedTerms t = fast_terms<kModel>(n, l, v, power);
+    if (t.cos_in <= 0) continue;
+    const int32_t cd = attenuate_q24(t.cos_in, atten), cs = attenuate_q24(t.specular, atten);
+    const BakedPair& p = m.pair[li];
+    for (int c = 0; c < 3; ++c) {
+      if constexpr (kDiffuse) acc[c] += (int64_t{cd} * p.kd[c]) >> 24;
+      if constexpr (kSpec == BakedSpecular::kConstant) acc[c] += (int64_t{cs} * p.ks[c]) >> 24;
+      if constexpr (kSpec == BakedSpecular::kTable)
+        acc[c] += (int64_t{cs} * fresnel_at(p, t.cos_in, c)) >> 24;
+    }
+  }
+  return {saturate_i32(acc[0]), saturate_i32(acc[1]), saturate_i32(acc[2])};
+}
+
+}  // namespace spectrast::spectral::fixed

@@ -1,0 +1,98 @@
+// Vectors of the fast fixed-point tier (fast_kernels.h): int32 components, every product a
+// 32 x 32 -> 64-bit multiply (one instruction on a Cortex-M3 and up), and normalisation by a
+// reciprocal square root from a 192-entry table and two Newton steps instead of the exact tier's
+// bit-by-bit integer root and 64-bit division (vector.h).
+//
+//   value                  | format | range and error
+//   -----------------------+--------+---------------------------------------------------------
+//   input components       | int32  | any common scale, |v_i| <= 2^31 - 1
+//   unit vectors, cosines  | Q2.30  | |u_i| <= 1, within 4 steps (3.7e-9) of v / |v| (tested)
+//   rsqrt mantissa y       | Q2.30  | 1/sqrt(x) for x = m / 2^32, m in [2^30, 2^32): y in (1, 2)
+//
+// Newton's step for 1/sqrt(x), y' = y (3 - x y^2) / 2, squares the relative error (times 1.5):
+// the table's 2^-8.4 becomes 2.5e-5, then 1e-9, below the Q2.30 step. One step would leave
+// 2.5e-5 in every cosine, which a shininess of 1e6 raises to a factor of e^25.
+#pragma once
+
+#include <cstdint>
+
+#include "spectral/fixed/q_format.h"
+#include "spectral/fixed/vector.h"
+
+namespace spectrast::spectral::fixed {
+
+struct Vec3i {
+  int32_t x, y, z;
+};
+
+// Start values: 1/sqrt of the midpoint of x in [i / 256, (i + 1) / 256), i = 64 .. 255, Q2.30.
+struct RsqrtSeeds {
+  uint32_t y[192];
+  constexpr RsqrtSeeds() : y() {
+    for (uint32_t i = 64; i < 256; ++i) {
+      // y^2 = 2^60 / x_mid = 2^69 / (2i + 1), written as 32 * (2^64 / (2i + 1)) to stay in 64 bits.
+      y[i - 64] = uint32_t(isqrt64(32 * (~uint64_t{0} / (2 * i + 1))));
+    }
+  }
+};
+inline constexpr RsqrtSeeds kRsqrtSeeds{};
+
+// 1 / sqrt(v) = y / 2^e for v >= 1: y in Q2.30 (below 2^31), e in [31, 62].
+struct Rsqrt {
+  uint32_t y;
+  int e;
+};
+inline Rsqrt rsqrt(uint64_t v) {
+  const int s = __builtin_clzll(v) & ~1;        // even, so the root of 2^s is exact
+  const uint32_t m = uint32_t((v << s) >> 32);  // [2^30, 2^32): x = m / 2^32 in [1/4, 1)
+  uint32_t y = kRsqrtSeeds.y[(m >> 24) - 64];
+  for (int step = 0; step < 2; ++step) {
+    const uint32_t y2 = uint32_t((uint64_t{y} * y) >> 30);              // Q2.30, below 4
+    const uint32_t xy2 = uint32_t((uint64_t{m} * y2) >> 32);            // Q2.30, about 1
+    y = uint32_t((uint64_t{y} * (3u * uint32_t(kOne30) - xy2)) >> 31);  // Q2.30
+  }
+  // v = m 2^(32 - s) (the dropped bits are below 2^-30 of it), so 1/sqrt(v) = y 2^(s/2 - 62).
+  return {y, 62 - s / 2};
+}
+
+inline uint32_t abs32(int32_t v) {
+  return v < 0 ? 0u - uint32_t(v) : uint32_t(v);
+}
+
+// v / |v| in Q2.30; false for the zero vector. The components are first scaled (by a power of
+// two) so the largest lies in [2^30, 2^31): the square sum is then in [2^60, 2^64) and the
+// result keeps 30 bits however small the input was.
+inline bool normalize_fast(Vec3i& v) {
+  uint32_t m = abs32(v.x) | abs32(v.y) | abs32(v.z);
+  if (m == 0) return false;
+  const int up = __builtin_clz(m) - 1;  // -1 only for a component of -2^31
+  int32_t c[3] = {v.x, v.y, v.z};
+  for (int32_t& e : c) e = up >= 0 ? int32_t(uint32_t(e) << up) : e / 2;
+  const uint64_t len2 = uint64_t(int64_t{c[0]} * c[0]) + uint64_t(int64_t{c[1]} * c[1]) +
+                        uint64_t(int64_t{c[2]} * c[2]);
+  const Rsqrt r = rsqrt(len2);
+  // u = c 2^30 / |c| = c y 2^(30 - e), rounded; e - 30 is 31 or 32 here. |c y| < 2^62.
+  const int shift = r.e - 30;
+  const int64_t half = int64_t{1} << (shift - 1);
+  v = {int32_t((int64_t{c[0]} * r.y + half) >> shift),
+       int32_t((int64_t{c[1]} * r.y + half) >> shift),
+       int32_t((int64_t{c[2]} * r.y + half) >> shift)};
+  return true;
+}
+
+// a . b of two Q2.30 vectors, in Q2.30, clamped to [-1, 1].
+inline int32_t dot_fast(const Vec3i& a, const Vec3i& b) {
+  const int64_t d = (int64_t{a.x} * b.x + int64_t{a.y} * b.y + int64_t{a.z} * b.z) >> 30;
+  return int32_t(d > kOne30 ? kOne30 : (d < -kOne30 ? -kOne30 : d));
+}
+
+// A 64-bit vector whose components fit int32 (the shading inputs' formats guarantee it) as Vec3i;
+// a component at +-2^31 (two positions at opposite corners of the range) halves all three.
+inline Vec3i narrow(const Vec3& v) {
+  const bool fits = v.x >= INT32_MIN && v.x <= INT32_MAX && v.y >= INT32_MIN && v.y <= INT32_MAX &&
+                    v.z >= INT32_MIN && v.z <= INT32_MAX;
+  return fits ? Vec3i{int32_t(v.x), int32_t(v.y), int32_t(v.z)}
+              : Vec3i{int32_t(v.x / 2), int32_t(v.y / 2), int32_t(v.z / 2)};
+}
+
+}  // namespace spectrast::spectral::fixed

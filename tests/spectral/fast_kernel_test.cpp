@@ -1,0 +1,163 @@
+// The fast fixed-point tier (spectral/fixed/fast_kernels.h): its reciprocal-square-root
+// normalisation and its cos^n table against long double, and its kernels against the exact
+// tier's, with the bounds the headers state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "spectral/fixed/fast_kernels.h"
+#include "spectral/fixed/fixed_plan.h"
+#include "spectral/frame_plan.h"
+#include "tests/spectral/fixture.h"
+
+namespace spectrast::test {
+namespace {
+
+namespace fx = spectral::fixed;
+
+TEST(FastVector, NormalizeIsWithinFourStepsOfLongDoubleAtEveryScale) {
+  std::mt19937_64 rng(11);
+  long double worst = 0;
+  for (int i = 0; i < 50000; ++i) {
+    const int bits = 1 + int(rng() % 31);  // components from 1 bit to 31 bits
+    const auto component = [&] {
+      const int32_t m = int32_t(rng() % (uint64_t{1} << bits));
+      return (rng() & 1) ? -m : m;
+    };
+    fx::Vec3i v{component(), component(), component()};
+    if (v.x == 0 && v.y == 0 && v.z == 0) continue;
+    const long double x = v.x, y = v.y, z = v.z, len = std::sqrt(x * x + y * y + z * z);
+    ASSERT_TRUE(fx::normalize_fast(v));
+    for (const auto& [got, want] : {std::pair{v.x, x}, std::pair{v.y, y}, std::pair{v.z, z}}) {
+      const long double err = std::fabs(got - want / len * 1073741824.0L);
+      worst = std::max(worst, err);
+      ASSERT_LE(err, 4.0L) << "component of " << bits << " bits";
+    }
+  }
+  fx::Vec3i zero{0, 0, 0};
+  EXPECT_FALSE(fx::normalize_fast(zero));
+  fx::Vec3i extreme{INT32_MIN, INT32_MIN, INT32_MAX};  // the corner of the input range
+  ASSERT_TRUE(fx::normalize_fast(extreme));
+  EXPECT_NEAR(extreme.x, -1073741824.0 / std::sqrt(3.0), 4.0);
+  std::printf("normalize_fast: worst %.2f Q2.30 steps\n", double(worst));
+}
+
+TEST(FastVector, ReciprocalSquareRootOverTheWholeRange) {
+  for (int e = 0; e < 64; ++e) {
+    for (long double f : {1.0L, 1.2345L, 1.5L, 1.999L}) {
+      const uint64_t v = uint64_t(std::ldexp(f, e));
+      if (v == 0 || std::ldexp(f, e) >= 18446744073709551615.0L) continue;
+      const fx::Rsqrt r = fx::rsqrt(v);
+      const long double got = std::ldexp((long double)r.y, -r.e);
+      EXPECT_NEAR(got * std::sqrt((long double)v), 1.0L, 3e-9L) << "v = " << v;
+    }
+  }
+}
+
+// The table's error bound (power_table.h): h^2 / 8 with h = 24 ln 2 / kPowerIntervals, 3.3e-5,
+// plus half a Q2.30 step of rounding per node.
+constexpr double kPowerBound = 3.4e-5;
+
+TEST(FastPower, TableIsWithinItsBoundFromOneToAMillion) {
+  std::mt19937_64 rng(12);
+  for (double n : {1.0, 1.5, 2.0, 5.0, 60.0, 1e3, 1e5, 1e6}) {
+    auto table = std::make_unique<fx::PowerTable>();
+    fx::make_power_table(fx::shininess_q8(n), table.get());
+    const double nq = fx::shininess_q8(n) / 256.0;  // the n the table was made for
+    double worst = 0;
+    for (int i = 0; i < 20000; ++i) {
+      // Half the points uniform in cos, half where the curve is: within 30 / n of 1.
+      const double c =
+          i % 2 ? double(rng() % 1073741825u) / 1073741824.0
+                : std::max(0.0, 1.0 - std::min(1.0, 30.0 / nq) * (rng() % 65536) / 65536.0);
+      const int32_t cq = int32_t(std::floor(c * 1073741824.0));
+      const double exact = std::pow(cq / 1073741824.0, nq);
+      const double got = fx::power_of(*table, cq) / 1073741824.0;
+      worst = std::max(worst, std::fabs(got - exact));
+    }
+    EXPECT_LT(worst, kPowerBound) << "n = " << n;
+    EXPECT_EQ(fx::power_of(*table, fx::kOne30), fx::kOne30) << "the peak, n = " << n;
+    EXPECT_EQ(fx::power_of(*table, 0), 0) << "n = " << n;
+    std::printf("power table, n = %g: worst %.2e\n", n, worst);
+  }
+}
+
+// The fast tier against the exact tier on the same tables, per model, in CIEDE2000.
+double fast_versus_exact(const spectral::Material& material,
+                         const std::vector<spectral::Light>& lights) {
+  const spectral::Mat3 to_rgb = spectral::rgb_from_xyz(spectral::kSrgb);
+  const spectral::Mat3 to_xyz = to_rgb.inverse();
+  auto plan = std::make_unique<spectral::FramePlan>();
+  EXPECT_EQ(plan->build(library().observer(), &material, 1, lights.data(), uint32_t(lights.size()),
+                        {spectral::Mode::kBaked, 0}, true),
+            spectral::PlanError::kOk);
+  auto exact = std::make_unique<fx::FixedPlan>();
+  auto fast = std::make_unique<fx::FixedPlan>();
+  EXPECT_TRUE(exact->build(*plan, to_rgb, 1.0, true, fx::FixedTier::kExact));
+  EXPECT_TRUE(fast->build(*plan, to_rgb, 1.0, true, fx::FixedTier::kFast));
+  const spectral::Xyz white{0.9505, 1.0, 1.089};
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> u(-1, 1);
+  double worst = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const spectral::ShadingInput<float> in{{0.5f * u(rng), 0.5f * u(rng), 0},
+                                           {u(rng), u(rng), 1.2f + u(rng)},
+                                           {3 * u(rng), 3 * u(rng), 4}};
+    const fx::ShadingInput fin = fx::to_fixed(in);
+    const spectral::Xyz a = fx::xyz_of(exact->shade(0, fin), to_xyz, 1.0);
+    const spectral::Xyz b = fx::xyz_of(fast->shade(0, fin), to_xyz, 1.0);
+    worst = std::max(worst, delta_e2000(b, a, white));
+  }
+  return worst;
+}
+
+// Stated bound: the fast tier within 0.01 CIEDE2000 of the exact tier for every model, up to a
+// shininess of 1e5 (a fifth of the exact tier's own bound against float, fixed_test.cpp).
+constexpr double kFastBound = 0.01;
+
+TEST(FastKernels, AgreeWithTheExactTierForEveryModel) {
+  spectral::Light sun;
+  sun.direction = {-0.3, -0.5, -1};
+  sun.spectrum = named("CIE-D65");
+  spectral::Light bulb;
+  bulb.type = spectral::LightType::kPoint;
+  bulb.position = {1, 2, 2};
+  bulb.spectrum = named("CIE-A");
+  bulb.irradiance = 4;
+  spectral::Material lambert;
+  lambert.kd = named("CIE-TCS07");
+  spectral::Material phong = lambert;
+  phong.model = spectral::Model::kPhong;
+  phong.ks = {spectral::SpecularKind::kSchlick, spectral::Spectrum::constant(0.04), {}};
+  phong.shininess = 60;
+  spectral::Material gold;
+  gold.model = spectral::Model::kBlinn;
+  gold.ks = conductor("Au");
+  gold.shininess = 300;
+  spectral::Material mirror = gold;  // a tight highlight: where the table's step matters most
+  mirror.shininess = 1e5;
+  for (const auto& [name, m] : {std::pair{"lambert", lambert}, std::pair{"phong", phong},
+                                std::pair{"blinn gold", gold}, std::pair{"blinn 1e5", mirror}}) {
+    const double w = fast_versus_exact(m, {sun, bulb});
+    EXPECT_LT(w, kFastBound) << name;
+    std::printf("fast vs exact tier, %s: %.5f CIEDE2000 (max)\n", name, w);
+  }
+}
+
+TEST(FastKernels, SampledPlansHaveNoFastTier) {
+  spectral::Material m;
+  m.kd = named("CIE-TCS07");
+  spectral::Light sun;
+  sun.spectrum = named("CIE-D65");
+  auto plan = std::make_unique<spectral::FramePlan>();
+  ASSERT_EQ(plan->build(library().observer(), &m, 1, &sun, 1, {spectral::Mode::kSampled, 16}, true),
+            spectral::PlanError::kOk);
+  auto fast = std::make_unique<fx::FixedPlan>();
+  EXPECT_FALSE(
+      fast->build(*plan, spectral::rgb_from_xyz(spectral::kSrgb), 1.0, true, fx::FixedTier::kFast));
+}
+
+}  // namespace
+}  // namespace spectrast::test
