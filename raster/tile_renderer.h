@@ -174,9 +174,20 @@ class TileJob {
     for (int k = 0; k < 3; ++k) e[k] = t.c[k] + t.bias[k] + t.a[k] * sx + t.b[k] * sy;
   }
 
+  // An edge value as float, the same correctly rounded conversion either way: from int32 when it
+  // fits, because 32-bit cores convert int32 in one FPU instruction and int64 in a library call
+  // of dozens (at a covered sample 0 <= e <= twice the area, which fits for all but huge
+  // triangles).
+  static float to_float(int64_t e) {
+    if constexpr (sizeof(void*) < 8) {
+      if (e >= INT32_MIN && e <= INT32_MAX) return static_cast<float>(static_cast<int32_t>(e));
+    }
+    return static_cast<float>(e);
+  }
+
   float depth_at(const int64_t e[3]) const {
     const TriangleSetup& t = *t_;
-    return t.z0 + static_cast<float>(e[1]) * t.dz_de1 + static_cast<float>(e[2]) * t.dz_de2;
+    return t.z0 + to_float(e[1]) * t.dz_de1 + to_float(e[2]) * t.dz_de2;
   }
 
   Fragment fragment(int32_t x, int32_t y, const int64_t e[3], float depth, int sample) const {
@@ -188,7 +199,7 @@ class TileJob {
     f.depth = depth;
     f.sample = static_cast<uint8_t>(sample);
     float w[3];
-    for (int k = 0; k < 3; ++k) w[k] = static_cast<float>(e[k]) * t.inv_w[k];
+    for (int k = 0; k < 3; ++k) w[k] = to_float(e[k]) * t.inv_w[k];
     const float inv_sum = 1.0f / (w[0] + w[1] + w[2]);
     for (int k = 0; k < 3; ++k) w[k] *= inv_sum;
     if (t.clip_poly < 0) {

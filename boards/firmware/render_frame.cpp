@@ -34,15 +34,19 @@ struct Target {
     platform::store_pixel(to.layout, pack_layout(to.layout, c, x, y),
                           to.pixels + y * to.stride + x * bytes);
   }
+  // Rows in RGB565, the MCU panels' layout, pack with the layout known at compile time: the
+  // same bits as store() (one function, constants folded), a third of the work.
+  void store_row(int32_t x, int32_t y, const fx::Rgb24* c, int32_t n) {
+    if (!(to.layout == platform::kLayoutRgb565)) {
+      for (int32_t i = 0; i < n; ++i) store(x + i, y, c[i]);
+      return;
+    }
+    constexpr platform::PixelLayout k565 = platform::kLayoutRgb565;
+    uint8_t* out = to.pixels + y * to.stride + x * 2;
+    for (int32_t i = 0; i < n; ++i, out += 2)
+      platform::store_pixel(k565, pack_layout(k565, c[i], x + i, y), out);
+  }
 };
-
-// The frame's rows without their stride padding.
-uint64_t hash_rows(const FrameTarget& t) {
-  uint64_t h = kFnvOffset;
-  const uint32_t row = uint32_t(kScene.width * t.layout.bytes_per_pixel());
-  for (int32_t y = 0; y < kScene.height; ++y) h = fnv1a(h, t.pixels + y * t.stride, row);
-  return h;
-}
 
 raster::RasterConfig config() {
   raster::RasterConfig c;
@@ -78,7 +82,7 @@ bool ready() {
 
 }  // namespace
 
-FrameResult render_frame(const FrameTarget& to) {
+FrameResult render_frame(const FrameTarget& to, FrameHash hash) {
   raster::Rasterizer& r = g_rasterizer;
   FrameResult result{false, 0, {}};
   if (!ready()) return result;
@@ -90,13 +94,21 @@ FrameResult render_frame(const FrameTarget& to) {
     raster::render_tile(r, t, g_workspace, shader, target);
   result.stats = r.stats();
   result.ok = result.stats.complete();
-  result.hash = hash_rows(to);
+  if (hash == FrameHash::kCompute) result.hash = frame_hash(to);
   return result;
 }
 
-FrameResult render_frame(uint16_t* fb) {
+// The frame's rows without their stride padding.
+uint64_t frame_hash(const FrameTarget& t) {
+  uint64_t h = kFnvOffset;
+  const uint32_t row = uint32_t(kScene.width * t.layout.bytes_per_pixel());
+  for (int32_t y = 0; y < kScene.height; ++y) h = fnv1a(h, t.pixels + y * t.stride, row);
+  return h;
+}
+
+FrameResult render_frame(uint16_t* fb, FrameHash hash) {
   return render_frame(
-      FrameTarget{reinterpret_cast<uint8_t*>(fb), kScene.width * 2, platform::kLayoutRgb565});
+      FrameTarget{reinterpret_cast<uint8_t*>(fb), kScene.width * 2, platform::kLayoutRgb565}, hash);
 }
 
 }  // namespace spectrast::firmware

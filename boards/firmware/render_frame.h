@@ -11,9 +11,12 @@ namespace spectrast::firmware {
 
 struct FrameResult {
   bool ok;        // the arena fitted and the frame is complete
-  uint64_t hash;  // FNV-1a of the frame's bytes, row by row (no stride padding)
+  uint64_t hash;  // FNV-1a of the frame's bytes, row by row (no stride padding); 0 if not asked
   raster::FrameStats stats;
 };
+
+// The hash is a check, not part of a product's frame: an instruction count can leave it out.
+enum class FrameHash : uint8_t { kCompute, kSkip };
 
 // Where the frame goes: kScene.width x kScene.height pixels of `layout`, rows `stride` bytes apart.
 struct FrameTarget {
@@ -22,9 +25,11 @@ struct FrameTarget {
   platform::PixelLayout layout;
 };
 
-FrameResult render_frame(const FrameTarget& target);
+FrameResult render_frame(const FrameTarget& target, FrameHash hash = FrameHash::kCompute);
 
 // fb holds kScene.width * kScene.height RGB565 pixels.
-FrameResult render_frame(uint16_t* fb);
+FrameResult render_frame(uint16_t* fb, FrameHash hash = FrameHash::kCompute);
+
+uint64_t frame_hash(const FrameTarget& target);
 
 }  // namespace spectrast::firmware

@@ -1,6 +1,7 @@
 // The MPS2 firmware image: renders the baked scene once into a RAM framebuffer with the
 // fixed-point path, prints the same frame line as the host's image (firmware_host), then what the
-// frame cost in instructions (meaningful under QEMU's -icount shift=0, see cycle_timer.h).
+// frame cost in instructions (meaningful under QEMU's -icount shift=0, see cycle_timer.h): the
+// frame alone, its hash computed after the count.
 #include <cstdio>
 
 #include "boards/firmware/firmware_scene.h"
@@ -24,8 +25,10 @@ int main() {
   constexpr uint32_t kLoop = 1000000;  // 2,000,000 instructions
   const uint32_t loop_ticks = timer.ticks_for_loop(kLoop);
   const uint32_t before = timer.ticks();
-  const firmware::FrameResult r = firmware::render_frame(g_framebuffer);
+  firmware::FrameResult r = firmware::render_frame(g_framebuffer, firmware::FrameHash::kSkip);
   const uint32_t frame_ticks = timer.ticks() - before;
+  r.hash = firmware::frame_hash(
+      {reinterpret_cast<uint8_t*>(g_framebuffer), s.width * 2, platform::kLayoutRgb565});
   std::printf("frame %dx%d hash %016llx triangles %u drawn %u%s\n", int(s.width), int(s.height),
               static_cast<unsigned long long>(r.hash), unsigned(r.stats.submitted),
               unsigned(r.stats.drawn), r.ok ? "" : " INCOMPLETE");
