@@ -11,6 +11,7 @@
 
 #include "platform/spectral_data.h"
 #include "spectral/color_space.h"
+#include "spectral/fixed/fast_kernels.h"
 #include "spectral/fixed/prepare.h"
 #include "spectral/frame_plan.h"
 
@@ -167,6 +168,32 @@ BENCHMARK(BM_FixedBaked<Model::kPhong, spectral::BakedSpecular::kTable>)
     ->Name("BM_Fixed/phong_baked");
 BENCHMARK(BM_FixedBaked<Model::kBlinn, spectral::BakedSpecular::kTable>)
     ->Name("BM_Fixed/blinn_baked");
+
+// The fast tier (spectral/fixed/fast_kernels.h) on the same tables.
+template <Model kModel, spectral::BakedSpecular kSpec>
+void BM_FixedFastBaked(benchmark::State& state) {
+  const Prepared p = prepare(spectral::SpectralSamples::native_grid(library().observer()), kModel);
+  auto baked = std::make_unique<spectral::BakedMaterial>();
+  spectral::bake_material(*p.material, *p.lights, *p.weights, baked.get());
+  auto x = std::make_unique<spectral::fixed::BakedMaterial>();
+  spectral::fixed::prepare_baked(*baked, spectral::rgb_from_xyz(spectral::kSrgb), 1, x.get());
+  auto power = std::make_unique<spectral::fixed::PowerTable>();
+  spectral::fixed::make_power_table(x->shininess_q8, power.get());
+  const auto& in = p.inputs;
+  const spectral::fixed::Lights& lx = p.fixed_lights;
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        spectral::fixed::shade_baked_fast<kModel, kSpec, true>(in[i++ & 4095], *x, *power, lx));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_FixedFastBaked<Model::kLambert, spectral::BakedSpecular::kNone>)
+    ->Name("BM_FixedFast/lambert_baked");
+BENCHMARK(BM_FixedFastBaked<Model::kPhong, spectral::BakedSpecular::kTable>)
+    ->Name("BM_FixedFast/phong_baked");
+BENCHMARK(BM_FixedFastBaked<Model::kBlinn, spectral::BakedSpecular::kTable>)
+    ->Name("BM_FixedFast/blinn_baked");
 
 template <Model kModel, spectral::SpecularKind kSpec>
 void BM_FixedSampled(benchmark::State& state) {

@@ -51,7 +51,7 @@ trap 'rm -f "${tmp}"' EXIT
   echo
   bench/stage_profile.py build scenes/bench/sphere-100k.json
   echo
-  echo "## Microcontroller budget: 20k triangles, 320x240, per-pixel Blinn, baked, fixed point"
+  echo "## Microcontroller budget: 20k triangles, 320x240, per-pixel Blinn, baked, fixed-fast"
   echo
   elf=build-cortex-m7/boards/mps2/firmware_mps2_budget.elf
   run=$(boards/mps2/run_mps2.sh "$(command -v qemu-system-arm)" mps2-an500 "${elf}" \
@@ -74,6 +74,10 @@ trap 'rm -f "${tmp}"' EXIT
   echo "| framebuffer (RGB565) | $(symbol_bytes "g_framebuffer$") bytes |"
   echo
   echo "${run}" | grep '^  frame' | sed 's/^  /frame on the board: /'
+  echo
+  echo "Where its instructions go (bench/mps2_profile.py: every executed block, per function):"
+  echo
+  bench/mps2_profile.py "${elf}" --top 10 | sed -n '/^| instructions/,$p'
 } | tee "${tmp}"
 mv "${tmp}" out/bench/bench.md
 trap - EXIT
