@@ -91,6 +91,16 @@ class TileJob {
     const int32_t rx1 = x0 + size < t.px1 ? x0 + size : t.px1;
     const int32_t ry1 = y0 + size < t.py1 ? y0 + size : t.py1;
     if (rx0 >= rx1 || ry0 >= ry1) return;
+    if (size > kBlockPx) {
+      // The triangle's box meets one quadrant only: that child clamps to the same rectangle, so
+      // its edge tests would repeat this node's exactly. Skip to it (small triangles skip most
+      // levels this way).
+      const int32_t half = size / 2, mx = x0 + half, my = y0 + half;
+      if ((rx1 <= mx || rx0 >= mx) && (ry1 <= my || ry0 >= my)) {
+        traverse(rx0 >= mx ? mx : x0, ry0 >= my ? my : y0, half, edges);
+        return;
+      }
+    }
     const SampleRect rect = sample_rect(rx0, ry0, rx1, ry1, sample_reach(cfg_.samples));
     for (int k = 0; k < 3; ++k) {
       if ((edges & (1u << k)) == 0) continue;
