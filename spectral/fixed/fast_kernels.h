@@ -54,12 +54,17 @@ inline FixedTerms fast_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
     const int32_t cr = dot_fast(r, v);
     return {c, cr > 0 ? power_of(power, cr) : 0};
   } else {
-    // (L + V) / 2: the half vector's direction, and it fits int32.
-    Vec3i h{int32_t((int64_t{l.x} + v.x) >> 1), int32_t((int64_t{l.y} + v.y) >> 1),
-            int32_t((int64_t{l.z} + v.z) >> 1)};
-    if (!normalize_fast(h)) return {c, 0};  // L = -V
-    const int32_t ch = dot_fast(n, h);
-    return {c, ch > 0 ? power_of(power, ch) : 0};
+    // N.H without forming H: H = (L + V) / |L + V| and |L + V|^2 = 2 + 2 L.V for unit L and V,
+    // so N.H = (N.L + N.V) / sqrt(2 + 2 L.V): two dot products and one scalar root instead of a
+    // vector normalisation.
+    const int64_t sum = int64_t{c} + dot_fast(n, v);  // Q2.30, at most 2^31
+    if (sum <= 0) return {c, 0};
+    const uint64_t s2 = uint64_t(2 * int64_t{kOne30} + 2 * int64_t{dot_fast(l, v)});  // Q2.30
+    if (s2 == 0) return {c, 0};  // L = -V
+    // 1 / sqrt(s2 / 2^30) = 2^15 y / 2^e, so N.H = sum y >> (e - 15); sum y < 2^62.
+    const Rsqrt r = rsqrt(s2);
+    const int64_t ch = (sum * r.y) >> (r.e - 15);
+    return {c, power_of(power, ch > kOne30 ? kOne30 : int32_t(ch))};
   }
 }
 
