@@ -113,9 +113,23 @@ int main(int argc, char** argv) {
           std::fprintf(f, "};\nconst fx::Vec3 kEye = ");
           vec(f, scene::fixed_position(r.eye()));
           std::fprintf(f, ";\n\nconst uint16_t kSrgbLut[4097] = {");
+          uint16_t lut[4097];
           for (int i = 0; i <= 4096; ++i) {
             const double v = spectral::srgb_encode(i / 4096.0) * 65535.0 + 0.5;
-            std::fprintf(f, "%s%u", separator(size_t(i), 16), unsigned(v));
+            lut[i] = uint16_t(v);
+            std::fprintf(f, "%s%u", separator(size_t(i), 16), unsigned(lut[i]));
+          }
+          // The same codes quantised to 5 and 6 bits for RGB565 (pixel_pack.h): q << 5 | k, where
+          // platform::quantize_channel rounds q up exactly when the pixel's Bayer value is < k.
+          for (const uint32_t bits : {5u, 6u}) {
+            std::fprintf(f, "};\nconst uint16_t kQuant%u[4097] = {", bits);
+            for (int i = 0; i <= 4096; ++i) {
+              const uint32_t max = (1u << bits) - 1, scaled = uint32_t(lut[i]) * max;
+              const uint32_t q = scaled / 65535, frac = scaled % 65535;
+              uint32_t k = 0;
+              while (k < 16 && frac * 32 > (2 * k + 1) * 65535u) ++k;
+              std::fprintf(f, "%s%u", separator(size_t(i), 16), unsigned(q << 5 | k));
+            }
           }
           std::fprintf(f, "};\n\nnamespace {\n\nconst fx::Lights kLights = {%u, {\n",
                        plan.lights().count);

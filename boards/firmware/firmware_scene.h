@@ -29,6 +29,8 @@ extern const fx::Vec3 kPositions[];    // Q16.16
 extern const fx::Vec3 kNormals[];      // Q2.30
 extern const fx::Vec3 kEye;            // Q16.16
 extern const uint16_t kSrgbLut[4097];  // sRGB encode of linear i / 4096, in 1/65535
+extern const uint16_t kQuant5[4097];   // kSrgbLut[i] as a 5-bit channel: q << 5 | k (pixel_pack.h)
+extern const uint16_t kQuant6[4097];   // the same, 6 bits
 
 fx::Rgb24 shade(uint32_t material, const fx::ShadingInput& in);
 // The attributes at Q2.30 weights w, as the scene's fixed-point tier interpolates them

@@ -10,9 +10,11 @@
 
 namespace spectrast::firmware {
 
+inline int32_t lut_index(int32_t linear_q24) {
+  return linear_q24 <= 0 ? 0 : (linear_q24 >= (1 << 24) ? 4096 : linear_q24 >> 12);
+}
 inline uint32_t encode_q16(int32_t linear_q24) {
-  const int32_t i = linear_q24 <= 0 ? 0 : (linear_q24 >= (1 << 24) ? 4096 : linear_q24 >> 12);
-  return kSrgbLut[i];
+  return kSrgbLut[lut_index(linear_q24)];
 }
 
 inline uint32_t pack_layout(const platform::PixelLayout& l, const fx::Rgb24& c, int32_t x,
@@ -20,6 +22,18 @@ inline uint32_t pack_layout(const platform::PixelLayout& l, const fx::Rgb24& c, 
   const uint16_t code[3] = {uint16_t(encode_q16(c.r)), uint16_t(encode_q16(c.g)),
                             uint16_t(encode_q16(c.b))};
   return platform::pack_pixel(l, code, x, y);
+}
+
+// pack_layout(kLayoutRgb565, ...) from the pre-quantised tables: the same pixel, the divisions and
+// threshold tests done at build time. A channel rounds up when the Bayer value is below its k.
+inline uint32_t quantized(const uint16_t* table, int32_t linear_q24, uint32_t bayer, uint32_t max) {
+  const uint32_t t = table[lut_index(linear_q24)], q = t >> 5;
+  return q + (bayer < (t & 31u) && q < max ? 1u : 0u);
+}
+inline uint16_t pack_rgb565(const fx::Rgb24& c, int32_t x, int32_t y) {
+  const uint32_t bayer = platform::kBayer4[y & 3][x & 3];
+  return uint16_t(quantized(kQuant5, c.r, bayer, 31) << 11 |
+                  quantized(kQuant6, c.g, bayer, 63) << 5 | quantized(kQuant5, c.b, bayer, 31));
 }
 
 // FNV-1a, continued over `n` more bytes: the frame hash every image prints.

@@ -34,17 +34,18 @@ struct Target {
     platform::store_pixel(to.layout, pack_layout(to.layout, c, x, y),
                           to.pixels + y * to.stride + x * bytes);
   }
-  // Rows in RGB565, the MCU panels' layout, pack with the layout known at compile time: the
-  // same bits as store() (one function, constants folded), a third of the work.
+  // Rows in RGB565, the MCU panels' layout, pack from the pre-quantised tables (pixel_pack.h):
+  // the same bits as store(), without its divisions.
   void store_row(int32_t x, int32_t y, const fx::Rgb24* c, int32_t n) {
     if (!(to.layout == platform::kLayoutRgb565)) {
       for (int32_t i = 0; i < n; ++i) store(x + i, y, c[i]);
       return;
     }
-    constexpr platform::PixelLayout k565 = platform::kLayoutRgb565;
     uint8_t* out = to.pixels + y * to.stride + x * 2;
-    for (int32_t i = 0; i < n; ++i, out += 2)
-      platform::store_pixel(k565, pack_layout(k565, c[i], x + i, y), out);
+    for (int32_t i = 0; i < n; ++i, out += 2) {
+      const uint16_t p = pack_rgb565(c[i], x + i, y);
+      out[0] = uint8_t(p), out[1] = uint8_t(p >> 8);  // little-endian, as store_pixel
+    }
   }
 };
 
