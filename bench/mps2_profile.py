@@ -7,6 +7,7 @@ per symbol of the image (nm), is an exact instruction profile of the whole run: 
 the same on every machine. The log goes through a FIFO, so nothing large touches the disk.
 
   bench/mps2_profile.py build-cortex-m7/boards/mps2/firmware_mps2_budget.elf [--board mps2-an500]
+      [--blocks NAME]   also the hottest blocks of the functions whose name contains NAME
 """
 import argparse
 import bisect
@@ -67,6 +68,7 @@ def main():
     ap.add_argument("--nm", default="arm-none-eabi-nm")
     ap.add_argument("--top", type=int, default=15)
     ap.add_argument("--timeout", type=int, default=900)
+    ap.add_argument("--blocks", help="list the hottest blocks of functions containing this")
     a = ap.parse_args()
     if not os.path.exists(a.elf):
         sys.exit(f"mps2_profile: {a.elf} is missing: build the cortex-m3 or cortex-m7 preset")
@@ -98,6 +100,23 @@ def main():
     for name, n in per.most_common(a.top):
         print(f"| {n:,} | {100.0 * n / total:.1f}% | `{name}` |")
     print(f"| {total:,} | 100% | total |")
+    if a.blocks:
+        hot_blocks(a, table, starts, executed, length)
+
+
+def hot_blocks(a, table, starts, executed, length, count=12):
+    rows = []
+    for pc, times in executed.items():
+        i = bisect.bisect_right(starts, pc & ~1) - 1
+        if i >= 0 and a.blocks in table[i][2]:
+            rows.append((times * length.get(pc, 0), pc & ~1, times, length.get(pc, 0)))
+    rows.sort(reverse=True)
+    for work, pc, times, n in rows[:count]:
+        print(f"\nblock 0x{pc:x}: {times:,} runs x {n} instructions = {work:,}")
+        dis = subprocess.run([a.nm.replace("nm", "objdump"), "-d", "-C", f"--start-address={pc}",
+                              f"--stop-address={pc + 4 * n}", a.elf], capture_output=True, text=True)
+        body = [l for l in dis.stdout.splitlines() if l.strip().startswith(f"{pc:x}"[:2]) or ":\t" in l]
+        print("\n".join(body[: n + 2]))
 
 
 if __name__ == "__main__":

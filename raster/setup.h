@@ -36,25 +36,26 @@ struct TriangleSetup {
 
 // The samples of a pixel rectangle [px0, px1) x [py0, py1): pixel centres widened by the reach of
 // the sample pattern, in subpixels.
+// Sample positions in subpixels: inside the viewport, |s| < 2^20 + reach (limits.h), so int32, and
+// every product with an edge coefficient (|A|, |B| <= 2^22) is one 32 x 32 -> 64-bit multiply.
 struct SampleRect {
-  int64_t x_lo, x_hi, y_lo, y_hi;
+  int32_t x_lo, x_hi, y_lo, y_hi;
 };
 
 inline SampleRect sample_rect(int32_t px0, int32_t py0, int32_t px1, int32_t py1, int32_t reach) {
-  return {int64_t{px0} * kSubpixelOne + kSubpixelHalf - reach,
-          int64_t{px1 - 1} * kSubpixelOne + kSubpixelHalf + reach,
-          int64_t{py0} * kSubpixelOne + kSubpixelHalf - reach,
-          int64_t{py1 - 1} * kSubpixelOne + kSubpixelHalf + reach};
+  return {
+      px0 * kSubpixelOne + kSubpixelHalf - reach, (px1 - 1) * kSubpixelOne + kSubpixelHalf + reach,
+      py0 * kSubpixelOne + kSubpixelHalf - reach, (py1 - 1) * kSubpixelOne + kSubpixelHalf + reach};
 }
 
 // Largest and smallest biased edge value over a sample rectangle (E is linear: a corner).
 inline int64_t edge_max(const TriangleSetup& t, int k, const SampleRect& r) {
-  return t.c[k] + (t.a[k] > 0 ? t.a[k] * r.x_hi : t.a[k] * r.x_lo) +
-         (t.b[k] > 0 ? t.b[k] * r.y_hi : t.b[k] * r.y_lo);
+  return t.c[k] + int64_t{t.a[k]} * (t.a[k] > 0 ? r.x_hi : r.x_lo) +
+         int64_t{t.b[k]} * (t.b[k] > 0 ? r.y_hi : r.y_lo);
 }
 inline int64_t edge_min(const TriangleSetup& t, int k, const SampleRect& r) {
-  return t.c[k] + (t.a[k] > 0 ? t.a[k] * r.x_lo : t.a[k] * r.x_hi) +
-         (t.b[k] > 0 ? t.b[k] * r.y_lo : t.b[k] * r.y_hi);
+  return t.c[k] + int64_t{t.a[k]} * (t.a[k] > 0 ? r.x_lo : r.x_hi) +
+         int64_t{t.b[k]} * (t.b[k] > 0 ? r.y_lo : r.y_hi);
 }
 
 // kDropped is never returned by setup_triangle: the Rasterizer uses it for a full arena.

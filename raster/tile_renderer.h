@@ -135,11 +135,11 @@ class TileJob {
     const TriangleSetup& t = *t_;
     Int origin[3] = {0, 0, 0}, step_x[3] = {0, 0, 0}, step_y[3] = {0, 0, 0};
     Int sample_dx[3][4] = {};
-    const int64_t sx = int64_t{x0} * kSubpixelOne + kSubpixelHalf;
-    const int64_t sy = int64_t{y0} * kSubpixelOne + kSubpixelHalf;
+    const int32_t sx = x0 * kSubpixelOne + kSubpixelHalf;  // < 2^20 (sample_rect)
+    const int32_t sy = y0 * kSubpixelOne + kSubpixelHalf;
     for (int k = 0; k < 3; ++k) {
       if ((edges & (1u << k)) == 0) continue;
-      origin[k] = static_cast<Int>(t.c[k] + t.a[k] * sx + t.b[k] * sy);
+      origin[k] = static_cast<Int>(t.c[k] + int64_t{t.a[k]} * sx + int64_t{t.b[k]} * sy);
       step_x[k] = static_cast<Int>(t.a[k] * kSubpixelOne);
       step_y[k] = static_cast<Int>(t.b[k] * kSubpixelOne);
       for (int s = 0; s < cfg_.samples; ++s) {
@@ -178,10 +178,11 @@ class TileJob {
     }
   }
 
-  // Unbiased edge values at a sample position, in int64.
-  void edges_at(int64_t sx, int64_t sy, int64_t e[3]) const {
+  // Unbiased edge values at a sample position (int32 subpixels, as sample_rect), in int64.
+  void edges_at(int32_t sx, int32_t sy, int64_t e[3]) const {
     const TriangleSetup& t = *t_;
-    for (int k = 0; k < 3; ++k) e[k] = t.c[k] + t.bias[k] + t.a[k] * sx + t.b[k] * sy;
+    for (int k = 0; k < 3; ++k)
+      e[k] = t.c[k] + t.bias[k] + int64_t{t.a[k]} * sx + int64_t{t.b[k]} * sy;
   }
 
   // An edge value as float, the same correctly rounded conversion either way: from int32 when it
@@ -247,8 +248,8 @@ class TileJob {
   }
 
   void pixel(int32_t x, int32_t y, uint32_t covered) {
-    const int64_t cx = int64_t{x} * kSubpixelOne + kSubpixelHalf;
-    const int64_t cy = int64_t{y} * kSubpixelOne + kSubpixelHalf;
+    const int32_t cx = x * kSubpixelOne + kSubpixelHalf;  // < 2^20 (sample_rect)
+    const int32_t cy = y * kSubpixelOne + kSubpixelHalf;
     const int samples = cfg_.samples;
     const size_t base = (static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_)) * samples;
     int64_t e[4][3];
