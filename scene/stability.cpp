@@ -28,7 +28,7 @@ using spectral::SpecularKind;
 
 struct Plans {
   std::unique_ptr<spectral::FramePlan> reference, sampled, baked, baked_for_fixed;
-  std::unique_ptr<fx::FixedPlan> fixed;
+  std::unique_ptr<fx::FixedPlan> fixed, fast;  // the exact and the fast fixed-point tiers
   spectral::Mat3 to_rgb, to_xyz;
 };
 
@@ -46,6 +46,8 @@ Plans plans(const platform::SpectralLibrary& lib, const Material& m, const Light
   p.to_xyz = p.to_rgb.inverse();
   p.fixed = std::make_unique<fx::FixedPlan>();
   p.fixed->build(*p.baked, p.to_rgb, 1.0, true);
+  p.fast = std::make_unique<fx::FixedPlan>();
+  p.fast->build(*p.baked, p.to_rgb, 1.0, true, fx::FixedTier::kFast);
   return p;
 }
 
@@ -54,8 +56,8 @@ spectral::ShadingInput<float> input(spectral::V3<double> n, spectral::V3<double>
       {0, 0, 0}, {float(n.x), float(n.y), float(n.z)}, {float(eye.x), float(eye.y), float(eye.z)}};
 }
 
-double fixed_y(const Plans& p, const spectral::ShadingInput<float>& in) {
-  const fx::Rgb24 c = p.fixed->shade(0, fx::to_fixed(in));
+double fixed_y(const Plans& p, const spectral::ShadingInput<float>& in, bool fast = false) {
+  const fx::Rgb24 c = (fast ? p.fast : p.fixed)->shade(0, fx::to_fixed(in));
   return (p.to_xyz *
           spectral::Xyz{fx::from_fixed(c.r, 24), fx::from_fixed(c.g, 24), fx::from_fixed(c.b, 24)})
       .y;
@@ -119,12 +121,15 @@ void mirror_peak(const platform::SpectralLibrary& lib, std::vector<StabilityCase
   const double ref = p.reference->shade(0, in).y / w.reference->shade(0, in).y;
   const double sam = p.sampled->shade(0, in).y / w.sampled->shade(0, in).y;
   const double fix = fixed_y(p, in) / fixed_y(w, in);
+  const double fast = fixed_y(p, in, true) / fixed_y(w, in, true);
   out.push_back(make("N.H = 1, n = 1e6: peak is k_s (reference)", "|Y/Y_white - k_s|",
                      std::fabs(ref - 0.5), 1e-12));
   out.push_back(make("N.H = 1, n = 1e6: peak is k_s (sampled:16 float)", "|Y/Y_white - k_s|",
                      std::fabs(sam - 0.5), 1e-6));
   out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fixed)", "|Y/Y_white - k_s|",
                      std::fabs(fix - 0.5), 1e-6));
+  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fixed-fast)", "|Y/Y_white - k_s|",
+                     std::fabs(fast - 0.5), 1e-6));
 }
 
 void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
@@ -133,7 +138,7 @@ void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
   m.kd = spectral::Spectrum::table(lib.find("CIE-TCS05")->view());
   m.ks = {SpecularKind::kSchlick, spectral::Spectrum::constant(0.04), {}};
   m.shininess = 50;
-  double worst_float = 0, worst_fixed = 0;
+  double worst_float = 0, worst_fixed = 0, worst_fast = 0;
   for (double c : {1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2}) {
     const double s = std::sqrt(1 - c * c);
     const Light l = light_of(lib, "CIE-D65", {-s, 0, -c});  // light at grazing incidence
@@ -146,6 +151,7 @@ void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
       // Relative to the head-on scale (irradiance 1): the error a viewer could see.
       worst_float = std::max(worst_float, std::fabs(p.baked->shade(0, in).y - ref));
       worst_fixed = std::max(worst_fixed, std::fabs(fixed_y(p, in) - ref));
+      worst_fast = std::max(worst_fast, std::fabs(fixed_y(p, in, true) - ref));
       if (!std::isfinite(p.sampled->shade(0, in).y)) worst_float = INFINITY;
     }
   }
@@ -155,6 +161,8 @@ void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
                      "|Y - Y_ref| / E", worst_float, 1e-3));
   out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked fixed)",
                      "|Y - Y_ref| / E", worst_fixed, 1e-3));
+  out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked fixed-fast)",
+                     "|Y - Y_ref| / E", worst_fast, 1e-3));
 }
 
 void degenerate_vectors(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
@@ -179,9 +187,12 @@ void degenerate_vectors(const platform::SpectralLibrary& lib, std::vector<Stabil
   bad += !(p.reference->shade(0, opposite).y == q.reference->shade(0, opposite).y);
   bad += !(p.sampled->shade(0, opposite).y == q.sampled->shade(0, opposite).y);
   bad += !(p.baked->shade(0, opposite).y == q.baked->shade(0, opposite).y);
-  const fx::Rgb24 z = p.fixed->shade(0, fx::to_fixed(zero));
-  bad += z.r != 0 || z.g != 0 || z.b != 0;
+  for (const fx::FixedPlan* plan : {p.fixed.get(), p.fast.get()}) {
+    const fx::Rgb24 z = plan->shade(0, fx::to_fixed(zero));
+    bad += z.r != 0 || z.g != 0 || z.b != 0;
+  }
   bad += std::fabs(fixed_y(p, opposite) - fixed_y(q, opposite)) > 1e-6;
+  bad += std::fabs(fixed_y(p, opposite, true) - fixed_y(q, opposite, true)) > 1e-6;
   out.push_back(make("L = -V (diffuse only) and zero-length normals (black), all modes",
                      "wrong or NaN results", bad, 0));
 }
@@ -232,8 +243,10 @@ double patch_error(const platform::SpectralLibrary& lib, const Light& l, ModeSpe
 
 void spectra(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
   const Light f11 = light_of(lib, "CIE-F11", {0, 0, -1});
-  out.push_back(make("F11 (spiky), baked float", "relative Y error", patch_error(lib, f11, {Mode::kBaked, 0}), 1e-6));
-  out.push_back(make("F11 (spiky), baked fixed", "relative Y error", patch_error_fixed(lib, f11), 1e-5));
+  out.push_back(make("F11 (spiky), baked float", "relative Y error",
+                     patch_error(lib, f11, {Mode::kBaked, 0}), 1e-6));
+  out.push_back(
+      make("F11 (spiky), baked fixed", "relative Y error", patch_error_fixed(lib, f11), 1e-5));
   double worst = 0;
   const double power = f11.spectrum.integral(360, 830);
   for (uint32_t n = 1; n <= 95; ++n) {  // band averages times widths give back the whole integral
@@ -256,7 +269,8 @@ void spectra(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
   for (uint32_t n : {1u, 2u, 7u, 16u, 95u})
     worst = std::max(worst, patch_error(lib, l, {Mode::kSampled, n}));
   out.push_back(make("0.1 nm laser line, sampled:1..95", "relative Y error", worst, 1e-5));
-  out.push_back(make("0.1 nm laser line, baked fixed", "relative Y error", patch_error_fixed(lib, l), 1e-5));
+  out.push_back(
+      make("0.1 nm laser line, baked fixed", "relative Y error", patch_error_fixed(lib, l), 1e-5));
   l.spectrum = spectral::Spectrum::lines({on_edge, 1});
   out.push_back(make("line exactly on a band edge (530 nm, 47 bands)", "relative Y error",
                      patch_error(lib, l, {Mode::kSampled, 47}), 1e-5));

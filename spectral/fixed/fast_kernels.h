@@ -54,23 +54,26 @@ inline FixedTerms fast_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
     const int32_t cr = dot_fast(r, v);
     return {c, cr > 0 ? power_of(power, cr) : 0};
   } else {
-    // N.H without forming H: H = (L + V) / |L + V| and |L + V|^2 = 2 + 2 L.V for unit L and V,
-    // so N.H = (N.L + N.V) / sqrt(2 + 2 L.V): two dot products and one scalar root instead of a
-    // vector normalisation.
-    const int64_t sum = int64_t{c} + dot_fast(n, v);  // Q2.30, at most 2^31
-    if (sum <= 0) return {c, 0};
-    const uint64_t s2 = uint64_t(2 * int64_t{kOne30} + 2 * int64_t{dot_fast(l, v)});  // Q2.30
-    if (s2 == 0) return {c, 0};  // L = -V
-    // 1 / sqrt(s2 / 2^30) = 2^15 y / 2^e, so N.H = sum y >> (e - 15); sum y < 2^62.
-    const Rsqrt r = rsqrt(s2);
-    const int64_t ch = (sum * r.y) >> (r.e - 15);
-    return {c, power_of(power, ch > kOne30 ? kOne30 : int32_t(ch))};
+    // H from the vector L + V, normalised: at a grazing mirror angle L + V is tiny but exact, and
+    // normalize_fast's scaling keeps its direction; the scalar form (N.L + N.V) / sqrt(2 + 2 L.V)
+    // loses it entirely to cancellation in 2 + 2 L.V (the stability report's grazing case).
+    // (L + V) / 2 has the same direction and fits int32.
+    Vec3i h{int32_t((int64_t{l.x} + v.x) >> 1), int32_t((int64_t{l.y} + v.y) >> 1),
+            int32_t((int64_t{l.z} + v.z) >> 1)};
+    if (!normalize_fast(h)) return {c, 0};  // L = -V
+    const int32_t ch = dot_fast(n, h);
+    return {c, ch > 0 ? power_of(power, ch) : 0};
   }
 }
 
 // A Q2.30 factor times a Q8.24 attenuation, in Q8.24, saturating.
 inline int32_t attenuate_q24(int32_t factor, int32_t atten) {
   return atten == kOne24 ? factor >> 6 : saturate_i32((int64_t{factor} * atten) >> 30);
+}
+
+// a * b >> 24 for int32 operands: one 32 x 32 -> 64-bit multiply.
+inline int64_t mul_q24(int32_t a, int32_t b) {
+  return (int64_t{a} * int64_t{b}) >> 24;
 }
 
 // The Fresnel table of a baked pair at cos_in (Q2.30), channel c, Q8.24.
@@ -100,10 +103,10 @@ Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const Pow
     const int32_t cd = attenuate_q24(t.cos_in, atten), cs = attenuate_q24(t.specular, atten);
     const BakedPair& p = m.pair[li];
     for (int c = 0; c < 3; ++c) {
-      if constexpr (kDiffuse) acc[c] += (int64_t{cd} * p.kd[c]) >> 24;
-      if constexpr (kSpec == BakedSpecular::kConstant) acc[c] += (int64_t{cs} * p.ks[c]) >> 24;
+      if constexpr (kDiffuse) acc[c] += mul_q24(cd, p.kd[c]);
+      if constexpr (kSpec == BakedSpecular::kConstant) acc[c] += mul_q24(cs, p.ks[c]);
       if constexpr (kSpec == BakedSpecular::kTable)
-        acc[c] += (int64_t{cs} * fresnel_at(p, t.cos_in, c)) >> 24;
+        acc[c] += mul_q24(cs, fresnel_at(p, t.cos_in, c));
     }
   }
   return {saturate_i32(acc[0]), saturate_i32(acc[1]), saturate_i32(acc[2])};

@@ -1,6 +1,6 @@
 // Vectors of the fast fixed-point tier (fast_kernels.h): int32 components, every product a
 // 32 x 32 -> 64-bit multiply (one instruction on a Cortex-M3 and up), and normalisation by a
-// reciprocal square root from a 192-entry table and two Newton steps instead of the exact tier's
+// reciprocal square root from a 768-entry table and two Newton steps instead of the exact tier's
 // bit-by-bit integer root and 64-bit division (vector.h).
 //
 //   value                  | format | range and error
@@ -9,9 +9,10 @@
 //   unit vectors, cosines  | Q2.30  | |u_i| <= 1, within 4 steps (3.7e-9) of v / |v| (tested)
 //   rsqrt mantissa y       | Q2.30  | 1/sqrt(x) for x = m / 2^32, m in [2^30, 2^32): y in (1, 2)
 //
-// Newton's step for 1/sqrt(x), y' = y (3 - x y^2) / 2, squares the relative error (times 1.5):
-// the table's 2^-8.4 becomes 2.5e-5, then 1e-9, below the Q2.30 step. One step would leave
-// 2.5e-5 in every cosine, which a shininess of 1e6 raises to a factor of e^25.
+// Newton's step for 1/sqrt(x), y' = y (3 - x y^2) / 2, squares the relative error (times 1.5)
+// and always lands below the root: the table's 2^-10 becomes 1.4e-6, then 3e-12, leaving only
+// the steps' own rounding (the last step rounds to nearest). One step would leave 1.4e-6 in
+// every cosine, which a shininess of 1e6 raises to a factor of e^1.4.
 #pragma once
 
 #include <cstdint>
@@ -25,13 +26,14 @@ struct Vec3i {
   int32_t x, y, z;
 };
 
-// Start values: 1/sqrt of the midpoint of x in [i / 256, (i + 1) / 256), i = 64 .. 255, Q2.30.
+// Start values: 1/sqrt of the midpoint of x in [i / 1024, (i + 1) / 1024), i = 256 .. 1023,
+// Q2.30 (3 KiB).
 struct RsqrtSeeds {
-  uint32_t y[192];
+  uint32_t y[768];
   constexpr RsqrtSeeds() : y() {
-    for (uint32_t i = 64; i < 256; ++i) {
-      // y^2 = 2^60 / x_mid = 2^69 / (2i + 1), written as 32 * (2^64 / (2i + 1)) to stay in 64 bits.
-      y[i - 64] = uint32_t(isqrt64(32 * (~uint64_t{0} / (2 * i + 1))));
+    for (uint32_t i = 256; i < 1024; ++i) {
+      // y^2 = 2^60 / x_mid = 2^71 / (2i + 1), as 128 * (2^64 / (2i + 1)) to stay in 64 bits.
+      y[i - 256] = uint32_t(isqrt64(128 * (~uint64_t{0} / (2 * i + 1))));
     }
   }
 };
@@ -45,11 +47,12 @@ struct Rsqrt {
 inline Rsqrt rsqrt(uint64_t v) {
   const int s = __builtin_clzll(v) & ~1;        // even, so the root of 2^s is exact
   const uint32_t m = uint32_t((v << s) >> 32);  // [2^30, 2^32): x = m / 2^32 in [1/4, 1)
-  uint32_t y = kRsqrtSeeds.y[(m >> 24) - 64];
+  uint32_t y = kRsqrtSeeds.y[(m >> 22) - 256];
   for (int step = 0; step < 2; ++step) {
-    const uint32_t y2 = uint32_t((uint64_t{y} * y) >> 30);              // Q2.30, below 4
-    const uint32_t xy2 = uint32_t((uint64_t{m} * y2) >> 32);            // Q2.30, about 1
-    y = uint32_t((uint64_t{y} * (3u * uint32_t(kOne30) - xy2)) >> 31);  // Q2.30
+    const uint32_t y2 = uint32_t((uint64_t{y} * y) >> 30);               // Q2.30, below 4
+    const uint32_t xy2 = uint32_t((uint64_t{m} * y2) >> 32);             // Q2.30, about 1
+    const uint64_t twice = uint64_t{y} * (3u * uint32_t(kOne30) - xy2);  // 2 y' in Q4.60
+    y = uint32_t((twice + (step == 1 ? uint64_t{1} << 30 : 0)) >> 31);   // Q2.30
   }
   // v = m 2^(32 - s) (the dropped bits are below 2^-30 of it), so 1/sqrt(v) = y 2^(s/2 - 62).
   return {y, 62 - s / 2};
