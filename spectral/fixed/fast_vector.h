@@ -39,7 +39,7 @@ struct RsqrtSeeds {
 };
 inline constexpr RsqrtSeeds kRsqrtSeeds{};
 
-// 1 / sqrt(v) = y / 2^e for v >= 1: y in Q2.30 (below 2^31), e in [31, 62].
+// 1 / sqrt(v) = y / 2^e for v >= 1: y in Q2.30 (at most 2^31, for v a power of 4), e in [31, 62].
 struct Rsqrt {
   uint32_t y;
   int e;
