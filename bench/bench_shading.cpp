@@ -146,53 +146,41 @@ Prepared prepare(const spectral::SpectralSamples& s, Model model) {
   return p;
 }
 
-template <Model kModel, spectral::BakedSpecular kSpec>
+// Both fixed-point tiers on the same tables: kFast picks spectral/fixed/fast_kernels.h.
+template <Model kModel, spectral::BakedSpecular kSpec, bool kFast>
 void BM_FixedBaked(benchmark::State& state) {
   const Prepared p = prepare(spectral::SpectralSamples::native_grid(library().observer()), kModel);
   auto baked = std::make_unique<spectral::BakedMaterial>();
   spectral::bake_material(*p.material, *p.lights, *p.weights, baked.get());
   auto x = std::make_unique<spectral::fixed::BakedMaterial>();
   spectral::fixed::prepare_baked(*baked, spectral::rgb_from_xyz(spectral::kSrgb), 1, x.get());
-  const auto& in = p.inputs;
-  const spectral::fixed::Lights& lx = p.fixed_lights;
-  size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        spectral::fixed::shade_baked<kModel, kSpec, true>(in[i++ & 4095], *x, lx));
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-BENCHMARK(BM_FixedBaked<Model::kLambert, spectral::BakedSpecular::kNone>)
-    ->Name("BM_Fixed/lambert_baked");
-BENCHMARK(BM_FixedBaked<Model::kPhong, spectral::BakedSpecular::kTable>)
-    ->Name("BM_Fixed/phong_baked");
-BENCHMARK(BM_FixedBaked<Model::kBlinn, spectral::BakedSpecular::kTable>)
-    ->Name("BM_Fixed/blinn_baked");
-
-// The fast tier (spectral/fixed/fast_kernels.h) on the same tables.
-template <Model kModel, spectral::BakedSpecular kSpec>
-void BM_FixedFastBaked(benchmark::State& state) {
-  const Prepared p = prepare(spectral::SpectralSamples::native_grid(library().observer()), kModel);
-  auto baked = std::make_unique<spectral::BakedMaterial>();
-  spectral::bake_material(*p.material, *p.lights, *p.weights, baked.get());
-  auto x = std::make_unique<spectral::fixed::BakedMaterial>();
-  spectral::fixed::prepare_baked(*baked, spectral::rgb_from_xyz(spectral::kSrgb), 1, x.get());
   auto power = std::make_unique<spectral::fixed::PowerTable>();
-  spectral::fixed::make_power_table(x->shininess_q8, power.get());
+  if constexpr (kFast) spectral::fixed::make_power_table(x->shininess_q8, power.get());
   const auto& in = p.inputs;
   const spectral::fixed::Lights& lx = p.fixed_lights;
   size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        spectral::fixed::shade_baked_fast<kModel, kSpec, true>(in[i++ & 4095], *x, *power, lx));
+    const spectral::fixed::ShadingInput& point = in[i++ & 4095];
+    if constexpr (kFast) {
+      benchmark::DoNotOptimize(
+          spectral::fixed::shade_baked_fast<kModel, kSpec, true>(point, *x, *power, lx));
+    } else {
+      benchmark::DoNotOptimize(spectral::fixed::shade_baked<kModel, kSpec, true>(point, *x, lx));
+    }
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_FixedFastBaked<Model::kLambert, spectral::BakedSpecular::kNone>)
+BENCHMARK(BM_FixedBaked<Model::kLambert, spectral::BakedSpecular::kNone, false>)
+    ->Name("BM_Fixed/lambert_baked");
+BENCHMARK(BM_FixedBaked<Model::kPhong, spectral::BakedSpecular::kTable, false>)
+    ->Name("BM_Fixed/phong_baked");
+BENCHMARK(BM_FixedBaked<Model::kBlinn, spectral::BakedSpecular::kTable, false>)
+    ->Name("BM_Fixed/blinn_baked");
+BENCHMARK(BM_FixedBaked<Model::kLambert, spectral::BakedSpecular::kNone, true>)
     ->Name("BM_FixedFast/lambert_baked");
-BENCHMARK(BM_FixedFastBaked<Model::kPhong, spectral::BakedSpecular::kTable>)
+BENCHMARK(BM_FixedBaked<Model::kPhong, spectral::BakedSpecular::kTable, true>)
     ->Name("BM_FixedFast/phong_baked");
-BENCHMARK(BM_FixedFastBaked<Model::kBlinn, spectral::BakedSpecular::kTable>)
+BENCHMARK(BM_FixedBaked<Model::kBlinn, spectral::BakedSpecular::kTable, true>)
     ->Name("BM_FixedFast/blinn_baked");
 
 template <Model kModel, spectral::SpecularKind kSpec>

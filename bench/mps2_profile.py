@@ -54,6 +54,19 @@ def symbols(nm, elf):
     return table
 
 
+class Symbols:
+    """The image's functions by address (nm -n -S), to find the one a block starts in."""
+
+    def __init__(self, nm, elf):
+        self.table = symbols(nm, elf)
+        self.starts = [s[0] for s in self.table]
+
+    def name_at(self, pc):
+        i = bisect.bisect_right(self.starts, pc) - 1
+        inside = i >= 0 and pc < self.table[i][0] + max(self.table[i][1], 1)
+        return self.table[i][2] if inside else "?"
+
+
 def short(name):
     for noise in ("spectrast::", "(anonymous namespace)::", "spectral::fixed::"):
         name = name.replace(noise, "")
@@ -66,6 +79,7 @@ def main():
     ap.add_argument("--board", default="mps2-an500")
     ap.add_argument("--qemu", default="qemu-system-arm")
     ap.add_argument("--nm", default="arm-none-eabi-nm")
+    ap.add_argument("--objdump", default="arm-none-eabi-objdump")
     ap.add_argument("--top", type=int, default=15)
     ap.add_argument("--timeout", type=int, default=900)
     ap.add_argument("--blocks", help="list the hottest blocks of functions containing this")
@@ -86,14 +100,10 @@ def main():
         reader.join(timeout=60)
     if run.returncode != 0:
         sys.exit(f"mps2_profile: {a.board} exited with {run.returncode}:\n{run.stdout}{run.stderr}")
-    table = symbols(a.nm, a.elf)
-    starts = [s[0] for s in table]
+    syms = Symbols(a.nm, a.elf)
     per = collections.Counter()
     for pc, times in executed.items():
-        pc &= ~1  # Thumb
-        i = bisect.bisect_right(starts, pc) - 1
-        inside = i >= 0 and pc < table[i][0] + max(table[i][1], 1)
-        per[short(table[i][2]) if inside else "?"] += times * length.get(pc, 0)
+        per[short(syms.name_at(pc & ~1))] += times * length.get(pc, 0)  # & ~1: Thumb
     total = sum(per.values())
     print(run.stdout.strip())
     print(f"\n| instructions | share | function ({a.board}, whole run) |\n|---:|---:|---|")
@@ -101,22 +111,21 @@ def main():
         print(f"| {n:,} | {100.0 * n / total:.1f}% | `{name}` |")
     print(f"| {total:,} | 100% | total |")
     if a.blocks:
-        hot_blocks(a, table, starts, executed, length)
+        hot_blocks(a, syms, executed, length)
 
 
-def hot_blocks(a, table, starts, executed, length, count=12):
+def hot_blocks(a, syms, executed, length, count=12):
     rows = []
     for pc, times in executed.items():
-        i = bisect.bisect_right(starts, pc & ~1) - 1
-        if i >= 0 and a.blocks in table[i][2]:
+        if a.blocks in syms.name_at(pc & ~1):
             rows.append((times * length.get(pc, 0), pc & ~1, times, length.get(pc, 0)))
     rows.sort(reverse=True)
     for work, pc, times, n in rows[:count]:
         print(f"\nblock 0x{pc:x}: {times:,} runs x {n} instructions = {work:,}")
-        dis = subprocess.run([a.nm.replace("nm", "objdump"), "-d", "-C", f"--start-address={pc}",
+        # At most 4 bytes an instruction: the block lies inside [pc, pc + 4n).
+        dis = subprocess.run([a.objdump, "-d", "-C", f"--start-address={pc}",
                               f"--stop-address={pc + 4 * n}", a.elf], capture_output=True, text=True)
-        body = [l for l in dis.stdout.splitlines() if l.strip().startswith(f"{pc:x}"[:2]) or ":\t" in l]
-        print("\n".join(body[: n + 2]))
+        print("\n".join([l for l in dis.stdout.splitlines() if ":\t" in l][:n]))
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@
 
 #include "apps/cli_common.h"
 #include "platform/atomic_file.h"
+#include "platform/pixel_layout.h"
 #include "raster/rasterizer.h"
 #include "scene/renderer.h"
 
@@ -119,15 +120,23 @@ int main(int argc, char** argv) {
             lut[i] = uint16_t(v);
             std::fprintf(f, "%s%u", separator(size_t(i), 16), unsigned(lut[i]));
           }
-          // The same codes quantised to 5 and 6 bits for RGB565 (pixel_pack.h): q << 5 | k, where
-          // platform::quantize_channel rounds q up exactly when the pixel's Bayer value is < k.
+          // The same codes quantised to 5 and 6 bits for RGB565 (pixel_pack.h): q << 5 | k, q the
+          // undithered value and k how many of the 16 Bayer values platform::quantize_channel
+          // rounds up at (the threshold grows with the Bayer value: exactly those below k).
+          int32_t at_bayer[16][2];  // a pixel (x, y) of each Bayer value
+          for (int32_t y = 0; y < 4; ++y) {
+            for (int32_t x = 0; x < 4; ++x) {
+              at_bayer[platform::kBayer4[y][x]][0] = x;
+              at_bayer[platform::kBayer4[y][x]][1] = y;
+            }
+          }
           for (const uint32_t bits : {5u, 6u}) {
             std::fprintf(f, "};\nconst uint16_t kQuant%u[4097] = {", bits);
             for (int i = 0; i <= 4096; ++i) {
-              const uint32_t max = (1u << bits) - 1, scaled = uint32_t(lut[i]) * max;
-              const uint32_t q = scaled / 65535, frac = scaled % 65535;
+              const uint32_t q = uint32_t(lut[i]) * ((1u << bits) - 1) / 65535;
               uint32_t k = 0;
-              while (k < 16 && frac * 32 > (2 * k + 1) * 65535u) ++k;
+              for (const auto& [x, y] : at_bayer)
+                k += platform::quantize_channel(lut[i], bits, x, y) > q;
               std::fprintf(f, "%s%u", separator(size_t(i), 16), unsigned(q << 5 | k));
             }
           }

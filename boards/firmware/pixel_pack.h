@@ -25,15 +25,16 @@ inline uint32_t pack_layout(const platform::PixelLayout& l, const fx::Rgb24& c, 
 }
 
 // pack_layout(kLayoutRgb565, ...) from the pre-quantised tables: the same pixel, the divisions and
-// threshold tests done at build time. A channel rounds up when the Bayer value is below its k.
-inline uint32_t quantized(const uint16_t* table, int32_t linear_q24, uint32_t bayer, uint32_t max) {
-  const uint32_t t = table[lut_index(linear_q24)], q = t >> 5;
-  return q + (bayer < (t & 31u) && q < max ? 1u : 0u);
+// threshold tests done at build time. A channel rounds up when the Bayer value is below its k
+// (k = 0 at the channel's maximum).
+inline uint32_t quantized(const uint16_t* table, int32_t linear_q24, uint32_t bayer) {
+  const uint32_t t = table[lut_index(linear_q24)];
+  return (t >> 5) + (bayer < (t & 31u) ? 1u : 0u);
 }
 inline uint16_t pack_rgb565(const fx::Rgb24& c, int32_t x, int32_t y) {
   const uint32_t bayer = platform::kBayer4[y & 3][x & 3];
-  return uint16_t(quantized(kQuant5, c.r, bayer, 31) << 11 |
-                  quantized(kQuant6, c.g, bayer, 63) << 5 | quantized(kQuant5, c.b, bayer, 31));
+  return uint16_t(quantized(kQuant5, c.r, bayer) << 11 | quantized(kQuant6, c.g, bayer) << 5 |
+                  quantized(kQuant5, c.b, bayer));
 }
 
 // FNV-1a, continued over `n` more bytes: the frame hash every image prints.

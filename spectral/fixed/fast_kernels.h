@@ -18,7 +18,8 @@ namespace spectrast::spectral::fixed {
 // light itself.
 inline bool light_vector_fast(const Light& light, const Vec3& p, Vec3i* l, int32_t* atten) {
   if (light.type == LightType::kDirectional) {
-    *l = narrow(light.to_light);
+    const Vec3& u = light.to_light;  // a unit vector in Q2.30 (prepare_lights): fits int32
+    *l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
     *atten = kOne24;
     return true;
   }

@@ -5,34 +5,34 @@
 namespace spectrast::spectral::fixed {
 namespace {
 
-template <Model kModel, BakedSpecular kSpec>
-auto baked_for(bool diffuse) {
-  return diffuse ? &shade_baked<kModel, kSpec, true> : &shade_baked<kModel, kSpec, false>;
-}
-template <Model kModel>
-auto baked_spec(BakedSpecular s, bool diffuse) {
-  return s == BakedSpecular::kConstant ? baked_for<kModel, BakedSpecular::kConstant>(diffuse)
-                                       : baked_for<kModel, BakedSpecular::kTable>(diffuse);
-}
-auto pick_baked(Model model, BakedSpecular s, bool diffuse) {
-  if (s == BakedSpecular::kNone) return baked_for<Model::kLambert, BakedSpecular::kNone>(diffuse);
-  return model == Model::kPhong ? baked_spec<Model::kPhong>(s, diffuse)
-                                : baked_spec<Model::kBlinn>(s, diffuse);
-}
+// The two baked kernel families, one tier each: Family::kernel<model, specular, diffuse> is the
+// instantiation, so one chooser serves both.
+struct ExactBaked {
+  template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
+  static constexpr auto kernel = &shade_baked<kModel, kSpec, kDiffuse>;
+};
+struct FastBaked {
+  template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
+  static constexpr auto kernel = &shade_baked_fast<kModel, kSpec, kDiffuse>;
+};
 
-template <Model kModel, BakedSpecular kSpec>
-auto fast_for(bool diffuse) {
-  return diffuse ? &shade_baked_fast<kModel, kSpec, true> : &shade_baked_fast<kModel, kSpec, false>;
+template <class Family, Model kModel, BakedSpecular kSpec>
+auto baked_for(bool diffuse) {
+  return diffuse ? Family::template kernel<kModel, kSpec, true>
+                 : Family::template kernel<kModel, kSpec, false>;
 }
-template <Model kModel>
-auto fast_spec(BakedSpecular s, bool diffuse) {
-  return s == BakedSpecular::kConstant ? fast_for<kModel, BakedSpecular::kConstant>(diffuse)
-                                       : fast_for<kModel, BakedSpecular::kTable>(diffuse);
+template <class Family, Model kModel>
+auto baked_spec(BakedSpecular s, bool diffuse) {
+  return s == BakedSpecular::kConstant
+             ? baked_for<Family, kModel, BakedSpecular::kConstant>(diffuse)
+             : baked_for<Family, kModel, BakedSpecular::kTable>(diffuse);
 }
-auto pick_fast(Model model, BakedSpecular s, bool diffuse) {
-  if (s == BakedSpecular::kNone) return fast_for<Model::kLambert, BakedSpecular::kNone>(diffuse);
-  return model == Model::kPhong ? fast_spec<Model::kPhong>(s, diffuse)
-                                : fast_spec<Model::kBlinn>(s, diffuse);
+template <class Family>
+auto pick_baked(Model model, BakedSpecular s, bool diffuse) {
+  if (s == BakedSpecular::kNone)
+    return baked_for<Family, Model::kLambert, BakedSpecular::kNone>(diffuse);
+  return model == Model::kPhong ? baked_spec<Family, Model::kPhong>(s, diffuse)
+                                : baked_spec<Family, Model::kBlinn>(s, diffuse);
 }
 
 template <Model kModel, SpecularKind kSpec>
@@ -72,9 +72,9 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
       const Model model = general && pm.model == Model::kLambert ? Model::kBlinn : pm.model;
       const BakedSpecular spec = general ? BakedSpecular::kTable : baked_[i].specular;
       const bool diffuse = general || pm.has_diffuse;
-      baked_fn_[i] = pick_baked(model, spec, diffuse);
+      baked_fn_[i] = pick_baked<ExactBaked>(model, spec, diffuse);
       if (tier == FixedTier::kFast) {
-        fast_fn_[i] = pick_fast(model, spec, diffuse);
+        fast_fn_[i] = pick_baked<FastBaked>(model, spec, diffuse);
         make_power_table(baked_[i].shininess_q8, &power_[i]);
       }
     } else {

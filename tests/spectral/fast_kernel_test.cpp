@@ -99,13 +99,9 @@ double fast_versus_exact(const spectral::Material& material,
   EXPECT_TRUE(fast->build(*plan, to_rgb, 1.0, true, fx::FixedTier::kFast));
   const spectral::Xyz white{0.9505, 1.0, 1.089};
   std::mt19937 rng(13);
-  std::uniform_real_distribution<float> u(-1, 1);
   double worst = 0;
   for (int k = 0; k < 5000; ++k) {
-    const spectral::ShadingInput<float> in{{0.5f * u(rng), 0.5f * u(rng), 0},
-                                           {u(rng), u(rng), 1.2f + u(rng)},
-                                           {3 * u(rng), 3 * u(rng), 4}};
-    const fx::ShadingInput fin = fx::to_fixed(in);
+    const fx::ShadingInput fin = fx::to_fixed(random_input(rng));
     const spectral::Xyz a = fx::xyz_of(exact->shade(0, fin), to_xyz, 1.0);
     const spectral::Xyz b = fx::xyz_of(fast->shade(0, fin), to_xyz, 1.0);
     worst = std::max(worst, delta_e2000(b, a, white));
@@ -118,29 +114,13 @@ double fast_versus_exact(const spectral::Material& material,
 constexpr double kFastBound = 0.01;
 
 TEST(FastKernels, AgreeWithTheExactTierForEveryModel) {
-  spectral::Light sun;
-  sun.direction = {-0.3, -0.5, -1};
-  sun.spectrum = named("CIE-D65");
-  spectral::Light bulb;
-  bulb.type = spectral::LightType::kPoint;
-  bulb.position = {1, 2, 2};
-  bulb.spectrum = named("CIE-A");
-  bulb.irradiance = 4;
-  spectral::Material lambert;
-  lambert.kd = named("CIE-TCS07");
-  spectral::Material phong = lambert;
-  phong.model = spectral::Model::kPhong;
-  phong.ks = {spectral::SpecularKind::kSchlick, spectral::Spectrum::constant(0.04), {}};
-  phong.shininess = 60;
-  spectral::Material gold;
-  gold.model = spectral::Model::kBlinn;
-  gold.ks = conductor("Au");
-  gold.shininess = 300;
-  spectral::Material mirror = gold;  // a tight highlight: where the table's step matters most
-  mirror.shininess = 1e5;
-  for (const auto& [name, m] : {std::pair{"lambert", lambert}, std::pair{"phong", phong},
-                                std::pair{"blinn gold", gold}, std::pair{"blinn 1e5", mirror}}) {
-    const double w = fast_versus_exact(m, {sun, bulb});
+  std::vector<NamedMaterial> materials = one_material_per_model();
+  NamedMaterial mirror = materials.back();  // gold, a tight highlight: where the table's step
+  mirror.name = "blinn 1e5";                // matters most
+  mirror.material.shininess = 1e5;
+  materials.push_back(mirror);
+  for (const auto& [name, m] : materials) {
+    const double w = fast_versus_exact(m, sun_and_bulb());
     EXPECT_LT(w, kFastBound) << name;
     std::printf("fast vs exact tier, %s: %.5f CIEDE2000 (max)\n", name, w);
   }

@@ -117,11 +117,8 @@ Worst fixed_versus_float(const spectral::Material& material,
   fx::prepare_lights(ref->lights, &lights_x);
   const spectral::Xyz white{0.9505, 1.0, 1.089};
   std::mt19937 rng(8);
-  std::uniform_real_distribution<float> u(-1, 1);
   for (int k = 0; k < 3000; ++k) {
-    const spectral::ShadingInput<float> in{{0.5f * u(rng), 0.5f * u(rng), 0},
-                                           {u(rng), u(rng), 1.2f + u(rng)},
-                                           {3 * u(rng), 3 * u(rng), 4}};
+    const spectral::ShadingInput<float> in = random_input(rng);
     const fx::ShadingInput fin = fx::to_fixed(in);
     fx::Rgb24 b, s;
     switch (material.model) {
@@ -157,27 +154,8 @@ Worst fixed_versus_float(const spectral::Material& material,
 constexpr double kFixedBound = 0.05;
 
 TEST(FixedKernels, AgreeWithTheFloatKernelsForEveryModel) {
-  spectral::Light sun;
-  sun.direction = {-0.3, -0.5, -1};
-  sun.spectrum = named("CIE-D65");
-  spectral::Light bulb;
-  bulb.type = spectral::LightType::kPoint;
-  bulb.position = {1, 2, 2};
-  bulb.spectrum = named("CIE-A");
-  bulb.irradiance = 4;
-  spectral::Material lambert;
-  lambert.kd = named("CIE-TCS07");
-  spectral::Material phong = lambert;
-  phong.model = spectral::Model::kPhong;
-  phong.ks = {spectral::SpecularKind::kSchlick, spectral::Spectrum::constant(0.04), {}};
-  phong.shininess = 60;
-  spectral::Material gold;
-  gold.model = spectral::Model::kBlinn;
-  gold.ks = conductor("Au");
-  gold.shininess = 300;
-  for (const auto& [name, m] :
-       {std::pair{"lambert", lambert}, std::pair{"phong", phong}, std::pair{"blinn", gold}}) {
-    const Worst w = fixed_versus_float(m, {sun, bulb});
+  for (const auto& [name, m] : one_material_per_model()) {
+    const Worst w = fixed_versus_float(m, sun_and_bulb());
     EXPECT_LT(w.baked, kFixedBound) << name;
     EXPECT_LT(w.sampled, kFixedBound) << name;
     std::printf("fixed vs float, %s: baked %.4f, sampled:16 %.4f CIEDE2000 (max)\n", name, w.baked,

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "platform/color_difference.h"
 #include "platform/spectral_data.h"
@@ -39,6 +41,48 @@ inline spectral::Specular conductor(const std::string& metal) {
 }
 
 using platform::delta_e2000;
+
+// The lights the fixed-point kernels are compared under: a directional D65 sun and a point light
+// of illuminant A (irradiance 4 at distance 1).
+inline std::vector<spectral::Light> sun_and_bulb() {
+  spectral::Light sun;
+  sun.direction = {-0.3, -0.5, -1};
+  sun.spectrum = named("CIE-D65");
+  spectral::Light bulb;
+  bulb.type = spectral::LightType::kPoint;
+  bulb.position = {1, 2, 2};
+  bulb.spectrum = named("CIE-A");
+  bulb.irradiance = 4;
+  return {sun, bulb};
+}
+
+// One material per model: Lambert TCS07; Phong, Schlick k_s 0.04, n = 60; Blinn gold, n = 300.
+struct NamedMaterial {
+  const char* name;
+  spectral::Material material;
+};
+inline std::vector<NamedMaterial> one_material_per_model() {
+  spectral::Material lambert;
+  lambert.kd = named("CIE-TCS07");
+  spectral::Material phong = lambert;
+  phong.model = spectral::Model::kPhong;
+  phong.ks = {spectral::SpecularKind::kSchlick, spectral::Spectrum::constant(0.04), {}};
+  phong.shininess = 60;
+  spectral::Material gold;
+  gold.model = spectral::Model::kBlinn;
+  gold.ks = conductor("Au");
+  gold.shininess = 300;
+  return {{"lambert", lambert}, {"phong", phong}, {"blinn gold", gold}};
+}
+
+// A random shading point on a patch in z = 0 with a tilted normal, seen from z = 4.
+inline spectral::ShadingInput<float> random_input(std::mt19937& rng) {
+  std::uniform_real_distribution<float> u(-1, 1);
+  const float px = 0.5f * u(rng), py = 0.5f * u(rng);
+  const float nx = u(rng), ny = u(rng), nz = 1.2f + u(rng);
+  const float ex = 3 * u(rng), ey = 3 * u(rng);
+  return {{px, py, 0}, {nx, ny, nz}, {ex, ey, 4}};
+}
 
 // Everything one mode needs for a scene of one material and some lights.
 template <class T>
