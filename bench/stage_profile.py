@@ -17,7 +17,7 @@ import tempfile
 
 STAGES = [
     ("rasterisation (coverage, depth, interpolation)",
-     r"TileJob<.*>::(traverse|pixel|partial_block|queue)|Shader::shade_block"),
+     r"TileJob<.*>::(traverse|pixel|partial_block|single_sample_block|single_sample_rect|queue)|block_coverage|Shader::shade_block"),
     ("shading (kernels, cos^n)",
      r"shade_baked|shade_sampled|shade_spectral|shade_reference|FramePlan::shade|FixedPlan::|"
      r"spectral::fixed::|spectral::block::|__expf|__logf|__exp|__log|e_expf|e_logf|pow"),

@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "raster/block_lanes.h"
 #include "raster/depth.h"
 #include "raster/rasterizer.h"
 #include "raster/sample_pattern.h"
@@ -107,6 +108,10 @@ class TileJob {
       if (edge_max(t, k, rect) < 0) return;                // trivial reject
       if (edge_min(t, k, rect) >= 0) edges &= ~(1u << k);  // trivial accept of this edge
     }
+    if (cfg_.samples == 1 && (edges == 0 || size == kBlockPx)) {
+      single_sample_rect(rx0, ry0, rx1, ry1);
+      return;
+    }
     const uint32_t all_samples = (1u << cfg_.samples) - 1;
     if (edges == 0) {
       for (int32_t y = ry0; y < ry1; ++y) {
@@ -124,6 +129,43 @@ class TileJob {
       traverse(x0 + half, y0, half, edges);
       traverse(x0, y0 + half, half, edges);
       traverse(x0 + half, y0 + half, half, edges);
+    }
+  }
+
+  // One sample per pixel: the rectangle's leaf blocks, each block's coverage as lanes
+  // (block_lanes.h), then each covered pixel's depth test and barycentrics from its lane.
+  void single_sample_rect(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
+    for (int32_t by = y0 & ~(kBlockPx - 1); by < y1; by += kBlockPx) {
+      for (int32_t bx = x0 & ~(kBlockPx - 1); bx < x1; bx += kBlockPx) {
+        const uint32_t lanes = lanes_in_rect(bx, by, x0, y0, x1, y1);
+        if (lanes_fit_int32(*t_, bx, by)) {
+          single_sample_block<int32_t>(bx, by, lanes);
+        } else {
+          single_sample_block<int64_t>(bx, by, lanes);
+        }
+      }
+    }
+  }
+
+  template <class Int>
+  void single_sample_block(int32_t bx, int32_t by, uint32_t lanes) {
+    const TriangleSetup& t = *t_;
+    BlockEdges<Int> edges;
+    for (lanes &= block_coverage(t, bx, by, edges); lanes != 0; lanes &= lanes - 1) {
+      const int l = __builtin_ctz(lanes);
+      float e[3];  // unbiased, in range (lanes_fit_int32 for int32 lanes)
+      for (int k = 0; k < 3; ++k) e[k] = to_float(edges.e[k][l] + static_cast<Int>(t.bias[k]));
+      const int32_t x = bx + l % kBlockPx, y = by + l / kBlockPx;
+      const size_t base = static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_);
+      const float z = depth_at(e);
+      const Stored incoming = Depth::encode(z);
+      if (!depth_passes(cfg_.depth_func, incoming, depth_[base])) continue;
+      if (cfg_.depth_write) depth_[base] = incoming;
+      if constexpr (kBlocks) {
+        queue(fragment(x, y, e, z, 0), base, 1);
+      } else {
+        color_[base] = shader_.shade(fragment(x, y, e, z, 0));
+      }
     }
   }
 
@@ -145,23 +187,6 @@ class TileJob {
       for (int s = 0; s < cfg_.samples; ++s) {
         sample_dx[k][s] = static_cast<Int>(t.a[k] * offsets_[s].dx + t.b[k] * offsets_[s].dy);
       }
-    }
-    if (cfg_.samples == 1 && x1 - x0 == kBlockPx && y1 - y0 == kBlockPx) {
-      // One sample per pixel over a whole block: the same tests as below, as one loop over the
-      // block's lanes, which the compiler turns into SIMD.
-      constexpr int kLanes = kBlockPx * kBlockPx;
-      Int inside[kLanes];
-      for (int l = 0; l < kLanes; ++l) {
-        const Int i = static_cast<Int>(l % kBlockPx), j = static_cast<Int>(l / kBlockPx);
-        Int v = 0;
-        for (int k = 0; k < 3; ++k)
-          v |= static_cast<Int>(origin[k] + step_y[k] * j + step_x[k] * i + sample_dx[k][0]);
-        inside[l] = v;
-      }
-      for (int l = 0; l < kLanes; ++l) {
-        if (inside[l] >= 0) pixel(x0 + l % kBlockPx, y0 + l / kBlockPx, 1);
-      }
-      return;
     }
     for (int32_t j = 0; j < y1 - y0; ++j) {
       for (int32_t i = 0; i < x1 - x0; ++i) {
@@ -189,6 +214,7 @@ class TileJob {
   // fits, because 32-bit cores convert int32 in one FPU instruction and int64 in a library call
   // of dozens (at a covered sample 0 <= e <= twice the area, which fits for all but huge
   // triangles).
+  static float to_float(int32_t e) { return static_cast<float>(e); }
   static float to_float(int64_t e) {
     if constexpr (sizeof(void*) < 8) {
       if (e >= INT32_MIN && e <= INT32_MAX) return static_cast<float>(static_cast<int32_t>(e));
@@ -196,12 +222,24 @@ class TileJob {
     return static_cast<float>(e);
   }
 
-  float depth_at(const int64_t e[3]) const {
-    const TriangleSetup& t = *t_;
-    return t.z0 + to_float(e[1]) * t.dz_de1 + to_float(e[2]) * t.dz_de2;
+  static void to_float(const int64_t e[3], float out[3]) {
+    for (int k = 0; k < 3; ++k) out[k] = to_float(e[k]);
   }
 
-  Fragment fragment(int32_t x, int32_t y, const int64_t e[3], float depth, int sample) const {
+  // e: the unbiased edge values at the sample, as float.
+  float depth_at(const float e[3]) const {
+    const TriangleSetup& t = *t_;
+    return t.z0 + e[1] * t.dz_de1 + e[2] * t.dz_de2;
+  }
+
+  Fragment fragment(int32_t x, int32_t y, const float e[3], float depth, int sample) const {
+    float w[3];
+    perspective_weights(*t_, e, w);
+    return fragment_at(x, y, w, depth, sample);
+  }
+
+  // w: perspective-correct barycentrics of the setup's triangle (of its clip polygon, if any).
+  Fragment fragment_at(int32_t x, int32_t y, const float w[3], float depth, int sample) const {
     const TriangleSetup& t = *t_;
     Fragment f;
     f.x = x;
@@ -209,10 +247,6 @@ class TileJob {
     f.prim = t.prim;
     f.depth = depth;
     f.sample = static_cast<uint8_t>(sample);
-    float w[3];
-    for (int k = 0; k < 3; ++k) w[k] = to_float(e[k]) * t.inv_w[k];
-    const float inv_sum = 1.0f / (w[0] + w[1] + w[2]);
-    for (int k = 0; k < 3; ++k) w[k] *= inv_sum;
     if (t.clip_poly < 0) {
       for (int k = 0; k < 3; ++k) f.bary[k] = w[k];
     } else {
@@ -247,17 +281,19 @@ class TileJob {
     pending_count_ = 0;
   }
 
+  // A pixel of a multisampled frame (one sample per pixel takes single_sample_block).
   void pixel(int32_t x, int32_t y, uint32_t covered) {
     const int32_t cx = x * kSubpixelOne + kSubpixelHalf;  // < 2^20 (sample_rect)
     const int32_t cy = y * kSubpixelOne + kSubpixelHalf;
     const int samples = cfg_.samples;
     const size_t base = (static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_)) * samples;
-    int64_t e[4][3];
-    float z[4];
+    float e[4][3], z[4];
     uint32_t passed = 0;
     for (int s = 0; s < samples; ++s) {
       if ((covered & (1u << s)) == 0) continue;
-      edges_at(cx + offsets_[s].dx, cy + offsets_[s].dy, e[s]);
+      int64_t at[3];
+      edges_at(cx + offsets_[s].dx, cy + offsets_[s].dy, at);
+      to_float(at, e[s]);
       z[s] = depth_at(e[s]);
       const Stored incoming = Depth::encode(z[s]);
       if (!depth_passes(cfg_.depth_func, incoming, depth_[base + s])) continue;
@@ -265,11 +301,7 @@ class TileJob {
       if (cfg_.depth_write) depth_[base + s] = incoming;
     }
     if (passed == 0) return;
-    if (samples == 1 && kBlocks) {
-      if constexpr (kBlocks) queue(fragment(x, y, e[0], z[0], 0), base, 1);
-      return;
-    }
-    if (samples == 1 || cfg_.shading_rate == ShadingRate::kPerSample) {
+    if (cfg_.shading_rate == ShadingRate::kPerSample) {
       for (int s = 0; s < samples; ++s) {
         if ((passed & (1u << s)) != 0)
           color_[base + s] = shader_.shade(fragment(x, y, e[s], z[s], s));
@@ -284,7 +316,9 @@ class TileJob {
         ((centre[0] - t_->bias[0]) | (centre[1] - t_->bias[1]) | (centre[2] - t_->bias[2])) >= 0;
     int first = 0;
     while ((covered & (1u << first)) == 0) ++first;
-    const Fragment f = centre_inside ? fragment(x, y, centre, depth_at(centre), 0)
+    float centre_e[3];
+    to_float(centre, centre_e);
+    const Fragment f = centre_inside ? fragment(x, y, centre_e, depth_at(centre_e), 0)
                                      : fragment(x, y, e[first], z[first], 0);
     if constexpr (kBlocks) {
       queue(f, base, passed);

@@ -65,11 +65,12 @@ struct Target {
   }
 };
 
-uint64_t raster_digest() {
+// samples = 1 takes the single-sample block path (raster/block_lanes.h), 4 the multisampled one.
+uint64_t raster_digest(int32_t samples) {
   raster::RasterConfig c;
   c.width = 211;
   c.height = 157;
-  c.samples = 4;
+  c.samples = samples;
   c.cull = raster::CullMode::kNone;
   std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
   raster::Rasterizer r;
@@ -180,7 +181,9 @@ uint64_t fixed_digest() {
 }  // namespace
 
 int main() {
-  std::printf("raster %016llx\nfixed %016llx\n", static_cast<unsigned long long>(raster_digest()),
+  std::printf("raster 4x %016llx\nraster 1x %016llx\nfixed %016llx\n",
+              static_cast<unsigned long long>(raster_digest(4)),
+              static_cast<unsigned long long>(raster_digest(1)),
               static_cast<unsigned long long>(fixed_digest()));
   return 0;
 }

@@ -1,0 +1,86 @@
+// One sample per pixel: a triangle's three edge functions at the 16 pixel centres of a leaf block,
+// as lanes (lane l is pixel (l % 4, l / 4) of the block), and the block's coverage from them.
+//
+// The lanes step from the block's first centre by the edge's per-pixel steps, so a block costs
+// three 64-bit evaluations, not one per pixel. The lane type is int32 when every value the
+// block can produce fits (lanes_fit_int32: the biased value and the biased value plus its bias,
+// at the block's four corner centres, since E is linear), else int64. In int32 the steps are
+// added modulo 2^32: the partial sums may wrap, but each lane's final value is in range, so it
+// is exact (and no signed addition overflows).
+#pragma once
+
+#include <cstdint>
+#include <type_traits>
+
+#include "raster/limits.h"
+#include "raster/setup.h"
+
+namespace spectrast::raster {
+
+inline constexpr int kBlockLanes = kBlockPx * kBlockPx;
+
+// The biased values (setup.h) of E_k at the block's pixel centres; lanes are in row order.
+template <class Int>
+struct BlockEdges {
+  Int e[3][kBlockLanes];
+};
+
+// Every biased value and every unbiased value (biased + bias) of the three edges at the pixel
+// centres of the block with top-left pixel (bx, by) fits int32.
+inline bool lanes_fit_int32(const TriangleSetup& t, int32_t bx, int32_t by) {
+  const SampleRect r = sample_rect(bx, by, bx + kBlockPx, by + kBlockPx, 0);
+  for (int k = 0; k < 3; ++k) {
+    if (edge_min(t, k, r) < INT32_MIN || edge_max(t, k, r) + t.bias[k] > INT32_MAX) return false;
+  }
+  return true;
+}
+
+// Lanes in [x0, x1) x [y0, y1) of the block at (bx, by), the rectangle clipped to the block.
+inline uint32_t lanes_in_rect(int32_t bx, int32_t by, int32_t x0, int32_t y0, int32_t x1,
+                              int32_t y1) {
+  const int32_t i0 = x0 > bx ? x0 - bx : 0, i1 = x1 < bx + kBlockPx ? x1 - bx : kBlockPx;
+  const int32_t j0 = y0 > by ? y0 - by : 0, j1 = y1 < by + kBlockPx ? y1 - by : kBlockPx;
+  if (i0 >= i1 || j0 >= j1) return 0;
+  const uint32_t row = ((1u << i1) - 1) & ~((1u << i0) - 1);
+  uint32_t lanes = 0;
+  for (int32_t j = j0; j < j1; ++j) lanes |= row << (j * kBlockPx);
+  return lanes;
+}
+
+// Fills `out` for the block at (bx, by) and returns the lanes where all three biased values are
+// >= 0: the pixels the triangle covers (top-left rule included). Int = int32_t only when
+// lanes_fit_int32(t, bx, by).
+template <class Int>
+uint32_t block_coverage(const TriangleSetup& t, int32_t bx, int32_t by, BlockEdges<Int>& out) {
+  using Wrap = std::make_unsigned_t<Int>;
+  const int32_t sx = bx * kSubpixelOne + kSubpixelHalf;  // < 2^20 (sample_rect)
+  const int32_t sy = by * kSubpixelOne + kSubpixelHalf;
+  for (int k = 0; k < 3; ++k) {
+    const Wrap origin =
+        static_cast<Wrap>(static_cast<Int>(t.c[k] + int64_t{t.a[k]} * sx + int64_t{t.b[k]} * sy));
+    const Wrap step_x = static_cast<Wrap>(t.a[k]) * kSubpixelOne;
+    const Wrap step_y = static_cast<Wrap>(t.b[k]) * kSubpixelOne;
+    Wrap row[kBlockPx], column[kBlockPx];
+    for (int i = 0; i < kBlockPx; ++i) {
+      row[i] = origin + step_y * static_cast<Wrap>(i);
+      column[i] = step_x * static_cast<Wrap>(i);
+    }
+    for (int l = 0; l < kBlockLanes; ++l)
+      out.e[k][l] = static_cast<Int>(row[l / kBlockPx] + column[l % kBlockPx]);
+  }
+  Int inside[kBlockLanes];  // sign bit set where any edge is negative
+  for (int l = 0; l < kBlockLanes; ++l) inside[l] = out.e[0][l] | out.e[1][l] | out.e[2][l];
+  uint32_t covered = 0;
+  for (int l = 0; l < kBlockLanes; ++l) covered |= (inside[l] >= 0 ? 1u : 0u) << l;
+  return covered;
+}
+
+// Perspective-correct barycentrics of the setup's triangle from the unbiased edge values e at a
+// sample: w_k = (E_k / w_k) / sum_j (E_j / w_j), with the vertices' 1/w in the setup.
+inline void perspective_weights(const TriangleSetup& t, const float e[3], float w[3]) {
+  for (int k = 0; k < 3; ++k) w[k] = e[k] * t.inv_w[k];
+  const float inv_sum = 1.0f / (w[0] + w[1] + w[2]);
+  for (int k = 0; k < 3; ++k) w[k] *= inv_sum;
+}
+
+}  // namespace spectrast::raster
