@@ -92,6 +92,10 @@ class TileJob {
     const int32_t rx1 = x0 + size < t.px1 ? x0 + size : t.px1;
     const int32_t ry1 = y0 + size < t.py1 ? y0 + size : t.py1;
     if (rx0 >= rx1 || ry0 >= ry1) return;
+    if (cfg_.samples == 1 && rx1 - rx0 <= kDirectScanPx && ry1 - ry0 <= kDirectScanPx) {
+      single_sample_rect(rx0, ry0, rx1, ry1);
+      return;
+    }
     if (size > kBlockPx) {
       // The triangle's box meets one quadrant only: that child clamps to the same rectangle, so
       // its edge tests would repeat this node's exactly. Skip to it (small triangles skip most
@@ -259,6 +263,12 @@ class TileJob {
     return f;
   }
 
+  // One sample per pixel: a triangle whose box (in this tile) is at most this wide and high goes
+  // straight to its blocks' lane tests, without the hierarchy's accept and reject tests, which
+  // for small triangles cost more than the blocks they would skip. Measured (callgrind, one
+  // thread): 100k-triangle sphere at 1280x720 257.6 M -> 235.9 M instructions, the 20k MCU frame
+  // 36.1 M -> 32.7 M; the 2k sphere at 1280x720 (large triangles) 134.3 M -> 139.6 M.
+  static constexpr int32_t kDirectScanPx = 16;
   static constexpr bool kBlocks = requires(const Shader& s, const Fragment* f, Color* c) {
     s.shade_block(f, 0, c);
   };
