@@ -20,6 +20,13 @@ struct FrameStats {
   uint32_t bin_chunks_used = 0;   // chunks of the bin pool those took
 
   bool complete() const { return dropped_capacity == 0; }
+  FrameStats& operator+=(const FrameStats& o) {
+    submitted += o.submitted, drawn += o.drawn, non_finite += o.non_finite, outside += o.outside;
+    culled += o.culled, degenerate += o.degenerate, clipped += o.clipped, setups += o.setups;
+    wide_setups += o.wide_setups, dropped_capacity += o.dropped_capacity;
+    bin_entries += o.bin_entries, bin_chunks_used += o.bin_chunks_used;
+    return *this;
+  }
   // Every submitted triangle lands in exactly one of these.
   uint32_t accounted() const {
     return drawn + non_finite + outside + culled + degenerate + dropped_capacity;

@@ -46,10 +46,19 @@ class TileJob {
   using Color = typename Shader::Color;
   using Stored = typename Depth::Stored;
 
-  TileJob(const Rasterizer& r, uint32_t tile, void* workspace, const Shader& shader)
-      : r_(r), cfg_(r.config()), shader_(shader), offsets_(sample_offsets(cfg_.samples)) {
-    tx0_ = static_cast<int32_t>(tile % r.tiles_x()) * kTilePx;
-    ty0_ = static_cast<int32_t>(tile / r.tiles_x()) * kTilePx;
+  // parts: rasterizers that set up consecutive shares of one frame's triangles, in submission
+  // order, with the same width, height, samples and depth state (one, unless setup ran on
+  // several threads).
+  TileJob(const Rasterizer* const* parts, uint32_t part_count, uint32_t tile, void* workspace,
+          const Shader& shader)
+      : parts_(parts),
+        part_count_(part_count),
+        cfg_(parts[0]->config()),
+        shader_(shader),
+        offsets_(sample_offsets(cfg_.samples)),
+        tile_(tile) {
+    tx0_ = static_cast<int32_t>(tile % parts[0]->tiles_x()) * kTilePx;
+    ty0_ = static_cast<int32_t>(tile / parts[0]->tiles_x()) * kTilePx;
     const size_t n = static_cast<size_t>(kTilePx) * kTilePx * cfg_.samples;
     uintptr_t p = reinterpret_cast<uintptr_t>(workspace);
     p = (p + alignof(Color) - 1) & ~(uintptr_t{alignof(Color)} - 1);
@@ -60,11 +69,11 @@ class TileJob {
   }
 
   void run(Target& target) {
-    const BinPool& bins = r_.bins();
-    const uint32_t tile = static_cast<uint32_t>(ty0_ / kTilePx) * r_.tiles_x() +
-                          static_cast<uint32_t>(tx0_ / kTilePx);
     const Color clear = shader_.clear_color();
-    if (bins.head(tile) == kNoChunk) {  // no triangle: every pixel is the clear colour
+    bool empty = true;
+    for (uint32_t k = 0; k < part_count_; ++k)
+      empty = empty && parts_[k]->bins().head(tile_) == kNoChunk;
+    if (empty) {  // no triangle: every pixel is the clear colour
       store_clear(target, clear);
       return;
     }
@@ -74,12 +83,18 @@ class TileJob {
       color_[i] = clear;
       depth_[i] = clear_depth;
     }
-    for (uint32_t c = bins.head(tile); c != kNoChunk; c = bins.chunk(c).next) {
-      const BinChunk& chunk = bins.chunk(c);
-      for (uint32_t i = 0; i < chunk.count; ++i) {
-        t_ = &r_.setup(chunk.setup[i]);
-        traverse(tx0_, ty0_, kTilePx, 0x7);
-        if constexpr (kBlocks) flush();  // a block holds one triangle's fragments
+    // Part by part, each bin in its order: the triangles in submission order, as one rasterizer
+    // would have binned them, so the frame does not depend on how setup was split.
+    for (uint32_t k = 0; k < part_count_; ++k) {
+      part_ = parts_[k];
+      const BinPool& bins = part_->bins();
+      for (uint32_t c = bins.head(tile_); c != kNoChunk; c = bins.chunk(c).next) {
+        const BinChunk& chunk = bins.chunk(c);
+        for (uint32_t i = 0; i < chunk.count; ++i) {
+          t_ = &part_->setup(chunk.setup[i]);
+          traverse(tx0_, ty0_, kTilePx, 0x7);
+          if constexpr (kBlocks) flush();  // a block holds one triangle's fragments
+        }
       }
     }
     resolve(target);
@@ -254,7 +269,7 @@ class TileJob {
     if (t.clip_poly < 0) {
       for (int k = 0; k < 3; ++k) f.bary[k] = w[k];
     } else {
-      const ClipPolygon& poly = r_.clip_polygon(t.clip_poly);
+      const ClipPolygon& poly = part_->clip_polygon(t.clip_poly);
       for (int i = 0; i < 3; ++i) {
         f.bary[i] = w[0] * poly.bary[t.fan[0]][i] + w[1] * poly.bary[t.fan[1]][i] +
                     w[2] * poly.bary[t.fan[2]][i];
@@ -384,10 +399,13 @@ class TileJob {
     }
   }
 
-  const Rasterizer& r_;
+  const Rasterizer* const* parts_;
+  uint32_t part_count_;
   const RasterConfig& cfg_;
   const Shader& shader_;
   const SampleOffset* offsets_;
+  uint32_t tile_;
+  const Rasterizer* part_ = nullptr;  // the rasterizer that set up t_
   const TriangleSetup* t_ = nullptr;
   int32_t tx0_ = 0, ty0_ = 0;
   Color* color_ = nullptr;
@@ -403,16 +421,27 @@ class TileJob {
 
 }  // namespace detail
 
-// Renders tile `tile` (0 .. r.tile_count() - 1) using `workspace`, which must hold
-// tile_workspace_bytes<Shader::Color>(r.config()) bytes and belong to this call alone.
+// Renders tile `tile` (0 .. tile_count() - 1) of the frame that `part_count` rasterizers set up
+// in consecutive shares, in submission order (TileJob), using `workspace`, which must hold
+// tile_workspace_bytes<Shader::Color>(config) bytes and belong to this call alone.
+template <class Shader, class Target>
+void render_tile(const Rasterizer* const* parts, uint32_t part_count, uint32_t tile,
+                 void* workspace, const Shader& shader, Target& target) {
+  if (parts[0]->config().depth_format == DepthFormat::kUnorm16) {
+    detail::TileJob<Shader, Target, DepthUnorm16>(parts, part_count, tile, workspace, shader)
+        .run(target);
+  } else {
+    detail::TileJob<Shader, Target, DepthFloat32>(parts, part_count, tile, workspace, shader)
+        .run(target);
+  }
+}
+
+// The same for a frame that one rasterizer set up.
 template <class Shader, class Target>
 void render_tile(const Rasterizer& r, uint32_t tile, void* workspace, const Shader& shader,
                  Target& target) {
-  if (r.config().depth_format == DepthFormat::kUnorm16) {
-    detail::TileJob<Shader, Target, DepthUnorm16>(r, tile, workspace, shader).run(target);
-  } else {
-    detail::TileJob<Shader, Target, DepthFloat32>(r, tile, workspace, shader).run(target);
-  }
+  const Rasterizer* const parts[1] = {&r};
+  render_tile(parts, 1, tile, workspace, shader, target);
 }
 
 }  // namespace spectrast::raster

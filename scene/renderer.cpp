@@ -88,10 +88,10 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
   }
   config_ = make_raster_config(scene, options, uint32_t(positions_.size()),
                                uint32_t(indices_.size() / 3));
-  arena_.resize(raster::Rasterizer::arena_bytes(config_));
-  const raster::ConfigError ce = rasterizer_.init(config_, arena_.data(), arena_.size());
-  if (ce != raster::ConfigError::kOk) throw SceneError(scene.path + ": " + raster::to_string(ce));
   pool_ = std::make_unique<platform::ThreadPool>(options.threads);
+  const raster::ConfigError ce =
+      setup_.init(config_, indices_, uint32_t(positions_.size()), pool_->size());
+  if (ce != raster::ConfigError::kOk) throw SceneError(scene.path + ": " + raster::to_string(ce));
 }
 
 Renderer::~Renderer() = default;
@@ -107,10 +107,11 @@ void Renderer::run(const Shader& shader, Target target,
   const size_t stride = raster::tile_workspace_bytes<Color>(config_);
   if (workspaces_.size() < stride * pool_->size()) workspaces_.resize(stride * pool_->size());
   std::atomic<uint32_t> done{0};
-  const uint32_t total = rasterizer_.tile_count();
+  const uint32_t total = setup_.first().tile_count();
   pool_->run(total, [&](unsigned worker, uint32_t tile) {
     Target to = target;
-    raster::render_tile(rasterizer_, tile, workspaces_.data() + stride * worker, shader, to);
+    raster::render_tile(setup_.rasterizers(), setup_.count(), tile,
+                        workspaces_.data() + stride * worker, shader, to);
     const uint32_t n = ++done;
     if (progress) progress(n, total);
   });
@@ -133,7 +134,6 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   for (uint32_t i = 0; i < samples; ++i) frame.wavelengths.push_back(plan_->samples()[i].nm);
 
   auto t0 = Clock::now();
-  const uint32_t triangles = uint32_t(indices_.size() / 3);
   const bool screen = scene_.camera.type == CameraType::kScreen;
   if (screen) {
     window_.resize(positions_.size());
@@ -153,22 +153,10 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   }
   times_.transform_ms = ms_since(t0);
   t0 = Clock::now();
-  // A frame that does not fit the arena is reported by the rasterizer; on a host the answer is a
-  // bigger arena and the same frame again.
-  for (int attempt = 0;; ++attempt) {
-    rasterizer_.begin_frame();
-    if (screen) {
-      rasterizer_.submit_window(window_.data(), uint32_t(window_.size()), indices_.data(),
-                                triangles, 0);
-    } else {
-      rasterizer_.submit_clip(clip_.data(), uint32_t(clip_.size()), indices_.data(), triangles, 0);
-    }
-    if (rasterizer_.stats().complete() || attempt == 4) break;
-    config_.bin_chunks *= 4;
-    config_.max_triangles *= 2;
-    config_.max_clipped *= 4;
-    arena_.assign(raster::Rasterizer::arena_bytes(config_), 0);
-    rasterizer_.init(config_, arena_.data(), arena_.size());
+  if (screen) {
+    setup_.submit_window(*pool_, window_.data());
+  } else {
+    setup_.submit_clip(*pool_, clip_.data());
   }
   times_.setup_ms = ms_since(t0);
   t0 = Clock::now();

@@ -11,6 +11,7 @@
 
 #include "platform/thread_pool.h"
 #include "raster/rasterizer.h"
+#include "scene/parallel_setup.h"
 #include "scene/scene.h"
 #include "spectral/fixed/fixed_plan.h"
 #include "spectral/output.h"
@@ -71,7 +72,7 @@ class Renderer {
   // The same frame seen from `eye` (the simulator's --orbit).
   void set_eye(glm::vec3 eye);
 
-  const raster::FrameStats& stats() const { return rasterizer_.stats(); }
+  const raster::FrameStats& stats() const { return setup_.stats(); }
   const StageTimes& times() const { return times_; }
   const spectral::FramePlan& plan() const { return *plan_; }
   const spectral::ModeSpec& mode() const { return mode_; }
@@ -108,8 +109,7 @@ class Renderer {
   std::vector<raster::WindowVertex> window_;
   glm::vec3 eye_;
   raster::RasterConfig config_;
-  std::vector<unsigned char> arena_;
-  raster::Rasterizer rasterizer_;
+  ParallelSetup setup_;
   std::unique_ptr<platform::ThreadPool> pool_;
   std::vector<unsigned char> workspaces_;
   StageTimes times_;
