@@ -26,9 +26,10 @@ struct BlockEdges {
 };
 
 // Every biased value and every unbiased value (biased + bias) of the three edges at the pixel
-// centres of the block with top-left pixel (bx, by) fits int32.
-inline bool lanes_fit_int32(const TriangleSetup& t, int32_t bx, int32_t by) {
-  const SampleRect r = sample_rect(bx, by, bx + kBlockPx, by + kBlockPx, 0);
+// centres of [x0, x1) x [y0, y1) fits int32: then so do the lanes of every block inside it.
+inline bool lanes_fit_int32(const TriangleSetup& t, int32_t x0, int32_t y0, int32_t x1,
+                            int32_t y1) {
+  const SampleRect r = sample_rect(x0, y0, x1, y1, 0);
   for (int k = 0; k < 3; ++k) {
     if (edge_min(t, k, r) < INT32_MIN || edge_max(t, k, r) + t.bias[k] > INT32_MAX) return false;
   }
@@ -49,9 +50,11 @@ inline uint32_t lanes_in_rect(int32_t bx, int32_t by, int32_t x0, int32_t y0, in
 
 // Fills `out` for the block at (bx, by) and returns the lanes where all three biased values are
 // >= 0: the pixels the triangle covers (top-left rule included). Int = int32_t only when
-// lanes_fit_int32(t, bx, by).
+// lanes_fit_int32 holds for the block. One lane at a time: the definition, and the path of targets
+// without SIMD.
 template <class Int>
-uint32_t block_coverage(const TriangleSetup& t, int32_t bx, int32_t by, BlockEdges<Int>& out) {
+uint32_t block_coverage_scalar(const TriangleSetup& t, int32_t bx, int32_t by,
+                               BlockEdges<Int>& out) {
   using Wrap = std::make_unsigned_t<Int>;
   const int32_t sx = bx * kSubpixelOne + kSubpixelHalf;  // < 2^20 (sample_rect)
   const int32_t sy = by * kSubpixelOne + kSubpixelHalf;
@@ -73,6 +76,54 @@ uint32_t block_coverage(const TriangleSetup& t, int32_t bx, int32_t by, BlockEdg
   uint32_t covered = 0;
   for (int l = 0; l < kBlockLanes; ++l) covered |= (inside[l] >= 0 ? 1u : 0u) << l;
   return covered;
+}
+
+#if defined(__SSE2__) || defined(__ARM_NEON)
+#define SPECTRAST_SIMD_LANES 1
+// The same for int32 lanes, a block row (4 lanes) per 128-bit vector (GCC/Clang vector types):
+// each edge's row is the row above plus its y step, and a row's coverage is four sign bits.
+// Vectors of uint32 wrap like the scalar path's; the result is the same, bit for bit (tested).
+using LaneRow = uint32_t __attribute__((vector_size(16)));
+using LaneRowBits = float __attribute__((vector_size(16)));  // the same bits, for movmskps
+
+inline uint32_t row_coverage(LaneRow any_negative) {  // bit i set where lane i's sign bit is clear
+#if defined(__SSE2__)
+  return ~static_cast<uint32_t>(
+             __builtin_ia32_movmskps(reinterpret_cast<LaneRowBits>(any_negative))) &
+         0xfu;
+#else
+  const LaneRow weight = {1, 2, 4, 8};
+  const LaneRow bits = (~any_negative >> 31) * weight;
+  return bits[0] | bits[1] | bits[2] | bits[3];
+#endif
+}
+
+inline uint32_t block_coverage(const TriangleSetup& t, int32_t bx, int32_t by,
+                               BlockEdges<int32_t>& out) {
+  static_assert(kBlockPx == 4, "one 4-lane vector per block row");
+  const int32_t sx = bx * kSubpixelOne + kSubpixelHalf;  // < 2^20 (sample_rect)
+  const int32_t sy = by * kSubpixelOne + kSubpixelHalf;
+  LaneRow any[kBlockPx] = {};
+  for (int k = 0; k < 3; ++k) {
+    const uint32_t origin = static_cast<uint32_t>(
+        static_cast<int32_t>(t.c[k] + int64_t{t.a[k]} * sx + int64_t{t.b[k]} * sy));
+    const uint32_t step_x = static_cast<uint32_t>(t.a[k]) * kSubpixelOne;
+    const uint32_t step_y = static_cast<uint32_t>(t.b[k]) * kSubpixelOne;
+    LaneRow row = LaneRow{0, step_x, 2 * step_x, 3 * step_x} + origin;
+    for (int j = 0; j < kBlockPx; ++j, row += step_y) {
+      __builtin_memcpy(&out.e[k][j * kBlockPx], &row, sizeof row);
+      any[j] |= row;
+    }
+  }
+  uint32_t covered = 0;
+  for (int j = 0; j < kBlockPx; ++j) covered |= row_coverage(any[j]) << (j * kBlockPx);
+  return covered;
+}
+#endif
+
+template <class Int>
+uint32_t block_coverage(const TriangleSetup& t, int32_t bx, int32_t by, BlockEdges<Int>& out) {
+  return block_coverage_scalar(t, bx, by, out);
 }
 
 // Perspective-correct barycentrics of the setup's triangle from the unbiased edge values e at a

@@ -153,11 +153,17 @@ class TileJob {
 
   // One sample per pixel: the rectangle's leaf blocks, each block's coverage as lanes
   // (block_lanes.h), then each covered pixel's depth test and barycentrics from its lane.
+  // The int32 decision is made once for the blocks' whole rectangle (small triangles' values
+  // fit everywhere in it), and per block only where it does not hold.
   void single_sample_rect(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
-    for (int32_t by = y0 & ~(kBlockPx - 1); by < y1; by += kBlockPx) {
-      for (int32_t bx = x0 & ~(kBlockPx - 1); bx < x1; bx += kBlockPx) {
+    constexpr int32_t kAlign = ~(kBlockPx - 1);
+    const int32_t bx0 = x0 & kAlign, by0 = y0 & kAlign;
+    const bool all_int32 =
+        lanes_fit_int32(*t_, bx0, by0, (x1 + kBlockPx - 1) & kAlign, (y1 + kBlockPx - 1) & kAlign);
+    for (int32_t by = by0; by < y1; by += kBlockPx) {
+      for (int32_t bx = bx0; bx < x1; bx += kBlockPx) {
         const uint32_t lanes = lanes_in_rect(bx, by, x0, y0, x1, y1);
-        if (lanes_fit_int32(*t_, bx, by)) {
+        if (all_int32 || lanes_fit_int32(*t_, bx, by, bx + kBlockPx, by + kBlockPx)) {
           single_sample_block<int32_t>(bx, by, lanes);
         } else {
           single_sample_block<int64_t>(bx, by, lanes);

@@ -1,6 +1,6 @@
-// A block's edge lanes against the edge functions evaluated directly at each pixel centre in
-// int64, for triangles from a few pixels to the whole guard band, where int32 lanes must be
-// refused.
+// A block's edge lanes (the SIMD and the one-lane-at-a-time paths) against the edge functions
+// evaluated directly at each pixel centre in int64, for triangles from a few pixels to the whole
+// guard band, where int32 lanes must be refused.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -24,14 +24,16 @@ bool fits_int32(int64_t v) {
 
 template <class Int>
 void expect_lanes_match(const TriangleSetup& t, int32_t bx, int32_t by) {
-  BlockEdges<Int> lanes;
-  const uint32_t covered = block_coverage(t, bx, by, lanes);
+  BlockEdges<Int> lanes, scalar;
+  const uint32_t covered = block_coverage(t, bx, by, lanes);  // SIMD where the target has it
+  ASSERT_EQ(block_coverage_scalar(t, bx, by, scalar), covered);
   for (int l = 0; l < kBlockLanes; ++l) {
     const int32_t px = bx + l % kBlockPx, py = by + l / kBlockPx;
     bool inside = true;
     for (int k = 0; k < 3; ++k) {
       const int64_t e = biased_edge_at(t, k, px, py);
       ASSERT_EQ(int64_t{lanes.e[k][l]}, e) << "edge " << k << " at pixel " << px << "," << py;
+      ASSERT_EQ(scalar.e[k][l], lanes.e[k][l]);
       inside = inside && e >= 0;
     }
     EXPECT_EQ((covered >> l) & 1u, inside ? 1u : 0u) << "pixel " << px << "," << py;
@@ -67,7 +69,7 @@ TEST(BlockLanes, EqualTheEdgeFunctionsAtEveryPixelCentre) {
             all_fit = all_fit && fits_int32(e) && fits_int32(e + t.bias[k]);
           }
         }
-        ASSERT_EQ(lanes_fit_int32(t, bx, by), all_fit);
+        ASSERT_EQ(lanes_fit_int32(t, bx, by, bx + kBlockPx, by + kBlockPx), all_fit);
         expect_lanes_match<int64_t>(t, bx, by);
         if (all_fit) {
           expect_lanes_match<int32_t>(t, bx, by);
