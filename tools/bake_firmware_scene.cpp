@@ -142,8 +142,10 @@ int main(int argc, char** argv) {
           }
           std::fprintf(f, "};\n\nnamespace {\n\nconst fx::Lights kLights = {%u, {\n",
                        plan.lights().count);
+          bool all_directional = true;  // then the fast kernels skip the per-light type tests
           for (uint32_t l = 0; l < plan.lights().count; ++l) {
             const fx::Light& L = plan.lights().light[l];
+            all_directional = all_directional && L.type == spectral::LightType::kDirectional;
             std::fprintf(f, "    {LightType::%s, ",
                          L.type == spectral::LightType::kPoint ? "kPoint" : "kDirectional");
             vec(f, L.to_light);
@@ -193,7 +195,8 @@ int main(int argc, char** argv) {
             const std::string k =
                 std::string(fast ? "fx::shade_baked_fast<Model::" : "fx::shade_baked<Model::") +
                 model_name(model) + ", BakedSpecular::" + spec_name(b.specular) + ", " +
-                (b.has_diffuse ? "true" : "false") + ">";
+                (b.has_diffuse ? "true" : "false") +
+                (fast && all_directional ? ", fx::LightSet::kDirectional" : "") + ">";
             kernels.insert(k);
             cases += "    case " + ms + ": return " + k + "(in, " + tables + ", kLights);\n";
           }

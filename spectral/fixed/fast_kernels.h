@@ -87,7 +87,12 @@ inline int32_t fresnel_at(const BakedPair& p, int32_t cos_in, int c) {
   return saturate_i32(a + (((b - a) * f) >> 30));
 }
 
-template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
+// What a kernel may assume of the scene's lights, chosen where the scene is known (the
+// firmware's generated shade()): kDirectional when every light is directional, so the per-light
+// type test, light vector and attenuation fold away. The same bits as kAny on such lights.
+enum class LightSet : uint8_t { kAny, kDirectional };
+
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny>
 Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const PowerTable& power,
                        const Lights& lights) {
   Vec3i n = narrow(in.normal), v = narrow(in.eye - in.position);
@@ -97,8 +102,13 @@ Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const Pow
   int64_t acc[3] = {0, 0, 0};
   for (uint32_t li = 0; li < lights.count; ++li) {
     Vec3i l;
-    int32_t atten;
-    if (!light_vector_fast(lights.light[li], in.position, &l, &atten)) continue;
+    int32_t atten = kOne24;
+    if constexpr (kLights == LightSet::kDirectional) {
+      const Vec3& u = lights.light[li].to_light;  // as light_vector_fast
+      l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
+    } else if (!light_vector_fast(lights.light[li], in.position, &l, &atten)) {
+      continue;
+    }
     const FixedTerms t = fast_terms<kModel>(n, l, v, power);
     if (t.cos_in <= 0) continue;
     const int32_t cd = attenuate_q24(t.cos_in, atten), cs = attenuate_q24(t.specular, atten);
