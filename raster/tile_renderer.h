@@ -182,7 +182,7 @@ class TileJob {
       for (int k = 0; k < 3; ++k) e[k] = to_float(edges.e[k][l] + static_cast<Int>(t.bias[k]));
       const int32_t x = bx + l % kBlockPx, y = by + l / kBlockPx;
       const size_t base = static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_);
-      const float z = depth_at(e);
+      const float z = depth_at(e[1], e[2]);
       const Stored incoming = Depth::encode(z);
       if (!depth_passes(cfg_.depth_func, incoming, depth_[base])) continue;
       if (cfg_.depth_write) depth_[base] = incoming;
@@ -251,16 +251,22 @@ class TileJob {
     for (int k = 0; k < 3; ++k) out[k] = to_float(e[k]);
   }
 
-  // e: the unbiased edge values at the sample, as float.
-  float depth_at(const float e[3]) const {
+  // e1, e2: the unbiased values of edges 1 and 2 at the sample, as float.
+  float depth_at(float e1, float e2) const {
     const TriangleSetup& t = *t_;
-    return t.z0 + e[1] * t.dz_de1 + e[2] * t.dz_de2;
+    return t.z0 + e1 * t.dz_de1 + e2 * t.dz_de2;
   }
 
+  // e: the unbiased edge values at the sample.
   Fragment fragment(int32_t x, int32_t y, const float e[3], float depth, int sample) const {
     float w[3];
     perspective_weights(*t_, e, w);
     return fragment_at(x, y, w, depth, sample);
+  }
+  Fragment fragment(int32_t x, int32_t y, const int64_t e[3], float depth, int sample) const {
+    float f[3];
+    to_float(e, f);
+    return fragment(x, y, f, depth, sample);
   }
 
   // w: perspective-correct barycentrics of the setup's triangle (of its clip polygon, if any).
@@ -318,14 +324,13 @@ class TileJob {
     const int32_t cy = y * kSubpixelOne + kSubpixelHalf;
     const int samples = cfg_.samples;
     const size_t base = (static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_)) * samples;
-    float e[4][3], z[4];
+    int64_t e[4][3];
+    float z[4];
     uint32_t passed = 0;
     for (int s = 0; s < samples; ++s) {
       if ((covered & (1u << s)) == 0) continue;
-      int64_t at[3];
-      edges_at(cx + offsets_[s].dx, cy + offsets_[s].dy, at);
-      to_float(at, e[s]);
-      z[s] = depth_at(e[s]);
+      edges_at(cx + offsets_[s].dx, cy + offsets_[s].dy, e[s]);
+      z[s] = depth_at(to_float(e[s][1]), to_float(e[s][2]));
       const Stored incoming = Depth::encode(z[s]);
       if (!depth_passes(cfg_.depth_func, incoming, depth_[base + s])) continue;
       passed |= 1u << s;
@@ -347,10 +352,10 @@ class TileJob {
         ((centre[0] - t_->bias[0]) | (centre[1] - t_->bias[1]) | (centre[2] - t_->bias[2])) >= 0;
     int first = 0;
     while ((covered & (1u << first)) == 0) ++first;
-    float centre_e[3];
-    to_float(centre, centre_e);
-    const Fragment f = centre_inside ? fragment(x, y, centre_e, depth_at(centre_e), 0)
-                                     : fragment(x, y, e[first], z[first], 0);
+    const Fragment f =
+        centre_inside
+            ? fragment(x, y, centre, depth_at(to_float(centre[1]), to_float(centre[2])), 0)
+            : fragment(x, y, e[first], z[first], 0);
     if constexpr (kBlocks) {
       queue(f, base, passed);
       return;

@@ -44,9 +44,8 @@ struct Rsqrt {
   uint32_t y;
   int e;
 };
-inline Rsqrt rsqrt(uint64_t v) {
-  const int s = __builtin_clzll(v) & ~1;        // even, so the root of 2^s is exact
-  const uint32_t m = uint32_t((v << s) >> 32);  // [2^30, 2^32): x = m / 2^32 in [1/4, 1)
+// 1 / sqrt(x) for x = m / 2^32, m in [2^30, 2^32): y in Q2.30.
+inline uint32_t rsqrt_mantissa(uint32_t m) {
   uint32_t y = kRsqrtSeeds.y[(m >> 22) - 256];
   for (int step = 0; step < 2; ++step) {
     const uint32_t y2 = uint32_t((uint64_t{y} * y) >> 30);               // Q2.30, below 4
@@ -54,8 +53,14 @@ inline Rsqrt rsqrt(uint64_t v) {
     const uint64_t twice = uint64_t{y} * (3u * uint32_t(kOne30) - xy2);  // 2 y' in Q4.60
     y = uint32_t((twice + (step == 1 ? uint64_t{1} << 30 : 0)) >> 31);   // Q2.30
   }
+  return y;
+}
+
+inline Rsqrt rsqrt(uint64_t v) {
+  const int s = __builtin_clzll(v) & ~1;        // even, so the root of 2^s is exact
+  const uint32_t m = uint32_t((v << s) >> 32);  // [2^30, 2^32): x = m / 2^32 in [1/4, 1)
   // v = m 2^(32 - s) (the dropped bits are below 2^-30 of it), so 1/sqrt(v) = y 2^(s/2 - 62).
-  return {y, 62 - s / 2};
+  return {rsqrt_mantissa(m), 62 - s / 2};
 }
 
 inline uint32_t abs32(int32_t v) {
@@ -73,13 +78,21 @@ inline bool normalize_fast(Vec3i& v) {
   for (int32_t& e : c) e = up >= 0 ? int32_t(uint32_t(e) << up) : e / 2;
   const uint64_t len2 = uint64_t(int64_t{c[0]} * c[0]) + uint64_t(int64_t{c[1]} * c[1]) +
                         uint64_t(int64_t{c[2]} * c[2]);
-  const Rsqrt r = rsqrt(len2);
-  // u = c 2^30 / |c| = c y 2^(30 - e), rounded; e - 30 is 31 or 32 here. |c y| < 2^62.
-  const int shift = r.e - 30;
-  const int64_t half = int64_t{1} << (shift - 1);
-  v = {int32_t((int64_t{c[0]} * r.y + half) >> shift),
-       int32_t((int64_t{c[1]} * r.y + half) >> shift),
-       int32_t((int64_t{c[2]} * r.y + half) >> shift)};
+  // rsqrt(len2) for len2 in [2^60, 2^64), with its two cases' shifts written as constants (a
+  // variable 64-bit shift is a dozen instructions on a 32-bit core): the same y and e.
+  // u = c 2^30 / |c| = c y 2^(30 - e), rounded, with e - 30 = 32 (len2 >= 2^62) or 31. |c y| <
+  // 2^62.
+  const auto scaled = [&c](uint32_t y, int shift) {
+    const int64_t half = int64_t{1} << (shift - 1);
+    return Vec3i{int32_t((int64_t{c[0]} * y + half) >> shift),
+                 int32_t((int64_t{c[1]} * y + half) >> shift),
+                 int32_t((int64_t{c[2]} * y + half) >> shift)};
+  };
+  if (len2 >= uint64_t{1} << 62) {
+    v = scaled(rsqrt_mantissa(uint32_t(len2 >> 32)), 32);
+  } else {
+    v = scaled(rsqrt_mantissa(uint32_t(len2 >> 30)), 31);
+  }
   return true;
 }
 
