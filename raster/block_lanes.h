@@ -79,7 +79,6 @@ uint32_t block_coverage_scalar(const TriangleSetup& t, int32_t bx, int32_t by,
 }
 
 #if defined(__SSE2__) || defined(__ARM_NEON)
-#define SPECTRAST_SIMD_LANES 1
 // The same for int32 lanes, a block row (4 lanes) per 128-bit vector (GCC/Clang vector types):
 // each edge's row is the row above plus its y step, and a row's coverage is four sign bits.
 // Vectors of uint32 wrap like the scalar path's; the result is the same, bit for bit (tested).

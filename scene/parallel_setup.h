@@ -2,7 +2,8 @@
 // shares, each set up and binned by a rasterizer of its own (its own arena) on its own worker;
 // the tile pass walks the shares' bins in order (raster::render_tile with parts), which is the
 // order one rasterizer would have binned them in, so the frame is the same bit for bit for any
-// number of shares. A share also transforms only the vertices its triangles use.
+// number of shares. A share's rasterizer also clip-tests and snaps only the range of vertices its
+// triangles use.
 #pragma once
 
 #include <cstdint>
