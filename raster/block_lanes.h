@@ -48,6 +48,22 @@ inline uint32_t lanes_in_rect(int32_t bx, int32_t by, int32_t x0, int32_t y0, in
   return lanes;
 }
 
+// Edge k at the block's first pixel centre and its steps one pixel right and down, modulo 2^N
+// (Wrap: uint32_t or uint64_t); every lane is origin + i step_x + j step_y.
+template <class Wrap>
+struct LaneSteps {
+  Wrap origin, step_x, step_y;
+};
+template <class Int>
+LaneSteps<std::make_unsigned_t<Int>> lane_steps(const TriangleSetup& t, int k, int32_t bx,
+                                                int32_t by) {
+  using Wrap = std::make_unsigned_t<Int>;
+  const int32_t sx = bx * kSubpixelOne + kSubpixelHalf;  // < 2^20 (sample_rect)
+  const int32_t sy = by * kSubpixelOne + kSubpixelHalf;
+  return {static_cast<Wrap>(static_cast<Int>(t.c[k] + int64_t{t.a[k]} * sx + int64_t{t.b[k]} * sy)),
+          static_cast<Wrap>(t.a[k]) * kSubpixelOne, static_cast<Wrap>(t.b[k]) * kSubpixelOne};
+}
+
 // Fills `out` for the block at (bx, by) and returns the lanes where all three biased values are
 // >= 0: the pixels the triangle covers (top-left rule included). Int = int32_t only when
 // lanes_fit_int32 holds for the block. One lane at a time: the definition, and the path of targets
@@ -56,17 +72,12 @@ template <class Int>
 uint32_t block_coverage_scalar(const TriangleSetup& t, int32_t bx, int32_t by,
                                BlockEdges<Int>& out) {
   using Wrap = std::make_unsigned_t<Int>;
-  const int32_t sx = bx * kSubpixelOne + kSubpixelHalf;  // < 2^20 (sample_rect)
-  const int32_t sy = by * kSubpixelOne + kSubpixelHalf;
   for (int k = 0; k < 3; ++k) {
-    const Wrap origin =
-        static_cast<Wrap>(static_cast<Int>(t.c[k] + int64_t{t.a[k]} * sx + int64_t{t.b[k]} * sy));
-    const Wrap step_x = static_cast<Wrap>(t.a[k]) * kSubpixelOne;
-    const Wrap step_y = static_cast<Wrap>(t.b[k]) * kSubpixelOne;
+    const LaneSteps<Wrap> e = lane_steps<Int>(t, k, bx, by);
     Wrap row[kBlockPx], column[kBlockPx];
     for (int i = 0; i < kBlockPx; ++i) {
-      row[i] = origin + step_y * static_cast<Wrap>(i);
-      column[i] = step_x * static_cast<Wrap>(i);
+      row[i] = e.origin + e.step_y * static_cast<Wrap>(i);
+      column[i] = e.step_x * static_cast<Wrap>(i);
     }
     for (int l = 0; l < kBlockLanes; ++l)
       out.e[k][l] = static_cast<Int>(row[l / kBlockPx] + column[l % kBlockPx]);
@@ -100,16 +111,11 @@ inline uint32_t row_coverage(LaneRow any_negative) {  // bit i set where lane i'
 inline uint32_t block_coverage(const TriangleSetup& t, int32_t bx, int32_t by,
                                BlockEdges<int32_t>& out) {
   static_assert(kBlockPx == 4, "one 4-lane vector per block row");
-  const int32_t sx = bx * kSubpixelOne + kSubpixelHalf;  // < 2^20 (sample_rect)
-  const int32_t sy = by * kSubpixelOne + kSubpixelHalf;
   LaneRow any[kBlockPx] = {};
   for (int k = 0; k < 3; ++k) {
-    const uint32_t origin = static_cast<uint32_t>(
-        static_cast<int32_t>(t.c[k] + int64_t{t.a[k]} * sx + int64_t{t.b[k]} * sy));
-    const uint32_t step_x = static_cast<uint32_t>(t.a[k]) * kSubpixelOne;
-    const uint32_t step_y = static_cast<uint32_t>(t.b[k]) * kSubpixelOne;
-    LaneRow row = LaneRow{0, step_x, 2 * step_x, 3 * step_x} + origin;
-    for (int j = 0; j < kBlockPx; ++j, row += step_y) {
+    const LaneSteps<uint32_t> e = lane_steps<int32_t>(t, k, bx, by);
+    LaneRow row = LaneRow{0, e.step_x, 2 * e.step_x, 3 * e.step_x} + e.origin;
+    for (int j = 0; j < kBlockPx; ++j, row += e.step_y) {
       __builtin_memcpy(&out.e[k][j * kBlockPx], &row, sizeof row);
       any[j] |= row;
     }

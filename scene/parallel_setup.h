@@ -17,7 +17,8 @@ namespace spectrast::scene {
 
 class ParallelSetup {
  public:
-  // Fewer triangles than this stay in one share: below it a second thread costs more than it saves.
+  // Each share costs a rasterizer's fixed work per frame (its bins emptied, one more bin list per
+  // tile to walk), so shares have at least this many triangles; smaller meshes keep one.
   static constexpr uint32_t kMinShareTriangles = 8192;
 
   // base: the frame's raster state (size, samples, culling, depth); every share's capacities are

@@ -104,7 +104,10 @@ Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const Pow
     Vec3i l;
     int32_t atten = kOne24;
     if constexpr (kLights == LightSet::kDirectional) {
-      const Vec3& u = lights.light[li].to_light;  // as light_vector_fast
+      // As light_vector_fast, written out: inlined into the firmware's generated shade(), the
+      // scene's constant light vectors fold into the code (a shared helper changed GCC's
+      // inlining there and cost the M7 budget frame 4.1 M instructions, measured).
+      const Vec3& u = lights.light[li].to_light;
       l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
     } else if (!light_vector_fast(lights.light[li], in.position, &l, &atten)) {
       continue;
