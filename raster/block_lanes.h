@@ -19,12 +19,6 @@ namespace spectrast::raster {
 
 inline constexpr int kBlockLanes = kBlockPx * kBlockPx;
 
-// The biased values (setup.h) of E_k at the block's pixel centres; lanes are in row order.
-template <class Int>
-struct BlockEdges {
-  Int e[3][kBlockLanes];
-};
-
 // Every biased value and every unbiased value (biased + bias) of the three edges at the pixel
 // centres of [x0, x1) x [y0, y1) fits int32: then so do the lanes of every block inside it.
 inline bool lanes_fit_int32(const TriangleSetup& t, int32_t x0, int32_t y0, int32_t x1,
@@ -64,30 +58,46 @@ LaneSteps<std::make_unsigned_t<Int>> lane_steps(const TriangleSetup& t, int k, i
           static_cast<Wrap>(t.a[k]) * kSubpixelOne, static_cast<Wrap>(t.b[k]) * kSubpixelOne};
 }
 
-// Fills `out` for the block at (bx, by) and returns the lanes where all three biased values are
-// >= 0: the pixels the triangle covers (top-left rule included). Int = int32_t only when
-// lanes_fit_int32 holds for the block. One lane at a time: the definition, and the path of targets
-// without SIMD.
+// A block's lanes one at a time, and only the lanes asked for: the definition, and the path of
+// targets without SIMD. A small triangle's rectangle is a few lanes of its block, so a Cortex-M
+// steps through those rows and columns only, and a covered lane's values are computed again from
+// the block's origin when asked for instead of being stored. Int = int32_t only when
+// lanes_fit_int32 holds for the block.
 template <class Int>
-uint32_t block_coverage_scalar(const TriangleSetup& t, int32_t bx, int32_t by,
-                               BlockEdges<Int>& out) {
+class ScalarBlockLanes {
+ public:
   using Wrap = std::make_unsigned_t<Int>;
-  for (int k = 0; k < 3; ++k) {
-    const LaneSteps<Wrap> e = lane_steps<Int>(t, k, bx, by);
-    Wrap row[kBlockPx], column[kBlockPx];
-    for (int i = 0; i < kBlockPx; ++i) {
-      row[i] = e.origin + e.step_y * static_cast<Wrap>(i);
-      column[i] = e.step_x * static_cast<Wrap>(i);
+
+  // The lanes of `wanted` where all three biased values are >= 0: the pixels of the block at
+  // (bx, by) that the triangle covers (top-left rule included).
+  uint32_t cover(const TriangleSetup& t, int32_t bx, int32_t by, uint32_t wanted) {
+    for (int k = 0; k < 3; ++k) steps_[k] = lane_steps<Int>(t, k, bx, by);
+    constexpr uint32_t kRow = (1u << kBlockPx) - 1;
+    uint32_t covered = 0;
+    for (int j = 0; j < kBlockPx; ++j) {
+      const uint32_t row = (wanted >> (j * kBlockPx)) & kRow;
+      if (row == 0) continue;
+      const int i0 = __builtin_ctz(row), i1 = 32 - __builtin_clz(row);
+      Wrap e[3];
+      for (int k = 0; k < 3; ++k) e[k] = value(k, i0, j);
+      for (int i = i0; i < i1; ++i) {
+        if (static_cast<Int>(e[0] | e[1] | e[2]) >= 0) covered |= 1u << (j * kBlockPx + i);
+        for (int k = 0; k < 3; ++k) e[k] += steps_[k].step_x;
+      }
     }
-    for (int l = 0; l < kBlockLanes; ++l)
-      out.e[k][l] = static_cast<Int>(row[l / kBlockPx] + column[l % kBlockPx]);
+    return covered & wanted;
   }
-  Int inside[kBlockLanes];  // sign bit set where any edge is negative
-  for (int l = 0; l < kBlockLanes; ++l) inside[l] = out.e[0][l] | out.e[1][l] | out.e[2][l];
-  uint32_t covered = 0;
-  for (int l = 0; l < kBlockLanes; ++l) covered |= (inside[l] >= 0 ? 1u : 0u) << l;
-  return covered;
-}
+
+  // The biased value of edge k at lane l, any lane of the block cover() was last asked about.
+  Int edge(int k, int l) const { return static_cast<Int>(value(k, l % kBlockPx, l / kBlockPx)); }
+
+ private:
+  Wrap value(int k, int i, int j) const {
+    return steps_[k].origin + steps_[k].step_x * static_cast<Wrap>(i) +
+           steps_[k].step_y * static_cast<Wrap>(j);
+  }
+  LaneSteps<Wrap> steps_[3];
+};
 
 #if defined(__SSE2__) || defined(__ARM_NEON)
 // The same for int32 lanes, a block row (4 lanes) per 128-bit vector (GCC/Clang vector types):
@@ -108,28 +118,45 @@ inline uint32_t row_coverage(LaneRow any_negative) {  // bit i set where lane i'
 #endif
 }
 
-inline uint32_t block_coverage(const TriangleSetup& t, int32_t bx, int32_t by,
-                               BlockEdges<int32_t>& out) {
-  static_assert(kBlockPx == 4, "one 4-lane vector per block row");
-  LaneRow any[kBlockPx] = {};
-  for (int k = 0; k < 3; ++k) {
-    const LaneSteps<uint32_t> e = lane_steps<int32_t>(t, k, bx, by);
-    LaneRow row = LaneRow{0, e.step_x, 2 * e.step_x, 3 * e.step_x} + e.origin;
-    for (int j = 0; j < kBlockPx; ++j, row += e.step_y) {
-      __builtin_memcpy(&out.e[k][j * kBlockPx], &row, sizeof row);
-      any[j] |= row;
+// int32 lanes with every lane of the block computed at once and kept for edge().
+class SimdBlockLanes {
+ public:
+  uint32_t cover(const TriangleSetup& t, int32_t bx, int32_t by, uint32_t wanted) {
+    static_assert(kBlockPx == 4, "one 4-lane vector per block row");
+    LaneRow any[kBlockPx] = {};
+    for (int k = 0; k < 3; ++k) {
+      const LaneSteps<uint32_t> e = lane_steps<int32_t>(t, k, bx, by);
+      LaneRow row = LaneRow{0, e.step_x, 2 * e.step_x, 3 * e.step_x} + e.origin;
+      for (int j = 0; j < kBlockPx; ++j, row += e.step_y) {
+        __builtin_memcpy(&e_[k][j * kBlockPx], &row, sizeof row);
+        any[j] |= row;
+      }
     }
+    uint32_t covered = 0;
+    for (int j = 0; j < kBlockPx; ++j) covered |= row_coverage(any[j]) << (j * kBlockPx);
+    return covered & wanted;
   }
-  uint32_t covered = 0;
-  for (int j = 0; j < kBlockPx; ++j) covered |= row_coverage(any[j]) << (j * kBlockPx);
-  return covered;
-}
+  int32_t edge(int k, int l) const { return e_[k][l]; }
+
+ private:
+  int32_t e_[3][kBlockLanes];
+};
 #endif
 
+// The lanes a target computes fastest: SimdBlockLanes for int32 where there is SIMD, else
+// ScalarBlockLanes. Either gives the same coverage and values (tested).
 template <class Int>
-uint32_t block_coverage(const TriangleSetup& t, int32_t bx, int32_t by, BlockEdges<Int>& out) {
-  return block_coverage_scalar(t, bx, by, out);
-}
+struct FastestBlockLanes {
+  using type = ScalarBlockLanes<Int>;
+};
+#if defined(__SSE2__) || defined(__ARM_NEON)
+template <>
+struct FastestBlockLanes<int32_t> {
+  using type = SimdBlockLanes;
+};
+#endif
+template <class Int>
+using BlockLanes = typename FastestBlockLanes<Int>::type;
 
 // Perspective-correct barycentrics of the setup's triangle from the unbiased edge values e at a
 // sample: w_k = (E_k / w_k) / sum_j (E_j / w_j), with the vertices' 1/w in the setup.

@@ -175,11 +175,11 @@ class TileJob {
   template <class Int>
   void single_sample_block(int32_t bx, int32_t by, uint32_t lanes) {
     const TriangleSetup& t = *t_;
-    BlockEdges<Int> edges;
-    for (lanes &= block_coverage(t, bx, by, edges); lanes != 0; lanes &= lanes - 1) {
+    BlockLanes<Int> edges;
+    for (lanes = edges.cover(t, bx, by, lanes); lanes != 0; lanes &= lanes - 1) {
       const int l = __builtin_ctz(lanes);
       float e[3];  // unbiased, in range (lanes_fit_int32 for int32 lanes)
-      for (int k = 0; k < 3; ++k) e[k] = to_float(edges.e[k][l] + static_cast<Int>(t.bias[k]));
+      for (int k = 0; k < 3; ++k) e[k] = to_float(edges.edge(k, l) + static_cast<Int>(t.bias[k]));
       const int32_t x = bx + l % kBlockPx, y = by + l / kBlockPx;
       const size_t base = static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_);
       const float z = depth_at(e[1], e[2]);

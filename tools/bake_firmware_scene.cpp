@@ -1,5 +1,5 @@
 // Bakes a scene into firmware C++: the host renderer (baked mode, fixed point) prepares every
-// table, and this writes them out with a shade() that names only the kernels the scene uses and
+// table, and this writes them out with a shade_at() that names only the kernels the scene uses and
 // the interpolation of its fixed-point tier.
 //   bake_firmware_scene SCENE.json OUT.cpp WIDTH HEIGHT [fixed | fixed-fast]
 #include <cstdio>
@@ -200,18 +200,20 @@ int main(int argc, char** argv) {
             kernels.insert(k);
             cases += "    case " + ms + ": return " + k + "(in, " + tables + ", kLights);\n";
           }
+          const char* interpolate = fast ? "interpolate_fast" : "interpolate";
           std::fprintf(
               f, "\n}  // namespace\n\n// The kernels this scene uses (%zu):", kernels.size());
           for (const auto& k : kernels) std::fprintf(f, "\n//   %s", k.c_str());
-          std::fprintf(
-              f,
-              "\nfx::Rgb24 shade(uint32_t material, const fx::ShadingInput& in) {\n  switch "
-              "(material) {\n%s"
-              "    default: return {0, 0, 0};\n  }\n}\n\n"
-              "fx::Vec3 attribute_at(const int32_t w[3], const fx::Vec3& a, const fx::Vec3& b,\n"
-              "                      const fx::Vec3& c) {\n  return fx::%s(w, a, b, c);\n}\n\n"
-              "}  // namespace spectrast::firmware\n",
-              cases.c_str(), fast ? "interpolate_fast" : "interpolate");
+          std::fprintf(f,
+                       "\nfx::Rgb24 shade_at(uint32_t prim, const int32_t w[3]) {\n"
+                       "  const uint32_t* v = &kIndices[3 * prim];\n"
+                       "  const fx::ShadingInput in{\n"
+                       "      fx::%s(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),\n"
+                       "      fx::%s(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};\n"
+                       "  switch (kMaterialOf[prim]) {\n%s"
+                       "    default: return {0, 0, 0};\n  }\n}\n\n"
+                       "}  // namespace spectrast::firmware\n",
+                       interpolate, interpolate, cases.c_str());
           return std::fclose(f) == 0 ? "" : "cannot close";
         });
     if (!error.empty()) throw scene::SceneError(error);

@@ -1,6 +1,6 @@
 // A scene baked into firmware at build time (tools/bake_firmware_scene.cpp writes the data):
 // clip-space vertices, fixed-point attributes, materials and lights as integer tables, the sRGB
-// table of the display packer, and a shade() that calls only the kernels this scene uses, of the
+// table of the display packer, and a shade_at() that calls only the kernels this scene uses, of the
 // fixed-point tier it was baked for (exact, or fast: spectral/fixed/fast_kernels.h).
 #pragma once
 
@@ -32,9 +32,10 @@ extern const uint16_t kSrgbLut[4097];  // sRGB encode of linear i / 4096, in 1/6
 extern const uint16_t kQuant5[4097];   // kSrgbLut[i] as a 5-bit channel: q << 5 | k (pixel_pack.h)
 extern const uint16_t kQuant6[4097];   // the same, 6 bits
 
-fx::Rgb24 shade(uint32_t material, const fx::ShadingInput& in);
-// The attributes at Q2.30 weights w, as the scene's fixed-point tier interpolates them
-// (fx::interpolate, or fx::interpolate_fast for the fast tier).
-fx::Vec3 attribute_at(const int32_t w[3], const fx::Vec3& a, const fx::Vec3& b, const fx::Vec3& c);
+// The colour of triangle `prim` at Q2.30 weights w: its attributes interpolated as the scene's
+// fixed-point tier does (fx::interpolate, or fx::interpolate_fast for the fast tier), shaded by
+// its material's kernel. One function, so the interpolation, the kernel and the scene's constants
+// compile together (a call per fragment instead of three, measured in docs/performance.md).
+fx::Rgb24 shade_at(uint32_t prim, const int32_t w[3]);
 
 }  // namespace spectrast::firmware

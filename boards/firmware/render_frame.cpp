@@ -12,13 +12,9 @@ struct Shader {
   using Color = fx::Rgb24;
   Color clear_color() const { return {0, 0, 0}; }
   Color shade(const raster::Fragment& f) const {
-    const uint32_t* v = &kIndices[3 * f.prim];
     int32_t w[3];
     fx::bary_q30(f.bary, w);
-    const fx::ShadingInput in{attribute_at(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),
-                              attribute_at(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]),
-                              kEye};
-    return firmware::shade(kMaterialOf[f.prim], in);
+    return shade_at(f.prim, w);
   }
   Color resolve(const Color* s, int n) const {  // integer mean, as the host renderer's fixed path
     int64_t r = 0, g = 0, b = 0;
@@ -43,6 +39,13 @@ struct Target {
     }
     uint8_t* out = to.pixels + y * to.stride + x * 2;
     for (int32_t i = 0; i < n; ++i, out += 2) {
+      // The dither repeats every four pixels of a row, so a pixel the colour of the one four to
+      // its left packs as that one did: runs of one colour (the background, flat areas) pack a
+      // pixel in a comparison instead of three table lookups.
+      if (i >= 4 && c[i].r == c[i - 4].r && c[i].g == c[i - 4].g && c[i].b == c[i - 4].b) {
+        out[0] = out[-8], out[1] = out[-7];
+        continue;
+      }
       const uint16_t p = pack_rgb565(c[i], x + i, y);
       out[0] = uint8_t(p), out[1] = uint8_t(p >> 8);  // little-endian, as store_pixel
     }

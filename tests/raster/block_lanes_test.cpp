@@ -1,6 +1,6 @@
-// A block's edge lanes (the SIMD and the one-lane-at-a-time paths) against the edge functions
-// evaluated directly at each pixel centre in int64, for triangles from a few pixels to the whole
-// guard band, where int32 lanes must be refused.
+// A block's edge lanes (the SIMD and the one-lane-at-a-time classes, whole blocks and rectangles)
+// against the edge functions evaluated directly at each pixel centre in int64, for triangles from a
+// few pixels to the whole guard band, where int32 lanes must be refused.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -22,22 +22,38 @@ bool fits_int32(int64_t v) {
   return v >= INT32_MIN && v <= INT32_MAX;
 }
 
+// Both lane classes against direct evaluation, for the lanes in `wanted`: coverage exactly the
+// wanted lanes inside, and every wanted lane's three values.
 template <class Int>
-void expect_lanes_match(const TriangleSetup& t, int32_t bx, int32_t by) {
-  BlockEdges<Int> lanes, scalar;
-  const uint32_t covered = block_coverage(t, bx, by, lanes);  // SIMD where the target has it
-  ASSERT_EQ(block_coverage_scalar(t, bx, by, scalar), covered);
+void expect_lanes_match(const TriangleSetup& t, int32_t bx, int32_t by, uint32_t wanted) {
+  BlockLanes<Int> lanes;  // SIMD where the target has it
+  ScalarBlockLanes<Int> scalar;
+  const uint32_t covered = lanes.cover(t, bx, by, wanted);
+  ASSERT_EQ(scalar.cover(t, bx, by, wanted), covered);
   for (int l = 0; l < kBlockLanes; ++l) {
+    if ((wanted >> l & 1u) == 0) continue;
     const int32_t px = bx + l % kBlockPx, py = by + l / kBlockPx;
     bool inside = true;
     for (int k = 0; k < 3; ++k) {
       const int64_t e = biased_edge_at(t, k, px, py);
-      ASSERT_EQ(int64_t{lanes.e[k][l]}, e) << "edge " << k << " at pixel " << px << "," << py;
-      ASSERT_EQ(scalar.e[k][l], lanes.e[k][l]);
+      ASSERT_EQ(int64_t{lanes.edge(k, l)}, e) << "edge " << k << " at pixel " << px << "," << py;
+      ASSERT_EQ(scalar.edge(k, l), lanes.edge(k, l));
       inside = inside && e >= 0;
     }
     EXPECT_EQ((covered >> l) & 1u, inside ? 1u : 0u) << "pixel " << px << "," << py;
   }
+  EXPECT_EQ(covered & ~wanted, 0u);
+}
+
+// The whole block, then a rectangle of it (as a small triangle's box asks for).
+template <class Int>
+void expect_lanes_match(const TriangleSetup& t, int32_t bx, int32_t by, std::mt19937& rng) {
+  expect_lanes_match<Int>(t, bx, by, 0xffffu);
+  std::uniform_int_distribution<int32_t> lane(0, kBlockPx - 1);
+  const int32_t i0 = lane(rng), j0 = lane(rng);
+  const int32_t i1 = i0 + 1 + lane(rng) % (kBlockPx - i0),
+                j1 = j0 + 1 + lane(rng) % (kBlockPx - j0);
+  expect_lanes_match<Int>(t, bx, by, lanes_in_rect(bx, by, bx + i0, by + j0, bx + i1, by + j1));
 }
 
 TEST(BlockLanes, EqualTheEdgeFunctionsAtEveryPixelCentre) {
@@ -70,9 +86,9 @@ TEST(BlockLanes, EqualTheEdgeFunctionsAtEveryPixelCentre) {
           }
         }
         ASSERT_EQ(lanes_fit_int32(t, bx, by, bx + kBlockPx, by + kBlockPx), all_fit);
-        expect_lanes_match<int64_t>(t, bx, by);
+        expect_lanes_match<int64_t>(t, bx, by, rng);
         if (all_fit) {
-          expect_lanes_match<int32_t>(t, bx, by);
+          expect_lanes_match<int32_t>(t, bx, by, rng);
           ++int32_blocks;
         } else {
           ++int64_blocks;
