@@ -15,6 +15,16 @@
 #include "raster/limits.h"
 #include "raster/setup.h"
 
+// SIMD lanes where the target has 128-bit integer vectors; a build may turn them off
+// (SPECTRAST_SIMD_LANES=0) to run the scalar paths of a Cortex-M on a host (tests/raster).
+#ifndef SPECTRAST_SIMD_LANES
+#if defined(__SSE2__) || defined(__ARM_NEON)
+#define SPECTRAST_SIMD_LANES 1
+#else
+#define SPECTRAST_SIMD_LANES 0
+#endif
+#endif
+
 namespace spectrast::raster {
 
 inline constexpr int kBlockLanes = kBlockPx * kBlockPx;
@@ -99,7 +109,7 @@ class ScalarBlockLanes {
   LaneSteps<Wrap> steps_[3];
 };
 
-#if defined(__SSE2__) || defined(__ARM_NEON)
+#if SPECTRAST_SIMD_LANES
 // The same for int32 lanes, a block row (4 lanes) per 128-bit vector (GCC/Clang vector types):
 // each edge's row is the row above plus its y step, and a row's coverage is four sign bits.
 // Vectors of uint32 wrap like the scalar path's; the result is the same, bit for bit (tested).
@@ -149,12 +159,13 @@ template <class Int>
 struct FastestBlockLanes {
   using type = ScalarBlockLanes<Int>;
 };
-#if defined(__SSE2__) || defined(__ARM_NEON)
+#if SPECTRAST_SIMD_LANES
 template <>
 struct FastestBlockLanes<int32_t> {
   using type = SimdBlockLanes;
 };
 #endif
+inline constexpr bool kSimdBlockLanes = SPECTRAST_SIMD_LANES;
 template <class Int>
 using BlockLanes = typename FastestBlockLanes<Int>::type;
 

@@ -151,15 +151,20 @@ class TileJob {
     }
   }
 
-  // One sample per pixel: the rectangle's leaf blocks, each block's coverage as lanes
-  // (block_lanes.h), then each covered pixel's depth test and barycentrics from its lane.
-  // The int32 decision is made once for the blocks' whole rectangle (small triangles' values
-  // fit everywhere in it), and per block only where it does not hold.
+  // One sample per pixel: the rectangle's pixels, each depth-tested and shaded where all three
+  // edges hold. Where every edge value of the rectangle's blocks fits int32 (small triangles:
+  // lanes_fit_int32, decided once) and the target has no SIMD lanes, its rows are stepped in
+  // 32-bit adds from one 64-bit evaluation per edge; else block by block, each block's coverage
+  // as lanes (block_lanes.h), with the int32 decision per block where the rectangle's fails.
   void single_sample_rect(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
     constexpr int32_t kAlign = ~(kBlockPx - 1);
     const int32_t bx0 = x0 & kAlign, by0 = y0 & kAlign;
     const bool all_int32 =
         lanes_fit_int32(*t_, bx0, by0, (x1 + kBlockPx - 1) & kAlign, (y1 + kBlockPx - 1) & kAlign);
+    if (kRowScan && all_int32) {
+      single_sample_rows(x0, y0, x1, y1);
+      return;
+    }
     for (int32_t by = by0; by < y1; by += kBlockPx) {
       for (int32_t bx = bx0; bx < x1; bx += kBlockPx) {
         const uint32_t lanes = lanes_in_rect(bx, by, x0, y0, x1, y1);
@@ -172,25 +177,52 @@ class TileJob {
     }
   }
 
+  // Rows of the rectangle, every edge value in int32 (the caller checked): the steps wrap modulo
+  // 2^32 as the block lanes' do, and each pixel's values are exact.
+  void single_sample_rows(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
+    const TriangleSetup& t = *t_;
+    LaneSteps<uint32_t> edge[3];
+    for (int k = 0; k < 3; ++k) edge[k] = lane_steps<int32_t>(t, k, x0, y0);
+    for (int32_t y = y0; y < y1; ++y) {
+      uint32_t e[3] = {edge[0].origin, edge[1].origin, edge[2].origin};
+      for (int32_t x = x0; x < x1; ++x) {
+        if (static_cast<int32_t>(e[0] | e[1] | e[2]) >= 0) {
+          const int32_t biased[3] = {static_cast<int32_t>(e[0]), static_cast<int32_t>(e[1]),
+                                     static_cast<int32_t>(e[2])};
+          single_sample_pixel(x, y, biased);
+        }
+        for (int k = 0; k < 3; ++k) e[k] += edge[k].step_x;
+      }
+      for (int k = 0; k < 3; ++k) edge[k].origin += edge[k].step_y;
+    }
+  }
+
   template <class Int>
   void single_sample_block(int32_t bx, int32_t by, uint32_t lanes) {
-    const TriangleSetup& t = *t_;
     BlockLanes<Int> edges;
-    for (lanes = edges.cover(t, bx, by, lanes); lanes != 0; lanes &= lanes - 1) {
+    for (lanes = edges.cover(*t_, bx, by, lanes); lanes != 0; lanes &= lanes - 1) {
       const int l = __builtin_ctz(lanes);
-      float e[3];  // unbiased, in range (lanes_fit_int32 for int32 lanes)
-      for (int k = 0; k < 3; ++k) e[k] = to_float(edges.edge(k, l) + static_cast<Int>(t.bias[k]));
-      const int32_t x = bx + l % kBlockPx, y = by + l / kBlockPx;
-      const size_t base = static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_);
-      const float z = depth_at(e[1], e[2]);
-      const Stored incoming = Depth::encode(z);
-      if (!depth_passes(cfg_.depth_func, incoming, depth_[base])) continue;
-      if (cfg_.depth_write) depth_[base] = incoming;
-      if constexpr (kBlocks) {
-        queue(fragment(x, y, e, z, 0), base, 1);
-      } else {
-        color_[base] = shader_.shade(fragment(x, y, e, z, 0));
-      }
+      const Int biased[3] = {edges.edge(0, l), edges.edge(1, l), edges.edge(2, l)};
+      single_sample_pixel(bx + l % kBlockPx, by + l / kBlockPx, biased);
+    }
+  }
+
+  // A covered pixel of a one-sample frame, from its biased edge values (unbiased in range:
+  // lanes_fit_int32 for int32 values): depth test, then shading or the shading queue.
+  template <class Int>
+  void single_sample_pixel(int32_t x, int32_t y, const Int biased[3]) {
+    const TriangleSetup& t = *t_;
+    float e[3];
+    for (int k = 0; k < 3; ++k) e[k] = to_float(biased[k] + static_cast<Int>(t.bias[k]));
+    const size_t base = static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_);
+    const float z = depth_at(e[1], e[2]);
+    const Stored incoming = Depth::encode(z);
+    if (!depth_passes(cfg_.depth_func, incoming, depth_[base])) return;
+    if (cfg_.depth_write) depth_[base] = incoming;
+    if constexpr (kBlocks) {
+      queue(fragment(x, y, e, z, 0), base, 1);
+    } else {
+      color_[base] = shader_.shade(fragment(x, y, e, z, 0));
     }
   }
 
@@ -296,6 +328,10 @@ class TileJob {
   // thread): 100k-triangle sphere at 1280x720 257.6 M -> 235.9 M instructions, the 20k MCU frame
   // 36.1 M -> 32.7 M; the 2k sphere at 1280x720 (large triangles) 134.3 M -> 139.6 M.
   static constexpr int32_t kDirectScanPx = 16;
+  // Small rectangles by rows rather than blocks on targets without SIMD lanes (the block lanes
+  // pay three 64-bit evaluations and a mask per block; a row scan pays them once per rectangle).
+  // Measured on the Cortex-M7 budget frame (docs/performance.md).
+  static constexpr bool kRowScan = !kSimdBlockLanes;
   static constexpr bool kBlocks = requires(const Shader& s, const Fragment* f, Color* c) {
     s.shade_block(f, 0, c);
   };

@@ -19,10 +19,13 @@ set(RASTER_TEST_SOURCES
 )
 
 # One suite per rasterizer build: the configured tile size, and the other allowed sizes, so the
-# tile size stays a free compile-time parameter.
+# tile size stays a free compile-time parameter; and the configured size with the SIMD lanes off,
+# so a host runs the scalar paths of the Cortex-M targets (block lanes, row scan) too.
+# Further arguments: compile definitions of the suite.
 function(spectrast_raster_suite suffix raster_lib)
   add_library(raster_test_support${suffix} STATIC reference_raster.cpp)
   target_include_directories(raster_test_support${suffix} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(raster_test_support${suffix} PUBLIC ${ARGN})
   target_link_libraries(raster_test_support${suffix} PUBLIC ${raster_lib} spectrast_warnings)
 
   add_executable(raster_tests${suffix} ${RASTER_TEST_SOURCES})
@@ -32,6 +35,9 @@ function(spectrast_raster_suite suffix raster_lib)
 endfunction()
 
 spectrast_raster_suite("" spectrast_raster)
+if(SPECTRAST_HOST_TOOLS)
+  spectrast_raster_suite("_scalar" spectrast_raster SPECTRAST_SIMD_LANES=0)
+endif()
 # (Cross builds run the configured size only: qemu-user makes each suite minutes long.)
 foreach(tile 16 64)
   if(NOT SPECTRAST_HOST_TOOLS)
