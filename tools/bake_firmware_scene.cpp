@@ -37,6 +37,29 @@ void triple(FILE* f, const int32_t v[3]) {
   std::fprintf(f, "{%d, %d, %d}", v[0], v[1], v[2]);
 }
 
+// How shade_at() gets its kernel's input `in` from the weights w and the triangle's vertices v, in
+// the tier's interpolation; and the type of the attribute tables that code reads.
+struct TierCode {
+  const char* attribute_type;
+  const char* shading_input;
+  const char* inline_all;  // an attribute for shade_at, so its kernels compile into it
+};
+TierCode tier_code(scene::Numeric numeric) {
+  if (numeric == scene::Numeric::kFixedFast) {
+    return {
+        "fx::Vec3i",
+        "  const fx::ShadingInput in{\n"
+        "      fx::interpolate_fast(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),\n"
+        "      fx::interpolate_fast(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};\n",
+        "[[gnu::flatten]] "};
+  }
+  return {"fx::Vec3",
+          "  const fx::ShadingInput in{\n"
+          "      fx::interpolate(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),\n"
+          "      fx::interpolate(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};\n",
+          ""};
+}
+
 // ", " between items, a new line every `per_line`.
 const char* separator(size_t i, size_t per_line) {
   return i == 0 ? "\n    " : (i % per_line ? ", " : ",\n    ");
@@ -107,9 +130,10 @@ int main(int argc, char** argv) {
           std::fprintf(f, "};\nconst uint16_t kMaterialOf[] = {");
           for (size_t i = 0; i < r.material_of().size(); ++i)
             std::fprintf(f, "%s%u", separator(i, 24), r.material_of()[i]);
-          std::fprintf(f, "};\nconst fx::Vec3 kPositions[] = {\n");
+          const TierCode code = tier_code(o.numeric);
+          std::fprintf(f, "};\nconst %s kPositions[] = {\n", code.attribute_type);
           for (const auto& v : r.positions_q16()) vec(f, v), std::fprintf(f, ",\n");
-          std::fprintf(f, "};\nconst fx::Vec3 kNormals[] = {\n");
+          std::fprintf(f, "};\nconst %s kNormals[] = {\n", code.attribute_type);
           for (const auto& v : r.normals_q30()) vec(f, v), std::fprintf(f, ",\n");
           std::fprintf(f, "};\nconst fx::Vec3 kEye = ");
           vec(f, scene::fixed_position(r.eye()));
@@ -200,20 +224,16 @@ int main(int argc, char** argv) {
             kernels.insert(k);
             cases += "    case " + ms + ": return " + k + "(in, " + tables + ", kLights);\n";
           }
-          const char* interpolate = fast ? "interpolate_fast" : "interpolate";
           std::fprintf(
               f, "\n}  // namespace\n\n// The kernels this scene uses (%zu):", kernels.size());
           for (const auto& k : kernels) std::fprintf(f, "\n//   %s", k.c_str());
           std::fprintf(f,
-                       "\nfx::Rgb24 shade_at(uint32_t prim, const int32_t w[3]) {\n"
-                       "  const uint32_t* v = &kIndices[3 * prim];\n"
-                       "  const fx::ShadingInput in{\n"
-                       "      fx::%s(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),\n"
-                       "      fx::%s(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};\n"
+                       "\n%sfx::Rgb24 shade_at(uint32_t prim, const int32_t w[3]) {\n"
+                       "  const uint32_t* v = &kIndices[3 * prim];\n%s"
                        "  switch (kMaterialOf[prim]) {\n%s"
                        "    default: return {0, 0, 0};\n  }\n}\n\n"
                        "}  // namespace spectrast::firmware\n",
-                       interpolate, interpolate, cases.c_str());
+                       code.inline_all, code.shading_input, cases.c_str());
           return std::fclose(f) == 0 ? "" : "cannot close";
         });
     if (!error.empty()) throw scene::SceneError(error);

@@ -1,7 +1,8 @@
 // A scene baked into firmware at build time (tools/bake_firmware_scene.cpp writes the data):
-// clip-space vertices, fixed-point attributes, materials and lights as integer tables, the sRGB
-// table of the display packer, and a shade_at() that calls only the kernels this scene uses, of the
-// fixed-point tier it was baked for (exact, or fast: spectral/fixed/fast_kernels.h).
+// clip-space vertices and indices, the sRGB table of the display packer, and a shade_at() over
+// the scene's fixed-point attributes, materials and lights (tables private to the generated
+// file, in the formats of the tier it was baked for: exact, fast or microcontroller) that calls
+// only the kernels this scene uses.
 #pragma once
 
 #include <cstdint>
@@ -24,10 +25,6 @@ extern uint8_t g_arena[];  // the rasterizer's memory, sized by the generator
 extern const uint32_t kArenaBytes;
 extern const raster::ClipVertex kClip[];
 extern const uint32_t kIndices[];
-extern const uint16_t kMaterialOf[];
-extern const fx::Vec3 kPositions[];    // Q16.16
-extern const fx::Vec3 kNormals[];      // Q2.30
-extern const fx::Vec3 kEye;            // Q16.16
 extern const uint16_t kSrgbLut[4097];  // sRGB encode of linear i / 4096, in 1/65535
 extern const uint16_t kQuant5[4097];   // kSrgbLut[i] as a 5-bit channel: q << 5 | k (pixel_pack.h)
 extern const uint16_t kQuant6[4097];   // the same, 6 bits

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "spectral/fixed/fast_vector.h"
 #include "spectral/fixed/vector.h"
 
 namespace spectrast::spectral::fixed {
@@ -33,6 +34,10 @@ inline Vec3 interpolate_fast(const int32_t w[3], const Vec3& a, const Vec3& b, c
            30;
   };
   return {mix(a.x, b.x, c.x), mix(a.y, b.y, c.y), mix(a.z, b.z, c.z)};
+}
+// The same from attributes stored as int32 (the firmware's tables): the same bits.
+inline Vec3 interpolate_fast(const int32_t w[3], const Vec3i& a, const Vec3i& b, const Vec3i& c) {
+  return interpolate_fast(w, Vec3{a.x, a.y, a.z}, Vec3{b.x, b.y, b.z}, Vec3{c.x, c.y, c.z});
 }
 
 }  // namespace spectrast::spectral::fixed
