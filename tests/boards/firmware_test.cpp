@@ -53,9 +53,11 @@ TEST(Firmware, LinksOnlyTheKernelsItsSceneUses) {
   EXPECT_EQ(symbols.find("SpectralLibrary"), std::string::npos);  // no data files
 }
 #else
-TEST(Firmware, BudgetImageLinksOnlyTheFastKernel) {
+// The fast kernel compiles into shade_at (flattened): what shows it is its per-material cos^n
+// table, and the exact tier's kernels and power series are absent.
+TEST(Firmware, BudgetImageLinksOnlyTheFastTier) {
   const std::string symbols = output_of(std::string("nm -C ") + SPECTRAST_FIRMWARE_HOST);
-  EXPECT_NE(symbols.find("shade_baked_fast<"), std::string::npos);
+  EXPECT_NE(symbols.find("kPower0"), std::string::npos);
   EXPECT_EQ(symbols.find("shade_baked<"), std::string::npos);  // no exact tier
   EXPECT_EQ(symbols.find("pow_q30"), std::string::npos);       // no power series
 }
