@@ -24,6 +24,8 @@
 #include "raster/depth.h"
 #include "raster/rasterizer.h"
 #include "raster/sample_pattern.h"
+#include "raster/tile_fragment.h"
+#include "raster/tile_resolve.h"
 
 namespace spectrast::raster {
 
@@ -74,7 +76,7 @@ class TileJob {
     for (uint32_t k = 0; k < part_count_; ++k)
       empty = empty && parts_[k]->bins().head(tile_) == kNoChunk;
     if (empty) {  // no triangle: every pixel is the clear colour
-      store_clear(target, clear);
+      store_clear(area(), cfg_.samples, shader_, clear, color_, target);
       return;
     }
     const size_t n = static_cast<size_t>(kTilePx) * kTilePx * cfg_.samples;
@@ -97,10 +99,12 @@ class TileJob {
         }
       }
     }
-    resolve(target);
+    resolve_tile(area(), cfg_.samples, shader_, color_, target);
   }
 
  private:
+  TileArea area() const { return tile_area(tx0_, ty0_, cfg_.width, cfg_.height); }
+
   void traverse(int32_t x0, int32_t y0, int32_t size, uint32_t edges) {
     const TriangleSetup& t = *t_;
     const int32_t rx0 = x0 > t.px0 ? x0 : t.px0, ry0 = y0 > t.py0 ? y0 : t.py0;
@@ -213,7 +217,7 @@ class TileJob {
   void single_sample_pixel(int32_t x, int32_t y, const Int biased[3]) {
     const TriangleSetup& t = *t_;
     float e[3];
-    for (int k = 0; k < 3; ++k) e[k] = to_float(biased[k] + static_cast<Int>(t.bias[k]));
+    for (int k = 0; k < 3; ++k) e[k] = edge_to_float(biased[k] + static_cast<Int>(t.bias[k]));
     const size_t base = static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_);
     const float z = depth_at(e[1], e[2]);
     const Stored incoming = Depth::encode(z);
@@ -267,59 +271,10 @@ class TileJob {
       e[k] = t.c[k] + t.bias[k] + int64_t{t.a[k]} * sx + int64_t{t.b[k]} * sy;
   }
 
-  // An edge value as float, the same correctly rounded conversion either way: from int32 when it
-  // fits, because 32-bit cores convert int32 in one FPU instruction and int64 in a library call
-  // of dozens (at a covered sample 0 <= e <= twice the area, which fits for all but huge
-  // triangles).
-  static float to_float(int32_t e) { return static_cast<float>(e); }
-  static float to_float(int64_t e) {
-    if constexpr (sizeof(void*) < 8) {
-      if (e >= INT32_MIN && e <= INT32_MAX) return static_cast<float>(static_cast<int32_t>(e));
-    }
-    return static_cast<float>(e);
-  }
-
-  static void to_float(const int64_t e[3], float out[3]) {
-    for (int k = 0; k < 3; ++k) out[k] = to_float(e[k]);
-  }
-
-  // e1, e2: the unbiased values of edges 1 and 2 at the sample, as float.
-  float depth_at(float e1, float e2) const {
-    const TriangleSetup& t = *t_;
-    return t.z0 + e1 * t.dz_de1 + e2 * t.dz_de2;
-  }
-
-  // e: the unbiased edge values at the sample.
-  Fragment fragment(int32_t x, int32_t y, const float e[3], float depth, int sample) const {
-    float w[3];
-    perspective_weights(*t_, e, w);
-    return fragment_at(x, y, w, depth, sample);
-  }
-  Fragment fragment(int32_t x, int32_t y, const int64_t e[3], float depth, int sample) const {
-    float f[3];
-    to_float(e, f);
-    return fragment(x, y, f, depth, sample);
-  }
-
-  // w: perspective-correct barycentrics of the setup's triangle (of its clip polygon, if any).
-  Fragment fragment_at(int32_t x, int32_t y, const float w[3], float depth, int sample) const {
-    const TriangleSetup& t = *t_;
-    Fragment f;
-    f.x = x;
-    f.y = y;
-    f.prim = t.prim;
-    f.depth = depth;
-    f.sample = static_cast<uint8_t>(sample);
-    if (t.clip_poly < 0) {
-      for (int k = 0; k < 3; ++k) f.bary[k] = w[k];
-    } else {
-      const ClipPolygon& poly = part_->clip_polygon(t.clip_poly);
-      for (int i = 0; i < 3; ++i) {
-        f.bary[i] = w[0] * poly.bary[t.fan[0]][i] + w[1] * poly.bary[t.fan[1]][i] +
-                    w[2] * poly.bary[t.fan[2]][i];
-      }
-    }
-    return f;
+  float depth_at(float e1, float e2) const { return detail::depth_at(*t_, e1, e2); }
+  template <class Edge>
+  Fragment fragment(int32_t x, int32_t y, const Edge e[3], float depth, int sample) const {
+    return fragment_from_edges(*part_, *t_, x, y, e, depth, sample);
   }
 
   // One sample per pixel: a triangle whose box (in this tile) is at most this wide and high goes
@@ -366,7 +321,7 @@ class TileJob {
     for (int s = 0; s < samples; ++s) {
       if ((covered & (1u << s)) == 0) continue;
       edges_at(cx + offsets_[s].dx, cy + offsets_[s].dy, e[s]);
-      z[s] = depth_at(to_float(e[s][1]), to_float(e[s][2]));
+      z[s] = depth_at(edge_to_float(e[s][1]), edge_to_float(e[s][2]));
       const Stored incoming = Depth::encode(z[s]);
       if (!depth_passes(cfg_.depth_func, incoming, depth_[base + s])) continue;
       passed |= 1u << s;
@@ -389,9 +344,9 @@ class TileJob {
     int first = 0;
     while ((covered & (1u << first)) == 0) ++first;
     const Fragment f =
-        centre_inside
-            ? fragment(x, y, centre, depth_at(to_float(centre[1]), to_float(centre[2])), 0)
-            : fragment(x, y, e[first], z[first], 0);
+        centre_inside ? fragment(x, y, centre,
+                                 depth_at(edge_to_float(centre[1]), edge_to_float(centre[2])), 0)
+                      : fragment(x, y, e[first], z[first], 0);
     if constexpr (kBlocks) {
       queue(f, base, passed);
       return;
@@ -399,50 +354,6 @@ class TileJob {
     const Color c = shader_.shade(f);
     for (int s = 0; s < samples; ++s) {
       if ((passed & (1u << s)) != 0) color_[base + s] = c;
-    }
-  }
-
-  // The tile's pixels end here: at the tile's edge, or the frame's where the tile overhangs it.
-  int32_t x_end() const { return tx0_ + kTilePx < cfg_.width ? tx0_ + kTilePx : cfg_.width; }
-  int32_t y_end() const { return ty0_ + kTilePx < cfg_.height ? ty0_ + kTilePx : cfg_.height; }
-
-  // An empty tile skips its buffers: a resolve of clear samples is the clear colour itself.
-  void store_clear(Target& target, const Color& clear) {
-    const int32_t x1 = x_end(), y1 = y_end();
-    const Color pixel = cfg_.samples == 1 ? clear : shader_.resolve(clear_run(clear), cfg_.samples);
-    if constexpr (requires(Target & to, const Color* c) { to.store_row(0, 0, c, 0); }) {
-      for (int32_t x = tx0_; x < x1; ++x) color_[x - tx0_] = pixel;
-      for (int32_t y = ty0_; y < y1; ++y) target.store_row(tx0_, y, color_, x1 - tx0_);
-    } else {
-      for (int32_t y = ty0_; y < y1; ++y) {
-        for (int32_t x = tx0_; x < x1; ++x) target.store(x, y, pixel);
-      }
-    }
-  }
-  const Color* clear_run(const Color& clear) {
-    for (int s = 0; s < cfg_.samples; ++s) color_[s] = clear;
-    return color_;
-  }
-
-  void resolve(Target& target) const {
-    const int32_t x1 = x_end(), y1 = y_end();
-    const int samples = cfg_.samples;
-    if constexpr (requires(Target & to, const Color* c) { to.store_row(0, 0, c, 0); }) {
-      if (samples == 1) {
-        for (int32_t y = ty0_; y < y1; ++y)
-          target.store_row(tx0_, y, &color_[static_cast<size_t>(y - ty0_) * kTilePx], x1 - tx0_);
-        return;
-      }
-    }
-    for (int32_t y = ty0_; y < y1; ++y) {
-      for (int32_t x = tx0_; x < x1; ++x) {
-        const Color* c = &color_[(static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_)) * samples];
-        if (samples == 1) {
-          target.store(x, y, c[0]);
-        } else {
-          target.store(x, y, shader_.resolve(c, samples));
-        }
-      }
     }
   }
 
