@@ -36,7 +36,9 @@ scene::Numeric parse_numeric(const std::string& t) {
   if (t == "float") return scene::Numeric::kFloat;
   if (t == "fixed") return scene::Numeric::kFixed;
   if (t == "fixed-fast") return scene::Numeric::kFixedFast;
-  throw scene::SceneError("--numeric: expected float, fixed or fixed-fast, got \"" + t + "\"");
+  if (t == "fixed-mcu") return scene::Numeric::kFixedMcu;
+  throw scene::SceneError("--numeric: expected float, fixed, fixed-fast or fixed-mcu, got \"" + t +
+                          "\"");
 }
 
 void parse_aov(const std::string& text, scene::RenderOptions* o) {

@@ -181,8 +181,11 @@ int main(int argc, char** argv) {
   render->add_option("--height", r.height, "Override the scene's image height")
       ->check(CLI::Range(1, 4096));
   render->add_option("--spectral", r.spectral, "reference | baked | sampled:N (N = 1..95)");
-  render->add_option("--numeric", r.numeric, "float | fixed | fixed-fast (32-bit tables, baked)")
-      ->check(CLI::IsMember({"float", "fixed", "fixed-fast"}));
+  render
+      ->add_option("--numeric", r.numeric,
+                   "float | fixed | fixed-fast (32-bit tables, baked) | fixed-mcu (32-bit "
+                   "high-word products, baked)")
+      ->check(CLI::IsMember({"float", "fixed", "fixed-fast", "fixed-mcu"}));
   render->add_option("--threads", r.threads, "Worker threads (0: every core)");
   render->add_flag("--xyz", r.xyz,
                    "Add a float XYZ layer (XYZ.X, XYZ.Y, XYZ.Z; absolute, unadapted)");

@@ -162,8 +162,10 @@ int main(int argc, char** argv) {
   app.add_option("--vcd", a.vcd, "Write every GPIO change as a Value Change Dump");
   app.add_flag("--orbit", a.orbit, "Move the camera around its target, one turn over the frames");
   app.add_option("--spectral", a.spectral, "reference | baked | sampled:N");
-  app.add_option("--numeric", a.numeric, "float | fixed | fixed-fast (32-bit tables, baked)")
-      ->check(CLI::IsMember({"float", "fixed", "fixed-fast"}));
+  app.add_option("--numeric", a.numeric,
+                 "float | fixed | fixed-fast (32-bit tables, baked) | fixed-mcu (32-bit high-word "
+                 "products, baked)")
+      ->check(CLI::IsMember({"float", "fixed", "fixed-fast", "fixed-mcu"}));
   app.add_option("--threads", a.threads, "Worker threads (0: every core)");
   app.add_flag("--quiet", a.quiet, "Print nothing but errors");
   CLI11_PARSE(app, argc, argv);

@@ -43,7 +43,7 @@ std::vector<ReportRow> run_report(const ReportConfig& cfg, const platform::Spect
   };
   std::vector<Job> jobs;
   for (Numeric n : cfg.numerics) {
-    if (n != Numeric::kFixedFast)  // the fast tier is baked only
+    if (!is_baked_only(n))
       for (uint32_t b : cfg.bands) jobs.push_back({{spectral::Mode::kSampled, b}, n});
     if (cfg.baked) jobs.push_back({{spectral::Mode::kBaked, 0}, n});
   }

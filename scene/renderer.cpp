@@ -53,8 +53,9 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
     throw SceneError(
         "--numeric fixed runs the sampled and baked modes; reference is double precision");
   }
-  if (options.numeric == Numeric::kFixedFast && mode_.mode != spectral::Mode::kBaked) {
-    throw SceneError("--numeric fixed-fast runs the baked mode only (--spectral baked)");
+  if (is_baked_only(options.numeric) && mode_.mode != spectral::Mode::kBaked) {
+    throw SceneError(std::string("--numeric ") + to_string(options.numeric) +
+                     " runs the baked mode only (--spectral baked)");
   }
   if (options.spectral_channels &&
       (mode_.mode == spectral::Mode::kBaked || is_fixed(options.numeric))) {
@@ -72,8 +73,7 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
   if (is_fixed(options.numeric)) {
     fixed_ = std::make_unique<spectral::fixed::FixedPlan>();
     fixed_->build(*plan_, output_.rgb_from_xyz, 1.0, options.specialize,
-                  options.numeric == Numeric::kFixedFast ? spectral::fixed::FixedTier::kFast
-                                                         : spectral::fixed::FixedTier::kExact);
+                  fixed_tier(options.numeric));
   }
   for (const Object& o : scene.objects) {
     const uint32_t base = uint32_t(positions_.size());

@@ -19,13 +19,32 @@
 namespace spectrast::scene {
 
 // kFixed: the exact fixed-point kernels; kFixedFast: the 32-bit table-driven tier
-// (spectral/fixed/fast_kernels.h, baked mode only).
-enum class Numeric { kFloat, kFixed, kFixedFast };
+// (spectral/fixed/fast_kernels.h); kFixedMcu: the microcontroller tier (mcu_kernels.h). The last
+// two run the baked mode only.
+enum class Numeric { kFloat, kFixed, kFixedFast, kFixedMcu };
 inline bool is_fixed(Numeric n) {
   return n != Numeric::kFloat;
 }
+inline bool is_baked_only(Numeric n) {
+  return n == Numeric::kFixedFast || n == Numeric::kFixedMcu;
+}
 inline const char* to_string(Numeric n) {
-  return n == Numeric::kFixedFast ? "fixed-fast" : (n == Numeric::kFixed ? "fixed" : "float");
+  switch (n) {
+    case Numeric::kFixed:
+      return "fixed";
+    case Numeric::kFixedFast:
+      return "fixed-fast";
+    case Numeric::kFixedMcu:
+      return "fixed-mcu";
+    case Numeric::kFloat:
+      break;
+  }
+  return "float";
+}
+inline spectral::fixed::FixedTier fixed_tier(Numeric n) {
+  return n == Numeric::kFixedFast  ? spectral::fixed::FixedTier::kFast
+         : n == Numeric::kFixedMcu ? spectral::fixed::FixedTier::kMcu
+                                   : spectral::fixed::FixedTier::kExact;
 }
 
 struct RenderOptions {

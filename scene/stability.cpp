@@ -28,7 +28,7 @@ using spectral::SpecularKind;
 
 struct Plans {
   std::unique_ptr<spectral::FramePlan> reference, sampled, baked, baked_for_fixed;
-  std::unique_ptr<fx::FixedPlan> fixed, fast;  // the exact and the fast fixed-point tiers
+  std::unique_ptr<fx::FixedPlan> fixed, fast, mcu;  // the exact, fast and microcontroller tiers
   spectral::Mat3 to_rgb, to_xyz;
 };
 
@@ -48,6 +48,8 @@ Plans plans(const platform::SpectralLibrary& lib, const Material& m, const Light
   p.fixed->build(*p.baked, p.to_rgb, 1.0, true);
   p.fast = std::make_unique<fx::FixedPlan>();
   p.fast->build(*p.baked, p.to_rgb, 1.0, true, fx::FixedTier::kFast);
+  p.mcu = std::make_unique<fx::FixedPlan>();
+  p.mcu->build(*p.baked, p.to_rgb, 1.0, true, fx::FixedTier::kMcu);
   return p;
 }
 
@@ -56,8 +58,13 @@ spectral::ShadingInput<float> input(spectral::V3<double> n, spectral::V3<double>
       {0, 0, 0}, {float(n.x), float(n.y), float(n.z)}, {float(eye.x), float(eye.y), float(eye.z)}};
 }
 
-double fixed_y(const Plans& p, const spectral::ShadingInput<float>& in, bool fast = false) {
-  const fx::Rgb24 c = (fast ? p.fast : p.fixed)->shade(0, fx::to_fixed(in));
+const fx::FixedPlan& tier_plan(const Plans& p, fx::FixedTier tier) {
+  return tier == fx::FixedTier::kFast ? *p.fast : (tier == fx::FixedTier::kMcu ? *p.mcu : *p.fixed);
+}
+
+double fixed_y(const Plans& p, const spectral::ShadingInput<float>& in,
+               fx::FixedTier tier = fx::FixedTier::kExact) {
+  const fx::Rgb24 c = tier_plan(p, tier).shade(0, fx::to_fixed(in));
   return (p.to_xyz *
           spectral::Xyz{fx::from_fixed(c.r, 24), fx::from_fixed(c.g, 24), fx::from_fixed(c.b, 24)})
       .y;
@@ -121,7 +128,9 @@ void mirror_peak(const platform::SpectralLibrary& lib, std::vector<StabilityCase
   const double ref = p.reference->shade(0, in).y / w.reference->shade(0, in).y;
   const double sam = p.sampled->shade(0, in).y / w.sampled->shade(0, in).y;
   const double fix = fixed_y(p, in) / fixed_y(w, in);
-  const double fast = fixed_y(p, in, true) / fixed_y(w, in, true);
+  const double fast = fixed_y(p, in, fx::FixedTier::kFast) / fixed_y(w, in, fx::FixedTier::kFast);
+  // Past kMcuMaxShininessQ8 the microcontroller tier takes the fast kernel: the same peak.
+  const double mcu = fixed_y(p, in, fx::FixedTier::kMcu) / fixed_y(w, in, fx::FixedTier::kMcu);
   out.push_back(make("N.H = 1, n = 1e6: peak is k_s (reference)", "|Y/Y_white - k_s|",
                      std::fabs(ref - 0.5), 1e-12));
   out.push_back(make("N.H = 1, n = 1e6: peak is k_s (sampled:16 float)", "|Y/Y_white - k_s|",
@@ -130,6 +139,8 @@ void mirror_peak(const platform::SpectralLibrary& lib, std::vector<StabilityCase
                      std::fabs(fix - 0.5), 1e-6));
   out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fixed-fast)", "|Y/Y_white - k_s|",
                      std::fabs(fast - 0.5), 1e-6));
+  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fixed-mcu)", "|Y/Y_white - k_s|",
+                     std::fabs(mcu - 0.5), 1e-6));
 }
 
 void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
@@ -138,7 +149,7 @@ void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
   m.kd = spectral::Spectrum::table(lib.find("CIE-TCS05")->view());
   m.ks = {SpecularKind::kSchlick, spectral::Spectrum::constant(0.04), {}};
   m.shininess = 50;
-  double worst_float = 0, worst_fixed = 0, worst_fast = 0;
+  double worst_float = 0, worst_fixed = 0, worst_fast = 0, worst_mcu = 0;
   for (double c : {1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2}) {
     const double s = std::sqrt(1 - c * c);
     const Light l = light_of(lib, "CIE-D65", {-s, 0, -c});  // light at grazing incidence
@@ -151,7 +162,8 @@ void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
       // Relative to the head-on scale (irradiance 1): the error a viewer could see.
       worst_float = std::max(worst_float, std::fabs(p.baked->shade(0, in).y - ref));
       worst_fixed = std::max(worst_fixed, std::fabs(fixed_y(p, in) - ref));
-      worst_fast = std::max(worst_fast, std::fabs(fixed_y(p, in, true) - ref));
+      worst_fast = std::max(worst_fast, std::fabs(fixed_y(p, in, fx::FixedTier::kFast) - ref));
+      worst_mcu = std::max(worst_mcu, std::fabs(fixed_y(p, in, fx::FixedTier::kMcu) - ref));
       if (!std::isfinite(p.sampled->shade(0, in).y)) worst_float = INFINITY;
     }
   }
@@ -163,6 +175,8 @@ void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
                      "|Y - Y_ref| / E", worst_fixed, 1e-3));
   out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked fixed-fast)",
                      "|Y - Y_ref| / E", worst_fast, 1e-3));
+  out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked fixed-mcu)",
+                     "|Y - Y_ref| / E", worst_mcu, 1e-3));
 }
 
 void degenerate_vectors(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
@@ -187,12 +201,13 @@ void degenerate_vectors(const platform::SpectralLibrary& lib, std::vector<Stabil
   bad += !(p.reference->shade(0, opposite).y == q.reference->shade(0, opposite).y);
   bad += !(p.sampled->shade(0, opposite).y == q.sampled->shade(0, opposite).y);
   bad += !(p.baked->shade(0, opposite).y == q.baked->shade(0, opposite).y);
-  for (const fx::FixedPlan* plan : {p.fixed.get(), p.fast.get()}) {
+  for (const fx::FixedPlan* plan : {p.fixed.get(), p.fast.get(), p.mcu.get()}) {
     const fx::Rgb24 z = plan->shade(0, fx::to_fixed(zero));
     bad += z.r != 0 || z.g != 0 || z.b != 0;
   }
   bad += std::fabs(fixed_y(p, opposite) - fixed_y(q, opposite)) > 1e-6;
-  bad += std::fabs(fixed_y(p, opposite, true) - fixed_y(q, opposite, true)) > 1e-6;
+  for (const fx::FixedTier tier : {fx::FixedTier::kFast, fx::FixedTier::kMcu})
+    bad += std::fabs(fixed_y(p, opposite, tier) - fixed_y(q, opposite, tier)) > 1e-6;
   out.push_back(make("L = -V (diffuse only) and zero-length normals (black), all modes",
                      "wrong or NaN results", bad, 0));
 }

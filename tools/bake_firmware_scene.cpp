@@ -1,7 +1,7 @@
 // Bakes a scene into firmware C++: the host renderer (baked mode, fixed point) prepares every
 // table, and this writes them out with a shade_at() that names only the kernels the scene uses and
 // the interpolation of its fixed-point tier.
-//   bake_firmware_scene SCENE.json OUT.cpp WIDTH HEIGHT [fixed | fixed-fast]
+//   bake_firmware_scene SCENE.json OUT.cpp WIDTH HEIGHT [fixed | fixed-fast | fixed-mcu]
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -45,6 +45,14 @@ struct TierCode {
   const char* inline_all;  // an attribute for shade_at, so its kernels compile into it
 };
 TierCode tier_code(scene::Numeric numeric) {
+  if (numeric == scene::Numeric::kFixedMcu) {
+    return {
+        "fx::Vec3i",
+        "  const fx::McuInput in = fx::mcu_input(\n"
+        "      fx::interpolate_mcu(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),\n"
+        "      fx::interpolate_mcu(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye);\n",
+        "[[gnu::flatten]] "};
+  }
   if (numeric == scene::Numeric::kFixedFast) {
     return {
         "fx::Vec3i",
@@ -69,7 +77,8 @@ const char* separator(size_t i, size_t per_line) {
 
 int main(int argc, char** argv) {
   if (argc != 5 && argc != 6) {
-    std::fprintf(stderr, "usage: %s SCENE.json OUT.cpp WIDTH HEIGHT [fixed | fixed-fast]\n",
+    std::fprintf(stderr,
+                 "usage: %s SCENE.json OUT.cpp WIDTH HEIGHT [fixed | fixed-fast | fixed-mcu]\n",
                  argv[0]);
     return 2;
   }
@@ -80,7 +89,10 @@ int main(int argc, char** argv) {
     o.mode = spectral::ModeSpec{spectral::Mode::kBaked, 0};
     o.numeric = argc == 6 ? apps::parse_numeric(argv[5]) : scene::Numeric::kFixed;
     if (!scene::is_fixed(o.numeric)) throw scene::SceneError("firmware is fixed point");
-    const bool fast = o.numeric == scene::Numeric::kFixedFast;
+    // The fast and microcontroller tiers share the cos^n tables; they differ in kernel and
+    // interpolation.
+    const bool mcu = o.numeric == scene::Numeric::kFixedMcu;
+    const bool fast = o.numeric == scene::Numeric::kFixedFast || mcu;
     o.width = std::atoi(argv[3]);
     o.height = std::atoi(argv[4]);
     o.threads = 1;
@@ -108,9 +120,10 @@ int main(int argc, char** argv) {
           std::fprintf(f,
                        "#include \"boards/firmware/firmware_scene.h\"\n%s\nnamespace "
                        "spectrast::firmware {\n\n",
-                       fast ? "#include \"spectral/fixed/fast_kernels.h\"\n"
-                              "#include \"spectral/fixed/interpolate.h\"\n"
-                            : "#include \"spectral/fixed/interpolate.h\"\n");
+                       mcu    ? "#include \"spectral/fixed/mcu_kernels.h\"\n"
+                       : fast ? "#include \"spectral/fixed/fast_kernels.h\"\n"
+                                "#include \"spectral/fixed/interpolate.h\"\n"
+                              : "#include \"spectral/fixed/interpolate.h\"\n");
           std::fprintf(f,
                        "using spectral::BakedSpecular;\nusing spectral::LightType;\nusing "
                        "spectral::Model;\n\n");
@@ -216,11 +229,13 @@ int main(int argc, char** argv) {
             } else if (fast) {
               tables += ", kNoPower";  // Lambert: the kernel never reads it
             }
-            const std::string k =
-                std::string(fast ? "fx::shade_baked_fast<Model::" : "fx::shade_baked<Model::") +
-                model_name(model) + ", BakedSpecular::" + spec_name(b.specular) + ", " +
-                (b.has_diffuse ? "true" : "false") +
-                (fast && all_directional ? ", fx::LightSet::kDirectional" : "") + ">";
+            const std::string k = std::string(mcu    ? "fx::shade_baked_mcu<Model::"
+                                              : fast ? "fx::shade_baked_fast<Model::"
+                                                     : "fx::shade_baked<Model::") +
+                                  model_name(model) + ", BakedSpecular::" + spec_name(b.specular) +
+                                  ", " + (b.has_diffuse ? "true" : "false") +
+                                  (fast && all_directional ? ", fx::LightSet::kDirectional" : "") +
+                                  ">";
             kernels.insert(k);
             cases += "    case " + ms + ": return " + k + "(in, " + tables + ", kLights);\n";
           }

@@ -4,12 +4,12 @@
 #   spectrast_firmware_scene   SPECTRAST_FIRMWARE_SCENE (the boards' frame)
 #   spectrast_firmware_budget  scenes/bench/mcu-20k.json: the microcontroller budget's frame
 #                              (20k triangles, 320x240, per-pixel Blinn, baked, fixed point in
-#                              the fast tier: spectral/fixed/fast_kernels.h)
+#                              the microcontroller tier: spectral/fixed/mcu_kernels.h)
 set(SPECTRAST_FIRMWARE_SCENE ${PROJECT_SOURCE_DIR}/scenes/tcs-metals-d65.json CACHE FILEPATH
     "Scene baked into the firmware images")
 set(SPECTRAST_FIRMWARE_SIZE 160 120 CACHE STRING "Firmware frame width and height")
 
-# NUMERIC: fixed (the exact tier) or fixed-fast.
+# NUMERIC: fixed (the exact tier), fixed-fast or fixed-mcu.
 function(spectrast_add_firmware_scene target scene generated width height numeric)
   set(scene_cpp ${SPECTRAST_GENERATED}/${generated})
   if(SPECTRAST_HOST_TOOLS)
@@ -32,4 +32,4 @@ endfunction()
 spectrast_add_firmware_scene(spectrast_firmware_scene ${SPECTRAST_FIRMWARE_SCENE}
                              firmware_scene.cpp ${SPECTRAST_FIRMWARE_SIZE} fixed)
 spectrast_add_firmware_scene(spectrast_firmware_budget ${PROJECT_SOURCE_DIR}/scenes/bench/mcu-20k.json
-                             firmware_budget.cpp 320 240 fixed-fast)
+                             firmware_budget.cpp 320 240 fixed-mcu)

@@ -5,7 +5,7 @@
 namespace spectrast::spectral::fixed {
 namespace {
 
-// The two baked kernel families, one tier each: Family::kernel<model, specular, diffuse> is the
+// The baked kernel families, one tier each: Family::kernel<model, specular, diffuse> is the
 // instantiation, so one chooser serves both.
 struct ExactBaked {
   template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
@@ -14,6 +14,11 @@ struct ExactBaked {
 struct FastBaked {
   template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
   static constexpr auto kernel = &shade_baked_fast<kModel, kSpec, kDiffuse>;
+};
+
+struct McuBaked {
+  template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
+  static constexpr auto kernel = &shade_baked_mcu<kModel, kSpec, kDiffuse>;
 };
 
 template <class Family, Model kModel, BakedSpecular kSpec>
@@ -57,7 +62,7 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
                       FixedTier tier) {
   mode_ = plan.mode().mode;
   tier_ = tier;
-  if (mode_ == Mode::kReference || (tier == FixedTier::kFast && mode_ != Mode::kBaked))
+  if (mode_ == Mode::kReference || (tier != FixedTier::kExact && mode_ != Mode::kBaked))
     return false;
   count_ = plan.material_count();
   prepare_lights(plan.prepared_lights(), &lights_);
@@ -73,8 +78,9 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
       const BakedSpecular spec = general ? BakedSpecular::kTable : baked_[i].specular;
       const bool diffuse = general || pm.has_diffuse;
       baked_fn_[i] = pick_baked<ExactBaked>(model, spec, diffuse);
-      if (tier == FixedTier::kFast) {
+      if (tier != FixedTier::kExact) {
         fast_fn_[i] = pick_baked<FastBaked>(model, spec, diffuse);
+        mcu_fn_[i] = pick_baked<McuBaked>(model, spec, diffuse);
         make_power_table(baked_[i].shininess_q8, &power_[i]);
       }
     } else {
@@ -90,11 +96,25 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
 
 Rgb24 FixedPlan::shade(uint32_t m, const ShadingInput& in) const {
   if (mode_ != Mode::kBaked) return sampled_fn_[m](in, sampled_[m], weights_, lights_);
-  return tier_ == FixedTier::kFast ? fast_fn_[m](in, baked_[m], power_[m], lights_)
-                                   : baked_fn_[m](in, baked_[m], lights_);
+  switch (tier_) {
+    case FixedTier::kFast:
+      return fast_fn_[m](in, baked_[m], power_[m], lights_);
+    case FixedTier::kMcu:
+      return mcu_fn_[m](mcu_input(in), baked_[m], power_[m], lights_);
+    case FixedTier::kExact:
+      break;
+  }
+  return baked_fn_[m](in, baked_[m], lights_);
 }
 
 Vec3 FixedPlan::interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, const Vec3& c) const {
+  if (tier_ == FixedTier::kMcu) {
+    const auto narrow32 = [](const Vec3& v) {  // attributes in the formats' range (kernels.h)
+      return Vec3i{int32_t(v.x), int32_t(v.y), int32_t(v.z)};
+    };
+    const Vec3i v = interpolate_mcu(w, narrow32(a), narrow32(b), narrow32(c));
+    return {v.x, v.y, v.z};
+  }
   return tier_ == FixedTier::kFast ? interpolate_fast(w, a, b, c) : fixed::interpolate(w, a, b, c);
 }
 

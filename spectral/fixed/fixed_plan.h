@@ -3,19 +3,21 @@
 #pragma once
 
 #include "spectral/fixed/fast_kernels.h"
+#include "spectral/fixed/mcu_kernels.h"
 #include "spectral/fixed/prepare.h"
 #include "spectral/frame_plan.h"
 
 namespace spectrast::spectral::fixed {
 
 // kExact: kernels.h (64-bit, exact root and power series). kFast: fast_kernels.h (32-bit, tables;
-// baked mode only), with interpolate_fast for the attributes.
-enum class FixedTier : uint8_t { kExact, kFast };
+// baked mode only), with interpolate_fast for the attributes. kMcu: mcu_kernels.h (the fast
+// tier's tables, high-word 32-bit products; baked mode only), with interpolate_mcu.
+enum class FixedTier : uint8_t { kExact, kFast, kMcu };
 
 class FixedPlan {
  public:
-  // false for a reference plan (fixed point runs sampled and baked only) and for the fast tier
-  // of a sampled plan.
+  // false for a reference plan (fixed point runs sampled and baked only) and for the fast and
+  // microcontroller tiers of a sampled plan.
   bool build(const FramePlan& plan, const Mat3& rgb_from_xyz, double exposure, bool specialize,
              FixedTier tier = FixedTier::kExact);
   Rgb24 shade(uint32_t m, const ShadingInput& in) const;
@@ -26,12 +28,14 @@ class FixedPlan {
   // The tables, for baking a scene into firmware.
   const Lights& lights() const { return lights_; }
   const BakedMaterial& baked(uint32_t m) const { return baked_[m]; }
-  const PowerTable& power(uint32_t m) const { return power_[m]; }  // fast tier
+  const PowerTable& power(uint32_t m) const { return power_[m]; }  // fast and mcu tiers
 
  private:
   using BakedFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const Lights&);
   using FastFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const PowerTable&,
                            const Lights&);
+  using McuFn = Rgb24 (*)(const McuInput&, const BakedMaterial&, const PowerTable&,
+                          const Lights&);
   using SampledFn = Rgb24 (*)(const ShadingInput&, const SampledMaterial&, const SampledLights&,
                               const Lights&);
   Mode mode_ = Mode::kBaked;
@@ -43,6 +47,7 @@ class FixedPlan {
   SampledMaterial sampled_[kMaxMaterials];
   BakedFn baked_fn_[kMaxMaterials]{};
   FastFn fast_fn_[kMaxMaterials]{};
+  McuFn mcu_fn_[kMaxMaterials]{};
   PowerTable power_[kMaxMaterials];
   SampledFn sampled_fn_[kMaxMaterials]{};
 };

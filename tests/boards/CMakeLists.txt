@@ -29,12 +29,12 @@ target_link_libraries(firmware_tests PRIVATE spectrast_cli spectrast_firmware_sc
                       spectrast_warnings)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS "firmware")
 
-# The same checks on the microcontroller budget's image (the fast tier).
+# The same checks on the microcontroller budget's image (the microcontroller tier).
 add_executable(firmware_budget_tests firmware_test.cpp)
 target_compile_definitions(firmware_budget_tests PRIVATE
                            SPECTRAST_FIRMWARE_HOST="$<TARGET_FILE:firmware_host_budget>"
                            SPECTRAST_FIRMWARE_SCENE="${PROJECT_SOURCE_DIR}/scenes/bench/mcu-20k.json"
-                           SPECTRAST_FIRMWARE_NUMERIC="fixed-fast" SPECTRAST_FIRMWARE_BUDGET)
+                           SPECTRAST_FIRMWARE_NUMERIC="fixed-mcu" SPECTRAST_FIRMWARE_BUDGET)
 add_dependencies(firmware_budget_tests firmware_host_budget)
 target_link_libraries(firmware_budget_tests PRIVATE spectrast_cli spectrast_firmware_budget
                       GTest::gtest_main spectrast_warnings)

@@ -11,6 +11,7 @@
 #include "spectral/fixed/fast_kernels.h"
 #include "spectral/fixed/interpolate.h"
 #include "spectral/fixed/kernels.h"
+#include "spectral/fixed/mcu_kernels.h"
 
 namespace {
 
@@ -161,14 +162,27 @@ uint64_t fixed_digest() {
     const fx::Rgb24 e =
         fx::shade_baked_fast<spectral::Model::kPhong, spectral::BakedSpecular::kConstant, true>(
             in, baked, power, lights);
+    const fx::Rgb24 g =
+        fx::shade_baked_mcu<spectral::Model::kBlinn, spectral::BakedSpecular::kTable, true>(
+            fx::mcu_input(in), baked, power, lights);
+    const fx::Rgb24 h =
+        fx::shade_baked_mcu<spectral::Model::kPhong, spectral::BakedSpecular::kConstant, true>(
+            fx::mcu_input(in), baked, power, lights);
     const int32_t w[3] = {lcg.range(0, fx::kOne30), lcg.range(0, fx::kOne30),
                           lcg.range(0, fx::kOne30)};
     const fx::Vec3 m = fx::interpolate_fast(w, in.position, in.normal, in.eye);
+    const fx::Vec3i mi =
+        fx::interpolate_mcu(w, {int32_t(in.position.x), int32_t(in.position.y), 0},
+                            {int32_t(in.normal.x), int32_t(in.normal.y), int32_t(in.normal.z)},
+                            {int32_t(in.eye.x), 0, int32_t(in.eye.z)});
     fnv.add(&a, sizeof a);
     fnv.add(&b, sizeof b);
     fnv.add(&c, sizeof c);
     fnv.add(&e, sizeof e);
     fnv.add(&m, sizeof m);
+    fnv.add(&g, sizeof g);
+    fnv.add(&h, sizeof h);
+    fnv.add(&mi, sizeof mi);
     // Separate statements: the order in which function arguments are evaluated is unspecified.
     const uint64_t d = uint64_t(lcg.next()) << (lcg.next() % 31);
     const uint32_t n = 256 + lcg.next() % (1u << 28);

@@ -1,0 +1,115 @@
+// The microcontroller tier of the baked kernels: the fast tier's tables (BakedMaterial,
+// PowerTable, Lights) and Q8.24 output, with int32 shading inputs (interpolate_mcu) and the
+// high-word vector arithmetic of mcu_vector.h, so a pixel's lighting is 32-bit multiplies and
+// adds. Integer arithmetic only: the same bits on every architecture. Its error against the
+// reference is in docs/accuracy.md; against the exact tier, tests/spectral/mcu_kernel_test.cpp.
+//
+// Materials sharper than kMcuMaxShininessQ8 take the fast tier's kernel on the same inputs: past
+// it, this tier's cosine error (mcu_vector.h) times n would exceed the cos^n table's own.
+#pragma once
+
+#include <cstdint>
+
+#include "spectral/fixed/fast_kernels.h"
+#include "spectral/fixed/mcu_vector.h"
+
+namespace spectrast::spectral::fixed {
+
+// n = 1024 in Q24.8: n times the cosines' 2e-8 stays below the cos^n table's 3.3e-5.
+inline constexpr uint32_t kMcuMaxShininessQ8 = 1024u << 8;
+
+struct McuInput {
+  Vec3i position;  // Q16.16 world units (point lights)
+  Vec3i normal;    // any scale
+  Vec3i to_eye;    // eye - position, Q16.16
+};
+
+// sum_k w_k v_k >> 30 with Q2.30 weights (as interpolate_fast rounds it), in int32: for a sample
+// inside the triangle the weights are its barycentrics (sum |w_k| <= 1 and a rounding), so
+// positions (Q16.16, within +-16384 units: below 2^30) and normals (Q2.30) stay below 2^30 and
+// no check is needed. (Weights from outside it would wrap, not overflow: the sum is int64.)
+inline Vec3i interpolate_mcu(const int32_t w[3], const Vec3i& a, const Vec3i& b, const Vec3i& c) {
+  const auto mix = [w](int32_t p, int32_t q, int32_t r) {
+    return int32_t((int64_t{w[0]} * p + int64_t{w[1]} * q + int64_t{w[2]} * r) >> 30);
+  };
+  return {mix(a.x, b.x, c.x), mix(a.y, b.y, c.y), mix(a.z, b.z, c.z)};
+}
+
+// The kernel's inputs from an interpolated position and normal and the eye (Q16.16, within the
+// same +-16384 units: the difference fits int32; it is taken modulo 2^32, which is exact then).
+inline McuInput mcu_input(const Vec3i& position, const Vec3i& normal, const Vec3& eye) {
+  const auto to = [](int64_t e, int32_t p) { return int32_t(uint32_t(int32_t(e)) - uint32_t(p)); };
+  return {position, normal, {to(eye.x, position.x), to(eye.y, position.y), to(eye.z, position.z)}};
+}
+// The same from the host renderer's ShadingInput (FixedPlan::shade): its position and normal came
+// from interpolate_mcu (FixedPlan::interpolate), so they are int32 values and this is the
+// firmware's input exactly.
+inline McuInput mcu_input(const ShadingInput& in) {
+  const Vec3i p{int32_t(in.position.x), int32_t(in.position.y), int32_t(in.position.z)};
+  return mcu_input(p, narrow(in.normal), in.eye);
+}
+
+template <Model kModel>
+inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
+                            const PowerTable& power) {
+  const int32_t c = dot_mcu(n, l);
+  if (c <= 0) return {0, 0};
+  if constexpr (kModel == Model::kLambert) {
+    return {c, 0};
+  } else if constexpr (kModel == Model::kPhong) {
+    // R = 2 (N.L) N - L: n c / 2^32 is Q4.28, so 2 n c in Q2.30 is 8 times it; clamped to [-1, 1].
+    const auto reflect = [c](int32_t n_i, int32_t l_i) {
+      const int64_t r = int64_t{mul_hi(n_i, c)} * 8 - l_i;
+      return int32_t(r > kOne30 ? kOne30 : (r < -kOne30 ? -kOne30 : r));
+    };
+    const Vec3i r{reflect(n.x, l.x), reflect(n.y, l.y), reflect(n.z, l.z)};
+    const int32_t cr = dot_mcu(r, v);
+    return {c, cr > 0 ? power_of(power, cr) : 0};
+  } else {
+    // H from the vector (L + V) / 2, exact, as the fast tier (its grazing-angle reason holds).
+    Vec3i h{int32_t((int64_t{l.x} + v.x) >> 1), int32_t((int64_t{l.y} + v.y) >> 1),
+            int32_t((int64_t{l.z} + v.z) >> 1)};
+    if (!normalize_mcu(h)) return {c, 0};  // L = -V
+    const int32_t ch = dot_mcu(n, h);
+    return {c, ch > 0 ? power_of(power, ch) : 0};
+  }
+}
+
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny>
+Rgb24 shade_baked_mcu(const McuInput& in, const BakedMaterial& m, const PowerTable& power,
+                      const Lights& lights) {
+  if (kModel != Model::kLambert && m.shininess_q8 > kMcuMaxShininessQ8) {
+    const Vec3 p{in.position.x, in.position.y, in.position.z};
+    const ShadingInput fast{p,
+                            {in.normal.x, in.normal.y, in.normal.z},
+                            {p.x + in.to_eye.x, p.y + in.to_eye.y, p.z + in.to_eye.z}};
+    return shade_baked_fast<kModel, kSpec, kDiffuse, kLights>(fast, m, power, lights);
+  }
+  Vec3i n = in.normal, v = in.to_eye;
+  if (!normalize_mcu(n) || !normalize_mcu(v)) return {0, 0, 0};
+  int64_t acc[3] = {0, 0, 0};  // Q8.24 sums, as shade_baked_fast's
+  for (uint32_t li = 0; li < lights.count; ++li) {
+    Vec3i l;
+    int32_t atten = kOne24;
+    if constexpr (kLights == LightSet::kDirectional) {
+      const Vec3& u = lights.light[li].to_light;  // unit, Q2.30 (prepare_lights)
+      l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
+    } else if (!light_vector_fast(lights.light[li], {in.position.x, in.position.y, in.position.z},
+                                  &l, &atten)) {
+      continue;
+    }
+    const FixedTerms t = mcu_terms<kModel>(n, l, v, power);
+    if (t.cos_in <= 0) continue;
+    const int32_t cd = attenuate_q24(t.cos_in, atten), cs = attenuate_q24(t.specular, atten);
+    const BakedPair& p = m.pair[li];
+    for (int c = 0; c < 3; ++c) {
+      if constexpr (kDiffuse) acc[c] += mul_q24(cd, p.kd[c]);
+      if constexpr (kSpec == BakedSpecular::kConstant) acc[c] += mul_q24(cs, p.ks[c]);
+      if constexpr (kSpec == BakedSpecular::kTable)
+        acc[c] += mul_q24(cs, fresnel_at(p, t.cos_in, c));
+    }
+  }
+  return {saturate_i32(acc[0]), saturate_i32(acc[1]), saturate_i32(acc[2])};
+}
+
+}  // namespace spectrast::spectral::fixed
