@@ -128,14 +128,27 @@ void Rasterizer::build_planes(const Viewport& vp) {
   planes_[kMaxClipPlanes + 3] = {{0, -vp.scale_y, 0, h - vp.offset_y}, 0};
 }
 
-uint32_t Rasterizer::outcode(const double p[4]) const {
+uint32_t Rasterizer::plane_bits(const double p[4], uint32_t first, uint32_t end) const {
   uint32_t code = 0;
-  for (uint32_t i = 0; i < kMaxClipPlanes + 4; ++i) {
+  for (uint32_t i = first; i < end; ++i) {
     const ClipPlane& plane = planes_[i];
     const double d = plane.coef[0] * p[0] + plane.coef[1] * p[1] + plane.coef[2] * p[2] +
                      plane.coef[3] * p[3] + plane.bias;
     if (d < 0) code |= 1u << i;
   }
+  return code;
+}
+
+uint32_t Rasterizer::outcode(const double p[4]) const {
+  uint32_t code =
+      plane_bits(p, 0, kPlaneGuard0) | plane_bits(p, kMaxClipPlanes, kMaxClipPlanes + 4);
+  // A vertex with w > 0 inside the viewport is inside the guard band too, in floating point as
+  // well: each guard plane is its viewport side's plane with a larger w coefficient (offset + g
+  // against offset, g - offset against size - offset, and g >= size), and rounding is monotone,
+  // so its value is no smaller. Its four tests are skipped: the codes are the same.
+  static_assert(kGuardBandPx >= kMaxViewportPx, "guard planes lie outside the viewport planes");
+  if ((code & ((1u << kPlaneW) | kViewportBits)) != 0)
+    code |= plane_bits(p, kPlaneGuard0, kPlaneGuard0 + 4);
   return code;
 }
 

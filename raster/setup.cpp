@@ -8,17 +8,19 @@ int32_t abs32(int32_t v) {
 }
 
 // Floor division by 256 for any sign (C++20 defines >> on negative values as arithmetic).
-int32_t floor_div_subpixel(int64_t v) {
-  return static_cast<int32_t>(v >> kSubpixelBits);
+int32_t floor_div_subpixel(int32_t v) {
+  return v >> kSubpixelBits;
 }
 
 }  // namespace
 
 SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, TriangleSetup* out) {
-  // Twice the signed area: > 0 when the triangle runs clockwise on the y-down screen.
-  const int64_t ex1 = int64_t{v[1].x} - v[0].x, ey1 = int64_t{v[1].y} - v[0].y;
-  const int64_t ex2 = int64_t{v[2].x} - v[0].x, ey2 = int64_t{v[2].y} - v[0].y;
-  int64_t area2 = ex1 * ey2 - ey1 * ex2;
+  // Twice the signed area: > 0 when the triangle runs clockwise on the y-down screen. The
+  // differences of two guard-band coordinates fit int32 (|d| <= 2^22 + 2^10, limits.h), their
+  // products int64: 32 x 32 -> 64-bit multiplies, as a 32-bit core has them.
+  const int32_t ex1 = v[1].x - v[0].x, ey1 = v[1].y - v[0].y;
+  const int32_t ex2 = v[2].x - v[0].x, ey2 = v[2].y - v[0].y;
+  int64_t area2 = int64_t{ex1} * ey2 - int64_t{ey1} * ex2;
   if (area2 == 0) return SetupResult::kDegenerate;
   const int32_t orientation = area2 > 0 ? 1 : -1;
   if (state.keep_orientation != 0 && orientation != state.keep_orientation) {
@@ -34,12 +36,13 @@ SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, Tr
     ymin = v[i].y < ymin ? v[i].y : ymin;
     ymax = v[i].y > ymax ? v[i].y : ymax;
   }
-  // Pixel i has samples in [i*256 + 128 - reach, i*256 + 128 + reach].
+  // Pixel i has samples in [i*256 + 128 - reach, i*256 + 128 + reach]. Coordinates are at most
+  // 2^21 + 2^9 in magnitude (limits.h): these sums stay far inside int32.
   const int32_t reach = state.sample_reach;
-  int32_t px0 = -floor_div_subpixel(-(int64_t{xmin} - kSubpixelHalf - reach));  // ceil
-  int32_t py0 = -floor_div_subpixel(-(int64_t{ymin} - kSubpixelHalf - reach));
-  int32_t px1 = floor_div_subpixel(int64_t{xmax} - kSubpixelHalf + reach) + 1;
-  int32_t py1 = floor_div_subpixel(int64_t{ymax} - kSubpixelHalf + reach) + 1;
+  int32_t px0 = -floor_div_subpixel(-(xmin - kSubpixelHalf - reach));  // ceil
+  int32_t py0 = -floor_div_subpixel(-(ymin - kSubpixelHalf - reach));
+  int32_t px1 = floor_div_subpixel(xmax - kSubpixelHalf + reach) + 1;
+  int32_t py1 = floor_div_subpixel(ymax - kSubpixelHalf + reach) + 1;
   px0 = px0 < 0 ? 0 : px0;
   py0 = py0 < 0 ? 0 : py0;
   px1 = px1 > state.width ? state.width : px1;
@@ -71,7 +74,11 @@ SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, Tr
   out->py1 = py1;
   out->fits_int32 = int64_t{widest} * kBlockSpanSub < (int64_t{1} << 31);
 
-  const float inv_area2 = 1.0f / static_cast<float>(area2);
+  // As float, correctly rounded either way: from int32 where it fits (one FPU instruction on a
+  // 32-bit core, where int64 is a library call).
+  const float area2_f = area2 <= INT32_MAX ? static_cast<float>(static_cast<int32_t>(area2))
+                                           : static_cast<float>(area2);
+  const float inv_area2 = 1.0f / area2_f;
   out->z0 = v[0].z;
   out->dz_de1 = (v[1].z - v[0].z) * inv_area2;
   out->dz_de2 = (v[2].z - v[0].z) * inv_area2;

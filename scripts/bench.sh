@@ -51,7 +51,7 @@ trap 'rm -f "${tmp}"' EXIT
   echo
   bench/stage_profile.py build scenes/bench/sphere-100k.json
   echo
-  echo "## Microcontroller budget: 20k triangles, 320x240, per-pixel Blinn, baked, fixed-fast"
+  echo "## Microcontroller budget: 20k triangles, 320x240, per-pixel Blinn, baked, fixed-mcu"
   echo
   elf=build-cortex-m7/boards/mps2/firmware_mps2_budget.elf
   run=$(boards/mps2/run_mps2.sh "$(command -v qemu-system-arm)" mps2-an500 "${elf}" \
