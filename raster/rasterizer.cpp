@@ -214,9 +214,17 @@ void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uin
     } else if ((all & kRejectBits) != 0) {
       ++stats_.outside;
     } else if ((any & kClipBits) == 0) {
+      // Culled and degenerate triangles (half of a closed mesh) are counted here, before their
+      // copy and setup, which would decide the same; with the setups full, add() counts them
+      // dropped as before.
+      const SetupResult early = orientation_result(
+          signed_area2(s[0]->snapped, s[1]->snapped, s[2]->snapped), setup_state_);
+      if (early != SetupResult::kOk && setup_count_ < config_.max_triangles) {
+        count(early);
+        continue;
+      }
       const SnappedVertex v[3] = {s[0]->snapped, s[1]->snapped, s[2]->snapped};
-      const SetupResult result = add(v, prim, -1, kWholeTriangle);
-      count(result);
+      count(add(v, prim, -1, kWholeTriangle));
     } else {
       double p[3][4];
       for (int k = 0; k < 3; ++k) to_homogeneous(vertices[tri[k]], p[k]);

@@ -15,17 +15,10 @@ int32_t floor_div_subpixel(int32_t v) {
 }  // namespace
 
 SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, TriangleSetup* out) {
-  // Twice the signed area: > 0 when the triangle runs clockwise on the y-down screen. The
-  // differences of two guard-band coordinates fit int32 (|d| <= 2^22 + 2^10, limits.h), their
-  // products int64: 32 x 32 -> 64-bit multiplies, as a 32-bit core has them.
-  const int32_t ex1 = v[1].x - v[0].x, ey1 = v[1].y - v[0].y;
-  const int32_t ex2 = v[2].x - v[0].x, ey2 = v[2].y - v[0].y;
-  int64_t area2 = int64_t{ex1} * ey2 - int64_t{ey1} * ex2;
-  if (area2 == 0) return SetupResult::kDegenerate;
+  int64_t area2 = signed_area2(v[0], v[1], v[2]);
+  const SetupResult verdict = orientation_result(area2, state);
+  if (verdict != SetupResult::kOk) return verdict;
   const int32_t orientation = area2 > 0 ? 1 : -1;
-  if (state.keep_orientation != 0 && orientation != state.keep_orientation) {
-    return SetupResult::kCulled;
-  }
   area2 *= orientation;
 
   // Bounding box of the samples the triangle can cover, clipped to the viewport.

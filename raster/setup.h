@@ -69,4 +69,22 @@ struct SetupState {
 
 SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, TriangleSetup* out);
 
+// Twice the signed area of a snapped triangle: > 0 when it runs clockwise on the y-down screen.
+// The differences of two guard-band coordinates fit int32 (|d| <= 2^22 + 2^10, limits.h), their
+// products int64: 32 x 32 -> 64-bit multiplies, as a 32-bit core has them.
+inline int64_t signed_area2(const SnappedVertex& a, const SnappedVertex& b,
+                            const SnappedVertex& c) {
+  const int32_t ex1 = b.x - a.x, ey1 = b.y - a.y;
+  const int32_t ex2 = c.x - a.x, ey2 = c.y - a.y;
+  return int64_t{ex1} * ey2 - int64_t{ey1} * ex2;
+}
+
+// What setup_triangle decides from the area alone: kDegenerate, kCulled, or kOk (set it up).
+inline SetupResult orientation_result(int64_t area2, const SetupState& state) {
+  if (area2 == 0) return SetupResult::kDegenerate;
+  const int32_t orientation = area2 > 0 ? 1 : -1;
+  return state.keep_orientation != 0 && orientation != state.keep_orientation ? SetupResult::kCulled
+                                                                              : SetupResult::kOk;
+}
+
 }  // namespace spectrast::raster

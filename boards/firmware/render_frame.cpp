@@ -1,5 +1,8 @@
 #include "boards/firmware/render_frame.h"
 
+#include <bit>
+#include <cstring>
+
 #include "boards/firmware/pixel_pack.h"
 #include "raster/rasterizer.h"
 #include "raster/tile_renderer.h"
@@ -43,11 +46,15 @@ struct Target {
       // its left packs as that one did: runs of one colour (the background, flat areas) pack a
       // pixel in a comparison instead of three table lookups.
       if (i >= 4 && c[i].r == c[i - 4].r && c[i].g == c[i - 4].g && c[i].b == c[i - 4].b) {
-        out[0] = out[-8], out[1] = out[-7];
+        std::memcpy(out, out - 8, 2);
         continue;
       }
       const uint16_t p = pack_rgb565(c[i], x + i, y);
-      out[0] = uint8_t(p), out[1] = uint8_t(p >> 8);  // little-endian, as store_pixel
+      if constexpr (std::endian::native == std::endian::little) {
+        std::memcpy(out, &p, 2);  // one halfword store
+      } else {
+        out[0] = uint8_t(p), out[1] = uint8_t(p >> 8);  // little-endian, as store_pixel
+      }
     }
   }
 };
