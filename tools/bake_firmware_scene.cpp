@@ -46,25 +46,23 @@ struct TierCode {
 };
 TierCode tier_code(scene::Numeric numeric) {
   if (numeric == scene::Numeric::kFixedMcu) {
-    return {
-        "fx::Vec3i",
-        "  const fx::McuInput in = fx::mcu_input(\n"
-        "      fx::interpolate_mcu(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),\n"
-        "      fx::interpolate_mcu(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye);\n",
-        "[[gnu::flatten]] "};
+    return {"fx::Vec3i",
+            "  const fx::McuInput in = fx::mcu_input(\n"
+            "      fx::interpolate_mcu(w, a.position, b.position, c.position),\n"
+            "      fx::interpolate_mcu(w, a.normal, b.normal, c.normal), kEye);\n",
+            "[[gnu::flatten]] "};
   }
   if (numeric == scene::Numeric::kFixedFast) {
     return {
         "fx::Vec3i",
-        "  const fx::ShadingInput in{\n"
-        "      fx::interpolate_fast(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),\n"
-        "      fx::interpolate_fast(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};\n",
+        "  const fx::ShadingInput in{fx::interpolate_fast(w, a.position, b.position, c.position),\n"
+        "                            fx::interpolate_fast(w, a.normal, b.normal, c.normal), "
+        "kEye};\n",
         "[[gnu::flatten]] "};
   }
   return {"fx::Vec3",
-          "  const fx::ShadingInput in{\n"
-          "      fx::interpolate(w, kPositions[v[0]], kPositions[v[1]], kPositions[v[2]]),\n"
-          "      fx::interpolate(w, kNormals[v[0]], kNormals[v[1]], kNormals[v[2]]), kEye};\n",
+          "  const fx::ShadingInput in{fx::interpolate(w, a.position, b.position, c.position),\n"
+          "                            fx::interpolate(w, a.normal, b.normal, c.normal), kEye};\n",
           ""};
 }
 
@@ -144,10 +142,19 @@ int main(int argc, char** argv) {
           for (size_t i = 0; i < r.material_of().size(); ++i)
             std::fprintf(f, "%s%u", separator(i, 24), r.material_of()[i]);
           const TierCode code = tier_code(o.numeric);
-          std::fprintf(f, "};\nconst %s kPositions[] = {\n", code.attribute_type);
-          for (const auto& v : r.positions_q16()) vec(f, v), std::fprintf(f, ",\n");
-          std::fprintf(f, "};\nconst %s kNormals[] = {\n", code.attribute_type);
-          for (const auto& v : r.normals_q30()) vec(f, v), std::fprintf(f, ",\n");
+          // A vertex's attributes side by side: one address per vertex in shade_at.
+          std::fprintf(
+              f,
+              "};\nstruct Vertex {\n  %s position;  // Q16.16\n  %s normal;    // Q2.30\n};\n"
+              "const Vertex kVertices[] = {\n",
+              code.attribute_type, code.attribute_type);
+          for (size_t i = 0; i < r.positions_q16().size(); ++i) {
+            std::fprintf(f, "    {");
+            vec(f, r.positions_q16()[i]);
+            std::fprintf(f, ", ");
+            vec(f, r.normals_q30()[i]);
+            std::fprintf(f, "},\n");
+          }
           std::fprintf(f, "};\nconst fx::Vec3 kEye = ");
           vec(f, scene::fixed_position(r.eye()));
           std::fprintf(f, ";\n\nconst uint16_t kSrgbLut[4097] = {");
@@ -242,13 +249,15 @@ int main(int argc, char** argv) {
           std::fprintf(
               f, "\n}  // namespace\n\n// The kernels this scene uses (%zu):", kernels.size());
           for (const auto& k : kernels) std::fprintf(f, "\n//   %s", k.c_str());
-          std::fprintf(f,
-                       "\n%sfx::Rgb24 shade_at(uint32_t prim, const int32_t w[3]) {\n"
-                       "  const uint32_t* v = &kIndices[3 * prim];\n%s"
-                       "  switch (kMaterialOf[prim]) {\n%s"
-                       "    default: return {0, 0, 0};\n  }\n}\n\n"
-                       "}  // namespace spectrast::firmware\n",
-                       code.inline_all, code.shading_input, cases.c_str());
+          std::fprintf(
+              f,
+              "\n%sfx::Rgb24 shade_at(uint32_t prim, const int32_t w[3]) {\n"
+              "  const uint32_t* v = &kIndices[3 * prim];\n"
+              "  const Vertex &a = kVertices[v[0]], &b = kVertices[v[1]], &c = kVertices[v[2]];\n%s"
+              "  switch (kMaterialOf[prim]) {\n%s"
+              "    default: return {0, 0, 0};\n  }\n}\n\n"
+              "}  // namespace spectrast::firmware\n",
+              code.inline_all, code.shading_input, cases.c_str());
           return std::fclose(f) == 0 ? "" : "cannot close";
         });
     if (!error.empty()) throw scene::SceneError(error);
