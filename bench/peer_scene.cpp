@@ -58,6 +58,8 @@ const PeerVariant kSampledFixed{
     "sampled:16 fixed", {spectral::Mode::kSampled, 16}, scene::Numeric::kFixed};
 const PeerVariant kBakedFixedFast{
     "baked fixed-fast", {spectral::Mode::kBaked, 0}, scene::Numeric::kFixedFast};
+const PeerVariant kBakedFixedMcu{
+    "baked fixed-mcu", {spectral::Mode::kBaked, 0}, scene::Numeric::kFixedMcu};
 
 struct Size {
   int32_t w, h;
@@ -161,8 +163,8 @@ double median(std::vector<double> v) {
 }
 
 std::vector<PeerCase> cases_of(const std::string& set) {
-  const PeerVariant variants[] = {kBakedFloat, kBakedFixed, kSampledFloat, kSampledFixed,
-                                  kBakedFixedFast};
+  const PeerVariant variants[] = {kBakedFloat,   kBakedFixed,     kSampledFloat,
+                                  kSampledFixed, kBakedFixedFast, kBakedFixedMcu};
   std::vector<PeerCase> out;
   auto add = [&](const PeerMesh& m, Size s) {
     for (const PeerVariant& v : variants) out.push_back({m, s.w, s.h, v});
@@ -226,18 +228,18 @@ PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, Llvm
 }
 
 void print_goals(const std::vector<PeerResult>& results) {
-  const PeerResult* row[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
-  const PeerVariant* names[5] = {&kBakedFloat, &kBakedFixed, &kSampledFloat, &kSampledFixed,
-                                 &kBakedFixedFast};
+  const PeerResult* row[6] = {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
+  const PeerVariant* names[6] = {&kBakedFloat,   &kBakedFixed,     &kSampledFloat,
+                                 &kSampledFixed, &kBakedFixedFast, &kBakedFixedMcu};
   for (const PeerResult& r : results) {
     if (r.what.mesh.name != kSphere100k.name || r.what.width != 1280 || r.what.height != 720)
       continue;
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k < 6; ++k) {
       if (r.what.variant.name == names[k]->name) row[k] = &r;
     }
   }
   if (row[0] == nullptr) return;
-  for (int k : {0, 1, 4}) {  // the baked variants
+  for (int k : {0, 1, 4, 5}) {  // the baked variants
     if (row[k] == nullptr) continue;
     const double speedup = row[k]->peer_ms / row[k]->spectrast_ms;
     std::printf("goal: %s %.2fx llvmpipe on the 100k sphere at 1280x720 (goal >= 1.5x): %s\n",
