@@ -66,6 +66,12 @@ SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, Tr
   out->px1 = px1;
   out->py1 = py1;
   out->fits_int32 = int64_t{widest} * kBlockSpanSub < (int64_t{1} << 31);
+  // An edge's value is 0 at its vertices, and a pixel centre of a block-aligned rectangle inside
+  // the box is within the box's extent plus 3 pixels and the sample reach (< 1024 subpixels) of
+  // them on each axis: |E| <= widest * (extent + 1024). With the bias that must stay below 2^31
+  // (what lanes_fit_int32 would find for each rectangle, here once per triangle).
+  const int32_t span_sub = (xmax - xmin > ymax - ymin ? xmax - xmin : ymax - ymin) + 1024;
+  out->lanes_int32 = int64_t{widest} * span_sub < (int64_t{1} << 31) - 2;
 
   // As float, correctly rounded either way: from int32 where it fits (one FPU instruction on a
   // 32-bit core, where int64 is a library call).

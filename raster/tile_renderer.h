@@ -164,6 +164,7 @@ class TileJob {
     constexpr int32_t kAlign = ~(kBlockPx - 1);
     const int32_t bx0 = x0 & kAlign, by0 = y0 & kAlign;
     const bool all_int32 =
+        t_->lanes_int32 ||
         lanes_fit_int32(*t_, bx0, by0, (x1 + kBlockPx - 1) & kAlign, (y1 + kBlockPx - 1) & kAlign);
     if (kRowScan && all_int32) {
       single_sample_rows(x0, y0, x1, y1);

@@ -60,8 +60,10 @@ TEST(BlockLanes, EqualTheEdgeFunctionsAtEveryPixelCentre) {
   std::mt19937 rng(11);
   const SetupState state{kMaxViewportPx, kMaxViewportPx, 0, 0};
   // Vertex spreads from a few pixels to the guard band, in subpixels.
-  const int32_t spreads[] = {4 * 256, 64 * 256, 2048 * 256, kGuardBandPx * 256};
-  int int32_blocks = 0, int64_blocks = 0;
+  // (96 to 256 pixels straddle the bound of TriangleSetup::lanes_int32.)
+  const int32_t spreads[] = {4 * 256,   64 * 256,   96 * 256,          128 * 256,
+                             256 * 256, 2048 * 256, kGuardBandPx * 256};
+  int int32_blocks = 0, int64_blocks = 0, bound_triangles = 0, unbound_triangles = 0;
   for (int32_t spread : spreads) {
     std::uniform_int_distribution<int32_t> offset(-spread, spread);
     std::uniform_int_distribution<int32_t> centre(0, kMaxViewportPx * 256 - 1);
@@ -71,6 +73,17 @@ TEST(BlockLanes, EqualTheEdgeFunctionsAtEveryPixelCentre) {
       for (auto& p : v) p = {cx + offset(rng), cy + offset(rng), 0.5f, 1.0f};
       TriangleSetup t;
       if (setup_triangle(v, state, &t) != SetupResult::kOk) continue;
+      // The setup's once-per-triangle bound: the whole box, blocks aligned, fits int32 when it
+      // says so (it may refuse int32 where the box would fit, never the other way round).
+      constexpr int32_t kAlign = ~(kBlockPx - 1);
+      if (t.lanes_int32) {
+        ASSERT_TRUE(lanes_fit_int32(t, t.px0 & kAlign, t.py0 & kAlign,
+                                    (t.px1 + kBlockPx - 1) & kAlign,
+                                    (t.py1 + kBlockPx - 1) & kAlign));
+        ++bound_triangles;
+      } else {
+        ++unbound_triangles;
+      }
       for (int b = 0; b < 8; ++b) {  // blocks inside the box and anywhere in the viewport
         std::uniform_int_distribution<int32_t> bxs(t.px0, t.px1 - 1), bys(t.py0, t.py1 - 1);
         std::uniform_int_distribution<int32_t> any(0, kMaxViewportPx - 1);
@@ -98,6 +111,8 @@ TEST(BlockLanes, EqualTheEdgeFunctionsAtEveryPixelCentre) {
   }
   EXPECT_GT(int32_blocks, 1000);  // both kinds were exercised
   EXPECT_GT(int64_blocks, 1000);
+  EXPECT_GT(bound_triangles, 300);  // the setup's bound, both ways
+  EXPECT_GT(unbound_triangles, 300);
 }
 
 TEST(BlockLanes, RectangleMasksSelectTheLanesInside) {
