@@ -16,7 +16,7 @@ struct Shader {
   Color clear_color() const { return {0, 0, 0}; }
   Color shade(const raster::Fragment& f) const {
     int32_t w[3];
-    fx::bary_q30(f.bary, w);
+    fx::bary_q30_inside(f.bary, w);
     return shade_at(f.prim, w);
   }
   Color resolve(const Color* s, int n) const {  // integer mean, as the host renderer's fixed path

@@ -17,6 +17,14 @@ inline void bary_q30(const float bary[3], int32_t out[3]) {
   }
 }
 
+// The same for the barycentrics of a sample inside its triangle, as the tile renderer produces
+// them: each is a non-negative term over the sum of all three (or a convex combination of clip
+// points' barycentrics), so in [0, 1] up to a few ulp, far from the clamps at 2: the same bits
+// without their tests.
+inline void bary_q30_inside(const float bary[3], int32_t out[3]) {
+  for (int k = 0; k < 3; ++k) out[k] = int32_t(bary[k] * 1073741824.0f);
+}
+
 // sum_k w_k v_k with Q2.30 weights; |v| < 2^32 per component keeps each product below 2^63.
 inline Vec3 interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, const Vec3& c) {
   return {(w[0] * a.x + w[1] * b.x + w[2] * c.x) / kOne30,

@@ -2,6 +2,9 @@
 // non-finite coordinates. No crash, no sanitizer report, no holes and no spurious pixels.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -212,6 +215,56 @@ TEST(ExtremeGeometry, OutOfRangeIndicesAreDroppedAndCounted) {
   r.count_window(v, {0, 1, 2, 0, 1, 3, 7, 8, 9});
   EXPECT_EQ(r.stats().non_finite, 2u);
   EXPECT_EQ(r.stats().setups, 1u);
+}
+
+// Every fragment's barycentrics lie in [0, 1] up to rounding: each is a non-negative term over
+// the sum of all three, or a convex combination of clip points' barycentrics. The fixed-point
+// firmware converts them to Q2.30 without range tests on this (fx::bary_q30_inside).
+struct BaryRange {
+  float lo = 1, hi = 0;
+};
+struct BaryRangeShader {
+  using Color = uint8_t;
+  BaryRange* range;
+  Color clear_color() const { return 0; }
+  Color shade(const raster::Fragment& f) const {
+    for (float b : f.bary) range->lo = std::min(range->lo, b), range->hi = std::max(range->hi, b);
+    return 1;
+  }
+  Color resolve(const Color* s, int) const { return s[0]; }
+};
+
+TEST(ExtremeGeometry, BarycentricsOfShadedSamplesAreInTheUnitInterval) {
+  constexpr int32_t kW = 160, kH = 120;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> xy(-3, 3), z(-0.5f, 1.5f), w(-0.5f, 4);
+  for (int samples : {1, 4}) {
+    for (raster::ShadingRate rate :
+         {raster::ShadingRate::kPerPixel, raster::ShadingRate::kPerSample}) {
+      raster::RasterConfig c = counting_config(kW, kH, samples);
+      c.shading_rate = rate;
+      TestRasterizer r(c);
+      std::vector<raster::ClipVertex> v;
+      std::vector<uint32_t> idx;
+      for (uint32_t t = 0; t < 600; ++t) {  // many crossing the near plane or behind the eye
+        for (int k = 0; k < 3; ++k) {
+          const float wk = w(rng);
+          v.push_back({xy(rng) * std::fabs(wk), xy(rng) * std::fabs(wk), z(rng) * wk, wk});
+          idx.push_back(3 * t + uint32_t(k));
+        }
+      }
+      r.rasterizer().begin_frame();
+      r.rasterizer().submit_clip(v.data(), uint32_t(v.size()), idx.data(), 600, 0);
+      EXPECT_GT(r.stats().clipped, 50u);
+      BaryRange range;
+      BaryRangeShader shader{&range};
+      NullTarget target;
+      r.render(shader, target);
+      EXPECT_GE(range.lo, 0.0f) << samples << " samples";
+      EXPECT_LE(range.hi, 1.0f + 1e-5f) << samples << " samples";
+      EXPECT_GT(range.hi, 0.99f);  // fragments were shaded
+    }
+  }
 }
 
 }  // namespace
