@@ -19,17 +19,13 @@ struct DepthFloat32 {
   static Stored encode(float z) { return z; }
 };
 
+// The common case first, as a branch the compiler can fold into the caller's (a switch made it
+// materialise a bool per pixel).
 template <class Stored>
 inline bool depth_passes(DepthFunc func, Stored incoming, Stored stored) {
-  switch (func) {
-    case DepthFunc::kLess:
-      return incoming < stored;
-    case DepthFunc::kLessEqual:
-      return incoming <= stored;
-    case DepthFunc::kAlways:
-      return true;
-  }
-  return false;
+  if (func == DepthFunc::kLess) return incoming < stored;
+  if (func == DepthFunc::kLessEqual) return incoming <= stored;
+  return func == DepthFunc::kAlways;
 }
 
 }  // namespace spectrast::raster
