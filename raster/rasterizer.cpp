@@ -111,6 +111,7 @@ void Rasterizer::begin_frame() {
   stats_ = FrameStats{};
 }
 
+// outcode() leaves out the coefficients this sets to zero: change both together.
 void Rasterizer::build_planes(const Viewport& vp) {
   const double g = kGuardBandPx;
   const double w = config_.width, h = config_.height;
@@ -140,8 +141,20 @@ uint32_t Rasterizer::plane_bits(const double p[4], uint32_t first, uint32_t end)
 }
 
 uint32_t Rasterizer::outcode(const double p[4]) const {
+  // W, near, far and the viewport sides without the terms build_planes gives a zero coefficient
+  // (they use z and w, or x or y and w): for a finite p such a term adds a signed zero, which
+  // changes no nonzero sum and no sign test, so the codes are plane_bits' with a third of the
+  // multiplies.
+  const auto beyond = [&](uint32_t i, int a, int b) {
+    const ClipPlane& q = planes_[i];
+    return q.coef[a] * p[a] + q.coef[b] * p[b] + q.bias < 0 ? 1u << i : 0u;
+  };
   uint32_t code =
-      plane_bits(p, 0, kPlaneGuard0) | plane_bits(p, kMaxClipPlanes, kMaxClipPlanes + 4);
+      (planes_[kPlaneW].coef[3] * p[3] + planes_[kPlaneW].bias < 0 ? 1u << kPlaneW : 0u) |
+      (planes_[kPlaneNear].coef[2] * p[2] + planes_[kPlaneNear].bias < 0 ? 1u << kPlaneNear : 0u) |
+      beyond(kPlaneFar, 2, 3) | beyond(kMaxClipPlanes + 0, 0, 3) |
+      beyond(kMaxClipPlanes + 1, 0, 3) | beyond(kMaxClipPlanes + 2, 1, 3) |
+      beyond(kMaxClipPlanes + 3, 1, 3);
   // A vertex with w > 0 inside the viewport is inside the guard band too, in floating point as
   // well: each guard plane is its viewport side's plane with a larger w coefficient (offset + g
   // against offset, g - offset against size - offset, and g >= size), and rounding is monotone,
