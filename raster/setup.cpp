@@ -1,6 +1,10 @@
 #include "raster/setup.h"
 
 namespace spectrast::raster {
+
+// Thousands of these fill a frame's arena: a field that grows it is a decision, not an accident.
+static_assert(sizeof(TriangleSetup) <= 120, "TriangleSetup grew past 120 bytes");
+
 namespace {
 
 int32_t abs32(int32_t v) {

@@ -31,9 +31,10 @@ struct TriangleSetup {
   uint32_t prim;
   int32_t clip_poly;  // -1: bary are the triangle's own; else polygon index (see Rasterizer)
   uint8_t fan[3];     // the polygon points this triangle spans, when clip_poly >= 0
-  bool fits_int32;    // partial blocks may step in int32 (limits.h, "32-bit steps")
-  bool lanes_int32;   // every edge value at the pixel centres of any block-aligned rectangle
-                      // inside the box fits int32, biased or not (one-sample lanes and rows)
+  // One byte for both flags, so the struct stays 120 bytes (the arena holds thousands of them).
+  bool fits_int32 : 1;   // partial blocks may step in int32 (limits.h, "32-bit steps")
+  bool lanes_int32 : 1;  // every edge value at the pixel centres of any block-aligned rectangle
+                         // inside the box fits int32, biased or not (one-sample lanes and rows)
 };
 
 // The samples of a pixel rectangle [px0, px1) x [py0, py1): pixel centres widened by the reach of
