@@ -17,15 +17,18 @@ import tempfile
 
 STAGES = [
     ("rasterisation (coverage, depth, interpolation)",
-     r"TileJob<.*>::(traverse|pixel|partial_block|single_sample_block|single_sample_rect|queue)|block_coverage|Shader::shade_block"),
+     r"TileJob<.*>::(traverse|pixel|partial_block|single_sample_\w+|queue)|BlockLanes|"
+     r"fragment_at|fragment_from_edges|Shader::shade_block"),
     ("shading (kernels, cos^n)",
      r"shade_baked|shade_sampled|shade_spectral|shade_reference|FramePlan::shade|FixedPlan::|"
      r"spectral::fixed::|spectral::block::|__expf|__logf|__exp|__log|e_expf|e_logf|pow"),
     ("tile clear and resolve",
-     r"_Function_handler|render_tile|::resolve|TileJob\(|memset|Target::store"),
+     r"_Function_handler|render_tile|::resolve|resolve_tile|store_clear|TileJob\(|memset|"
+     r"Target::store"),
     ("binning", r"Rasterizer::bin|BinPool"),
     ("setup (clip, snap, edge functions)",
-     r"Rasterizer::(submit|add|snap|outcode|clip_and_add|count)|setup_triangle|clip_triangle"),
+     r"Rasterizer::(submit|add|snap|outcode|plane_bits|clip_and_add|count)|setup_triangle|"
+     r"clip_triangle"),
 ]
 
 

@@ -24,10 +24,11 @@ struct McuInput {
   Vec3i to_eye;    // eye - position, Q16.16
 };
 
-// sum_k w_k v_k >> 30 with Q2.30 weights (as interpolate_fast rounds it), in int32: for a sample
-// inside the triangle the weights are its barycentrics (sum |w_k| <= 1 and a rounding), so
-// positions (Q16.16, within +-16384 units: below 2^30) and normals (Q2.30) stay below 2^30 and
-// no check is needed. (Weights from outside it would wrap, not overflow: the sum is int64.)
+// sum_k w_k v_k >> 30 with Q2.30 weights (as interpolate_fast rounds it), in int32. Positions
+// (Q16.16, within +-16384 units) and normals (Q2.30) are below 2^30, so each product is below
+// 2^61 and the int64 sum below 2^63 for any weights; for a sample inside the triangle the weights
+// are its barycentrics (sum |w_k| <= 1 and a rounding) and the result is below 2^30, so no check
+// is needed. (Other weights would wrap modulo 2^32 in the conversion, never overflow.)
 inline Vec3i interpolate_mcu(const int32_t w[3], const Vec3i& a, const Vec3i& b, const Vec3i& c) {
   const auto mix = [w](int32_t p, int32_t q, int32_t r) {
     return int32_t((int64_t{w[0]} * p + int64_t{w[1]} * q + int64_t{w[2]} * r) >> 30);
