@@ -92,11 +92,12 @@ inline int32_t fresnel_at(const BakedPair& p, int32_t cos_in, int c) {
 // type test, light vector and attenuation fold away. The same bits as kAny on such lights.
 enum class LightSet : uint8_t { kAny, kDirectional };
 
-template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny>
-Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const PowerTable& power,
-                       const Lights& lights) {
-  Vec3i n = narrow(in.normal), v = narrow(in.eye - in.position);
-  if (!normalize_fast(n) || !normalize_fast(v)) return {0, 0, 0};
+// The lights' sum of a baked kernel at `position` (Q16.16), in Q8.24: each light's vector, the
+// model's terms from it (`terms(l)`: the tier's, with its unit N and V) and the colour. Shared by
+// the fast and microcontroller tiers, which differ in their vector arithmetic only.
+template <BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class Terms>
+Rgb24 sum_lights(const Vec3& position, const BakedMaterial& m, const Lights& lights,
+                 const Terms& terms) {
   // Q8.24 sums: every term is below 2^38 (cd < 2^31, |coefficient| <= 2^31, shifted by 24), so
   // 8 lights of two terms cannot overflow and nothing saturates before the end.
   int64_t acc[3] = {0, 0, 0};
@@ -109,10 +110,10 @@ Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const Pow
       // inlining there and cost the M7 budget frame 4.1 M instructions, measured).
       const Vec3& u = lights.light[li].to_light;
       l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
-    } else if (!light_vector_fast(lights.light[li], in.position, &l, &atten)) {
+    } else if (!light_vector_fast(lights.light[li], position, &l, &atten)) {
       continue;
     }
-    const FixedTerms t = fast_terms<kModel>(n, l, v, power);
+    const FixedTerms t = terms(l);
     if (t.cos_in <= 0) continue;
     const int32_t cd = attenuate_q24(t.cos_in, atten), cs = attenuate_q24(t.specular, atten);
     const BakedPair& p = m.pair[li];
@@ -124,6 +125,15 @@ Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const Pow
     }
   }
   return {saturate_i32(acc[0]), saturate_i32(acc[1]), saturate_i32(acc[2])};
+}
+
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny>
+Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const PowerTable& power,
+                       const Lights& lights) {
+  Vec3i n = narrow(in.normal), v = narrow(in.eye - in.position);
+  if (!normalize_fast(n) || !normalize_fast(v)) return {0, 0, 0};
+  return sum_lights<kSpec, kDiffuse, kLights>(
+      in.position, m, lights, [&](const Vec3i& l) { return fast_terms<kModel>(n, l, v, power); });
 }
 
 }  // namespace spectrast::spectral::fixed

@@ -67,17 +67,28 @@ inline uint32_t abs32(int32_t v) {
   return v < 0 ? 0u - uint32_t(v) : uint32_t(v);
 }
 
-// v / |v| in Q2.30; false for the zero vector. The components are first scaled (by a power of
-// two) so the largest lies in [2^30, 2^31): the square sum is then in [2^60, 2^64) and the
-// result keeps 30 bits however small the input was.
-inline bool normalize_fast(Vec3i& v) {
-  uint32_t m = abs32(v.x) | abs32(v.y) | abs32(v.z);
+// v scaled by a power of two so its largest component lies in [2^30, 2^31) (halved, for a
+// component of -2^31), into c; false for the zero vector. Then the square sum is in
+// [2^60, 3 2^62) and a unit vector keeps 30 bits however small the input was.
+inline bool scale_to_top(const Vec3i& v, int32_t c[3]) {
+  const uint32_t m = abs32(v.x) | abs32(v.y) | abs32(v.z);
   if (m == 0) return false;
   const int up = __builtin_clz(m) - 1;  // -1 only for a component of -2^31
-  int32_t c[3] = {v.x, v.y, v.z};
-  for (int32_t& e : c) e = up >= 0 ? int32_t(uint32_t(e) << up) : e / 2;
-  const uint64_t len2 = uint64_t(int64_t{c[0]} * c[0]) + uint64_t(int64_t{c[1]} * c[1]) +
-                        uint64_t(int64_t{c[2]} * c[2]);
+  c[0] = v.x, c[1] = v.y, c[2] = v.z;
+  for (int k = 0; k < 3; ++k) c[k] = up >= 0 ? int32_t(uint32_t(c[k]) << up) : c[k] / 2;
+  return true;
+}
+// The square sum of scale_to_top's components: below 3 2^62, so it fits uint64.
+inline uint64_t square_sum(const int32_t c[3]) {
+  return uint64_t(int64_t{c[0]} * c[0]) + uint64_t(int64_t{c[1]} * c[1]) +
+         uint64_t(int64_t{c[2]} * c[2]);
+}
+
+// v / |v| in Q2.30; false for the zero vector (scale_to_top first).
+inline bool normalize_fast(Vec3i& v) {
+  int32_t c[3];
+  if (!scale_to_top(v, c)) return false;
+  const uint64_t len2 = square_sum(c);
   // rsqrt(len2) for len2 in [2^60, 2^64), with its two cases' shifts written as constants (a
   // variable 64-bit shift is a dozen instructions on a 32-bit core): the same y and e.
   // u = c 2^30 / |c| = c y 2^(30 - e), rounded, with e - 30 = 32 (len2 >= 2^62) or 31. |c y| <

@@ -34,8 +34,7 @@ class FixedPlan {
   using BakedFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const Lights&);
   using FastFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const PowerTable&,
                            const Lights&);
-  using McuFn = Rgb24 (*)(const McuInput&, const BakedMaterial&, const PowerTable&,
-                          const Lights&);
+  using McuFn = Rgb24 (*)(const McuInput&, const BakedMaterial&, const PowerTable&, const Lights&);
   using SampledFn = Rgb24 (*)(const ShadingInput&, const SampledMaterial&, const SampledLights&,
                               const Lights&);
   Mode mode_ = Mode::kBaked;

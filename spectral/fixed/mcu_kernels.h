@@ -88,29 +88,9 @@ Rgb24 shade_baked_mcu(const McuInput& in, const BakedMaterial& m, const PowerTab
   }
   Vec3i n = in.normal, v = in.to_eye;
   if (!normalize_mcu(n) || !normalize_mcu(v)) return {0, 0, 0};
-  int64_t acc[3] = {0, 0, 0};  // Q8.24 sums, as shade_baked_fast's
-  for (uint32_t li = 0; li < lights.count; ++li) {
-    Vec3i l;
-    int32_t atten = kOne24;
-    if constexpr (kLights == LightSet::kDirectional) {
-      const Vec3& u = lights.light[li].to_light;  // unit, Q2.30 (prepare_lights)
-      l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
-    } else if (!light_vector_fast(lights.light[li], {in.position.x, in.position.y, in.position.z},
-                                  &l, &atten)) {
-      continue;
-    }
-    const FixedTerms t = mcu_terms<kModel>(n, l, v, power);
-    if (t.cos_in <= 0) continue;
-    const int32_t cd = attenuate_q24(t.cos_in, atten), cs = attenuate_q24(t.specular, atten);
-    const BakedPair& p = m.pair[li];
-    for (int c = 0; c < 3; ++c) {
-      if constexpr (kDiffuse) acc[c] += mul_q24(cd, p.kd[c]);
-      if constexpr (kSpec == BakedSpecular::kConstant) acc[c] += mul_q24(cs, p.ks[c]);
-      if constexpr (kSpec == BakedSpecular::kTable)
-        acc[c] += mul_q24(cs, fresnel_at(p, t.cos_in, c));
-    }
-  }
-  return {saturate_i32(acc[0]), saturate_i32(acc[1]), saturate_i32(acc[2])};
+  return sum_lights<kSpec, kDiffuse, kLights>(
+      {in.position.x, in.position.y, in.position.z}, m, lights,
+      [&](const Vec3i& l) { return mcu_terms<kModel>(n, l, v, power); });
 }
 
 }  // namespace spectrast::spectral::fixed

@@ -59,16 +59,11 @@ inline uint32_t rsqrt_mcu(uint32_t s) {
   return mul_hi_u(y, 3u * uint32_t(kOne30) - xyy) << 1;
 }
 
-// v / |v| in Q2.30; false for the zero vector. As normalize_fast, the components are first scaled
-// by a power of two so the largest lies in [2^30, 2^31): the square sum is in [2^60, 3 2^62).
+// v / |v| in Q2.30; false for the zero vector (scale_to_top first, as normalize_fast).
 inline bool normalize_mcu(Vec3i& v) {
-  const uint32_t m = abs32(v.x) | abs32(v.y) | abs32(v.z);
-  if (m == 0) return false;
-  const int up = __builtin_clz(m) - 1;  // -1 only for a component of -2^31
-  int32_t c[3] = {v.x, v.y, v.z};
-  for (int32_t& e : c) e = up >= 0 ? int32_t(uint32_t(e) << up) : e / 2;
-  const uint64_t len2 = uint64_t(int64_t{c[0]} * c[0]) + uint64_t(int64_t{c[1]} * c[1]) +
-                        uint64_t(int64_t{c[2]} * c[2]);
+  int32_t c[3];
+  if (!scale_to_top(v, c)) return false;
+  const uint64_t len2 = square_sum(c);
   // x = len2 / 2^64 (len2 >= 2^62) or len2 / 2^62, in [1/4, 1); then |c| = 2^32 sqrt(x) or
   // 2^31 sqrt(x), and c / |c| in Q2.30 is c y / 2^32, or twice that.
   const uint32_t hi = uint32_t(len2 >> 32);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <random>
 #include <string>
@@ -12,6 +14,7 @@
 #include "platform/color_difference.h"
 #include "platform/spectral_data.h"
 #include "spectral/bake.h"
+#include "spectral/fixed/fast_vector.h"
 #include "spectral/kernels.h"
 
 namespace spectrast::test {
@@ -117,6 +120,33 @@ template <class T>
 spectral::Xyz shade(const PreparedScene<T>& s, spectral::V3<T> n, spectral::V3<T> eye) {
   const spectral::ShadingInput<T> in{{0, 0, 0}, n, eye};
   return spectral::shade_spectral_general(in, s.material, s.lights, s.weights);
+}
+
+// The worst error, in Q2.30 steps, of a fixed-point normalisation (`normalize(Vec3i&)`, false for
+// zero) against long double, over 50,000 random vectors with components of 1 to 31 bits; every
+// component is asserted within `bound` steps.
+template <class Normalize>
+long double worst_normalize_steps(Normalize normalize, uint64_t seed, long double bound) {
+  std::mt19937_64 rng(seed);
+  long double worst = 0;
+  for (int i = 0; i < 50000; ++i) {
+    const int bits = 1 + int(rng() % 31);
+    const auto component = [&] {
+      const int32_t m = int32_t(rng() % (uint64_t{1} << bits));
+      return (rng() & 1) ? -m : m;
+    };
+    spectral::fixed::Vec3i v{component(), component(), component()};
+    if (v.x == 0 && v.y == 0 && v.z == 0) continue;
+    const long double x = v.x, y = v.y, z = v.z, len = std::sqrt(x * x + y * y + z * z);
+    EXPECT_TRUE(normalize(v));
+    for (const auto& [got, want] : {std::pair{v.x, x}, std::pair{v.y, y}, std::pair{v.z, z}}) {
+      const long double err = std::fabs(got - want / len * 1073741824.0L);
+      worst = std::max(worst, err);
+      EXPECT_LE(err, bound) << "component of " << bits << " bits";
+      if (err > bound) return worst;
+    }
+  }
+  return worst;
 }
 
 }  // namespace spectrast::test

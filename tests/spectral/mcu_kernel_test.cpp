@@ -34,24 +34,8 @@ TEST(McuVector, ReciprocalSquareRootIsWithin4e9OverItsRange) {
 }
 
 TEST(McuVector, NormalizeIsWithinSixStepsOfLongDoubleAtEveryScale) {
-  std::mt19937_64 rng(22);
-  long double worst = 0;
-  for (int i = 0; i < 50000; ++i) {
-    const int bits = 1 + int(rng() % 31);  // components from 1 bit to 31 bits
-    const auto component = [&] {
-      const int32_t m = int32_t(rng() % (uint64_t{1} << bits));
-      return (rng() & 1) ? -m : m;
-    };
-    fx::Vec3i v{component(), component(), component()};
-    if (v.x == 0 && v.y == 0 && v.z == 0) continue;
-    const long double x = v.x, y = v.y, z = v.z, len = std::sqrt(x * x + y * y + z * z);
-    ASSERT_TRUE(fx::normalize_mcu(v));
-    for (const auto& [got, want] : {std::pair{v.x, x}, std::pair{v.y, y}, std::pair{v.z, z}}) {
-      const long double err = std::fabs(got - want / len * 1073741824.0L);
-      worst = std::max(worst, err);
-      ASSERT_LE(err, 6.0L) << "component of " << bits << " bits";
-    }
-  }
+  const long double worst =
+      worst_normalize_steps([](fx::Vec3i& v) { return fx::normalize_mcu(v); }, 22, 6.0L);
   fx::Vec3i zero{0, 0, 0};
   EXPECT_FALSE(fx::normalize_mcu(zero));
   fx::Vec3i extreme{INT32_MIN, INT32_MIN, INT32_MAX};  // the corner of the input range
