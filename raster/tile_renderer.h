@@ -12,6 +12,7 @@
 //   Target: void store(int32_t x, int32_t y, const Color&);          // one call per pixel
 //           optional, without MSAA:
 //           void store_row(int32_t x, int32_t y, const Color* c, int32_t n);  // n pixels from x
+//           optional: void store_fill(const TileArea& a, const Color& c);  // every pixel of a
 //
 // Tiles share nothing writable, so any number of threads may render distinct tiles at once and
 // the frame is the same bit for bit.

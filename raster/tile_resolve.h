@@ -23,6 +23,10 @@ template <class Target, class Color>
 inline constexpr bool kStoresRows = requires(Target& to, const Color* c) {
   to.store_row(0, 0, c, 0);
 };
+template <class Target, class Color>
+inline constexpr bool kFillsRects = requires(Target& to, const Color& c) {
+  to.store_fill(TileArea{}, c);
+};
 
 // A tile no triangle touches: every pixel the clear colour, without its buffers (a resolve of
 // clear samples is the clear colour itself). `scratch` holds kTilePx colours.
@@ -36,7 +40,9 @@ void store_clear(const TileArea& a, int samples, const Shader& shader,
     for (int s = 0; s < samples; ++s) scratch[s] = clear;
     pixel = shader.resolve(scratch, samples);
   }
-  if constexpr (kStoresRows<Target, Color>) {
+  if constexpr (kFillsRects<Target, Color>) {
+    target.store_fill(a, pixel);
+  } else if constexpr (kStoresRows<Target, Color>) {
     for (int32_t x = a.x0; x < a.x1; ++x) scratch[x - a.x0] = pixel;
     for (int32_t y = a.y0; y < a.y1; ++y) target.store_row(a.x0, y, scratch, a.x1 - a.x0);
   } else {

@@ -57,6 +57,34 @@ struct Target {
       }
     }
   }
+  // A rectangle of one colour (tiles no triangle touches): in RGB565 the dither repeats every
+  // four pixels across and down, so each of the four rows of the pattern is packed once and
+  // written four pixels per 64-bit store, the same bits as store_row.
+  void store_fill(const raster::detail::TileArea& a, const fx::Rgb24& c) {
+    if (!(to.layout == platform::kLayoutRgb565)) {
+      for (int32_t y = a.y0; y < a.y1; ++y)
+        for (int32_t x = a.x0; x < a.x1; ++x) store(x, y, c);
+      return;
+    }
+    uint16_t pattern[4][4];  // [y & 3][i]: the pixel at x = a.x0 + i (+ 4 k)
+    for (int32_t j = 0; j < 4; ++j)
+      for (int32_t i = 0; i < 4; ++i) pattern[j][i] = pack_rgb565(c, a.x0 + i, j);
+    for (int32_t y = a.y0; y < a.y1; ++y) {
+      const uint16_t* row = pattern[y & 3];
+      uint8_t* out = to.pixels + y * to.stride + a.x0 * 2;
+      int32_t x = a.x0;
+      for (; x + 4 <= a.x1; x += 4, out += 8) write_pixels(out, row, 4);
+      write_pixels(out, row, a.x1 - x);
+    }
+  }
+  static void write_pixels(uint8_t* out, const uint16_t* p, int32_t n) {
+    if constexpr (std::endian::native == std::endian::little) {
+      std::memcpy(out, p, size_t(n) * 2);
+    } else {
+      for (int32_t i = 0; i < n; ++i)
+        out[2 * i] = uint8_t(p[i]), out[2 * i + 1] = uint8_t(p[i] >> 8);
+    }
+  }
 };
 
 raster::RasterConfig config() {
