@@ -50,6 +50,13 @@ inline McuInput mcu_input(const ShadingInput& in) {
   return mcu_input(p, narrow(in.normal), in.eye);
 }
 
+// floor((a + b) / 2) in int32, without the 64-bit sum: a + b = 2 (a & b) + (a ^ b) (two's
+// complement), and the arithmetic shift floors. Three instructions on a Cortex-M, two with a
+// constant operand.
+inline int32_t halving_add(int32_t a, int32_t b) {
+  return (a & b) + ((a ^ b) >> 1);
+}
+
 template <Model kModel>
 inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
                             const PowerTable& power) {
@@ -68,8 +75,7 @@ inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
     return {c, cr > 0 ? power_of(power, cr) : 0};
   } else {
     // H from the vector (L + V) / 2, exact, as the fast tier (its grazing-angle reason holds).
-    Vec3i h{int32_t((int64_t{l.x} + v.x) >> 1), int32_t((int64_t{l.y} + v.y) >> 1),
-            int32_t((int64_t{l.z} + v.z) >> 1)};
+    Vec3i h{halving_add(l.x, v.x), halving_add(l.y, v.y), halving_add(l.z, v.z)};
     if (!normalize_mcu(h)) return {c, 0};  // L = -V
     const int32_t ch = dot_mcu(n, h);
     return {c, ch > 0 ? power_of(power, ch) : 0};
