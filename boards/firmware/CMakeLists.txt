@@ -25,7 +25,11 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${target} PUBLIC spectrast_raster PRIVATE spectrast_freestanding)
   if(SPECTRAST_BARE_METAL)
-    target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections)
+    # GCC 12's partial redundancy elimination and per-loop register allocation regions hoist the
+    # vertex loads and the pixel loop's constants out of shade_at and the tile job, and spill them
+    # back: without them the M7 budget frame is 26.89 M -> 26.34 M instructions (docs/performance.md).
+    target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections -fno-tree-pre
+                                             -fira-region=one)
   endif()
 endfunction()
 
