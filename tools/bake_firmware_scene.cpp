@@ -138,9 +138,13 @@ int main(int argc, char** argv) {
           std::fprintf(f, "};\nconst uint32_t kIndices[] = {");
           for (size_t i = 0; i < r.indices().size(); ++i)
             std::fprintf(f, "%s%u", separator(i, 12), r.indices()[i]);
-          std::fprintf(f, "};\nconst uint16_t kMaterialOf[] = {");
-          for (size_t i = 0; i < r.material_of().size(); ++i)
-            std::fprintf(f, "%s%u", separator(i, 24), r.material_of()[i]);
+          // One material: shade_at calls its kernel without a table lookup and a switch.
+          const bool one_material = scene->materials.size() == 1;
+          if (!one_material) {
+            std::fprintf(f, "};\nconst uint16_t kMaterialOf[] = {");
+            for (size_t i = 0; i < r.material_of().size(); ++i)
+              std::fprintf(f, "%s%u", separator(i, 24), r.material_of()[i]);
+          }
           const TierCode code = tier_code(o.numeric);
           // A vertex's attributes side by side: one address per vertex in shade_at.
           std::fprintf(
@@ -244,7 +248,8 @@ int main(int argc, char** argv) {
                                   (fast && all_directional ? ", fx::LightSet::kDirectional" : "") +
                                   ">";
             kernels.insert(k);
-            cases += "    case " + ms + ": return " + k + "(in, " + tables + ", kLights);\n";
+            const std::string call = k + "(in, " + tables + ", kLights);\n";
+            cases += one_material ? "  return " + call : "    case " + ms + ": return " + call;
           }
           std::fprintf(
               f, "\n}  // namespace\n\n// The kernels this scene uses (%zu):", kernels.size());
@@ -254,10 +259,11 @@ int main(int argc, char** argv) {
               "\n%sfx::Rgb24 shade_at(uint32_t prim, const int32_t w[3]) {\n"
               "  const uint32_t* v = &kIndices[3 * prim];\n"
               "  const Vertex &a = kVertices[v[0]], &b = kVertices[v[1]], &c = kVertices[v[2]];\n%s"
-              "  switch (kMaterialOf[prim]) {\n%s"
-              "    default: return {0, 0, 0};\n  }\n}\n\n"
+              "%s%s%s}\n\n"
               "}  // namespace spectrast::firmware\n",
-              code.inline_all, code.shading_input, cases.c_str());
+              code.inline_all, code.shading_input,
+              one_material ? "" : "  switch (kMaterialOf[prim]) {\n", cases.c_str(),
+              one_material ? "" : "    default: return {0, 0, 0};\n  }\n");
           return std::fclose(f) == 0 ? "" : "cannot close";
         });
     if (!error.empty()) throw scene::SceneError(error);
