@@ -230,14 +230,14 @@ void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uin
       // Culled and degenerate triangles (half of a closed mesh) are counted here, before their
       // copy and setup, which would decide the same; with the setups full, add() counts them
       // dropped as before.
-      const SetupResult early = orientation_result(
-          signed_area2(s[0]->snapped, s[1]->snapped, s[2]->snapped), setup_state_);
+      const int64_t area2 = signed_area2(s[0]->snapped, s[1]->snapped, s[2]->snapped);
+      const SetupResult early = orientation_result(area2, setup_state_);
       if (early != SetupResult::kOk && setup_count_ < config_.max_triangles) {
         count(early);
         continue;
       }
       const SnappedVertex v[3] = {s[0]->snapped, s[1]->snapped, s[2]->snapped};
-      count(add(v, prim, -1, kWholeTriangle));
+      count(add(v, area2, prim, -1, kWholeTriangle));
     } else {
       double p[3][4];
       for (int k = 0; k < 3; ++k) to_homogeneous(vertices[tri[k]], p[k]);
@@ -297,7 +297,7 @@ void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint3
   for (int i = 1; i + 1 < n; ++i) {
     const uint8_t fan[3] = {0, static_cast<uint8_t>(i), static_cast<uint8_t>(i + 1)};
     const SnappedVertex v[3] = {snapped[0], snapped[i], snapped[i + 1]};
-    const SetupResult result = add(v, prim, poly_index, fan);
+    const SetupResult result = add(v, signed_area2(v[0], v[1], v[2]), prim, poly_index, fan);
     if (result == SetupResult::kDropped ||
         (result == SetupResult::kOk && outcome != SetupResult::kDropped) ||
         outcome == SetupResult::kDegenerate) {
@@ -307,11 +307,11 @@ void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint3
   count(outcome);
 }
 
-SetupResult Rasterizer::add(const SnappedVertex v[3], uint32_t prim, int32_t clip_poly,
-                            const uint8_t fan[3]) {
+SetupResult Rasterizer::add(const SnappedVertex v[3], int64_t area2, uint32_t prim,
+                            int32_t clip_poly, const uint8_t fan[3]) {
   if (setup_count_ == config_.max_triangles) return SetupResult::kDropped;
   TriangleSetup& t = setups_[setup_count_];
-  const SetupResult result = setup_triangle(v, setup_state_, &t);
+  const SetupResult result = setup_triangle(v, area2, setup_state_, &t);
   if (result != SetupResult::kOk) return result;
   t.prim = prim;
   t.clip_poly = clip_poly;
@@ -325,34 +325,42 @@ SetupResult Rasterizer::add(const SnappedVertex v[3], uint32_t prim, int32_t cli
 
 bool Rasterizer::bin(uint32_t setup_index) {
   const TriangleSetup& t = setups_[setup_index];
-  const uint32_t tx0 = static_cast<uint32_t>(t.px0 / kTilePx);
-  const uint32_t ty0 = static_cast<uint32_t>(t.py0 / kTilePx);
-  const uint32_t tx1 = static_cast<uint32_t>((t.px1 - 1) / kTilePx);
-  const uint32_t ty1 = static_cast<uint32_t>((t.py1 - 1) / kTilePx);
+  // The box is inside the viewport (setup clamps it), so unsigned division: one shift each.
+  const uint32_t tx0 = static_cast<uint32_t>(t.px0) / kTilePx;
+  const uint32_t ty0 = static_cast<uint32_t>(t.py0) / kTilePx;
+  const uint32_t tx1 = static_cast<uint32_t>(t.px1 - 1) / kTilePx;
+  const uint32_t ty1 = static_cast<uint32_t>(t.py1 - 1) / kTilePx;
+  if (tx0 == tx1 && ty0 == ty1) {  // most triangles of a fine mesh: one tile, no edge tests
+    const uint32_t tile = ty0 * tiles_x_ + tx0;
+    if (bins_.chunks_needed(tile) > bins_.chunks_free()) return false;
+    append(tile, setup_index);
+    return true;
+  }
   // Take the triangle whole or not at all: count the chunks it could need first.
   uint32_t needed = 0;
   for (uint32_t ty = ty0; ty <= ty1; ++ty) {
     for (uint32_t tx = tx0; tx <= tx1; ++tx) needed += bins_.chunks_needed(ty * tiles_x_ + tx);
   }
   if (needed > bins_.chunks_free()) return false;
-  const bool single_tile = tx0 == tx1 && ty0 == ty1;
   for (uint32_t ty = ty0; ty <= ty1; ++ty) {
     for (uint32_t tx = tx0; tx <= tx1; ++tx) {
-      if (!single_tile) {
-        const int32_t x0 = static_cast<int32_t>(tx) * kTilePx,
-                      y0 = static_cast<int32_t>(ty) * kTilePx;
-        const int32_t x1 = x0 + kTilePx, y1 = y0 + kTilePx;
-        const SampleRect r =
-            sample_rect(x0 > t.px0 ? x0 : t.px0, y0 > t.py0 ? y0 : t.py0, x1 < t.px1 ? x1 : t.px1,
-                        y1 < t.py1 ? y1 : t.py1, setup_state_.sample_reach);
-        if (edge_max(t, 0, r) < 0 || edge_max(t, 1, r) < 0 || edge_max(t, 2, r) < 0) continue;
-      }
-      bins_.append(ty * tiles_x_ + tx, setup_index);
-      ++stats_.bin_entries;
-      stats_.bin_chunks_used = bins_.chunks_used();
+      const int32_t x0 = static_cast<int32_t>(tx) * kTilePx,
+                    y0 = static_cast<int32_t>(ty) * kTilePx;
+      const int32_t x1 = x0 + kTilePx, y1 = y0 + kTilePx;
+      const SampleRect r =
+          sample_rect(x0 > t.px0 ? x0 : t.px0, y0 > t.py0 ? y0 : t.py0, x1 < t.px1 ? x1 : t.px1,
+                      y1 < t.py1 ? y1 : t.py1, setup_state_.sample_reach);
+      if (edge_max(t, 0, r) < 0 || edge_max(t, 1, r) < 0 || edge_max(t, 2, r) < 0) continue;
+      append(ty * tiles_x_ + tx, setup_index);
     }
   }
   return true;
+}
+
+void Rasterizer::append(uint32_t tile, uint32_t setup_index) {
+  bins_.append(tile, setup_index);
+  ++stats_.bin_entries;
+  stats_.bin_chunks_used = bins_.chunks_used();
 }
 
 }  // namespace spectrast::raster

@@ -70,8 +70,10 @@ class Rasterizer {
   SnappedVertex snap(const double pos[4], const Viewport& viewport) const;
   void clip_and_add(const double pos[3][4], uint32_t plane_mask, uint32_t prim,
                     const Viewport& viewport);
-  SetupResult add(const SnappedVertex v[3], uint32_t prim, int32_t clip_poly, const uint8_t fan[3]);
+  SetupResult add(const SnappedVertex v[3], int64_t area2, uint32_t prim, int32_t clip_poly,
+                  const uint8_t fan[3]);
   bool bin(uint32_t setup_index);
+  void append(uint32_t tile, uint32_t setup_index);  // to the tile's bin, counted
   void count(SetupResult result);
 
   RasterConfig config_{};

@@ -18,8 +18,8 @@ int32_t floor_div_subpixel(int32_t v) {
 
 }  // namespace
 
-SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, TriangleSetup* out) {
-  int64_t area2 = signed_area2(v[0], v[1], v[2]);
+SetupResult setup_triangle(const SnappedVertex v[3], int64_t area2, const SetupState& state,
+                           TriangleSetup* out) {
   const SetupResult verdict = orientation_result(area2, state);
   if (verdict != SetupResult::kOk) return verdict;
   const int32_t orientation = area2 > 0 ? 1 : -1;

@@ -70,8 +70,6 @@ struct SetupState {
   int8_t keep_orientation;  // +1 keep only clockwise-on-screen, -1 only counter-clockwise, 0 both
 };
 
-SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state, TriangleSetup* out);
-
 // Twice the signed area of a snapped triangle: > 0 when it runs clockwise on the y-down screen.
 // The differences of two guard-band coordinates fit int32 (|d| <= 2^22 + 2^10, limits.h), their
 // products int64: 32 x 32 -> 64-bit multiplies, as a 32-bit core has them.
@@ -88,6 +86,15 @@ inline SetupResult orientation_result(int64_t area2, const SetupState& state) {
   const int32_t orientation = area2 > 0 ? 1 : -1;
   return state.keep_orientation != 0 && orientation != state.keep_orientation ? SetupResult::kCulled
                                                                               : SetupResult::kOk;
+}
+
+// area2 is signed_area2(v[0], v[1], v[2]), which the caller has (its cull test) and need not
+// compute again.
+SetupResult setup_triangle(const SnappedVertex v[3], int64_t area2, const SetupState& state,
+                           TriangleSetup* out);
+inline SetupResult setup_triangle(const SnappedVertex v[3], const SetupState& state,
+                                  TriangleSetup* out) {
+  return setup_triangle(v, signed_area2(v[0], v[1], v[2]), state, out);
 }
 
 }  // namespace spectrast::raster
