@@ -6,6 +6,8 @@
 //           Color clear_color() const;
 //           Color shade(const Fragment&) const;
 //           Color resolve(const Color* samples, int count) const;  // MSAA average
+//           optional: void shade_to(const Fragment&, Color* out) const;
+//             shade() writing into the tile's sample, used for one-sample pixels when present
 //           optional: void shade_block(const Fragment* f, int n, Color* out) const;
 //             n <= kFragmentBlock fragments of one triangle at once (SIMD shading); when the
 //             shader has it, fragments shaded once per pixel are queued and shaded in blocks
@@ -228,7 +230,7 @@ class TileJob {
     if constexpr (kBlocks) {
       queue(fragment(x, y, e, z, 0), base, 1);
     } else {
-      color_[base] = shader_.shade(fragment(x, y, e, z, 0));
+      shade_into(fragment(x, y, e, z, 0), &color_[base]);
     }
   }
 
@@ -289,9 +291,20 @@ class TileJob {
   // pay three 64-bit evaluations and a mask per block; a row scan pays them once per rectangle).
   // Measured on the Cortex-M7 budget frame (docs/performance.md).
   static constexpr bool kRowScan = !kSimdBlockLanes;
+  static constexpr bool kShadesInPlace = requires(const Shader& s, const Fragment& f, Color* c) {
+    s.shade_to(f, c);
+  };
   static constexpr bool kBlocks = requires(const Shader& s, const Fragment* f, Color* c) {
     s.shade_block(f, 0, c);
   };
+
+  void shade_into(const Fragment& f, Color* out) const {
+    if constexpr (kShadesInPlace) {
+      shader_.shade_to(f, out);
+    } else {
+      *out = shader_.shade(f);
+    }
+  }
 
   // Queues a fragment shaded once for the samples in `passed` at colour_[base ...].
   void queue(const Fragment& f, size_t base, uint32_t passed) {
@@ -332,8 +345,7 @@ class TileJob {
     if (passed == 0) return;
     if (cfg_.shading_rate == ShadingRate::kPerSample) {
       for (int s = 0; s < samples; ++s) {
-        if ((passed & (1u << s)) != 0)
-          color_[base + s] = shader_.shade(fragment(x, y, e[s], z[s], s));
+        if ((passed & (1u << s)) != 0) shade_into(fragment(x, y, e[s], z[s], s), &color_[base + s]);
       }
       return;
     }
@@ -353,9 +365,10 @@ class TileJob {
       queue(f, base, passed);
       return;
     }
-    const Color c = shader_.shade(f);
-    for (int s = 0; s < samples; ++s) {
-      if ((passed & (1u << s)) != 0) color_[base + s] = c;
+    const int shaded = __builtin_ctz(passed);
+    shade_into(f, &color_[base + shaded]);
+    for (int s = shaded + 1; s < samples; ++s) {
+      if ((passed & (1u << s)) != 0) color_[base + s] = color_[base + shaded];
     }
   }
 

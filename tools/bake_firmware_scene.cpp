@@ -249,21 +249,22 @@ int main(int argc, char** argv) {
                                   ">";
             kernels.insert(k);
             const std::string call = k + "(in, " + tables + ", kLights);\n";
-            cases += one_material ? "  return " + call : "    case " + ms + ": return " + call;
+            cases += one_material ? "  *out = " + call
+                                  : "    case " + ms + ": *out = " + call + "      return;\n";
           }
           std::fprintf(
               f, "\n}  // namespace\n\n// The kernels this scene uses (%zu):", kernels.size());
           for (const auto& k : kernels) std::fprintf(f, "\n//   %s", k.c_str());
           std::fprintf(
               f,
-              "\n%sfx::Rgb24 shade_at(uint32_t prim, const int32_t w[3]) {\n"
+              "\n%svoid shade_at(uint32_t prim, const int32_t w[3], fx::Rgb24* out) {\n"
               "  const uint32_t* v = &kIndices[3 * prim];\n"
               "  const Vertex &a = kVertices[v[0]], &b = kVertices[v[1]], &c = kVertices[v[2]];\n%s"
               "%s%s%s}\n\n"
               "}  // namespace spectrast::firmware\n",
               code.inline_all, code.shading_input,
               one_material ? "" : "  switch (kMaterialOf[prim]) {\n", cases.c_str(),
-              one_material ? "" : "    default: return {0, 0, 0};\n  }\n");
+              one_material ? "" : "    default: *out = {0, 0, 0};\n  }\n");
           return std::fclose(f) == 0 ? "" : "cannot close";
         });
     if (!error.empty()) throw scene::SceneError(error);

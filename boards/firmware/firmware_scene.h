@@ -33,6 +33,8 @@ extern const uint16_t kQuant6[4097];   // the same, 6 bits
 // fixed-point tier does (fx::interpolate, or fx::interpolate_fast for the fast tier), shaded by
 // its material's kernel. One function, so the interpolation, the kernel and the scene's constants
 // compile together (a call per fragment instead of three, measured in docs/performance.md).
-fx::Rgb24 shade_at(uint32_t prim, const int32_t w[3]);
+// It writes the colour to `out`, the tile's sample itself (TileJob's shade_to), rather than
+// returning it through a temporary the caller copies.
+void shade_at(uint32_t prim, const int32_t w[3], fx::Rgb24* out);
 
 }  // namespace spectrast::firmware

@@ -14,10 +14,15 @@ namespace {
 struct Shader {
   using Color = fx::Rgb24;
   Color clear_color() const { return {0, 0, 0}; }
-  Color shade(const raster::Fragment& f) const {
+  void shade_to(const raster::Fragment& f, Color* out) const {
     int32_t w[3];
     fx::bary_q30_inside(f.bary, w);
-    return shade_at(f.prim, w);
+    shade_at(f.prim, w, out);
+  }
+  Color shade(const raster::Fragment& f) const {
+    Color c;
+    shade_to(f, &c);
+    return c;
   }
   Color resolve(const Color* s, int n) const {  // integer mean, as the host renderer's fixed path
     int64_t r = 0, g = 0, b = 0;
