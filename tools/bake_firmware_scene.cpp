@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
           std::fprintf(f,
                        "#include \"boards/firmware/firmware_scene.h\"\n%s\nnamespace "
                        "spectrast::firmware {\n\n",
-                       mcu    ? "#include \"spectral/fixed/mcu_kernels.h\"\n"
+                       mcu    ? "#include \"spectral/fixed/interpolate.h\"\n"
+                                "#include \"spectral/fixed/mcu_kernels.h\"\n"
                        : fast ? "#include \"spectral/fixed/fast_kernels.h\"\n"
                                 "#include \"spectral/fixed/interpolate.h\"\n"
                               : "#include \"spectral/fixed/interpolate.h\"\n");
@@ -257,7 +258,10 @@ int main(int argc, char** argv) {
           for (const auto& k : kernels) std::fprintf(f, "\n//   %s", k.c_str());
           std::fprintf(
               f,
-              "\n%svoid shade_at(uint32_t prim, const int32_t w[3], fx::Rgb24* out) {\n"
+              "\n%svoid shade_at(uint32_t prim, float b0, float b1, float b2, fx::Rgb24* out) {\n"
+              "  const float bary[3] = {b0, b1, b2};\n"
+              "  int32_t w[3];\n"
+              "  fx::bary_q30_inside(bary, w);\n"
               "  const uint32_t* v = &kIndices[3 * prim];\n"
               "  const Vertex &a = kVertices[v[0]], &b = kVertices[v[1]], &c = kVertices[v[2]];\n%s"
               "%s%s%s}\n\n"

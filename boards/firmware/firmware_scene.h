@@ -29,12 +29,13 @@ extern const uint16_t kSrgbLut[4097];  // sRGB encode of linear i / 4096, in 1/6
 extern const uint16_t kQuant5[4097];   // kSrgbLut[i] as a 5-bit channel: q << 5 | k (pixel_pack.h)
 extern const uint16_t kQuant6[4097];   // the same, 6 bits
 
-// The colour of triangle `prim` at Q2.30 weights w: its attributes interpolated as the scene's
-// fixed-point tier does (fx::interpolate, or fx::interpolate_fast for the fast tier), shaded by
-// its material's kernel. One function, so the interpolation, the kernel and the scene's constants
-// compile together (a call per fragment instead of three, measured in docs/performance.md).
-// It writes the colour to `out`, the tile's sample itself (TileJob's shade_to), rather than
-// returning it through a temporary the caller copies.
-void shade_at(uint32_t prim, const int32_t w[3], fx::Rgb24* out);
+// The colour of triangle `prim` at barycentrics b0, b1, b2 (a Fragment's, by value so they
+// arrive in registers) as Q2.30 weights w (fx::bary_q30_inside): its attributes interpolated as
+// the scene's fixed-point tier does (fx::interpolate, or fx::interpolate_fast for the fast tier),
+// shaded by its material's kernel. One function, so the interpolation, the kernel and the scene's
+// constants compile together (a call per fragment instead of three, measured in
+// docs/performance.md). It writes the colour to `out`, the tile's sample itself (TileJob's
+// shade_to), rather than returning it through a temporary the caller copies.
+void shade_at(uint32_t prim, float b0, float b1, float b2, fx::Rgb24* out);
 
 }  // namespace spectrast::firmware

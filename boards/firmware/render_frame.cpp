@@ -6,7 +6,6 @@
 #include "boards/firmware/pixel_pack.h"
 #include "raster/rasterizer.h"
 #include "raster/tile_renderer.h"
-#include "spectral/fixed/interpolate.h"
 
 namespace spectrast::firmware {
 namespace {
@@ -15,9 +14,7 @@ struct Shader {
   using Color = fx::Rgb24;
   Color clear_color() const { return {0, 0, 0}; }
   void shade_to(const raster::Fragment& f, Color* out) const {
-    int32_t w[3];
-    fx::bary_q30_inside(f.bary, w);
-    shade_at(f.prim, w, out);
+    shade_at(f.prim, f.bary[0], f.bary[1], f.bary[2], out);
   }
   Color shade(const raster::Fragment& f) const {
     Color c;
