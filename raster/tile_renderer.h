@@ -45,7 +45,9 @@ inline constexpr int kFragmentBlock = 16;
 
 namespace detail {
 
-template <class Shader, class Target, class Depth>
+// kDefaultDepth: the config's depth state is the default (kLess, writes on), known at compile
+// time, so a covered sample's test is one comparison (render_tile chooses).
+template <class Shader, class Target, class Depth, bool kDefaultDepth = false>
 class TileJob {
  public:
   using Color = typename Shader::Color;
@@ -225,8 +227,8 @@ class TileJob {
     const size_t base = static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_);
     const float z = depth_at(e[1], e[2]);
     const Stored incoming = Depth::encode(z);
-    if (!depth_passes(cfg_.depth_func, incoming, depth_[base])) return;
-    if (cfg_.depth_write) depth_[base] = incoming;
+    if (!depth_passes(incoming, depth_[base])) return;
+    if (depth_writes()) depth_[base] = incoming;
     if constexpr (kBlocks) {
       queue(fragment(x, y, e, z, 0), base, 1);
     } else {
@@ -276,6 +278,11 @@ class TileJob {
   }
 
   float depth_at(float e1, float e2) const { return detail::depth_at(*t_, e1, e2); }
+  bool depth_passes(Stored incoming, Stored stored) const {
+    if constexpr (kDefaultDepth) return incoming < stored;
+    return raster::depth_passes(cfg_.depth_func, incoming, stored);
+  }
+  bool depth_writes() const { return kDefaultDepth || cfg_.depth_write; }
   template <class Edge>
   Fragment fragment(int32_t x, int32_t y, const Edge e[3], float depth, int sample) const {
     return fragment_from_edges(*part_, *t_, x, y, e, depth, sample);
@@ -338,9 +345,9 @@ class TileJob {
       edges_at(cx + offsets_[s].dx, cy + offsets_[s].dy, e[s]);
       z[s] = depth_at(edge_to_float(e[s][1]), edge_to_float(e[s][2]));
       const Stored incoming = Depth::encode(z[s]);
-      if (!depth_passes(cfg_.depth_func, incoming, depth_[base + s])) continue;
+      if (!depth_passes(incoming, depth_[base + s])) continue;
       passed |= 1u << s;
-      if (cfg_.depth_write) depth_[base + s] = incoming;
+      if (depth_writes()) depth_[base + s] = incoming;
     }
     if (passed == 0) return;
     if (cfg_.shading_rate == ShadingRate::kPerSample) {
@@ -400,8 +407,12 @@ class TileJob {
 template <class Shader, class Target>
 void render_tile(const Rasterizer* const* parts, uint32_t part_count, uint32_t tile,
                  void* workspace, const Shader& shader, Target& target) {
-  if (parts[0]->config().depth_format == DepthFormat::kUnorm16) {
+  const RasterConfig& c = parts[0]->config();
+  if (c.depth_format == DepthFormat::kUnorm16) {
     detail::TileJob<Shader, Target, DepthUnorm16>(parts, part_count, tile, workspace, shader)
+        .run(target);
+  } else if (c.depth_func == DepthFunc::kLess && c.depth_write) {
+    detail::TileJob<Shader, Target, DepthFloat32, true>(parts, part_count, tile, workspace, shader)
         .run(target);
   } else {
     detail::TileJob<Shader, Target, DepthFloat32>(parts, part_count, tile, workspace, shader)
