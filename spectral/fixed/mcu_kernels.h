@@ -57,6 +57,29 @@ inline int32_t halving_add(int32_t a, int32_t b) {
   return (a & b) + ((a ^ b) >> 1);
 }
 
+// True when the Blinn lobe at unit N (Q2.30) and half vector H = (L + V) / 2 (Q2.30, not
+// normalised) is certainly 0, decided without normalising H: cos(N, H) = N.H / |H| at most
+// lo - 2^-20, where lo is where the cos^n table starts (power_of gives 0 at or below it). The
+// kernel's cosine, from normalize_mcu and dot_mcu, is within 2e-8 of cos(N, H) (14 Q2.30 steps,
+// mcu_vector.h), far inside the margin of 1024 steps, so it is below lo too and the term is 0:
+// the same bits as the full path (tests/spectral/mcu_kernel_test.cpp checks both ways). About
+// half of a shiny sphere's pixels end here, for five multiplies instead of a normalisation.
+//   N.H: Q4.60 sum, |N.H| < 2^61; its high word plus one (Q4.28) is an upper bound.
+//   |H|^2: below 3 2^60; its high word (Q4.28) a lower bound; (lo - 2^-20)^2 in Q4.28 floored.
+//   Both sides of the test are below 2^58, in int64.
+inline bool blinn_lobe_is_dark(const Vec3i& n, const Vec3i& h, const PowerTable& power) {
+  const int32_t margin = 1 << 10;
+  if (power.lo <= margin) return false;
+  const int64_t nh = int64_t{n.x} * h.x + int64_t{n.y} * h.y + int64_t{n.z} * h.z;
+  const int64_t nh_up = (nh >> 32) + 1;
+  if (nh_up <= 0) return true;
+  const uint64_t hh =
+      uint64_t(int64_t{h.x} * h.x) + uint64_t(int64_t{h.y} * h.y) + uint64_t(int64_t{h.z} * h.z);
+  const uint32_t lo = uint32_t(power.lo - margin);
+  const uint64_t lo2 = (uint64_t{lo} * lo) >> 32;
+  return uint64_t(nh_up * nh_up) <= lo2 * (hh >> 32);
+}
+
 template <Model kModel>
 inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
                             const PowerTable& power) {
@@ -76,6 +99,7 @@ inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
   } else {
     // H from the vector (L + V) / 2, exact, as the fast tier (its grazing-angle reason holds).
     Vec3i h{halving_add(l.x, v.x), halving_add(l.y, v.y), halving_add(l.z, v.z)};
+    if (blinn_lobe_is_dark(n, h, power)) return {c, 0};
     if (!normalize_mcu(h)) return {c, 0};  // L = -V
     const int32_t ch = dot_mcu(n, h);
     return {c, ch > 0 ? power_of(power, ch) : 0};
