@@ -140,7 +140,7 @@ uint32_t Rasterizer::plane_bits(const double p[4], uint32_t first, uint32_t end)
   return code;
 }
 
-uint32_t Rasterizer::outcode(const double p[4]) const {
+inline uint32_t Rasterizer::outcode(const double p[4]) const {
   // W, near, far and the viewport sides without the terms build_planes gives a zero coefficient
   // (they use z and w, or x or y and w): for a finite p such a term adds a signed zero, which
   // changes no nonzero sum and no sign test, so the codes are plane_bits' with a third of the
@@ -165,7 +165,7 @@ uint32_t Rasterizer::outcode(const double p[4]) const {
   return code;
 }
 
-SnappedVertex Rasterizer::snap(const double p[4], const Viewport& vp) const {
+inline SnappedVertex Rasterizer::snap(const double p[4], const Viewport& vp) const {
   const double inv_w = 1.0 / p[3];
   SnappedVertex v;
   v.x = snap_to_subpixel(vp.scale_x * (p[0] * inv_w) + vp.offset_x);

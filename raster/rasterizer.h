@@ -64,10 +64,10 @@ class Rasterizer {
   void submit(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
               uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport);
   void build_planes(const Viewport& viewport);
-  uint32_t outcode(const double pos[4]) const;
+  [[gnu::always_inline]] uint32_t outcode(const double pos[4]) const;
   uint32_t plane_bits(const double pos[4], uint32_t first,
                       uint32_t end) const;  // planes [first, end)
-  SnappedVertex snap(const double pos[4], const Viewport& viewport) const;
+  [[gnu::always_inline]] SnappedVertex snap(const double pos[4], const Viewport& viewport) const;
   void clip_and_add(const double pos[3][4], uint32_t plane_mask, uint32_t prim,
                     const Viewport& viewport);
   SetupResult add(const SnappedVertex v[3], int64_t area2, uint32_t prim, int32_t clip_poly,
