@@ -30,6 +30,7 @@ struct Shader {
 
 struct Target {
   const FrameTarget& to;
+  const bool rgb565 = to.layout == platform::kLayoutRgb565;  // decided once, not per pixel
   void store(int32_t x, int32_t y, const fx::Rgb24& c) {
     const int bytes = to.layout.bytes_per_pixel();
     platform::store_pixel(to.layout, pack_layout(to.layout, c, x, y),
@@ -38,7 +39,7 @@ struct Target {
   // Rows in RGB565, the MCU panels' layout, pack from the pre-quantised tables (pixel_pack.h):
   // the same bits as store(), without its divisions.
   void store_row(int32_t x, int32_t y, const fx::Rgb24* c, int32_t n) {
-    if (!(to.layout == platform::kLayoutRgb565)) {
+    if (!rgb565) {
       for (int32_t i = 0; i < n; ++i) store(x + i, y, c[i]);
       return;
     }
@@ -63,7 +64,7 @@ struct Target {
   // four pixels across and down, so each of the four rows of the pattern is packed once and
   // written four pixels per 64-bit store, the same bits as store_row.
   void store_fill(const raster::detail::TileArea& a, const fx::Rgb24& c) {
-    if (!(to.layout == platform::kLayoutRgb565)) {
+    if (!rgb565) {
       for (int32_t y = a.y0; y < a.y1; ++y)
         for (int32_t x = a.x0; x < a.x1; ++x) store(x, y, c);
       return;
