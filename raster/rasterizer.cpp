@@ -1,5 +1,7 @@
 #include "raster/rasterizer.h"
 
+#include "raster/outcode.h"
+
 #include "raster/arena.h"
 #include "raster/limits.h"
 #include "raster/sample_pattern.h"
@@ -16,9 +18,6 @@ constexpr uint32_t kNonFinite = 1u << 11;
 // A triangle is wholly outside when all three vertices are outside one of these half-spaces.
 constexpr uint32_t kRejectBits =
     (1u << kPlaneW) | (1u << kPlaneNear) | (1u << kPlaneFar) | kViewportBits;
-
-// Clip-space w below this is treated as behind the eye: keeps 1/w finite and bounded.
-constexpr double kMinW = 1e-6;
 
 void to_homogeneous(const ClipVertex& v, double out[4]) {
   out[0] = v.x;
@@ -127,6 +126,9 @@ void Rasterizer::build_planes(const Viewport& vp) {
   planes_[kMaxClipPlanes + 1] = {{-vp.scale_x, 0, 0, w - vp.offset_x}, 0};
   planes_[kMaxClipPlanes + 2] = {{0, vp.scale_y, 0, vp.offset_y}, 0};
   planes_[kMaxClipPlanes + 3] = {{0, -vp.scale_y, 0, h - vp.offset_y}, 0};
+  // Clip space (submit_clip): scale_x = offset_x = w / 2, -scale_y = offset_y = h / 2.
+  symmetric_viewport_ = vp.scale_x > 0 && vp.scale_x == vp.offset_x && vp.offset_y > 0 &&
+                        -vp.scale_y == vp.offset_y && w == 2 * vp.offset_x && h == 2 * vp.offset_y;
 }
 
 uint32_t Rasterizer::plane_bits(const double p[4], uint32_t first, uint32_t end) const {
@@ -149,6 +151,7 @@ inline uint32_t Rasterizer::outcode(const double p[4]) const {
     const ClipPlane& q = planes_[i];
     return q.coef[a] * p[a] + q.coef[b] * p[b] + q.bias < 0 ? 1u << i : 0u;
   };
+  if (symmetric_viewport_ && inside_symmetric_viewport(p)) return 0;  // outcode.h
   uint32_t code =
       (planes_[kPlaneW].coef[3] * p[3] + planes_[kPlaneW].bias < 0 ? 1u << kPlaneW : 0u) |
       (planes_[kPlaneNear].coef[2] * p[2] + planes_[kPlaneNear].bias < 0 ? 1u << kPlaneNear : 0u) |

@@ -89,6 +89,7 @@ class Rasterizer {
   size_t arena_used_ = 0;
 
   ClipPlane planes_[kMaxClipPlanes + 4]{};  // clip planes, then the 4 viewport sides
+  bool symmetric_viewport_ = false;         // its sides are h (w +- x), h' (w +- y): outcode()
   FrameStats stats_{};
 };
 

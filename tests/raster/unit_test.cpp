@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "raster/clip.h"
+#include "raster/outcode.h"
 #include "raster/rasterizer.h"
 #include "raster/setup.h"
 #include "raster/snap.h"
@@ -46,6 +48,46 @@ ClipPoint point(double x, double y, double z, double w, int vertex) {
   ClipPoint p{{x, y, z, w}, {0, 0, 0}};
   p.bary[vertex] = 1;
   return p;
+}
+
+// The vertex pass's shortcut (outcode.h) only where every plane sum, computed as outcode() does
+// for build_planes' clip-space viewport, is non-negative: points on and a few ulp either side of
+// each plane, at viewport sizes up to the limit. It must also take nearly all inside points.
+TEST(Outcode, SymmetricViewportShortcutOnlyWhereEveryPlanePasses) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> size(1, 4096), ulps(-8, 8);
+  int inside = 0, taken = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double vw = size(rng), vh = size(rng), hx = vw * 0.5, hy = vh * 0.5;
+    const double w = i % 5 == 0 ? std::ldexp(1.0, -20 - i % 7) : std::fabs(u(rng)) * 100;
+    double p[4] = {u(rng) * w, u(rng) * w, (u(rng) + 1) * 0.5 * w, w};
+    // Onto a plane (x = +-w, y = +-w, z = 0 or w, w = kMinW), then a few ulp either way.
+    const int k = i % 8;
+    if (k < 2) p[0] = k == 0 ? w : -w;
+    if (k == 2 || k == 3) p[1] = k == 2 ? w : -w;
+    if (k == 4) p[2] = 0;
+    if (k == 5) p[2] = w;
+    if (k == 6) p[3] = kMinW;
+    for (double& c : p) {
+      const int n = ulps(rng);
+      for (int s = 0; s < std::abs(n); ++s) c = std::nextafter(c, n > 0 ? 1e300 : -1e300);
+    }
+    const bool passes =
+        1.0 * p[3] + -kMinW >= 0 && 1.0 * p[2] + 0.0 >= 0 && -1.0 * p[2] + 1.0 * p[3] + 0.0 >= 0 &&
+        hx * p[0] + hx * p[3] + 0.0 >= 0 && -hx * p[0] + (vw - hx) * p[3] + 0.0 >= 0 &&
+        -hy * p[1] + hy * p[3] + 0.0 >= 0 && hy * p[1] + (vh - hy) * p[3] + 0.0 >= 0;
+    const bool shortcut = inside_symmetric_viewport(p);
+    if (shortcut) {
+      ASSERT_TRUE(passes) << p[0] << " " << p[1] << " " << p[2] << " " << p[3];
+    }
+    const bool deep =
+        k == 7 && std::fabs(p[0]) < 0.99 * p[3] && std::fabs(p[1]) < 0.99 * p[3] && p[3] >= kMinW;
+    inside += deep;
+    taken += deep && shortcut;
+  }
+  EXPECT_GT(inside, 10000);
+  EXPECT_EQ(taken, inside);
 }
 
 TEST(Clip, TriangleInsideIsUnchanged) {
