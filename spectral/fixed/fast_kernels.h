@@ -117,8 +117,11 @@ Rgb24 sum_lights(const Vec3& position, const BakedMaterial& m, const Lights& lig
     if (t.cos_in <= 0) continue;
     const int32_t cd = attenuate_q24(t.cos_in, atten), cs = attenuate_q24(t.specular, atten);
     const BakedPair& p = m.pair[li];
+    if constexpr (kDiffuse) {
+      for (int c = 0; c < 3; ++c) acc[c] += mul_q24(cd, p.kd[c]);
+    }
+    if (cs == 0) continue;  // a dark lobe (most of a shiny surface) adds exactly nothing
     for (int c = 0; c < 3; ++c) {
-      if constexpr (kDiffuse) acc[c] += mul_q24(cd, p.kd[c]);
       if constexpr (kSpec == BakedSpecular::kConstant) acc[c] += mul_q24(cs, p.ks[c]);
       if constexpr (kSpec == BakedSpecular::kTable)
         acc[c] += mul_q24(cs, fresnel_at(p, t.cos_in, c));
