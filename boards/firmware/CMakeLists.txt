@@ -27,9 +27,11 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
   if(SPECTRAST_BARE_METAL)
     # GCC 12's partial redundancy elimination and per-loop register allocation regions hoist the
     # vertex loads and the pixel loop's constants out of shade_at and the tile job, and spill them
-    # back: without them the M7 budget frame is 26.89 M -> 26.34 M instructions (docs/performance.md).
+    # back, and its value-range pass turns shade_at's sign tests into branches: without them the
+    # M7 budget frame is 26.89 M -> 26.34 M, and later 23.68 M -> 23.27 M instructions
+    # (docs/performance.md).
     target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections -fno-tree-pre
-                                             -fira-region=one)
+                                             -fira-region=one -fno-tree-vrp)
   endif()
 endfunction()
 
