@@ -55,11 +55,12 @@ SetupResult setup_triangle(const SnappedVertex v[3], int64_t area2, const SetupS
     const int32_t dy = (to.y - from.y) * orientation;
     const int32_t a = -dy;
     const int32_t b = dx;
-    // y down: a left edge runs upwards (dy < 0); a top edge is horizontal and runs right.
-    const bool top_left = a > 0 || (a == 0 && b > 0);
+    // y down: a left edge runs upwards (dy < 0); a top edge is horizontal and runs right: top
+    // or left when the first nonzero of (a, b) is positive (|a|, |b| < 2^23: no overflow).
+    const int32_t lead = a != 0 ? a : b;
     out->a[k] = a;
     out->b[k] = b;
-    out->bias[k] = top_left ? 0 : 1;
+    out->bias[k] = static_cast<int32_t>(static_cast<uint32_t>(lead - 1) >> 31);
     out->c[k] = -(int64_t{a} * from.x + int64_t{b} * from.y) - out->bias[k];
     const int32_t extent = abs32(a) + abs32(b);
     widest = extent > widest ? extent : widest;
