@@ -217,7 +217,8 @@ void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uin
   for (uint32_t t = 0; t < triangle_count; ++t) {
     const uint32_t* tri = indices + 3 * t;
     const uint32_t prim = prim_base + t;
-    if (tri[0] >= vertex_count || tri[1] >= vertex_count || tri[2] >= vertex_count) {
+    const uint32_t top = tri[0] > tri[1] ? tri[0] : tri[1];
+    if ((top > tri[2] ? top : tri[2]) >= vertex_count) {
       ++stats_.non_finite;
       continue;
     }
