@@ -1,9 +1,8 @@
 #include "raster/rasterizer.h"
 
-#include "raster/outcode.h"
-
 #include "raster/arena.h"
 #include "raster/limits.h"
+#include "raster/outcode.h"
 #include "raster/sample_pattern.h"
 #include "raster/snap.h"
 

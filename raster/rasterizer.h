@@ -64,6 +64,8 @@ class Rasterizer {
   void submit(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
               uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport);
   void build_planes(const Viewport& viewport);
+  // outcode and snap run once per vertex: inlined into the vertex pass (measured,
+  // docs/performance.md).
   [[gnu::always_inline]] uint32_t outcode(const double pos[4]) const;
   uint32_t plane_bits(const double pos[4], uint32_t first,
                       uint32_t end) const;  // planes [first, end)

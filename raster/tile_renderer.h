@@ -7,7 +7,7 @@
 //           Color shade(const Fragment&) const;
 //           Color resolve(const Color* samples, int count) const;  // MSAA average
 //           optional: void shade_to(const Fragment&, Color* out) const;
-//             shade() writing into the tile's sample, used for one-sample pixels when present
+//             shade() writing straight into the tile's sample: used instead of it when present
 //           optional: void shade_block(const Fragment* f, int n, Color* out) const;
 //             n <= kFragmentBlock fragments of one triangle at once (SIMD shading); when the
 //             shader has it, fragments shaded once per pixel are queued and shaded in blocks

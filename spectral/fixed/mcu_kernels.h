@@ -63,7 +63,7 @@ inline int32_t halving_add(int32_t a, int32_t b) {
 // kernel's cosine, from normalize_mcu and dot_mcu, is within 2e-8 of cos(N, H) (14 Q2.30 steps,
 // mcu_vector.h), far inside the margin of 1024 steps, so it is below lo too and the term is 0:
 // the same bits as the full path (tests/spectral/mcu_kernel_test.cpp checks both ways). About
-// half of a shiny sphere's pixels end here, for five multiplies instead of a normalisation.
+// half of a shiny sphere's pixels end here, for eight multiplies instead of a normalisation.
 //   N.H: Q4.60 sum, |N.H| < 2^61; its high word plus one (Q4.28) is an upper bound.
 //   |H|^2: below 3 2^60; its high word (Q4.28) a lower bound; (lo - 2^-20)^2 in Q4.28 floored.
 //   Both sides of the test are below 2^58, in int64.
