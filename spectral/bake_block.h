@@ -100,7 +100,7 @@ inline void normalize(int count, float* __restrict x, float* __restrict y, float
     const float safe = len2 > kSmallest ? len2 : kSmallest;
     const float inv = 1.0f / __builtin_sqrtf(safe);
     x[i] *= inv, y[i] *= inv, z[i] *= inv;
-    valid[i] = (len2 > 0.0f) & (len2 <= kLargest) ? 1.0f : 0.0f;
+    valid[i] = ((len2 > 0.0f) & (len2 <= kLargest)) ? 1.0f : 0.0f;
   }
 }
 
@@ -167,7 +167,7 @@ void shade_baked_block(const ShadingBlock& in, const BakedMaterial& m,
         const float dx = nx[i] - hx, dy = ny[i] - hy, dz = nz[i] - hz;
         float one_minus = 0.5f * (dx * dx + dy * dy + dz * dz);
         one_minus = one_minus > 1.0f ? 1.0f : one_minus;
-        specular = h_ok & (nh > 0.0f) ? block::pow_from_one_minus(one_minus, shininess) : 0.0f;
+        specular = (h_ok & (nh > 0.0f)) ? block::pow_from_one_minus(one_minus, shininess) : 0.0f;
       }
       cos_lit[i] = lit ? cos_in : 0.0f;
       cd[i] = lit ? cos_in * atten[i] : 0.0f;
