@@ -25,22 +25,23 @@ inline uint32_t pack_layout(const platform::PixelLayout& l, const fx::Rgb24& c, 
 }
 
 // pack_layout(kLayoutRgb565, ...) from the pre-quantised tables: the same pixel, the divisions and
-// threshold tests done at build time. A channel rounds up when the Bayer value is below its k
-// (k = 0 at the channel's maximum).
-inline uint32_t quantized_at(const uint16_t* table, int32_t index, uint32_t bayer) {
-  const uint32_t t = table[index];
-  return (t >> 5) + (bayer < (t & 31u) ? 1u : 0u);
+// threshold tests done at build time. A channel rounds up when the Bayer value b (0 to 15) is
+// below its k (0 to 16; 0 at the channel's maximum): q + (b < k). With the entry t = 32 q + k
+// that is (t + 31 - b) >> 5, since k + 31 - b lies in [16, 47] and reaches 32 exactly when
+// k > b: an add and a shift a channel, with 31 - b shared by the three.
+inline uint32_t quantized_at(const uint16_t* table, int32_t index, uint32_t round_up) {
+  return (table[index] + round_up) >> 5;
 }
 inline uint16_t pack_rgb565(const fx::Rgb24& c, int32_t x, int32_t y) {
-  const uint32_t bayer = platform::kBayer4[y & 3][x & 3];
+  const uint32_t round_up = 31u - platform::kBayer4[y & 3][x & 3];
   // Channels in [0, 1), as nearly every lit pixel's are, index their tables without lut_index's
   // two tests each: one test for all three.
   const bool in_range = ((c.r | c.g | c.b) >> 24) == 0;
   const int32_t r = in_range ? c.r >> 12 : lut_index(c.r);
   const int32_t g = in_range ? c.g >> 12 : lut_index(c.g);
   const int32_t b = in_range ? c.b >> 12 : lut_index(c.b);
-  return uint16_t(quantized_at(kQuant5, r, bayer) << 11 | quantized_at(kQuant6, g, bayer) << 5 |
-                  quantized_at(kQuant5, b, bayer));
+  return uint16_t(quantized_at(kQuant5, r, round_up) << 11 |
+                  quantized_at(kQuant6, g, round_up) << 5 | quantized_at(kQuant5, b, round_up));
 }
 
 // FNV-1a, continued over `n` more bytes: the frame hash every image prints.

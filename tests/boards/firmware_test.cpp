@@ -2,9 +2,11 @@
 // RGB565 framebuffer) against the host renderer, and what the image links.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "apps/cli_common.h"
 #include "boards/firmware/pixel_pack.h"
@@ -35,6 +37,30 @@ TEST(Firmware, FrameHashEqualsTheHostRenderersFixedFrame) {
   EXPECT_EQ(firmware::fnv1a(firmware::kFnvOffset, f.bytes.data(), uint32_t(f.bytes.size())),
             firmware_hash)
       << out;
+}
+
+// The RGB565 rows' packer (pre-quantised tables, the dither's round-up as an add and a shift)
+// against the generic layout packer, for every table entry at every Bayer position, and for
+// channels outside [0, 1) (lut_index's clamps).
+TEST(Firmware, Rgb565PackerGivesTheLayoutPackersPixels) {
+  std::vector<int32_t> values;
+  for (int32_t i = 0; i <= 4096; ++i) values.push_back(i << 12), values.push_back((i << 12) + 4095);
+  for (const int32_t v : {-1, INT32_MIN, 1 << 24, (1 << 24) + 1, INT32_MAX}) values.push_back(v);
+  size_t checked = 0;
+  for (size_t k = 0; k < values.size(); ++k) {
+    // Three different channels at once: this value, and two others from the list.
+    const firmware::fx::Rgb24 c{values[k], values[(k * 7 + 3) % values.size()],
+                                values[(k * 13 + 5) % values.size()]};
+    for (int32_t y = 0; y < 4; ++y) {
+      for (int32_t x = 0; x < 4; ++x) {
+        ASSERT_EQ(firmware::pack_rgb565(c, x, y),
+                  firmware::pack_layout(platform::kLayoutRgb565, c, x, y))
+            << c.r << " " << c.g << " " << c.b << " at " << x << ", " << y;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 130000u);
 }
 
 #ifndef SPECTRAST_FIRMWARE_BUDGET
