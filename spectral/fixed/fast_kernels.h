@@ -39,7 +39,7 @@ inline bool light_vector_fast(const Light& light, const Vec3& p, Vec3i* l, int32
 // 2 (N.L) N_i - L_i, clamped to [-1, 1] (|R| = 1; rounding may step past it).
 inline int32_t reflect_component(int32_t n, int32_t cos_in, int32_t l) {
   const int64_t r = ((int64_t{n} * cos_in) >> 29) - l;
-  return int32_t(r > kOne30 ? kOne30 : (r < -kOne30 ? -kOne30 : r));
+  return clamp_unit_q30(r);
 }
 
 template <Model kModel>

@@ -110,7 +110,7 @@ inline bool normalize_fast(Vec3i& v) {
 // a . b of two Q2.30 vectors, in Q2.30, clamped to [-1, 1].
 inline int32_t dot_fast(const Vec3i& a, const Vec3i& b) {
   const int64_t d = (int64_t{a.x} * b.x + int64_t{a.y} * b.y + int64_t{a.z} * b.z) >> 30;
-  return int32_t(d > kOne30 ? kOne30 : (d < -kOne30 ? -kOne30 : d));
+  return clamp_unit_q30(d);
 }
 
 // A 64-bit vector whose components fit int32 (the shading inputs' formats guarantee it) as Vec3i;

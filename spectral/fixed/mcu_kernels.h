@@ -91,7 +91,7 @@ inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
     // R = 2 (N.L) N - L: n c / 2^32 is Q4.28, so 2 n c in Q2.30 is 8 times it; clamped to [-1, 1].
     const auto reflect = [c](int32_t n_i, int32_t l_i) {
       const int64_t r = int64_t{mul_hi(n_i, c)} * 8 - l_i;
-      return int32_t(r > kOne30 ? kOne30 : (r < -kOne30 ? -kOne30 : r));
+      return clamp_unit_q30(r);
     };
     const Vec3i r{reflect(n.x, l.x), reflect(n.y, l.y), reflect(n.z, l.z)};
     const int32_t cr = dot_mcu(r, v);

@@ -28,6 +28,12 @@ inline int32_t saturate_i32(int64_t v) {
   return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<int32_t>(v));
 }
 
+// v clamped to [-1, 1] in Q2.30: cosines and unit-vector components, which rounding may step
+// just past it.
+inline int32_t clamp_unit_q30(int64_t v) {
+  return int32_t(v > kOne30 ? kOne30 : (v < -kOne30 ? -kOne30 : v));
+}
+
 // |v| clamped at 2^62: the accumulators' saturation bound, so two of them still add in int64.
 inline constexpr int64_t kAccumulatorLimit = int64_t{1} << 62;
 inline int64_t saturate_acc(int64_t v) {

@@ -56,7 +56,7 @@ inline bool normalize(Vec3& v) {
 // Dot product of two Q2.30 vectors, in Q2.30, clamped to [-1, 1].
 inline int32_t dot30(Vec3 a, Vec3 b) {
   const int64_t d = (a.x * b.x + a.y * b.y + a.z * b.z) / kOne30;
-  return int32_t(d > kOne30 ? kOne30 : (d < -kOne30 ? -kOne30 : d));
+  return clamp_unit_q30(d);
 }
 
 // 1 - a.b for unit Q2.30 vectors, in Q0.62, clamped to [0, 1].

@@ -114,15 +114,7 @@ TEST(FastKernels, AgreeWithTheExactTierForEveryModel) {
 // The kernel for directional lights only (what the firmware links for such scenes) is the
 // general kernel with the light type known: the same bits.
 TEST(FastKernels, DirectionalOnlyKernelGivesTheGeneralKernelsBits) {
-  std::vector<spectral::Light> suns = sun_and_bulb();
-  suns.erase(std::remove_if(suns.begin(), suns.end(),
-                            [](const spectral::Light& l) {
-                              return l.type != spectral::LightType::kDirectional;
-                            }),
-             suns.end());
-  spectral::Light second = suns.at(0);
-  second.direction = {0.6f, -0.2f, -0.8f};
-  suns.push_back(second);
+  const std::vector<spectral::Light> suns = two_suns();
   const spectral::Material m = one_material_per_model().back().material;  // Blinn
   auto plan = std::make_unique<spectral::FramePlan>();
   ASSERT_EQ(plan->build(library().observer(), &m, 1, suns.data(), uint32_t(suns.size()),
@@ -135,22 +127,18 @@ TEST(FastKernels, DirectionalOnlyKernelGivesTheGeneralKernelsBits) {
   const fx::BakedMaterial& baked = fast->baked(0);
   ASSERT_EQ(baked.model, spectral::Model::kBlinn);
   ASSERT_EQ(baked.specular, spectral::BakedSpecular::kTable);
-  std::mt19937 rng(14);
-  int lit = 0;
-  for (int k = 0; k < 5000; ++k) {
-    const fx::ShadingInput in = fx::to_fixed(random_input(rng));
-    using spectral::BakedSpecular, spectral::Model;
-    const fx::Rgb24 general = fx::shade_baked_fast<Model::kBlinn, BakedSpecular::kTable, true>(
-        in, baked, fast->power(0), fast->lights());
-    const fx::Rgb24 directional =
-        fx::shade_baked_fast<Model::kBlinn, BakedSpecular::kTable, true,
-                             fx::LightSet::kDirectional>(in, baked, fast->power(0), fast->lights());
-    ASSERT_EQ(directional.r, general.r);
-    ASSERT_EQ(directional.g, general.g);
-    ASSERT_EQ(directional.b, general.b);
-    lit += general.g > 0;
-  }
-  EXPECT_GT(lit, 1000);
+  using spectral::BakedSpecular, spectral::Model;
+  expect_same_bits(
+      14,
+      [&](const spectral::ShadingInput<float>& in) {
+        return fx::shade_baked_fast<Model::kBlinn, BakedSpecular::kTable, true>(
+            fx::to_fixed(in), baked, fast->power(0), fast->lights());
+      },
+      [&](const spectral::ShadingInput<float>& in) {
+        return fx::shade_baked_fast<Model::kBlinn, BakedSpecular::kTable, true,
+                                    fx::LightSet::kDirectional>(fx::to_fixed(in), baked,
+                                                                fast->power(0), fast->lights());
+      });
 }
 
 TEST(FastKernels, SampledPlansHaveNoFastTier) {

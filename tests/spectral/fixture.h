@@ -59,6 +59,14 @@ inline std::vector<spectral::Light> sun_and_bulb() {
   return {sun, bulb};
 }
 
+// Two directional suns: sun_and_bulb's and one from another side (the directional-only kernels'
+// tests: more than one light, none of them a point).
+inline std::vector<spectral::Light> two_suns() {
+  spectral::Light second = sun_and_bulb().front();
+  second.direction = {0.6f, -0.2f, -0.8f};
+  return {sun_and_bulb().front(), second};
+}
+
 // One material per model: Lambert TCS07; Phong, Schlick k_s 0.04, n = 60; Blinn gold, n = 300.
 struct NamedMaterial {
   const char* name;
@@ -120,6 +128,24 @@ template <class T>
 spectral::Xyz shade(const PreparedScene<T>& s, spectral::V3<T> n, spectral::V3<T> eye) {
   const spectral::ShadingInput<T> in{{0, 0, 0}, n, eye};
   return spectral::shade_spectral_general(in, s.material, s.lights, s.weights);
+}
+
+// A kernel's variant (`variant(in)`) against the general kernel (`general(in)`) on 5,000 random
+// inputs (random_input): the same colour bit for bit, and enough of them lit (green > 0) that
+// the comparison is not of black pixels.
+template <class General, class Variant>
+void expect_same_bits(uint32_t seed, General general, Variant variant) {
+  std::mt19937 rng(seed);
+  int lit = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const spectral::ShadingInput<float> in = random_input(rng);
+    const auto a = general(in), b = variant(in);
+    ASSERT_EQ(b.r, a.r);
+    ASSERT_EQ(b.g, a.g);
+    ASSERT_EQ(b.b, a.b);
+    lit += a.g > 0;
+  }
+  EXPECT_GT(lit, 1000);
 }
 
 // The worst error, in Q2.30 steps, of a fixed-point normalisation (`normalize(Vec3i&)`, false for

@@ -144,34 +144,21 @@ TEST(McuKernels, MaterialsSharperThanTheLimitTakeTheFastKernel) {
 
 // The directional-only variant (what the firmware links for such scenes): the same bits.
 TEST(McuKernels, DirectionalOnlyKernelGivesTheGeneralKernelsBits) {
-  std::vector<spectral::Light> suns = sun_and_bulb();
-  suns.erase(std::remove_if(suns.begin(), suns.end(),
-                            [](const spectral::Light& l) {
-                              return l.type != spectral::LightType::kDirectional;
-                            }),
-             suns.end());
-  spectral::Light second = suns.at(0);
-  second.direction = {0.6f, -0.2f, -0.8f};
-  suns.push_back(second);
-  const TierPlans p = tier_plans(one_material_per_model().back().material, suns);
+  const TierPlans p = tier_plans(one_material_per_model().back().material, two_suns());
   const fx::BakedMaterial& baked = p.mcu->baked(0);
   ASSERT_EQ(baked.specular, spectral::BakedSpecular::kTable);
-  std::mt19937 rng(26);
-  int lit = 0;
   using spectral::BakedSpecular, spectral::Model;
-  for (int k = 0; k < 5000; ++k) {
-    const fx::McuInput in = fx::mcu_input(fx::to_fixed(random_input(rng)));
-    const fx::Rgb24 general = fx::shade_baked_mcu<Model::kBlinn, BakedSpecular::kTable, true>(
-        in, baked, p.mcu->power(0), p.mcu->lights());
-    const fx::Rgb24 directional =
-        fx::shade_baked_mcu<Model::kBlinn, BakedSpecular::kTable, true, fx::LightSet::kDirectional>(
-            in, baked, p.mcu->power(0), p.mcu->lights());
-    ASSERT_EQ(directional.r, general.r);
-    ASSERT_EQ(directional.g, general.g);
-    ASSERT_EQ(directional.b, general.b);
-    lit += general.g > 0;
-  }
-  EXPECT_GT(lit, 1000);
+  expect_same_bits(
+      26,
+      [&](const spectral::ShadingInput<float>& in) {
+        return fx::shade_baked_mcu<Model::kBlinn, BakedSpecular::kTable, true>(
+            fx::mcu_input(fx::to_fixed(in)), baked, p.mcu->power(0), p.mcu->lights());
+      },
+      [&](const spectral::ShadingInput<float>& in) {
+        return fx::shade_baked_mcu<Model::kBlinn, BakedSpecular::kTable, true,
+                                   fx::LightSet::kDirectional>(
+            fx::mcu_input(fx::to_fixed(in)), baked, p.mcu->power(0), p.mcu->lights());
+      });
 }
 
 // blinn_lobe_is_dark skips H's normalisation only where the full path gives 0: checked on
