@@ -150,9 +150,15 @@ void expect_same_bits(uint32_t seed, General general, Variant variant) {
 
 // The worst error, in Q2.30 steps, of a fixed-point normalisation (`normalize(Vec3i&)`, false for
 // zero) against long double, over 50,000 random vectors with components of 1 to 31 bits; every
-// component is asserted within `bound` steps.
+// component is asserted within `bound` steps, the zero vector refused, and the corner of the
+// input range, (-2^31, -2^31, 2^31 - 1), within `bound` of its unit vector.
 template <class Normalize>
 long double worst_normalize_steps(Normalize normalize, uint64_t seed, long double bound) {
+  spectral::fixed::Vec3i zero{0, 0, 0};
+  EXPECT_FALSE(normalize(zero));
+  spectral::fixed::Vec3i corner{INT32_MIN, INT32_MIN, INT32_MAX};
+  EXPECT_TRUE(normalize(corner));
+  EXPECT_NEAR(corner.x, -1073741824.0 / std::sqrt(3.0), double(bound));
   std::mt19937_64 rng(seed);
   long double worst = 0;
   for (int i = 0; i < 50000; ++i) {

@@ -37,11 +37,6 @@ TEST(McuVector, ReciprocalSquareRootIsWithin4e9OverItsRange) {
 TEST(McuVector, NormalizeIsWithinSixStepsOfLongDoubleAtEveryScale) {
   const long double worst =
       worst_normalize_steps([](fx::Vec3i& v) { return fx::normalize_mcu(v); }, 22, 6.0L);
-  fx::Vec3i zero{0, 0, 0};
-  EXPECT_FALSE(fx::normalize_mcu(zero));
-  fx::Vec3i extreme{INT32_MIN, INT32_MIN, INT32_MAX};  // the corner of the input range
-  ASSERT_TRUE(fx::normalize_mcu(extreme));
-  EXPECT_NEAR(extreme.x, -1073741824.0 / std::sqrt(3.0), 6.0);
   fx::Vec3i axis{0, 0, 5};  // x = 1/4 exactly: the start value 2^31, the largest factor
   ASSERT_TRUE(fx::normalize_mcu(axis));
   EXPECT_NEAR(axis.z, 1073741824.0, 6.0);
