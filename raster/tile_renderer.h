@@ -193,17 +193,23 @@ class TileJob {
     const TriangleSetup& t = *t_;
     LaneSteps<uint32_t> edge[3];
     for (int k = 0; k < 3; ++k) edge[k] = lane_steps<int32_t>(t, k, x0, y0);
+    const auto inside = [](const uint32_t e[3]) {
+      return static_cast<int32_t>(e[0] | e[1] | e[2]) >= 0;
+    };
     for (int32_t y = y0; y < y1; ++y) {
       uint32_t e[3] = {edge[0].origin, edge[1].origin, edge[2].origin};
-      for (int32_t x = x0; x < x1; ++x) {
-        if (static_cast<int32_t>(e[0] | e[1] | e[2]) >= 0) {
-          const int32_t biased[3] = {static_cast<int32_t>(e[0]), static_cast<int32_t>(e[1]),
-                                     static_cast<int32_t>(e[2])};
-          single_sample_pixel(x, y, biased);
-        }
+      for (int k = 0; k < 3; ++k) edge[k].origin += edge[k].step_y;
+      // A row of a triangle is one run of pixels (each edge holds on a half-line of x): step to
+      // it, then shade it, and the row ends where the run does.
+      int32_t x = x0;
+      for (; x < x1 && !inside(e); ++x)
+        for (int k = 0; k < 3; ++k) e[k] += edge[k].step_x;
+      for (; x < x1 && inside(e); ++x) {
+        const int32_t biased[3] = {static_cast<int32_t>(e[0]), static_cast<int32_t>(e[1]),
+                                   static_cast<int32_t>(e[2])};
+        single_sample_pixel(x, y, biased);
         for (int k = 0; k < 3; ++k) e[k] += edge[k].step_x;
       }
-      for (int k = 0; k < 3; ++k) edge[k].origin += edge[k].step_y;
     }
   }
 
