@@ -1,6 +1,7 @@
 #include "raster/rasterizer.h"
 
 #include "raster/arena.h"
+#include "raster/cluster_cull.h"
 #include "raster/limits.h"
 #include "raster/outcode.h"
 #include "raster/sample_pattern.h"
@@ -14,6 +15,8 @@ constexpr uint32_t kPlaneW = 0, kPlaneNear = 1, kPlaneFar = 2, kPlaneGuard0 = 3;
 constexpr uint32_t kClipBits = (1u << kMaxClipPlanes) - 1;
 constexpr uint32_t kViewportBits = 0xfu << kMaxClipPlanes;
 constexpr uint32_t kNonFinite = 1u << 11;
+// A vertex state not computed yet (submit_clip_clusters): no outcode has this value.
+constexpr uint32_t kPending = ~0u;
 // A triangle is wholly outside when all three vertices are outside one of these half-spaces.
 constexpr uint32_t kRejectBits =
     (1u << kPlaneW) | (1u << kPlaneNear) | (1u << kPlaneFar) | kViewportBits;
@@ -193,6 +196,19 @@ void Rasterizer::submit_window(const WindowVertex* vertices, uint32_t vertex_cou
 }
 
 template <class Vertex>
+inline void Rasterizer::vertex_state(const Vertex& vertex, VertexState& state,
+                                     const Viewport& viewport) const {
+  if (!finite(vertex)) {
+    state.outcode = kNonFinite;
+    return;
+  }
+  double p[4];
+  to_homogeneous(vertex, p);
+  state.outcode = outcode(p);
+  if ((state.outcode & kClipBits) == 0) state.snapped = snap(p, viewport);
+}
+
+template <class Vertex>
 void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                         uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport) {
   stats_.submitted += triangle_count;
@@ -201,19 +217,46 @@ void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uin
     return;
   }
   build_planes(viewport);
-  for (uint32_t i = 0; i < vertex_count; ++i) {
-    VertexState& state = vertex_states_[i];
-    if (!finite(vertices[i])) {
-      state.outcode = kNonFinite;
-      continue;
-    }
-    double p[4];
-    to_homogeneous(vertices[i], p);
-    state.outcode = outcode(p);
-    if ((state.outcode & kClipBits) == 0) state.snapped = snap(p, viewport);
+  for (uint32_t i = 0; i < vertex_count; ++i)
+    vertex_state(vertices[i], vertex_states_[i], viewport);
+  submit_triangles<Vertex, false>(vertices, vertex_count, indices, 0, triangle_count, prim_base,
+                                  viewport);
+}
+
+void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t vertex_count,
+                                      const uint32_t* indices, uint32_t triangle_count,
+                                      const ClusterBounds* clusters, uint32_t cluster_triangles,
+                                      const ClusterView& view) {
+  stats_.submitted += triangle_count;
+  if (vertex_count > config_.max_vertices_per_submit || cluster_triangles == 0) {
+    stats_.dropped_capacity += triangle_count;
+    return;
   }
+  const double half_w = config_.width * 0.5, half_h = config_.height * 0.5;
+  const Viewport viewport{half_w, half_w, -half_h, half_h};
+  build_planes(viewport);
+  // Vertex states are computed when a drawn cluster's triangle first uses them.
+  for (uint32_t i = 0; i < vertex_count; ++i) vertex_states_[i].outcode = kPending;
+  for (uint32_t first = 0, c = 0; first < triangle_count; first += cluster_triangles, ++c) {
+    const uint32_t left = triangle_count - first;
+    const uint32_t n = left < cluster_triangles ? left : cluster_triangles;
+    if (!cluster_never_drawn(clusters[c], view)) {
+      submit_triangles<ClipVertex, true>(vertices, vertex_count, indices, first, first + n, 0,
+                                         viewport);
+    } else if (setup_count_ < config_.max_triangles) {
+      stats_.culled += n;  // as each would have been (cluster_cull.h)
+    } else {
+      stats_.dropped_capacity += n;  // the early cull test is skipped when setups are full
+    }
+  }
+}
+
+template <class Vertex, bool kLazy>
+void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
+                                  const uint32_t* indices, uint32_t first, uint32_t end,
+                                  uint32_t prim_base, const Viewport& viewport) {
   constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
-  for (uint32_t t = 0; t < triangle_count; ++t) {
+  for (uint32_t t = first; t < end; ++t) {
     const uint32_t* tri = indices + 3 * t;
     const uint32_t prim = prim_base + t;
     const uint32_t top = tri[0] > tri[1] ? tri[0] : tri[1];
@@ -223,6 +266,12 @@ void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uin
     }
     const VertexState* s[3] = {&vertex_states_[tri[0]], &vertex_states_[tri[1]],
                                &vertex_states_[tri[2]]};
+    if constexpr (kLazy) {
+      for (int k = 0; k < 3; ++k) {
+        if (s[k]->outcode == kPending)
+          vertex_state(vertices[tri[k]], vertex_states_[tri[k]], viewport);
+      }
+    }
     const uint32_t any = s[0]->outcode | s[1]->outcode | s[2]->outcode;
     const uint32_t all = s[0]->outcode & s[1]->outcode & s[2]->outcode;
     if ((any & kNonFinite) != 0) {

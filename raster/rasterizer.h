@@ -14,6 +14,7 @@
 
 #include "raster/bins.h"
 #include "raster/clip.h"
+#include "raster/cluster_cull.h"
 #include "raster/config.h"
 #include "raster/setup.h"
 #include "raster/stats.h"
@@ -39,6 +40,14 @@ class Rasterizer {
                    uint32_t triangle_count, uint32_t prim_base);
   void submit_window(const WindowVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                      uint32_t triangle_count, uint32_t prim_base);
+  // submit_clip (prim_base 0) for a mesh in clusters of `cluster_triangles` consecutive triangles
+  // (the last may be shorter), clusters[c] the bounds of cluster c: a cluster the rasterizer would
+  // cull whole (cluster_cull.h, against `view`, the frame's) is skipped, and a vertex is projected
+  // only when a drawn cluster's triangle uses it. The same frame and statistics as submit_clip.
+  void submit_clip_clusters(const ClipVertex* vertices, uint32_t vertex_count,
+                            const uint32_t* indices, uint32_t triangle_count,
+                            const ClusterBounds* clusters, uint32_t cluster_triangles,
+                            const ClusterView& view);
 
   const RasterConfig& config() const { return config_; }
   const FrameStats& stats() const { return stats_; }
@@ -63,6 +72,14 @@ class Rasterizer {
   template <class Vertex>
   void submit(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
               uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport);
+  // Triangles [first, end): cull, clip, set up, bin. kLazy: vertex states are computed
+  // on first use (submit_clip_clusters), else the caller computed them all.
+  template <class Vertex, bool kLazy>
+  void submit_triangles(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+                        uint32_t first, uint32_t end, uint32_t prim_base, const Viewport& viewport);
+  template <class Vertex>
+  [[gnu::always_inline]] void vertex_state(const Vertex& vertex, VertexState& state,
+                                           const Viewport& viewport) const;
   void build_planes(const Viewport& viewport);
   // outcode and snap run once per vertex: inlined into the vertex pass (measured,
   // docs/performance.md).

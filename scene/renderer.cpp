@@ -117,6 +117,15 @@ void Renderer::run(const Shader& shader, Target target,
   });
 }
 
+glm::mat4 Renderer::clip_from_world() const {
+  const Camera& c = scene_.camera;
+  const glm::mat4 view = glm::lookAt(eye_, c.target, c.up);
+  const glm::mat4 proj =
+      glm::perspective(glm::radians(c.fov_y_deg), float(config_.width) / float(config_.height),
+                       c.near_plane, c.far_plane);
+  return proj * view;
+}
+
 void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)>& progress) {
   const int32_t w = config_.width, h = config_.height;
   const size_t pixels = size_t(w) * h;
@@ -140,11 +149,7 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
     for (size_t i = 0; i < positions_.size(); ++i)
       window_[i] = {positions_[i].x, positions_[i].y, positions_[i].z};
   } else {
-    const Camera& c = scene_.camera;
-    const glm::mat4 view = glm::lookAt(eye_, c.target, c.up);
-    const glm::mat4 proj =
-        glm::perspective(glm::radians(c.fov_y_deg), float(w) / float(h), c.near_plane, c.far_plane);
-    const glm::mat4 vp = proj * view;
+    const glm::mat4 vp = clip_from_world();
     clip_.resize(positions_.size());
     for (size_t i = 0; i < positions_.size(); ++i) {
       const glm::vec4 p = vp * glm::vec4(positions_[i], 1);

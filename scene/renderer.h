@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+
 #include "platform/thread_pool.h"
 #include "raster/rasterizer.h"
 #include "scene/parallel_setup.h"
@@ -101,6 +103,9 @@ class Renderer {
   // The scene merged into one mesh, and its clip-space vertices of the last frame.
   const std::vector<raster::ClipVertex>& clip_vertices() const { return clip_; }
   const std::vector<uint32_t>& indices() const { return indices_; }
+  const std::vector<glm::vec3>& positions() const { return positions_; }  // world space
+  // The matrix render() takes world positions to clip space with (perspective cameras).
+  glm::mat4 clip_from_world() const;
   const std::vector<uint32_t>& material_of() const { return material_of_; }
   const std::vector<spectral::fixed::Vec3>& positions_q16() const { return positions_q16_; }
   const std::vector<spectral::fixed::Vec3>& normals_q30() const { return normals_q30_; }

@@ -10,6 +10,7 @@
 #include "apps/cli_common.h"
 #include "platform/atomic_file.h"
 #include "platform/pixel_layout.h"
+#include "raster/cluster_cull.h"
 #include "raster/rasterizer.h"
 #include "scene/renderer.h"
 
@@ -35,6 +36,37 @@ void vec(FILE* f, const fx::Vec3& v) {
 
 void triple(FILE* f, const int32_t v[3]) {
   std::fprintf(f, "{%d, %d, %d}", v[0], v[1], v[2]);
+}
+
+// Triangles per cluster of the back-face test (raster/cluster_cull.h). On the M7 budget frame
+// (a UV sphere's triangles in ring order, so a cluster is a strip of a band): 8 -> 21.69 M
+// instructions, 16 -> 21.43 M, 32 -> 21.52 M, 64 -> 22.60 M (too wide a strip for its cone).
+constexpr uint32_t kClusterTriangles = 16;
+
+// The clip-from-world matrix, row-major (as float, the matrix kClip came from), and every
+// cluster's bounds.
+void write_clusters(FILE* f, const scene::Renderer& r) {
+  const glm::mat4 m = r.clip_from_world();  // column-major: m[column][row]
+  std::fprintf(f, "const float kClipFromWorld[4][4] = {\n");
+  for (int row = 0; row < 4; ++row)
+    std::fprintf(f, "    {%a, %a, %a, %a},\n", m[0][row], m[1][row], m[2][row], m[3][row]);
+  const auto& positions = r.positions();
+  std::vector<float> xyz(3 * positions.size());
+  for (size_t i = 0; i < positions.size(); ++i)
+    for (int k = 0; k < 3; ++k) xyz[3 * i + k] = positions[i][k];
+  const auto* p = reinterpret_cast<const float(*)[3]>(xyz.data());
+  const uint32_t triangles = uint32_t(r.indices().size() / 3);
+  std::fprintf(f, "};\nconst uint32_t kClusterTriangles = %u;\n", kClusterTriangles);
+  std::fprintf(f, "const raster::ClusterBounds kClusters[] = {\n");
+  for (uint32_t first = 0; first < triangles; first += kClusterTriangles) {
+    const uint32_t n =
+        triangles - first < kClusterTriangles ? triangles - first : kClusterTriangles;
+    const raster::ClusterBounds b = raster::cluster_bounds(p, r.indices().data(), first, n);
+    std::fprintf(f, "    {{%a, %a, %a}, %a, {%a, %a, %a}, %a, %a, %a, %a},\n", b.center[0],
+                 b.center[1], b.center[2], b.radius, b.axis[0], b.axis[1], b.axis[2], b.cone_cos,
+                 b.cone_sin, b.min_normal, b.min_fatness);
+  }
+  // Left open, as every table here: the next one's writer closes it.
 }
 
 // How shade_at() gets its kernel's input `in` from the weights w and the triangle's vertices v, in
@@ -139,6 +171,8 @@ int main(int argc, char** argv) {
           std::fprintf(f, "};\nconst uint32_t kIndices[] = {");
           for (size_t i = 0; i < r.indices().size(); ++i)
             std::fprintf(f, "%s%u", separator(i, 12), r.indices()[i]);
+          std::fprintf(f, "};\n");
+          write_clusters(f, r);
           // One material: shade_at calls its kernel without a table lookup and a switch.
           const bool one_material = scene->materials.size() == 1;
           if (!one_material) {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "raster/cluster_cull.h"
 #include "raster/vertex.h"
 #include "spectral/fixed/kernels.h"
 
@@ -25,6 +26,11 @@ extern uint8_t g_arena[];  // the rasterizer's memory, sized by the generator
 extern const uint32_t kArenaBytes;
 extern const raster::ClipVertex kClip[];
 extern const uint32_t kIndices[];
+// Back-face clusters (raster/cluster_cull.h): kClusterTriangles consecutive triangles each, and
+// the matrix kClip was computed with, which the test derives the frame's view from.
+extern const float kClipFromWorld[4][4];
+extern const uint32_t kClusterTriangles;
+extern const raster::ClusterBounds kClusters[];
 extern const uint16_t kSrgbLut[4097];  // sRGB encode of linear i / 4096, in 1/65535
 extern const uint16_t kQuant5[4097];   // kSrgbLut[i] as a 5-bit channel: q << 5 | k (pixel_pack.h)
 extern const uint16_t kQuant6[4097];   // the same, 6 bits

@@ -129,7 +129,9 @@ FrameResult render_frame(const FrameTarget& to, FrameHash hash) {
   FrameResult result{false, 0, {}};
   if (!ready()) return result;
   r.begin_frame();
-  r.submit_clip(kClip, kScene.vertex_count, kIndices, kScene.triangle_count, 0);
+  const raster::ClusterView view = raster::cluster_view(kClipFromWorld, r.config());
+  r.submit_clip_clusters(kClip, kScene.vertex_count, kIndices, kScene.triangle_count, kClusters,
+                         kClusterTriangles, view);
   Target target{to};
   const Shader shader;
   for (uint32_t t = 0; t < r.tile_count(); ++t)

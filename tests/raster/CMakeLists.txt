@@ -49,7 +49,7 @@ foreach(tile 16 64)
   endif()
 endforeach()
 
-add_executable(raster_unit_tests unit_test.cpp block_lanes_test.cpp)
-target_link_libraries(raster_unit_tests PRIVATE raster_test_support spectrast_platform_core
-                      GTest::gtest_main spectrast_warnings)
+add_executable(raster_unit_tests unit_test.cpp block_lanes_test.cpp cluster_cull_test.cpp)
+target_link_libraries(raster_unit_tests PRIVATE raster_test_support spectrast_geometry
+                      spectrast_platform_core GTest::gtest_main spectrast_warnings)
 gtest_discover_tests(raster_unit_tests PROPERTIES LABELS "unit")
