@@ -171,7 +171,8 @@ using BlockLanes = typename FastestBlockLanes<Int>::type;
 
 // Perspective-correct barycentrics of the setup's triangle from the unbiased edge values e at a
 // sample: w_k = (E_k / w_k) / sum_j (E_j / w_j), with the vertices' 1/w in the setup.
-inline void perspective_weights(const TriangleSetup& t, const float e[3], float w[3]) {
+template <class Setup>  // with the vertices' inv_w
+inline void perspective_weights(const Setup& t, const float e[3], float w[3]) {
   for (int k = 0; k < 3; ++k) w[k] = e[k] * t.inv_w[k];
   const float inv_sum = 1.0f / (w[0] + w[1] + w[2]);
   for (int k = 0; k < 3; ++k) w[k] *= inv_sum;

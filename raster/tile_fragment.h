@@ -26,8 +26,27 @@ inline void edges_to_float(const int64_t e[3], float out[3]) {
   for (int k = 0; k < 3; ++k) out[k] = edge_to_float(e[k]);
 }
 
+// What a covered pixel of one triangle needs of its setup, copied out once per rectangle into
+// locals the shading call cannot change, so they may stay in registers across it.
+struct PixelConstants {
+  int32_t bias[3];
+  float z0, dz_de1, dz_de2;
+  float inv_w[3];
+  uint32_t prim;
+  int32_t clip_poly;
+  explicit PixelConstants(const TriangleSetup& t)
+      : bias{t.bias[0], t.bias[1], t.bias[2]},
+        z0(t.z0),
+        dz_de1(t.dz_de1),
+        dz_de2(t.dz_de2),
+        inv_w{t.inv_w[0], t.inv_w[1], t.inv_w[2]},
+        prim(t.prim),
+        clip_poly(t.clip_poly) {}
+};
+
 // Window depth from e1, e2: the unbiased values of edges 1 and 2 at the sample, as float.
-inline float depth_at(const TriangleSetup& t, float e1, float e2) {
+template <class Setup>  // TriangleSetup or PixelConstants
+inline float depth_at(const Setup& t, float e1, float e2) {
   return t.z0 + e1 * t.dz_de1 + e2 * t.dz_de2;
 }
 

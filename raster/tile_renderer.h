@@ -171,17 +171,18 @@ class TileJob {
     const bool all_int32 =
         t_->lanes_int32 ||
         lanes_fit_int32(*t_, bx0, by0, (x1 + kBlockPx - 1) & kAlign, (y1 + kBlockPx - 1) & kAlign);
+    const PixelConstants pc(*t_);
     if (kRowScan && all_int32) {
-      single_sample_rows(x0, y0, x1, y1);
+      single_sample_rows(x0, y0, x1, y1, pc);
       return;
     }
     for (int32_t by = by0; by < y1; by += kBlockPx) {
       for (int32_t bx = bx0; bx < x1; bx += kBlockPx) {
         const uint32_t lanes = lanes_in_rect(bx, by, x0, y0, x1, y1);
         if (all_int32 || lanes_fit_int32(*t_, bx, by, bx + kBlockPx, by + kBlockPx)) {
-          single_sample_block<int32_t>(bx, by, lanes);
+          single_sample_block<int32_t>(bx, by, lanes, pc);
         } else {
-          single_sample_block<int64_t>(bx, by, lanes);
+          single_sample_block<int64_t>(bx, by, lanes, pc);
         }
       }
     }
@@ -189,7 +190,8 @@ class TileJob {
 
   // Rows of the rectangle, every edge value in int32 (the caller checked): the steps wrap modulo
   // 2^32 as the block lanes' do, and each pixel's values are exact.
-  void single_sample_rows(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
+  void single_sample_rows(int32_t x0, int32_t y0, int32_t x1, int32_t y1,
+                          const PixelConstants& pc) {
     const TriangleSetup& t = *t_;
     LaneSteps<uint32_t> edge[3];
     for (int k = 0; k < 3; ++k) edge[k] = lane_steps<int32_t>(t, k, x0, y0);
@@ -207,38 +209,43 @@ class TileJob {
       for (; x < x1 && inside(e); ++x) {
         const int32_t biased[3] = {static_cast<int32_t>(e[0]), static_cast<int32_t>(e[1]),
                                    static_cast<int32_t>(e[2])};
-        single_sample_pixel(x, y, biased);
+        single_sample_pixel(x, y, biased, pc);
         for (int k = 0; k < 3; ++k) e[k] += edge[k].step_x;
       }
     }
   }
 
   template <class Int>
-  void single_sample_block(int32_t bx, int32_t by, uint32_t lanes) {
+  void single_sample_block(int32_t bx, int32_t by, uint32_t lanes, const PixelConstants& pc) {
     BlockLanes<Int> edges;
     for (lanes = edges.cover(*t_, bx, by, lanes); lanes != 0; lanes &= lanes - 1) {
       const int l = __builtin_ctz(lanes);
       const Int biased[3] = {edges.edge(0, l), edges.edge(1, l), edges.edge(2, l)};
-      single_sample_pixel(bx + l % kBlockPx, by + l / kBlockPx, biased);
+      single_sample_pixel(bx + l % kBlockPx, by + l / kBlockPx, biased, pc);
     }
   }
 
   // A covered pixel of a one-sample frame, from its biased edge values (unbiased in range:
-  // lanes_fit_int32 for int32 values): depth test, then shading or the shading queue.
+  // lanes_fit_int32 for int32 values) and its triangle's constants (copied out once per
+  // rectangle: after each shading call the compiler would reload them from the setup): depth
+  // test, then shading or the shading queue.
   template <class Int>
-  void single_sample_pixel(int32_t x, int32_t y, const Int biased[3]) {
-    const TriangleSetup& t = *t_;
+  void single_sample_pixel(int32_t x, int32_t y, const Int biased[3], const PixelConstants& p) {
     float e[3];
-    for (int k = 0; k < 3; ++k) e[k] = edge_to_float(biased[k] + static_cast<Int>(t.bias[k]));
+    for (int k = 0; k < 3; ++k) e[k] = edge_to_float(biased[k] + static_cast<Int>(p.bias[k]));
     const size_t base = static_cast<size_t>(y - ty0_) * kTilePx + (x - tx0_);
-    const float z = depth_at(e[1], e[2]);
+    const float z = detail::depth_at(p, e[1], e[2]);
     const Stored incoming = Depth::encode(z);
     if (!depth_passes(incoming, depth_[base])) return;
     if (depth_writes()) depth_[base] = incoming;
+    float w[3];
+    perspective_weights(p, e, w);
+    const Fragment f = p.clip_poly < 0 ? Fragment{x, y, p.prim, {w[0], w[1], w[2]}, z, 0}
+                                       : fragment_at(*part_, *t_, x, y, w, z, 0);
     if constexpr (kBlocks) {
-      queue(fragment(x, y, e, z, 0), base, 1);
+      queue(f, base, 1);
     } else {
-      shade_into(fragment(x, y, e, z, 0), &color_[base]);
+      shade_into(f, &color_[base]);
     }
   }
 
