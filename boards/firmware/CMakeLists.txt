@@ -28,10 +28,11 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
     # GCC 12's partial redundancy elimination and per-loop register allocation regions hoist the
     # vertex loads and the pixel loop's constants out of shade_at and the tile job, and spill them
     # back, and its value-range pass turns shade_at's sign tests into branches: without them the
-    # M7 budget frame is 26.89 M -> 26.34 M, and later 23.68 M -> 23.27 M instructions
-    # (docs/performance.md).
+    # M7 budget frame is 26.89 M -> 26.34 M, and later 23.68 M -> 23.27 M instructions; with register
+    # renaming after allocation (-frename-registers) 21.26 M -> 21.16 M, the boards' frame
+    # 131.4 M -> 128.5 M (docs/performance.md).
     target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections -fno-tree-pre
-                                             -fira-region=one -fno-tree-vrp)
+                                             -fira-region=one -fno-tree-vrp -frename-registers)
   endif()
 endfunction()
 
