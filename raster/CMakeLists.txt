@@ -7,6 +7,11 @@ function(spectrast_add_raster name tile_size)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PUBLIC SPECTRAST_TILE_SIZE=${tile_size})
   target_link_libraries(${name} PRIVATE spectrast_warnings spectrast_freestanding)
+  if(SPECTRAST_BARE_METAL)
+    # Measured on the Cortex-M7 budget frame with the firmware's flags (boards/firmware): loops
+    # unrolled and without GCC 12's tree PRE, 20.99 M -> 20.92 M instructions.
+    target_compile_options(${name} PRIVATE -funroll-loops -fno-tree-pre)
+  endif()
 endfunction()
 
 spectrast_add_raster(spectrast_raster ${SPECTRAST_TILE_SIZE})

@@ -30,9 +30,10 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
     # back, and its value-range pass turns shade_at's sign tests into branches: without them the
     # M7 budget frame is 26.89 M -> 26.34 M, and later 23.68 M -> 23.27 M instructions; with register
     # renaming after allocation (-frename-registers) 21.26 M -> 21.16 M, the boards' frame
-    # 131.4 M -> 128.5 M (docs/performance.md).
+    # 131.4 M -> 128.5 M; with loops unrolled 20.92 M -> 20.88 M (docs/performance.md).
     target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections -fno-tree-pre
-                                             -fira-region=one -fno-tree-vrp -frename-registers)
+                                             -fira-region=one -fno-tree-vrp -frename-registers
+                                             -funroll-loops)
   endif()
 endfunction()
 
