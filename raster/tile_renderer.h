@@ -15,6 +15,12 @@
 //           optional, without MSAA:
 //           void store_row(int32_t x, int32_t y, const Color* c, int32_t n);  // n pixels from x
 //           optional: void store_fill(const TileArea& a, const Color& c);  // every pixel of a
+//           optional, with store_fill: bool shades_direct() const;
+//                                      void shade_direct(const Shader&, const Fragment&);
+//             one sample per pixel: when shades_direct(), the tile keeps no colour buffer: its
+//             area is filled with the clear colour first, each fragment that passes the depth
+//             test is shaded and stored in the frame at once (a later one at the same pixel
+//             overwrites it, as it would the buffer's sample), and nothing is resolved
 //
 // Tiles share nothing writable, so any number of threads may render distinct tiles at once and
 // the frame is the same bit for bit.
@@ -86,9 +92,18 @@ class TileJob {
     }
     const size_t n = static_cast<size_t>(kTilePx) * kTilePx * cfg_.samples;
     const Stored clear_depth = Depth::encode(cfg_.depth_clear);
-    for (size_t i = 0; i < n; ++i) {
-      color_[i] = clear;
-      depth_[i] = clear_depth;
+    if constexpr (kDirectTarget) {
+      if (cfg_.samples == 1 && !kBlocks && target.shades_direct()) {
+        direct_ = &target;
+        target.store_fill(area(), clear);
+        for (size_t i = 0; i < n; ++i) depth_[i] = clear_depth;
+      }
+    }
+    if (direct_ == nullptr) {
+      for (size_t i = 0; i < n; ++i) {
+        color_[i] = clear;
+        depth_[i] = clear_depth;
+      }
     }
     // Part by part, each bin in its order: the triangles in submission order, as one rasterizer
     // would have binned them, so the frame does not depend on how setup was split.
@@ -104,7 +119,7 @@ class TileJob {
         }
       }
     }
-    resolve_tile(area(), cfg_.samples, shader_, color_, target);
+    if (direct_ == nullptr) resolve_tile(area(), cfg_.samples, shader_, color_, target);
   }
 
  private:
@@ -244,6 +259,12 @@ class TileJob {
                                        : fragment_at(*part_, *t_, x, y, w, z, 0);
     if constexpr (kBlocks) {
       queue(f, base, 1);
+    } else if constexpr (kDirectTarget) {
+      if (direct_ != nullptr) {
+        direct_->shade_direct(shader_, f);
+      } else {
+        shade_into(f, &color_[base]);
+      }
     } else {
       shade_into(f, &color_[base]);
     }
@@ -316,6 +337,11 @@ class TileJob {
   };
   static constexpr bool kBlocks = requires(const Shader& s, const Fragment* f, Color* c) {
     s.shade_block(f, 0, c);
+  };
+  static constexpr bool kDirectTarget =
+      kFillsRects<Target, Color> && requires(Target & t, const Shader& s, const Fragment& f) {
+    t.shades_direct();
+    t.shade_direct(s, f);
   };
 
   void shade_into(const Fragment& f, Color* out) const {
@@ -400,6 +426,7 @@ class TileJob {
   uint32_t tile_;
   const Rasterizer* part_ = nullptr;  // the rasterizer that set up t_
   const TriangleSetup* t_ = nullptr;
+  Target* direct_ = nullptr;  // the target fragments go straight to, when it takes them
   int32_t tx0_ = 0, ty0_ = 0;
   Color* color_ = nullptr;
   Stored* depth_ = nullptr;

@@ -43,5 +43,9 @@ extern const uint16_t kQuant6[4097];   // the same, 6 bits
 // docs/performance.md). It writes the colour to `out`, the tile's sample itself (TileJob's
 // shade_to), rather than returning it through a temporary the caller copies.
 void shade_at(uint32_t prim, float b0, float b1, float b2, fx::Rgb24* out);
+// shade_at's colour packed as RGB565 with the dither's round-up `round_up` (pixel_pack.h) and
+// stored at `out`: one function, so the colour goes from the kernel to the table lookups in
+// registers.
+void shade_rgb565(uint32_t prim, float b0, float b1, float b2, uint32_t round_up, uint8_t* out);
 
 }  // namespace spectrast::firmware

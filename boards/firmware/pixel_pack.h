@@ -3,7 +3,9 @@
 // (same bits everywhere).
 #pragma once
 
+#include <bit>
 #include <cstdint>
+#include <cstring>
 
 #include "boards/firmware/firmware_scene.h"
 #include "platform/pixel_layout.h"
@@ -32,8 +34,20 @@ inline uint32_t pack_layout(const platform::PixelLayout& l, const fx::Rgb24& c, 
 inline uint32_t quantized_at(const uint16_t* table, int32_t index, uint32_t round_up) {
   return (table[index] + round_up) >> 5;
 }
-inline uint16_t pack_rgb565(const fx::Rgb24& c, int32_t x, int32_t y) {
-  const uint32_t round_up = 31u - platform::kBayer4[y & 3][x & 3];
+// 31 - b for the Bayer value b at pixel (x, y): what pack_rgb565 adds before its shift.
+struct Rgb565RoundUp {
+  uint8_t at[4][4];
+  constexpr Rgb565RoundUp() : at() {
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) at[y][x] = uint8_t(31 - platform::kBayer4[y][x]);
+  }
+  constexpr const uint8_t* operator[](int32_t y) const { return at[y]; }
+};
+inline constexpr Rgb565RoundUp kRgb565RoundUp{};
+inline uint32_t rgb565_round_up(int32_t x, int32_t y) {
+  return kRgb565RoundUp[y & 3][x & 3];
+}
+inline uint16_t pack_rgb565(const fx::Rgb24& c, uint32_t round_up) {
   // Channels in [0, 1), as nearly every lit pixel's are, index their tables without lut_index's
   // two tests each: one test for all three.
   const bool in_range = ((c.r | c.g | c.b) >> 24) == 0;
@@ -42,6 +56,18 @@ inline uint16_t pack_rgb565(const fx::Rgb24& c, int32_t x, int32_t y) {
   const int32_t b = in_range ? c.b >> 12 : lut_index(c.b);
   return uint16_t(quantized_at(kQuant5, r, round_up) << 11 |
                   quantized_at(kQuant6, g, round_up) << 5 | quantized_at(kQuant5, b, round_up));
+}
+inline uint16_t pack_rgb565(const fx::Rgb24& c, int32_t x, int32_t y) {
+  return pack_rgb565(c, rgb565_round_up(x, y));
+}
+// p at `out` as two bytes, little-endian (store_pixel's order): one halfword store on
+// little-endian cores.
+inline void store_rgb565(uint16_t p, uint8_t* out) {
+  if constexpr (std::endian::native == std::endian::little) {
+    std::memcpy(out, &p, 2);
+  } else {
+    out[0] = uint8_t(p), out[1] = uint8_t(p >> 8);
+  }
 }
 
 // FNV-1a, continued over `n` more bytes: the frame hash every image prints.

@@ -52,14 +52,19 @@ struct Target {
         std::memcpy(out, out - 8, 2);
         continue;
       }
-      const uint16_t p = pack_rgb565(c[i], x + i, y);
-      if constexpr (std::endian::native == std::endian::little) {
-        std::memcpy(out, &p, 2);  // one halfword store
-      } else {
-        out[0] = uint8_t(p), out[1] = uint8_t(p >> 8);  // little-endian, as store_pixel
-      }
+      store_rgb565(pack_rgb565(c[i], x + i, y), out);
     }
   }
+  // One-sample RGB565 frames take fragments straight from the tile job: shade_rgb565 shades and
+  // packs each into its pixel (the same bits as store_row of its colour), with no tile colour
+  // buffer to clear and resolve.
+  bool shades_direct() const { return rgb565; }
+  void shade_direct(const Shader&, const raster::Fragment& f) {
+    shade_rgb565(f.prim, f.bary[0], f.bary[1], f.bary[2], kRgb565RoundUp[f.y & 3][f.x & 3],
+                 pixels + f.y * stride + f.x * 2);
+  }
+  uint8_t* const pixels = to.pixels;  // copies, one load each per fragment instead of two
+  const int32_t stride = to.stride;
   // A rectangle of one colour (tiles no triangle touches): in RGB565 the dither repeats every
   // four pixels across and down, so each of the four rows of the pattern is packed once and
   // written four pixels per 64-bit store, the same bits as store_row.
