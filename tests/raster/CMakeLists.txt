@@ -16,6 +16,7 @@ set(RASTER_TEST_SOURCES
   determinism_test.cpp
   perspective_test.cpp
   depth_msaa_test.cpp
+  direct_target_test.cpp
 )
 
 # One suite per rasterizer build: the configured tile size, and the other allowed sizes, so the
