@@ -30,10 +30,13 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
     # back, and its value-range pass turns shade_at's sign tests into branches: without them the
     # M7 budget frame is 26.89 M -> 26.34 M, and later 23.68 M -> 23.27 M instructions; with register
     # renaming after allocation (-frename-registers) 21.26 M -> 21.16 M, the boards' frame
-    # 131.4 M -> 128.5 M; with loops unrolled 20.92 M -> 20.88 M (docs/performance.md).
+    # 131.4 M -> 128.5 M. The frame loop with its loops unrolled (tile clears, pixel packing),
+    # the scene without (its shading measured 0.26 M worse unrolled): 20.64 M -> 20.38 M
+    # (docs/performance.md).
     target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections -fno-tree-pre
-                                             -fira-region=one -fno-tree-vrp -frename-registers
-                                             -funroll-loops)
+                                             -fira-region=one -fno-tree-vrp -frename-registers)
+    set_source_files_properties(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/render_frame.cpp
+                                PROPERTIES COMPILE_OPTIONS -funroll-loops)
   endif()
 endfunction()
 
