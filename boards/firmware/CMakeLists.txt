@@ -23,6 +23,14 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
   endif()
   add_library(${target} STATIC ${scene_cpp} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/render_frame.cpp)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  # The tile buffers are sized for the scene's samples per pixel ("image": {"samples": N}, 1 when
+  # absent); render_frame refuses a scene that needs more.
+  file(READ ${scene} scene_json)
+  string(JSON samples ERROR_VARIABLE no_samples GET "${scene_json}" image samples)
+  if(no_samples)
+    set(samples 1)
+  endif()
+  target_compile_definitions(${target} PRIVATE SPECTRAST_FIRMWARE_SAMPLES=${samples})
   target_link_libraries(${target} PUBLIC spectrast_raster PRIVATE spectrast_freestanding)
   if(SPECTRAST_BARE_METAL)
     # GCC 12's partial redundancy elimination and per-loop register allocation regions hoist the

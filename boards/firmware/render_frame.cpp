@@ -109,9 +109,15 @@ raster::RasterConfig config() {
 }
 
 // g_arena is sized at build time by the generator; init() refuses one that is too small, so a
-// mismatch is a reported error, never an overrun.
-alignas(8) uint8_t
-    g_workspace[raster::kTilePx * raster::kTilePx * 4 * (sizeof(fx::Rgb24) + 4) + 64];
+// mismatch is a reported error, never an overrun. The tile buffers are sized for the scene's
+// samples (SPECTRAST_FIRMWARE_SAMPLES, from the scene file) at this build's tile size; ready()
+// refuses a scene that needs more.
+#ifndef SPECTRAST_FIRMWARE_SAMPLES
+#define SPECTRAST_FIRMWARE_SAMPLES 4
+#endif
+alignas(8) uint8_t g_workspace[raster::kTilePx * raster::kTilePx * SPECTRAST_FIRMWARE_SAMPLES *
+                                   (sizeof(fx::Rgb24) + 4) +
+                               64];
 
 raster::Rasterizer g_rasterizer;
 
