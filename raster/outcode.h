@@ -19,8 +19,10 @@ inline constexpr double kMinW = 1e-6;
 // Anything else takes the full tests. tests/raster/unit_test.cpp checks it against the sums.
 inline bool inside_symmetric_viewport(const double p[4]) {
   const double w = p[3], side = w * (1 - 0x1p-30);
-  return w >= kMinW && p[2] >= 0 && p[2] <= w && p[0] < side && -p[0] < side && p[1] < side &&
-         -p[1] < side;
+  // |x| < side is x < side and -x < side exactly (fabs is exact); the larger of |x| and |y| is
+  // below side when both are.
+  const double ax = __builtin_fabs(p[0]), ay = __builtin_fabs(p[1]);
+  return w >= kMinW && p[2] >= 0 && p[2] <= w && (ax > ay ? ax : ay) < side;
 }
 
 }  // namespace spectrast::raster
