@@ -136,7 +136,12 @@ ClusterView cluster_view(const float m[4][4], const RasterConfig& config) {
     for (int j = 0; j < 3; ++j) v.a[c][j] = m[c][j];
     v.t[c] = m[c][3];
     v.row_norm[c] = norm3(v.a[c]);
-    for (int j = 0; j < 4; ++j) v.abs_row[c][j] = abs_d(m[c][j]);
+    v.err_radius[c] = 0;
+    for (int j = 0; j < 3; ++j) {
+      v.err_abs[c][j] = kGamma4 * abs_d(m[c][j]);
+      v.err_radius[c] += v.err_abs[c][j];
+    }
+    v.err_const[c] = kGamma4 * abs_d(m[c][3]);
   }
   const double wz[3] = {v.a[3][0] - v.a[2][0], v.a[3][1] - v.a[2][1], v.a[3][2] - v.a[2][2]};
   v.w_minus_z_norm = norm3(wz);
@@ -181,9 +186,8 @@ bool cluster_never_drawn(const ClusterBounds& b, const ClusterView& v) {
   double at[4], err[4];  // the rows at the centre, and the float error bound of each clip row
   for (int c = 0; c < 4; ++c) {
     at[c] = dot3(v.a[c], m) + v.t[c];
-    err[c] = kGamma4 *
-             (v.abs_row[c][0] * (abs_d(m[0]) + radius) + v.abs_row[c][1] * (abs_d(m[1]) + radius) +
-              v.abs_row[c][2] * (abs_d(m[2]) + radius) + v.abs_row[c][3]);
+    err[c] = v.err_abs[c][0] * abs_d(m[0]) + v.err_abs[c][1] * abs_d(m[1]) +
+             v.err_abs[c][2] * abs_d(m[2]) + radius * v.err_radius[c] + v.err_const[c];
   }
   // Inside the depth range with room for the float error, so no vertex needs clipping.
   const double w_min = at[3] - radius * v.row_norm[3], w_max = at[3] + radius * v.row_norm[3];

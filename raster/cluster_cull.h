@@ -60,10 +60,12 @@ ClusterBounds cluster_bounds(const float (*positions)[3], const uint32_t* indice
 // the one that produced the ClipVertex positions, in float as they were) and the rasterizer's
 // viewport and cull state. Derived once per frame.
 struct ClusterView {
-  double a[4][3], t[4];     // rows x, y, z, w of M: linear part and translation
-  double row_norm[4];       // |a[c]|
-  double w_minus_z_norm;    // |a[3] - a[2]|
-  double abs_row[4][4];     // |M_cj|, for the float rounding of the clip coordinates
+  double a[4][3], t[4];   // rows x, y, z, w of M: linear part and translation
+  double row_norm[4];     // |a[c]|
+  double w_minus_z_norm;  // |a[3] - a[2]|
+  // The float rounding of clip row c at a point q of a sphere (centre m, radius R):
+  // gamma_4 sum_j |M_cj q_j| <= sum_j err_abs[c][j] |m_j| + R err_radius[c] + err_const[c].
+  double err_abs[4][3], err_radius[4], err_const[4];
   double eye[3];            // where x = y = w = 0
   double area_scale;        // |sx sy det A|
   double scale_x, scale_y;  // |sx|, |sy|: window pixels per unit of x / w, y / w
