@@ -45,6 +45,8 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
                                              -fira-region=one -fno-tree-vrp -frename-registers)
     set_source_files_properties(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/render_frame.cpp
                                 PROPERTIES COMPILE_OPTIONS -funroll-loops)
+    # The scene without if-conversion after register allocation: 20.02 M -> 20.00 M.
+    set_source_files_properties(${scene_cpp} PROPERTIES COMPILE_OPTIONS -fno-if-conversion2)
   endif()
 endfunction()
 
