@@ -3,7 +3,7 @@ function(spectrast_add_raster name tile_size)
   # Sources are named from this folder so the function works when called from tests/ too.
   set(dir ${PROJECT_SOURCE_DIR}/raster)
   add_library(${name} STATIC ${dir}/clip.cpp ${dir}/cluster_cull.cpp ${dir}/rasterizer.cpp
-              ${dir}/setup.cpp)
+              ${dir}/rasterizer_memory.cpp ${dir}/setup.cpp)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PUBLIC SPECTRAST_TILE_SIZE=${tile_size})
   target_link_libraries(${name} PRIVATE spectrast_warnings spectrast_freestanding)
@@ -20,7 +20,7 @@ spectrast_add_raster(spectrast_raster ${SPECTRAST_TILE_SIZE})
 # raster/ reaches for a hosted header, and the symbol check (tests/) fails if it calls the OS,
 # the heap or the exception runtime.
 add_library(spectrast_raster_freestanding_check STATIC clip.cpp cluster_cull.cpp rasterizer.cpp
-            setup.cpp)
+            rasterizer_memory.cpp setup.cpp)
 target_include_directories(spectrast_raster_freestanding_check PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(spectrast_raster_freestanding_check PRIVATE
                            SPECTRAST_TILE_SIZE=${SPECTRAST_TILE_SIZE})

@@ -163,9 +163,7 @@ ClusterView cluster_view(const float m[4][4], const RasterConfig& config) {
   v.area_scale = abs_d(sx * sy * det);
   // The rasterizer keeps the window orientation `keep` (setup.h); a triangle has the window sign
   // of sx sy det(A) (N . (q0 - e)), so the culled ones have N . (q0 - e) of sign -keep times that.
-  const int32_t front = config.front_face == FrontFace::kClockwise ? 1 : -1;
-  const int32_t keep =
-      config.cull == CullMode::kNone ? 0 : (config.cull == CullMode::kBack ? front : -front);
+  const int32_t keep = kept_orientation(config);
   v.away = -keep * (sx * sy * det > 0 ? 1 : -1);
   return v;
 }

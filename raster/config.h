@@ -35,6 +35,13 @@ struct RasterConfig {
   uint32_t bin_chunks = 1u << 14;     // chunks of kBinChunkEntries triangle references
 };
 
+// The window orientation the rasterizer keeps (the sign of a triangle's doubled area, y down):
+// +1 or -1, or 0 when nothing is culled.
+inline int32_t kept_orientation(const RasterConfig& c) {
+  const int32_t front = c.front_face == FrontFace::kClockwise ? 1 : -1;
+  return c.cull == CullMode::kNone ? 0 : (c.cull == CullMode::kBack ? front : -front);
+}
+
 // Capacities for a scene of `triangles` triangles over `vertices` vertices drawn in one submit:
 // room for every triangle to be clipped into two, and bins for a typical spread over the tiles
 // (a host that runs out grows them and renders again; firmware sizes its arena from this).

@@ -1,10 +1,8 @@
 #include "raster/rasterizer.h"
 
-#include "raster/arena.h"
 #include "raster/cluster_cull.h"
 #include "raster/limits.h"
 #include "raster/outcode.h"
-#include "raster/sample_pattern.h"
 #include "raster/snap.h"
 
 namespace spectrast::raster {
@@ -41,76 +39,6 @@ bool finite(const WindowVertex& v) {
 }
 
 }  // namespace
-
-const char* to_string(ConfigError error) {
-  switch (error) {
-    case ConfigError::kOk:
-      return "ok";
-    case ConfigError::kViewportSize:
-      return "viewport must be 1 to 4096 pixels on each side";
-    case ConfigError::kSampleCount:
-      return "samples must be 1 or 4";
-    case ConfigError::kZeroCapacity:
-      return "every capacity must be at least 1";
-    case ConfigError::kArenaTooSmall:
-      return "arena is smaller than Rasterizer::arena_bytes()";
-  }
-  return "unknown";
-}
-
-ConfigError Rasterizer::validate(const RasterConfig& c) {
-  if (c.width < 1 || c.height < 1 || c.width > kMaxViewportPx || c.height > kMaxViewportPx) {
-    return ConfigError::kViewportSize;
-  }
-  if (c.samples != 1 && c.samples != 4) return ConfigError::kSampleCount;
-  if (c.max_vertices_per_submit == 0 || c.max_triangles == 0 || c.max_clipped == 0 ||
-      c.bin_chunks == 0) {
-    return ConfigError::kZeroCapacity;
-  }
-  return ConfigError::kOk;
-}
-
-size_t Rasterizer::arena_bytes(const RasterConfig& config) {
-  if (validate(config) != ConfigError::kOk) return 0;
-  Rasterizer measure;
-  measure.init(config, nullptr, 0);
-  return measure.arena_used_;
-}
-
-ConfigError Rasterizer::init(const RasterConfig& config, void* arena_base, size_t arena_size) {
-  const ConfigError valid = validate(config);
-  if (valid != ConfigError::kOk) return valid;
-  config_ = config;
-  tiles_x_ = static_cast<uint32_t>((config.width + kTilePx - 1) / kTilePx);
-  tiles_y_ = static_cast<uint32_t>((config.height + kTilePx - 1) / kTilePx);
-  setup_state_.width = config.width;
-  setup_state_.height = config.height;
-  setup_state_.sample_reach = sample_reach(config.samples);
-  const int8_t front = config.front_face == FrontFace::kClockwise ? 1 : -1;
-  setup_state_.keep_orientation = config.cull == CullMode::kNone   ? 0
-                                  : config.cull == CullMode::kBack ? front
-                                                                   : static_cast<int8_t>(-front);
-
-  Arena arena(arena_base, arena_size);
-  vertex_states_ = arena.take<VertexState>(config.max_vertices_per_submit);
-  setups_ = arena.take<TriangleSetup>(config.max_triangles);
-  polygons_ = arena.take<ClipPolygon>(config.max_clipped);
-  TileBin* bins = arena.take<TileBin>(tile_count());
-  BinChunk* chunks = arena.take<BinChunk>(config.bin_chunks);
-  arena_used_ = arena.used();
-  if (arena_base == nullptr) return ConfigError::kOk;
-  if (arena.failed()) return ConfigError::kArenaTooSmall;
-  bins_.attach(bins, tile_count(), chunks, config.bin_chunks);
-  begin_frame();
-  return ConfigError::kOk;
-}
-
-void Rasterizer::begin_frame() {
-  bins_.clear();
-  setup_count_ = 0;
-  polygon_count_ = 0;
-  stats_ = FrameStats{};
-}
 
 // outcode() leaves out the coefficients this sets to zero: change both together.
 void Rasterizer::build_planes(const Viewport& vp) {
