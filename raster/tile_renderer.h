@@ -255,6 +255,7 @@ class TileJob {
     if (depth_writes()) depth_[base] = incoming;
     float w[3];
     perspective_weights(p, e, w);
+    // (fragment_at's own test of clip_poly would read the setup again.)
     const Fragment f = p.clip_poly < 0 ? Fragment{x, y, p.prim, {w[0], w[1], w[2]}, z, 0}
                                        : fragment_at(*part_, *t_, x, y, w, z, 0);
     if constexpr (kBlocks) {
