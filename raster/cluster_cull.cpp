@@ -48,6 +48,22 @@ constexpr double kGamma4 = 4 * 0x1p-24 / (1 - 4 * 0x1p-24);
 // A snapped coordinate is within half a subpixel of its window value on each axis.
 constexpr double kSnapError = 1.4142135623730951 / 512 + 1e-9;
 
+// A triangle's vertices in double, its edges from vertex 0 and their cross product N.
+struct TriangleEdges {
+  double q[3][3], e1[3], e2[3], n[3];
+};
+TriangleEdges triangle_edges(const float (*positions)[3], const uint32_t tri[3]) {
+  TriangleEdges t;
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) t.q[k][i] = positions[tri[k]][i];
+  for (int i = 0; i < 3; ++i) {
+    t.e1[i] = t.q[1][i] - t.q[0][i];
+    t.e2[i] = t.q[2][i] - t.q[0][i];
+  }
+  cross3(t.e1, t.e2, t.n);
+  return t;
+}
+
 }  // namespace
 
 ClusterBounds cluster_bounds(const float (*positions)[3], const uint32_t* indices, uint32_t first,
@@ -57,22 +73,17 @@ ClusterBounds cluster_bounds(const float (*positions)[3], const uint32_t* indice
   double min_normal = 0, min_fatness = 0;
   bool degenerate = count == 0;
   for (uint32_t t = 0; t < count; ++t) {
-    const uint32_t* tri = indices + 3 * (first + t);
-    double q[3][3];
+    const TriangleEdges tr = triangle_edges(positions, indices + 3 * (first + t));
     for (int k = 0; k < 3; ++k) {
       for (int i = 0; i < 3; ++i) {
-        q[k][i] = positions[tri[k]][i];
-        lo[i] = (t == 0 && k == 0) || q[k][i] < lo[i] ? q[k][i] : lo[i];
-        hi[i] = (t == 0 && k == 0) || q[k][i] > hi[i] ? q[k][i] : hi[i];
+        const double v = tr.q[k][i];
+        lo[i] = (t == 0 && k == 0) || v < lo[i] ? v : lo[i];
+        hi[i] = (t == 0 && k == 0) || v > hi[i] ? v : hi[i];
       }
     }
-    const double e1[3] = {q[1][0] - q[0][0], q[1][1] - q[0][1], q[1][2] - q[0][2]};
-    const double e2[3] = {q[2][0] - q[0][0], q[2][1] - q[0][1], q[2][2] - q[0][2]};
-    double n[3];
-    cross3(e1, e2, n);
     // The cross product's rounding is below 2^-50 |e1| |e2| per component.
-    const double l1 = norm3(e1), l2 = norm3(e2);
-    const double area2 = norm3(n) - 4e-15 * l1 * l2;
+    const double l1 = norm3(tr.e1), l2 = norm3(tr.e2);
+    const double area2 = norm3(tr.n) - 4e-15 * l1 * l2;
     // Slivers (the edges' angle below 1e-6 radians) count as degenerate: their normal's direction
     // is not known to the cone's slack below.
     if (!(area2 > 1e-6 * l1 * l2)) {
@@ -82,44 +93,37 @@ ClusterBounds cluster_bounds(const float (*positions)[3], const uint32_t* indice
     const double fatness = area2 / (l1 + l2);
     min_normal = t == 0 || area2 < min_normal ? area2 : min_normal;
     min_fatness = t == 0 || fatness < min_fatness ? fatness : min_fatness;
-    const double inv = 1 / norm3(n);
-    for (int i = 0; i < 3; ++i) normal_sum[i] += n[i] * inv;
+    const double inv = 1 / norm3(tr.n);
+    for (int i = 0; i < 3; ++i) normal_sum[i] += tr.n[i] * inv;
   }
   double center[3];
   for (int i = 0; i < 3; ++i) {
     b.center[i] = static_cast<float>((lo[i] + hi[i]) / 2);
     center[i] = b.center[i];
   }
-  double radius = 0;
-  for (uint32_t t = 0; t < count; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const float* p = positions[indices[3 * (first + t) + k]];
-      const double d[3] = {p[0] - center[0], p[1] - center[1], p[2] - center[2]};
-      const double r = norm3(d);
-      radius = r > radius ? r : radius;
-    }
-  }
-  b.radius = float_up(radius * (1 + kSlack) + 1e-30);
   const double axis_len = norm3(normal_sum);
-  if (degenerate || !(axis_len > 0)) return b;  // cone_cos 0: never skipped
-  double axis[3];
-  for (int i = 0; i < 3; ++i) {
+  const bool cone = !degenerate && axis_len > 0;
+  double axis[3] = {0, 0, 0};
+  for (int i = 0; i < 3 && cone; ++i) {
     b.axis[i] = static_cast<float>(normal_sum[i] / axis_len);
     axis[i] = b.axis[i];
   }
   const double axis_norm = norm3(axis);  // 1 within 1e-7: the test takes it as 1 with that slack
-  double cos_min = 1;
+  // The sphere's radius from the rounded centre, and the widest normal from the rounded axis.
+  double radius = 0, cos_min = 1;
   for (uint32_t t = 0; t < count; ++t) {
-    const uint32_t* tri = indices + 3 * (first + t);
-    double e1[3], e2[3], n[3];
-    for (int i = 0; i < 3; ++i) {
-      e1[i] = double(positions[tri[1]][i]) - positions[tri[0]][i];
-      e2[i] = double(positions[tri[2]][i]) - positions[tri[0]][i];
+    const TriangleEdges tr = triangle_edges(positions, indices + 3 * (first + t));
+    for (int k = 0; k < 3; ++k) {
+      const double d[3] = {tr.q[k][0] - center[0], tr.q[k][1] - center[1], tr.q[k][2] - center[2]};
+      const double r = norm3(d);
+      radius = r > radius ? r : radius;
     }
-    cross3(e1, e2, n);
-    const double c = dot3(n, axis) / (norm3(n) * axis_norm);
+    if (!cone) continue;
+    const double c = dot3(tr.n, axis) / (norm3(tr.n) * axis_norm);
     cos_min = c < cos_min ? c : cos_min;
   }
+  b.radius = float_up(radius * (1 + kSlack) + 1e-30);
+  if (!cone) return b;  // cone_cos 0: never skipped
   // The normals' directions are known to within 4e-15 / (|N| / |e1| |e2|) <= 4e-9 radians.
   const double cos_theta = cos_min - 1e-7;
   if (!(cos_theta > 0)) return b;

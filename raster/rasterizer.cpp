@@ -110,17 +110,31 @@ inline SnappedVertex Rasterizer::snap(const double p[4], const Viewport& vp) con
   return v;
 }
 
+Rasterizer::Viewport Rasterizer::clip_viewport() const {
+  const double half_w = config_.width * 0.5, half_h = config_.height * 0.5;
+  return {half_w, half_w, -half_h, half_h};
+}
+
 void Rasterizer::submit_clip(const ClipVertex* vertices, uint32_t vertex_count,
                              const uint32_t* indices, uint32_t triangle_count, uint32_t prim_base) {
-  const double half_w = config_.width * 0.5, half_h = config_.height * 0.5;
-  submit(vertices, vertex_count, indices, triangle_count, prim_base,
-         Viewport{half_w, half_w, -half_h, half_h});
+  submit(vertices, vertex_count, indices, triangle_count, prim_base, clip_viewport());
 }
 
 void Rasterizer::submit_window(const WindowVertex* vertices, uint32_t vertex_count,
                                const uint32_t* indices, uint32_t triangle_count,
                                uint32_t prim_base) {
   submit(vertices, vertex_count, indices, triangle_count, prim_base, Viewport{1, 0, 1, 0});
+}
+
+bool Rasterizer::begin_submit(uint32_t vertex_count, uint32_t triangle_count,
+                              const Viewport& viewport) {
+  stats_.submitted += triangle_count;
+  if (vertex_count > config_.max_vertices_per_submit) {
+    stats_.dropped_capacity += triangle_count;
+    return false;
+  }
+  build_planes(viewport);
+  return true;
 }
 
 template <class Vertex>
@@ -139,12 +153,7 @@ inline void Rasterizer::vertex_state(const Vertex& vertex, VertexState& state,
 template <class Vertex>
 void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                         uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport) {
-  stats_.submitted += triangle_count;
-  if (vertex_count > config_.max_vertices_per_submit) {
-    stats_.dropped_capacity += triangle_count;
-    return;
-  }
-  build_planes(viewport);
+  if (!begin_submit(vertex_count, triangle_count, viewport)) return;
   for (uint32_t i = 0; i < vertex_count; ++i)
     vertex_state(vertices[i], vertex_states_[i], viewport);
   submit_triangles<Vertex, false>(vertices, vertex_count, indices, 0, triangle_count, prim_base,
@@ -155,14 +164,12 @@ void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t verte
                                       const uint32_t* indices, uint32_t triangle_count,
                                       const ClusterBounds* clusters, uint32_t cluster_triangles,
                                       const ClusterView& view) {
-  stats_.submitted += triangle_count;
-  if (vertex_count > config_.max_vertices_per_submit || cluster_triangles == 0) {
-    stats_.dropped_capacity += triangle_count;
+  if (cluster_triangles == 0) {  // no clusters to skip
+    submit_clip(vertices, vertex_count, indices, triangle_count, 0);
     return;
   }
-  const double half_w = config_.width * 0.5, half_h = config_.height * 0.5;
-  const Viewport viewport{half_w, half_w, -half_h, half_h};
-  build_planes(viewport);
+  const Viewport viewport = clip_viewport();
+  if (!begin_submit(vertex_count, triangle_count, viewport)) return;
   // Vertex states are computed when a drawn cluster's triangle first uses them.
   for (uint32_t i = 0; i < vertex_count; ++i) vertex_states_[i].outcode = kPending;
   for (uint32_t first = 0, c = 0; first < triangle_count; first += cluster_triangles, ++c) {

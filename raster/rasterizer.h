@@ -43,7 +43,8 @@ class Rasterizer {
   // submit_clip (prim_base 0) for a mesh in clusters of `cluster_triangles` consecutive triangles
   // (the last may be shorter), clusters[c] the bounds of cluster c: a cluster the rasterizer would
   // cull whole (cluster_cull.h, against `view`, the frame's) is skipped, and a vertex is projected
-  // only when a drawn cluster's triangle uses it. The same frame and statistics as submit_clip.
+  // only when a drawn cluster's triangle uses it. The same frame and statistics as submit_clip
+  // (which cluster_triangles = 0 falls back to).
   void submit_clip_clusters(const ClipVertex* vertices, uint32_t vertex_count,
                             const uint32_t* indices, uint32_t triangle_count,
                             const ClusterBounds* clusters, uint32_t cluster_triangles,
@@ -80,6 +81,11 @@ class Rasterizer {
   template <class Vertex>
   [[gnu::always_inline]] void vertex_state(const Vertex& vertex, VertexState& state,
                                            const Viewport& viewport) const;
+  Viewport clip_viewport()
+      const;  // submit_clip's: window = (W / 2, -H / 2) (clip / w) + (W / 2, H / 2)
+  // Counts the triangles submitted; false (and counted dropped) when the vertices do not fit,
+  // else the clip planes are built for `viewport`.
+  bool begin_submit(uint32_t vertex_count, uint32_t triangle_count, const Viewport& viewport);
   void build_planes(const Viewport& viewport);
   // outcode and snap run once per vertex: inlined into the vertex pass (measured,
   // docs/performance.md).

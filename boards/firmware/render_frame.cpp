@@ -60,7 +60,7 @@ struct Target {
   // buffer to clear and resolve.
   bool shades_direct() const { return rgb565; }
   void shade_direct(const Shader&, const raster::Fragment& f) {
-    shade_rgb565(f.prim, f.bary[0], f.bary[1], f.bary[2], kRgb565RoundUp[f.y & 3][f.x & 3],
+    shade_rgb565(f.prim, f.bary[0], f.bary[1], f.bary[2], rgb565_round_up(f.x, f.y),
                  pixels + f.y * stride + f.x * 2);
   }
   uint8_t* const pixels = to.pixels;  // copies, one load each per fragment instead of two
@@ -89,8 +89,7 @@ struct Target {
     if constexpr (std::endian::native == std::endian::little) {
       std::memcpy(out, p, size_t(n) * 2);
     } else {
-      for (int32_t i = 0; i < n; ++i)
-        out[2 * i] = uint8_t(p[i]), out[2 * i + 1] = uint8_t(p[i] >> 8);
+      for (int32_t i = 0; i < n; ++i) store_rgb565(p[i], out + 2 * i);
     }
   }
 };
