@@ -35,7 +35,7 @@ if(SPECTRAST_HOST_TOOLS)
   set(SPECTRAST_GENERATED ${CMAKE_BINARY_DIR}/generated)
 else()
   set(SPECTRAST_GENERATED ${SPECTRAST_HOST_BUILD}/generated)
-  foreach(f builtin_tables.cpp firmware_scene.cpp firmware_budget.cpp)
+  foreach(f builtin_tables.cpp firmware_scene.cpp firmware_budget.cpp mcu_sequence_pack.cpp)
     if(NOT EXISTS ${SPECTRAST_GENERATED}/${f})
       message(FATAL_ERROR "${SPECTRAST_GENERATED}/${f} is missing: build the host first "
                           "(cmake --preset default && cmake --build build), or set "
@@ -80,6 +80,7 @@ if(SPECTRAST_BUILD_TESTS)
 endif()
 
 add_subdirectory(raster)
+add_subdirectory(runtime)
 if(SPECTRAST_BARE_METAL)
   add_subdirectory(boards/firmware)
   add_subdirectory(boards/mps2)

@@ -9,6 +9,9 @@ add_executable(firmware_host firmware/host_main.cpp)
 target_link_libraries(firmware_host PRIVATE spectrast_firmware_scene)
 add_executable(firmware_host_budget firmware/host_main.cpp)
 target_link_libraries(firmware_host_budget PRIVATE spectrast_firmware_budget)
+# The firmware component's sequence from its pack file (the MPS2 images' frames to compare).
+add_executable(runtime_sequence firmware/sequence_host.cpp)
+target_link_libraries(runtime_sequence PRIVATE spectrast_sequence spectrast_warnings)
 
 # The firmware on a Linux board: fbdev display, libgpiod lines. Cross builds link it statically
 # so the image runs from an initramfs with nothing else in it.
@@ -19,4 +22,5 @@ if(CMAKE_CROSSCOMPILING)
   target_link_options(spectrast-board PRIVATE -static)
   target_link_options(firmware_host PRIVATE -static)
   target_link_options(firmware_host_budget PRIVATE -static)
+  target_link_options(runtime_sequence PRIVATE -static)
 endif()

@@ -29,8 +29,9 @@ class BinPool {
     chunk_count_ = chunk_count;
   }
 
-  void clear() {
-    for (uint32_t t = 0; t < tile_count_; ++t) bins_[t] = {kNoChunk, kNoChunk};
+  // Empties bins [0, tiles) (a tile window's; at most the pool's tile count).
+  void clear(uint32_t tiles) {
+    for (uint32_t t = 0; t < tiles && t < tile_count_; ++t) bins_[t] = {kNoChunk, kNoChunk};
     used_ = 0;
   }
 

@@ -315,11 +315,12 @@ SetupResult Rasterizer::add(const SnappedVertex v[3], int64_t area2, uint32_t pr
 
 bool Rasterizer::bin(uint32_t setup_index) {
   const TriangleSetup& t = setups_[setup_index];
-  // The box is inside the viewport (setup clamps it), so unsigned division: one shift each.
-  const uint32_t tx0 = static_cast<uint32_t>(t.px0) / kTilePx;
-  const uint32_t ty0 = static_cast<uint32_t>(t.py0) / kTilePx;
-  const uint32_t tx1 = static_cast<uint32_t>(t.px1 - 1) / kTilePx;
-  const uint32_t ty1 = static_cast<uint32_t>(t.py1 - 1) / kTilePx;
+  // The box is inside the tile window (setup clamps it), so unsigned division: one shift each.
+  const int32_t wx = setup_state_.x0, wy = setup_state_.y0;
+  const uint32_t tx0 = static_cast<uint32_t>(t.px0 - wx) / kTilePx;
+  const uint32_t ty0 = static_cast<uint32_t>(t.py0 - wy) / kTilePx;
+  const uint32_t tx1 = static_cast<uint32_t>(t.px1 - 1 - wx) / kTilePx;
+  const uint32_t ty1 = static_cast<uint32_t>(t.py1 - 1 - wy) / kTilePx;
   if (tx0 == tx1 && ty0 == ty1) {  // most triangles of a fine mesh: one tile, no edge tests
     const uint32_t tile = ty0 * tiles_x_ + tx0;
     if (bins_.chunks_needed(tile) > bins_.chunks_free()) return false;
@@ -334,8 +335,8 @@ bool Rasterizer::bin(uint32_t setup_index) {
   if (needed > bins_.chunks_free()) return false;
   for (uint32_t ty = ty0; ty <= ty1; ++ty) {
     for (uint32_t tx = tx0; tx <= tx1; ++tx) {
-      const int32_t x0 = static_cast<int32_t>(tx) * kTilePx,
-                    y0 = static_cast<int32_t>(ty) * kTilePx;
+      const int32_t x0 = wx + static_cast<int32_t>(tx) * kTilePx,
+                    y0 = wy + static_cast<int32_t>(ty) * kTilePx;
       const int32_t x1 = x0 + kTilePx, y1 = y0 + kTilePx;
       const SampleRect r =
           sample_rect(x0 > t.px0 ? x0 : t.px0, y0 > t.py0 ? y0 : t.py0, x1 < t.px1 ? x1 : t.px1,

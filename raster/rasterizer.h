@@ -2,6 +2,8 @@
 //
 //   init(config, arena)  once: lays out every buffer in caller-owned memory
 //   begin_frame()        per frame: empties the bins, zeroes the counters
+//   begin_frame(window)  the same for a window of whole tiles: only its pixels are set up and
+//                        binned (strips, and a frame whose geometry needs several passes)
 //   submit_clip()        per draw: clip-space triangles (cull, clip, snap, set up, bin)
 //   submit_window()      per draw: window-space triangles, same path without the projection
 //   render_tile()        per tile, from any thread (tile_renderer.h); tiles are independent
@@ -27,6 +29,11 @@ struct ClipPolygon {
   float bary[kMaxClipPoints][3];
 };
 
+// A rectangle of whole tiles of the frame, in tiles: x0, y0 its first column and row.
+struct TileWindow {
+  uint32_t x0, y0, columns, rows;
+};
+
 class Rasterizer {
  public:
   // Bytes of arena that init() needs for `config` (0 when the config is invalid).
@@ -36,6 +43,12 @@ class Rasterizer {
   ConfigError init(const RasterConfig& config, void* arena, size_t arena_size);
 
   void begin_frame();
+  // False (and nothing changed) when the window is empty or reaches past the frame's tiles.
+  // Tiles are then numbered within the window: tile t is column t % tiles_x(), row t / tiles_x()
+  // counted from the window's corner (origin_x(), origin_y() in pixels). The clip planes, the
+  // viewport transform and snapping stay the frame's, so a window's pixels are bit for bit the
+  // ones the whole frame gives them.
+  bool begin_frame(const TileWindow& window);
   void submit_clip(const ClipVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                    uint32_t triangle_count, uint32_t prim_base);
   void submit_window(const WindowVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
@@ -55,6 +68,10 @@ class Rasterizer {
   uint32_t tiles_x() const { return tiles_x_; }
   uint32_t tiles_y() const { return tiles_y_; }
   uint32_t tile_count() const { return tiles_x_ * tiles_y_; }
+  int32_t origin_x() const { return setup_state_.x0; }
+  int32_t origin_y() const { return setup_state_.y0; }
+  uint32_t frame_tiles_x() const { return frame_tiles_x_; }
+  uint32_t frame_tiles_y() const { return frame_tiles_y_; }
 
   const BinPool& bins() const { return bins_; }
   const TriangleSetup& setup(uint32_t index) const { return setups_[index]; }
@@ -103,7 +120,8 @@ class Rasterizer {
 
   RasterConfig config_{};
   SetupState setup_state_{};
-  uint32_t tiles_x_ = 0, tiles_y_ = 0;
+  uint32_t tiles_x_ = 0, tiles_y_ = 0;              // the current window's
+  uint32_t frame_tiles_x_ = 0, frame_tiles_y_ = 0;  // the frame's
 
   VertexState* vertex_states_ = nullptr;
   TriangleSetup* setups_ = nullptr;

@@ -45,8 +45,10 @@ ConfigError Rasterizer::init(const RasterConfig& config, void* arena_base, size_
   const ConfigError valid = validate(config);
   if (valid != ConfigError::kOk) return valid;
   config_ = config;
-  tiles_x_ = static_cast<uint32_t>((config.width + kTilePx - 1) / kTilePx);
-  tiles_y_ = static_cast<uint32_t>((config.height + kTilePx - 1) / kTilePx);
+  frame_tiles_x_ = static_cast<uint32_t>((config.width + kTilePx - 1) / kTilePx);
+  frame_tiles_y_ = static_cast<uint32_t>((config.height + kTilePx - 1) / kTilePx);
+  tiles_x_ = frame_tiles_x_;
+  tiles_y_ = frame_tiles_y_;
   setup_state_.width = config.width;
   setup_state_.height = config.height;
   setup_state_.sample_reach = sample_reach(config.samples);
@@ -67,10 +69,27 @@ ConfigError Rasterizer::init(const RasterConfig& config, void* arena_base, size_
 }
 
 void Rasterizer::begin_frame() {
-  bins_.clear();
+  begin_frame(TileWindow{0, 0, frame_tiles_x_, frame_tiles_y_});
+}
+
+bool Rasterizer::begin_frame(const TileWindow& w) {
+  if (w.columns == 0 || w.rows == 0 || w.x0 >= frame_tiles_x_ || w.y0 >= frame_tiles_y_ ||
+      w.columns > frame_tiles_x_ - w.x0 || w.rows > frame_tiles_y_ - w.y0) {
+    return false;
+  }
+  tiles_x_ = w.columns;
+  tiles_y_ = w.rows;
+  setup_state_.x0 = static_cast<int32_t>(w.x0) * kTilePx;
+  setup_state_.y0 = static_cast<int32_t>(w.y0) * kTilePx;
+  const int32_t x1 = static_cast<int32_t>(w.x0 + w.columns) * kTilePx;
+  const int32_t y1 = static_cast<int32_t>(w.y0 + w.rows) * kTilePx;
+  setup_state_.width = x1 < config_.width ? x1 : config_.width;
+  setup_state_.height = y1 < config_.height ? y1 : config_.height;
+  bins_.clear(tile_count());
   setup_count_ = 0;
   polygon_count_ = 0;
   stats_ = FrameStats{};
+  return true;
 }
 
 }  // namespace spectrast::raster

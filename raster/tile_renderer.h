@@ -70,8 +70,8 @@ class TileJob {
         shader_(shader),
         offsets_(sample_offsets(cfg_.samples)),
         tile_(tile) {
-    tx0_ = static_cast<int32_t>(tile % parts[0]->tiles_x()) * kTilePx;
-    ty0_ = static_cast<int32_t>(tile / parts[0]->tiles_x()) * kTilePx;
+    tx0_ = parts[0]->origin_x() + static_cast<int32_t>(tile % parts[0]->tiles_x()) * kTilePx;
+    ty0_ = parts[0]->origin_y() + static_cast<int32_t>(tile / parts[0]->tiles_x()) * kTilePx;
     const size_t n = static_cast<size_t>(kTilePx) * kTilePx * cfg_.samples;
     uintptr_t p = reinterpret_cast<uintptr_t>(workspace);
     p = (p + alignof(Color) - 1) & ~(uintptr_t{alignof(Color)} - 1);
@@ -81,11 +81,15 @@ class TileJob {
     depth_ = reinterpret_cast<Stored*>(p);
   }
 
-  void run(Target& target) {
+  // resume: the tile was rendered with this workspace by the previous call and these are more of
+  // its triangles, in submission order: its colour and depth are kept, not cleared, so the tile
+  // ends as one call with all of them would leave it.
+  void run(Target& target, bool resume) {
     const Color clear = shader_.clear_color();
     bool empty = true;
     for (uint32_t k = 0; k < part_count_; ++k)
       empty = empty && parts_[k]->bins().head(tile_) == kNoChunk;
+    if (empty && resume) return;
     if (empty) {  // no triangle: every pixel is the clear colour
       store_clear(area(), cfg_.samples, shader_, clear, color_, target);
       return;
@@ -95,11 +99,13 @@ class TileJob {
     if constexpr (kDirectTarget) {
       if (cfg_.samples == 1 && !kBlocks && target.shades_direct()) {
         direct_ = &target;
-        target.store_fill(area(), clear);
-        for (size_t i = 0; i < n; ++i) depth_[i] = clear_depth;
+        if (!resume) {
+          target.store_fill(area(), clear);
+          for (size_t i = 0; i < n; ++i) depth_[i] = clear_depth;
+        }
       }
     }
-    if (direct_ == nullptr) {
+    if (direct_ == nullptr && !resume) {
       for (size_t i = 0; i < n; ++i) {
         color_[i] = clear;
         depth_[i] = clear_depth;
@@ -445,28 +451,29 @@ class TileJob {
 // Renders tile `tile` (0 .. tile_count() - 1) of the frame that `part_count` rasterizers set up
 // in consecutive shares, in submission order (TileJob), using `workspace`, which must hold
 // tile_workspace_bytes<Shader::Color>(config) bytes and belong to this call alone.
+// resume: more triangles of the tile the previous call rendered with this workspace (TileJob::run).
 template <class Shader, class Target>
 void render_tile(const Rasterizer* const* parts, uint32_t part_count, uint32_t tile,
-                 void* workspace, const Shader& shader, Target& target) {
+                 void* workspace, const Shader& shader, Target& target, bool resume = false) {
   const RasterConfig& c = parts[0]->config();
   if (c.depth_format == DepthFormat::kUnorm16) {
     detail::TileJob<Shader, Target, DepthUnorm16>(parts, part_count, tile, workspace, shader)
-        .run(target);
+        .run(target, resume);
   } else if (c.depth_func == DepthFunc::kLess && c.depth_write) {
     detail::TileJob<Shader, Target, DepthFloat32, true>(parts, part_count, tile, workspace, shader)
-        .run(target);
+        .run(target, resume);
   } else {
     detail::TileJob<Shader, Target, DepthFloat32>(parts, part_count, tile, workspace, shader)
-        .run(target);
+        .run(target, resume);
   }
 }
 
 // The same for a frame that one rasterizer set up.
 template <class Shader, class Target>
 void render_tile(const Rasterizer& r, uint32_t tile, void* workspace, const Shader& shader,
-                 Target& target) {
+                 Target& target, bool resume = false) {
   const Rasterizer* const parts[1] = {&r};
-  render_tile(parts, 1, tile, workspace, shader, target);
+  render_tile(parts, 1, tile, workspace, shader, target, resume);
 }
 
 }  // namespace spectrast::raster

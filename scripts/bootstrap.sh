@@ -17,6 +17,7 @@ packages=(
   libstdc++6:arm64 libstdc++6:armhf
   cpio kmod
   libosmesa6-dev
+  libmeshoptimizer-dev
 )
 
 SUDO=""

@@ -54,3 +54,29 @@ spectrast_add_firmware_scene(spectrast_firmware_scene ${SPECTRAST_FIRMWARE_SCENE
                              firmware_scene.cpp ${SPECTRAST_FIRMWARE_SIZE} fixed)
 spectrast_add_firmware_scene(spectrast_firmware_budget ${PROJECT_SOURCE_DIR}/scenes/bench/mcu-20k.json
                              firmware_budget.cpp 320 240 fixed-mcu)
+
+# The firmware component's sequence (sequence.h): its scene packed at build time
+# (tools/pack_assets), as a file for programs that load it and as C++ for images that link it
+# into flash; cross and bare-metal builds take the host's.
+set(SPECTRAST_SEQUENCE_SCENE ${PROJECT_SOURCE_DIR}/scenes/mcu-sequence.json CACHE FILEPATH
+    "Scene packed for the firmware component's sequence")
+set(sequence_pack ${SPECTRAST_GENERATED}/mcu_sequence.spak)
+set(sequence_pack_cpp ${SPECTRAST_GENERATED}/mcu_sequence_pack.cpp)
+if(SPECTRAST_HOST_TOOLS)
+  add_custom_command(
+    OUTPUT ${sequence_pack} ${sequence_pack_cpp}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SPECTRAST_GENERATED}
+    COMMAND pack_assets ${SPECTRAST_SEQUENCE_SCENE} ${sequence_pack} --cpp ${sequence_pack_cpp}
+            kSequencePack
+    DEPENDS pack_assets ${SPECTRAST_SEQUENCE_SCENE}
+    COMMENT "Packing ${SPECTRAST_SEQUENCE_SCENE} for the firmware component"
+    VERBATIM)
+  add_custom_target(spectrast_sequence_pack ALL DEPENDS ${sequence_pack} ${sequence_pack_cpp})
+endif()
+add_library(spectrast_sequence STATIC ${CMAKE_CURRENT_LIST_DIR}/sequence.cpp ${sequence_pack_cpp})
+target_include_directories(spectrast_sequence PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(spectrast_sequence PUBLIC spectrast_runtime
+                      PRIVATE spectrast_warnings spectrast_freestanding)
+if(SPECTRAST_BARE_METAL)
+  target_compile_options(spectrast_sequence PRIVATE -ffunction-sections -fdata-sections)
+endif()

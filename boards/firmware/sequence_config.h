@@ -1,0 +1,26 @@
+// The firmware component's configuration for the sequence (sequence.h) that the host program,
+// the Linux boards and the MPS2 images all render, so their frames can be compared bit for bit.
+#pragma once
+
+#include "runtime/renderer.h"
+
+namespace spectrast::firmware {
+
+inline runtime::RuntimeConfig sequence_config(const runtime::AssetPack& pack,
+                                              runtime::OutputMode output,
+                                              uint32_t strip_tile_rows = 1) {
+  runtime::RuntimeConfig c;
+  c.width = int32_t(pack.header().width);
+  c.height = int32_t(pack.header().height);
+  c.format = runtime::PixelFormat::kRgb565;
+  c.output = output;
+  c.strip_tile_rows = strip_tile_rows;
+  c.max_instances = 8;
+  c.max_meshlets = 1024;
+  c.setup_capacity = 1024;
+  c.bin_chunks = 192;
+  c.max_clipped = 64;
+  return c;
+}
+
+}  // namespace spectrast::firmware

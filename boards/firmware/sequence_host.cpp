@@ -1,0 +1,64 @@
+// The sequence (sequence.h) rendered by the firmware component on this machine from a pack
+// file, one line per frame: what the MPS2 images print, for run_mps2.sh to compare.
+//   runtime_sequence PACK.spak [frame | strips [TILE_ROWS]]
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include "boards/firmware/sequence.h"
+#include "boards/firmware/sequence_config.h"
+
+int main(int argc, char** argv) {
+  using namespace spectrast;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s PACK.spak [frame | strips [TILE_ROWS]]\n", argv[0]);
+    return 2;
+  }
+  std::ifstream in(argv[1], std::ios::binary);
+  const std::vector<char> file((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
+  std::vector<uint32_t> words((file.size() + 3) / 4);  // 4-byte aligned, as open() wants
+  std::memcpy(words.data(), file.data(), file.size());
+  runtime::AssetPack pack;
+  const runtime::PackError e = pack.open(words.data(), file.size());
+  if (!in || e != runtime::PackError::kOk) {
+    std::fprintf(stderr, "%s: %s\n", argv[1], in ? runtime::to_string(e) : "cannot read");
+    return 1;
+  }
+  const bool frame = argc > 2 && std::strcmp(argv[2], "frame") == 0;
+  const uint32_t rows = argc > 3 ? uint32_t(std::atoi(argv[3])) : 1;
+  const runtime::RuntimeConfig c = firmware::sequence_config(
+      pack, frame ? runtime::OutputMode::kFrame : runtime::OutputMode::kStrips, rows);
+  std::vector<uint64_t> memory((runtime::Renderer::memory_bytes(c, pack) + 7) / 8);
+  runtime::Renderer r;
+  const runtime::InitError ie = r.init(c, pack, memory.data(), memory.size() * 8);
+  if (ie != runtime::InitError::kOk) {
+    std::fprintf(stderr, "runtime_sequence: %s\n", runtime::to_string(ie));
+    return 1;
+  }
+  std::vector<uint8_t> framebuffer(size_t(c.width) * c.height * 4);
+  int status = 0;
+  for (uint32_t i = 0; i < firmware::kSequenceFrames; ++i) {
+    uint64_t hash = 0;
+    const runtime::FrameResult f =
+        firmware::render_sequence_frame(r, pack, i, framebuffer.data(), &hash);
+    std::printf("frame %u hash %016llx %s\n", unsigned(i), (unsigned long long)hash,
+                runtime::to_string(f.status));
+    std::fprintf(stderr, "frame %u: %u passes, %u meshlets drawn, %u culled, %u triangles drawn, %u dropped\n",
+                 unsigned(i), unsigned(f.passes), unsigned(f.meshlets_drawn),
+                 unsigned(f.meshlets_culled), unsigned(f.stats.drawn),
+                 unsigned(f.stats.dropped_capacity));
+    if (const char* dump = std::getenv("SPECTRAST_DUMP_PPM"); dump != nullptr && i == 0) {
+      std::vector<uint8_t> full(size_t(c.width) * c.height * 2);
+      firmware::HashingSink copy;
+      copy.frame = full.data();
+      copy.frame_stride = c.width * 2;
+      (void)copy;
+    }
+    if (f.status != runtime::FrameStatus::kOk) status = 1;
+  }
+  return status;
+}

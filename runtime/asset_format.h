@@ -1,0 +1,125 @@
+// The asset pack: what the firmware draws, prepared on the host (tools/pack_assets.cpp) and read
+// in place, from flash or from any byte buffer (open_pack, asset_pack.h). Layout version 1,
+// documented in docs/firmware.md:
+//
+//   offset             | record                        | count
+//   -------------------+-------------------------------+------------------------------------
+//   0                  | PackHeader                    | 1
+//   header.meshes      | MeshRecord                    | header.mesh_count
+//   header.materials   | MaterialRecord                | header.material_count
+//   header.lights      | LightRecord                   | header.light_count
+//   header.powers      | PowerRecord (fx::PowerTable)  | header.power_count (>= 1)
+//   header.display     | DisplayTables                 | 1
+//   mesh.vertices      | PackedVertex                  | mesh.vertex_count
+//   mesh.meshlets      | MeshletRecord                 | mesh.meshlet_count
+//   mesh.meshlet_vertices  | uint32 (mesh vertex index)  | mesh.meshlet_vertex_count
+//   mesh.meshlet_triangles | uint8 x 3 (meshlet-local)   | mesh.meshlet_triangle_bytes / 3
+//
+// Every field is a little-endian 32-bit word or smaller, every record starts at a multiple of 4
+// bytes from the pack's start, and every offset counts from there; `checksum` is FNV-1a (32-bit)
+// of every byte after the header. Numbers are in the fixed-point tier's formats
+// (spectral/fixed/): positions Q16.16 object units within +-16384 (mcu_input's range), normals
+// Q2.30, colour coefficients Q8.24 in the display's primaries with the exposure folded in.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/cluster_cull.h"
+#include "spectral/bake.h"
+#include "spectral/fixed/power_table.h"
+
+namespace spectrast::runtime {
+
+inline constexpr uint32_t kPackMagic = 0x4b415053u;  // "SPAK" read as a little-endian word
+inline constexpr uint32_t kPackVersion = 1;
+
+// Meshlet limits: a meshlet's vertices are transformed into a scratch array of kMeshletVertices
+// clip-space vertices, and a triangle's prim number keeps its meshlet-local index in 7 bits.
+inline constexpr uint32_t kMeshletVertices = 64;
+inline constexpr uint32_t kMeshletTriangles = 124;
+inline constexpr uint32_t kMaxPackLights = 8;            // spectral::kMaxLights
+inline constexpr int32_t kMaxPositionQ16 = 16384 << 16;  // |coordinate| in Q16.16
+inline constexpr uint32_t kNoPower = 0xffffffffu;
+
+struct PackHeader {
+  uint32_t magic;        // kPackMagic
+  uint32_t version;      // kPackVersion
+  uint32_t total_bytes;  // of the whole pack, header included
+  uint32_t checksum;     // FNV-1a 32 of bytes [sizeof(PackHeader), total_bytes)
+  uint32_t mesh_count, meshes;
+  uint32_t material_count, materials;
+  uint32_t light_count, lights;
+  uint32_t power_count, powers;
+  uint32_t display;
+  // The scene's own view, for programs that show the pack as prepared: eye, target, up (float,
+  // world units), vertical field of view (degrees), near and far planes.
+  float eye[3], target[3], up[3];
+  float fov_y_deg, z_near, z_far;
+  uint32_t width, height;  // the scene's image size (a renderer may take any other)
+};
+
+struct MeshRecord {
+  uint32_t vertex_count, vertices;
+  uint32_t meshlet_count, meshlets;
+  uint32_t meshlet_vertex_count, meshlet_vertices;
+  uint32_t meshlet_triangle_bytes, meshlet_triangles;
+  float center[3], radius;  // a sphere holding every vertex (object space)
+  uint32_t material;        // the scene's material for it (a frame may choose another)
+};
+
+struct PackedVertex {
+  int32_t position[3];  // Q16.16
+  int32_t normal[3];    // Q2.30, unit
+};
+
+struct MeshletRecord {
+  raster::ClusterBounds bounds;  // object space (cluster_cull.h: cone, sphere, minima)
+  uint32_t first_vertex;         // into the mesh's meshlet_vertices
+  uint32_t first_triangle_byte;  // into the mesh's meshlet_triangles
+  uint32_t vertex_count;         // 1 .. kMeshletVertices
+  uint32_t triangle_count;       // 1 .. kMeshletTriangles
+};
+
+// One material's baked coefficients for each of the pack's lights (light_count pairs follow the
+// record, each a BakedPairRecord), as spectral/fixed/kernels.h's BakedMaterial holds them.
+struct MaterialRecord {
+  uint32_t model;         // spectral::Model
+  uint32_t specular;      // spectral::BakedSpecular
+  uint32_t has_diffuse;   // 0 or 1
+  uint32_t shininess_q8;  // Q24.8
+  uint32_t power;         // index of its cos^n table, or kNoPower (Lambert)
+};
+struct BakedPairRecord {
+  int32_t kd[3], ks[3];
+  int32_t table[spectral::kBakedTableSize][3];  // Fresnel k_s over cos_in (kTable)
+};
+
+// A light as the scene placed it (the default a frame may override): its spectrum is baked into
+// every material's pairs, so a frame chooses its direction or position and a dimmer only.
+struct LightRecord {
+  uint32_t type;  // spectral::LightType
+  float vector[3];  // directional: towards the light (unit); point: position (world units)
+};
+
+using PowerRecord = spectral::fixed::PowerTable;  // four-byte fields only: read in place
+static_assert(sizeof(PowerRecord) == 4 * (3 + spectral::fixed::kPowerIntervals + 1));
+
+// The display packer's tables (boards/firmware/pixel_pack.h): linear i / 4096 to a 16-bit sRGB
+// code, and that code quantised to 5 and 6 bits for RGB565 as q << 5 | k.
+struct DisplayTables {
+  uint16_t srgb[4097], quant5[4097], quant6[4097];
+  uint16_t pad;
+};
+
+inline uint32_t material_record_bytes(uint32_t light_count) {
+  return uint32_t(sizeof(MaterialRecord) + light_count * sizeof(BakedPairRecord));
+}
+
+// FNV-1a, 32-bit, continued over n bytes.
+inline uint32_t fnv1a32(uint32_t h, const uint8_t* bytes, uint32_t n) {
+  for (uint32_t i = 0; i < n; ++i) h = (h ^ bytes[i]) * 16777619u;
+  return h;
+}
+inline constexpr uint32_t kFnv32Offset = 2166136261u;
+
+}  // namespace spectrast::runtime

@@ -1,0 +1,175 @@
+#include "runtime/asset_pack.h"
+
+namespace spectrast::runtime {
+namespace {
+
+// [offset, offset + count * size) inside [sizeof(PackHeader), total), offset a multiple of 4.
+// In 64 bits: count * size of two 32-bit numbers cannot wrap.
+bool section_ok(uint32_t offset, uint64_t count, uint64_t size, uint32_t total) {
+  if (offset % 4 != 0 || offset < sizeof(PackHeader)) return false;
+  return uint64_t{offset} + count * size <= total;
+}
+
+bool q30_unit_range(int32_t v) {
+  return v >= -(1 << 30) && v <= (1 << 30);
+}
+
+}  // namespace
+
+const char* to_string(PackError error) {
+  switch (error) {
+    case PackError::kOk:
+      return "ok";
+    case PackError::kTooSmall:
+      return "shorter than an asset pack header";
+    case PackError::kMisaligned:
+      return "the buffer does not start at a multiple of 4 bytes";
+    case PackError::kBadMagic:
+      return "not an asset pack (magic is not SPAK)";
+    case PackError::kVersion:
+      return "an asset pack layout version this runtime does not read";
+    case PackError::kTruncated:
+      return "shorter than its header says (truncated)";
+    case PackError::kChecksum:
+      return "checksum mismatch (the bytes are not the ones packed)";
+    case PackError::kLayout:
+      return "a section lies outside the pack or off a 4-byte boundary";
+    case PackError::kIndexRange:
+      return "an index points past what it indexes";
+    case PackError::kValueRange:
+      return "a value outside its format's range";
+  }
+  return "unknown";
+}
+
+PackError AssetPack::check_mesh(const MeshRecord& m) const {
+  const uint32_t total = header_->total_bytes;
+  if (!section_ok(m.vertices, m.vertex_count, sizeof(PackedVertex), total) ||
+      !section_ok(m.meshlets, m.meshlet_count, sizeof(MeshletRecord), total) ||
+      !section_ok(m.meshlet_vertices, m.meshlet_vertex_count, 4, total) ||
+      !section_ok(m.meshlet_triangles, m.meshlet_triangle_bytes, 1, total)) {
+    return PackError::kLayout;
+  }
+  // A prim number keeps the meshlet in 17 bits (renderer.cpp).
+  if (m.vertex_count == 0 || m.meshlet_count == 0 || m.meshlet_count >= (1u << 17))
+    return PackError::kValueRange;
+  const PackedVertex* v = at<PackedVertex>(m.vertices);
+  for (uint32_t i = 0; i < m.vertex_count; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const int32_t p = v[i].position[k];
+      if (p < -kMaxPositionQ16 || p > kMaxPositionQ16 || !q30_unit_range(v[i].normal[k]))
+        return PackError::kValueRange;
+    }
+  }
+  const uint32_t* mv = at<uint32_t>(m.meshlet_vertices);
+  for (uint32_t i = 0; i < m.meshlet_vertex_count; ++i)
+    if (mv[i] >= m.vertex_count) return PackError::kIndexRange;
+  const MeshletRecord* ml = at<MeshletRecord>(m.meshlets);
+  const uint8_t* tri = at<uint8_t>(m.meshlet_triangles);
+  for (uint32_t i = 0; i < m.meshlet_count; ++i) {
+    const MeshletRecord& r = ml[i];
+    if (r.vertex_count == 0 || r.vertex_count > kMeshletVertices || r.triangle_count == 0 ||
+        r.triangle_count > kMeshletTriangles) {
+      return PackError::kValueRange;
+    }
+    if (uint64_t{r.first_vertex} + r.vertex_count > m.meshlet_vertex_count ||
+        uint64_t{r.first_triangle_byte} + 3 * r.triangle_count > m.meshlet_triangle_bytes) {
+      return PackError::kIndexRange;
+    }
+    for (uint32_t k = 0; k < 3 * r.triangle_count; ++k)
+      if (tri[r.first_triangle_byte + k] >= r.vertex_count) return PackError::kIndexRange;
+  }
+  return PackError::kOk;
+}
+
+PackError AssetPack::check_material(uint32_t index) const {
+  const MaterialRecord& m = material(index);
+  if (m.model > uint32_t(spectral::Model::kBlinn) ||
+      m.specular > uint32_t(spectral::BakedSpecular::kTable) || m.has_diffuse > 1 ||
+      m.shininess_q8 == 0) {
+    return PackError::kValueRange;
+  }
+  const bool needs_power = m.specular != uint32_t(spectral::BakedSpecular::kNone) &&
+                           m.model != uint32_t(spectral::Model::kLambert);
+  if (needs_power && m.power >= header_->power_count) return PackError::kIndexRange;
+  if (!needs_power && m.power != kNoPower && m.power >= header_->power_count)
+    return PackError::kIndexRange;
+  return PackError::kOk;
+}
+
+PackError AssetPack::open(const void* bytes, size_t size) {
+  base_ = nullptr;
+  header_ = nullptr;
+  if (size < sizeof(PackHeader)) return PackError::kTooSmall;
+  if (reinterpret_cast<uintptr_t>(bytes) % 4 != 0) return PackError::kMisaligned;
+  const auto* base = static_cast<const uint8_t*>(bytes);
+  const auto* h = reinterpret_cast<const PackHeader*>(base);
+  if (h->magic != kPackMagic) return PackError::kBadMagic;
+  if (h->version != kPackVersion) return PackError::kVersion;
+  if (h->total_bytes < sizeof(PackHeader) || h->total_bytes > size) return PackError::kTruncated;
+  const uint32_t body = h->total_bytes - uint32_t(sizeof(PackHeader));
+  if (fnv1a32(kFnv32Offset, base + sizeof(PackHeader), body) != h->checksum)
+    return PackError::kChecksum;
+  const uint32_t total = h->total_bytes;
+  if (h->light_count == 0 || h->light_count > kMaxPackLights || h->mesh_count == 0 ||
+      h->material_count == 0 || h->power_count == 0) {
+    return PackError::kValueRange;
+  }
+  if (!section_ok(h->meshes, h->mesh_count, sizeof(MeshRecord), total) ||
+      !section_ok(h->materials, h->material_count, material_record_bytes(h->light_count),
+                  total) ||
+      !section_ok(h->lights, h->light_count, sizeof(LightRecord), total) ||
+      !section_ok(h->powers, h->power_count, sizeof(PowerRecord), total) ||
+      !section_ok(h->display, 1, sizeof(DisplayTables), total)) {
+    return PackError::kLayout;
+  }
+  base_ = base;
+  header_ = h;
+  PackError e = PackError::kOk;
+  for (uint32_t i = 0; i < h->mesh_count && e == PackError::kOk; ++i) {
+    e = check_mesh(at<MeshRecord>(h->meshes)[i]);
+    if (e == PackError::kOk && at<MeshRecord>(h->meshes)[i].material >= h->material_count)
+      e = PackError::kIndexRange;
+  }
+  for (uint32_t i = 0; i < h->material_count && e == PackError::kOk; ++i) e = check_material(i);
+  for (uint32_t i = 0; i < h->light_count && e == PackError::kOk; ++i)
+    if (light(i).type > uint32_t(spectral::LightType::kPoint)) e = PackError::kValueRange;
+  for (uint32_t i = 0; i < h->power_count && e == PackError::kOk; ++i) {
+    const PowerRecord& p = power(i);
+    if (p.shift < 0 || p.shift > 63 || p.lo < 0 || p.lo > (1 << 30)) e = PackError::kValueRange;
+  }
+  if (e != PackError::kOk) {
+    base_ = nullptr;
+    header_ = nullptr;
+  }
+  return e;
+}
+
+MeshView AssetPack::mesh(uint32_t index) const {
+  const MeshRecord& m = at<MeshRecord>(header_->meshes)[index];
+  return {&m, at<PackedVertex>(m.vertices), at<MeshletRecord>(m.meshlets),
+          at<uint32_t>(m.meshlet_vertices), at<uint8_t>(m.meshlet_triangles)};
+}
+
+const MaterialRecord& AssetPack::material(uint32_t index) const {
+  return *at<MaterialRecord>(header_->materials +
+                             index * material_record_bytes(header_->light_count));
+}
+
+const BakedPairRecord* AssetPack::pairs(uint32_t material_index) const {
+  return reinterpret_cast<const BakedPairRecord*>(&material(material_index) + 1);
+}
+
+const LightRecord& AssetPack::light(uint32_t index) const {
+  return at<LightRecord>(header_->lights)[index];
+}
+
+const PowerRecord& AssetPack::power(uint32_t index) const {
+  return at<PowerRecord>(header_->powers)[index];
+}
+
+const DisplayTables& AssetPack::display() const {
+  return *at<DisplayTables>(header_->display);
+}
+
+}  // namespace spectrast::runtime

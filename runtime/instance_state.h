@@ -1,0 +1,42 @@
+// What one frame knows of one instance, prepared before its first pass (frame_prepare.cpp):
+// everything shading needs in the instance's object space, where the packed vertices are.
+//
+// Shading in object space needs no per-vertex world attributes in RAM: for a model matrix
+// A = s R (rotation R, uniform scale s > 0) and translation t, world dot products are object ones
+// for directions (R^T keeps angles), positions map by A^-1 (p - t) = R^T (p - t) / s, and a point
+// light's 1 / r^2 in object units is s^2 times the world one, which the dimmer takes back.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/cluster_cull.h"
+#include "runtime/asset_pack.h"
+#include "runtime/renderer.h"
+#include "spectral/fixed/mcu_kernels.h"
+
+namespace spectrast::runtime {
+
+namespace fx = spectral::fixed;
+
+using Kernel = fx::Rgb24 (*)(const fx::McuInput&, const fx::BakedMaterial&, const fx::PowerTable&,
+                             const fx::Lights&);
+
+struct Renderer::InstanceState {
+  MeshView mesh;
+  float clip_from_object[4][4];
+  fx::Lights lights;    // object space: unit Q2.30 directions, Q16.16 positions
+  fx::Vec3 eye;         // object space, Q16.16
+  Kernel kernel;
+  const fx::PowerTable* power;
+  fx::BakedMaterial material;  // the packed pairs times each light's dimmer
+};
+
+// A prim number: instance (8 bits), meshlet of its mesh (17 bits), triangle of the meshlet (7).
+inline uint32_t prim_base(uint32_t instance, uint32_t meshlet) {
+  return instance << 24 | meshlet << 7;
+}
+
+// The microcontroller kernel for a packed material (shade_baked_mcu's variants, chosen once).
+Kernel select_kernel(const MaterialRecord& m, bool all_directional);
+
+}  // namespace spectrast::runtime

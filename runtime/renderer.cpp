@@ -1,0 +1,339 @@
+#include "runtime/renderer.h"
+
+#include "raster/arena.h"
+#include "raster/tile_renderer.h"
+#include "runtime/instance_state.h"
+#include "runtime/tile_output.h"
+
+namespace spectrast::runtime {
+
+struct Renderer::Layout {
+  void* raster_arena;
+  size_t raster_bytes;
+  void* tile_workspace;
+  InstanceState* instances;
+  int16_t (*meshlet_boxes)[4];
+  uint32_t* meshlet_first;
+  raster::ClipVertex* clip;
+  uint32_t* indices;
+  uint8_t* strips[2];
+  uint32_t* strip_hashes;
+};
+
+// Where a frame's pixels go during a pass: a strip buffer or the framebuffer.
+struct Renderer::Output {
+  uint8_t* pixels;
+  int32_t stride, y0;
+};
+
+namespace {
+
+raster::RasterConfig raster_config(const RuntimeConfig& c) {
+  raster::RasterConfig r;
+  r.width = c.width;
+  r.height = c.height;
+  r.samples = 1;
+  r.cull = raster::CullMode::kBack;
+  r.max_vertices_per_submit = kMeshletVertices;
+  r.max_triangles = c.setup_capacity;
+  r.max_clipped = c.max_clipped;
+  r.bin_chunks = c.bin_chunks;
+  return r;
+}
+
+uint32_t strip_rows_px(const RuntimeConfig& c) {
+  return c.strip_tile_rows * uint32_t(raster::kTilePx);
+}
+
+bool config_ok(const RuntimeConfig& c) {
+  return c.width >= 1 && c.height >= 1 && c.width <= raster::kMaxViewportPx &&
+         c.height <= raster::kMaxViewportPx && c.strip_tile_rows >= 1 &&
+         c.strip_tile_rows <= 4096 / raster::kTilePx && c.max_instances >= 1 &&
+         c.max_instances <= 256 && c.max_meshlets >= 1 && c.setup_capacity >= 1 &&
+         c.bin_chunks >= 1 && c.max_clipped >= 1;
+}
+
+// The strip's bytes as 32-bit words, FNV-1a style, then the tail: a change detector, not a check
+// against tampering (a word a multiply, a quarter of byte-wise FNV's cost).
+uint32_t strip_hash(const uint8_t* p, int32_t stride, int32_t row_bytes, int32_t rows) {
+  uint32_t h = kFnv32Offset;
+  for (int32_t y = 0; y < rows; ++y, p += stride) {
+    int32_t i = 0;
+    for (; i + 4 <= row_bytes; i += 4) {
+      const uint32_t w = uint32_t(p[i]) | uint32_t(p[i + 1]) << 8 | uint32_t(p[i + 2]) << 16 |
+                         uint32_t(p[i + 3]) << 24;
+      h = (h ^ w) * 16777619u;
+    }
+    for (; i < row_bytes; ++i) h = (h ^ p[i]) * 16777619u;
+  }
+  return h;
+}
+
+}  // namespace
+
+const char* to_string(InitError e) {
+  switch (e) {
+    case InitError::kOk:
+      return "ok";
+    case InitError::kPackNotOpen:
+      return "the asset pack is not open";
+    case InitError::kConfig:
+      return "a size or capacity of RuntimeConfig is out of range";
+    case InitError::kRaster:
+      return "the rasterizer refused its configuration";
+    case InitError::kMemoryTooSmall:
+      return "memory is smaller than Renderer::memory_bytes()";
+  }
+  return "unknown";
+}
+
+const char* to_string(FrameStatus s) {
+  switch (s) {
+    case FrameStatus::kOk:
+      return "ok";
+    case FrameStatus::kIncomplete:
+      return "incomplete: a tile's triangles did not fit setup_capacity";
+    case FrameStatus::kBadInput:
+      return "bad frame input (mesh, material, light count, matrix or range)";
+    case FrameStatus::kDisplayTimeout:
+      return "the display did not take a strip in time";
+    case FrameStatus::kNotInitialised:
+      return "the renderer is not initialised";
+    case FrameStatus::kWrongOutput:
+      return "render() for the other output mode";
+  }
+  return "unknown";
+}
+
+// The layout of `memory`, from its start; base == nullptr only measures. The bytes used, or 0
+// when the config or pack is unusable or the memory too small.
+size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t* base,
+                         size_t size, Layout* out) {
+  if (!config_ok(c) || !pack.is_open()) return 0;
+  const raster::RasterConfig rc = raster_config(c);
+  const size_t raster_bytes = raster::Rasterizer::arena_bytes(rc);
+  if (raster_bytes == 0) return 0;
+  raster::Arena arena(base, size);
+  out->raster_bytes = raster_bytes;
+  out->raster_arena = arena.take<uint64_t>((raster_bytes + 7) / 8);
+  out->tile_workspace =
+      arena.take<uint64_t>((raster::tile_workspace_bytes<fx::Rgb24>(rc) + 7) / 8);
+  out->instances = arena.take<InstanceState>(c.max_instances);
+  out->meshlet_boxes = reinterpret_cast<int16_t(*)[4]>(arena.take<uint64_t>(c.max_meshlets));
+  out->meshlet_first = arena.take<uint32_t>(c.max_instances);
+  out->clip = arena.take<raster::ClipVertex>(kMeshletVertices);
+  out->indices = arena.take<uint32_t>(3 * kMeshletTriangles);
+  const size_t strip_bytes = size_t(c.width) * bytes_per_pixel(c.format) * strip_rows_px(c);
+  for (uint8_t*& s : out->strips)
+    s = c.output == OutputMode::kStrips ? arena.take<uint8_t>(strip_bytes) : nullptr;
+  out->strip_hashes = arena.take<uint32_t>(strip_count(c));
+  if (base != nullptr && arena.failed()) return 0;
+  return arena.used();
+}
+
+size_t Renderer::memory_bytes(const RuntimeConfig& config, const AssetPack& pack) {
+  Layout layout;
+  return lay_out(config, pack, nullptr, 0, &layout);
+}
+
+InitError Renderer::init(const RuntimeConfig& config, const AssetPack& pack, void* memory,
+                         size_t size) {
+  pack_ = nullptr;
+  if (!pack.is_open()) return InitError::kPackNotOpen;
+  if (!config_ok(config)) return InitError::kConfig;
+  const size_t needed = memory_bytes(config, pack);
+  if (needed == 0) return InitError::kRaster;
+  // Measured from address 0, so the base must be 8-aligned for the same layout.
+  if (memory == nullptr || size < needed || reinterpret_cast<uintptr_t>(memory) % 8 != 0)
+    return InitError::kMemoryTooSmall;
+  Layout l;
+  if (lay_out(config, pack, static_cast<uint8_t*>(memory), size, &l) == 0)
+    return InitError::kMemoryTooSmall;
+  if (raster_.init(raster_config(config), l.raster_arena, l.raster_bytes) !=
+      raster::ConfigError::kOk) {
+    return InitError::kRaster;
+  }
+  config_ = config;
+  tile_workspace_ = l.tile_workspace;
+  instances_ = l.instances;
+  meshlet_boxes_ = l.meshlet_boxes;
+  meshlet_first_ = l.meshlet_first;
+  clip_ = l.clip;
+  indices_ = l.indices;
+  strips_[0] = l.strips[0];
+  strips_[1] = l.strips[1];
+  strip_hashes_ = l.strip_hashes;
+  strip_count_ = strip_count(config);
+  sent_[0] = sent_[1] = false;
+  have_previous_ = false;
+  pack_ = &pack;
+  return InitError::kOk;
+}
+
+uint32_t Renderer::strip_count(const RuntimeConfig& c) {
+  return (uint32_t(c.height) + strip_rows_px(c) - 1) / strip_rows_px(c);
+}
+
+// Meshlets [first, end) of the frame (numbered over its instances in order) that reach the
+// window's pixels.
+void Renderer::submit_meshlets(const raster::TileWindow& window, uint32_t first, uint32_t end,
+                               FrameResult& result) {
+  const int32_t x0 = int32_t(window.x0) * raster::kTilePx;
+  const int32_t x1 = int32_t(window.x0 + window.columns) * raster::kTilePx;
+  const int32_t y0 = int32_t(window.y0) * raster::kTilePx;
+  const int32_t y1 = int32_t(window.y0 + window.rows) * raster::kTilePx;
+  for (uint32_t i = 0; i < instance_count_; ++i) {
+    const InstanceState& s = instances_[i];
+    if (s.mesh.record == nullptr) continue;  // not visible
+    const float(*m)[4] = s.clip_from_object;
+    const uint32_t base = meshlet_first_[i];
+    const uint32_t count = s.mesh.record->meshlet_count;
+    if (base >= end || base + count <= first) continue;
+    const uint32_t k0 = first > base ? first - base : 0;
+    const uint32_t k1 = end - base < count ? end - base : count;
+    for (uint32_t k = k0; k < k1; ++k) {
+      const int16_t* box = meshlet_boxes_[base + k];  // x0, x1, y0, y1, or x0 > x1
+      if (box[0] > box[1] || box[1] < x0 || box[0] >= x1 || box[3] < y0 || box[2] >= y1)
+        continue;
+      const MeshletRecord& ml = s.mesh.meshlets[k];
+      const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
+      for (uint32_t v = 0; v < ml.vertex_count; ++v) {
+        const int32_t* q = s.mesh.vertices[to_mesh[v]].position;
+        // Q16.16 to float: exact below 2^24, correctly rounded above (the same on every target).
+        const float p[3] = {float(q[0]) * 0x1p-16f, float(q[1]) * 0x1p-16f,
+                            float(q[2]) * 0x1p-16f};
+        float out[4];
+        for (int r = 0; r < 4; ++r)
+          out[r] = ((m[r][0] * p[0] + m[r][1] * p[1]) + m[r][2] * p[2]) + m[r][3];
+        clip_[v] = {out[0], out[1], out[2], out[3]};
+      }
+      const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;
+      for (uint32_t j = 0; j < 3 * ml.triangle_count; ++j) indices_[j] = tri[j];
+      raster_.submit_clip(clip_, ml.vertex_count, indices_, ml.triangle_count, prim_base(i, k));
+      ++result.meshlets_drawn;
+    }
+  }
+}
+
+void Renderer::draw_window(const raster::TileWindow& window, Output& out, FrameResult& result) {
+  raster_.begin_frame(window);
+  submit_meshlets(window, 0, frame_meshlets_, result);
+  ++result.passes;
+  if (raster_.stats().complete()) {
+    render_window(out, false, result);
+    return;
+  }
+  if (window.rows == 1 && window.columns == 1) {  // one tile: its meshlets in several passes
+    draw_tile(window, 0, frame_meshlets_ / 2, false, out, result);
+    draw_tile(window, frame_meshlets_ / 2, frame_meshlets_, true, out, result);
+    return;
+  }
+  // Too many triangles for one pass: each half again, rows first (a strip stays whole).
+  raster::TileWindow a = window, b = window;
+  if (window.rows > 1) {
+    a.rows = window.rows / 2;
+    b.y0 = window.y0 + a.rows, b.rows = window.rows - a.rows;
+  } else {
+    a.columns = window.columns / 2;
+    b.x0 = window.x0 + a.columns, b.columns = window.columns - a.columns;
+  }
+  draw_window(a, out, result);
+  draw_window(b, out, result);
+}
+
+// Meshlets [first, end) into one tile, continuing what the previous call drew there when
+// `resume` (raster::render_tile's): the same tile as one pass would give, submission order kept.
+void Renderer::draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end,
+                         bool resume, Output& out, FrameResult& result) {
+  raster_.begin_frame(tile);
+  submit_meshlets(tile, first, end, result);
+  ++result.passes;
+  if (!raster_.stats().complete() && end - first > 1) {
+    const uint32_t mid = first + (end - first) / 2;
+    draw_tile(tile, first, mid, resume, out, result);
+    draw_tile(tile, mid, end, true, out, result);
+    return;
+  }
+  render_window(out, resume, result);
+}
+
+void Renderer::render_window(Output& out, bool resume, FrameResult& result) {
+  const RuntimeShader shader{instances_};
+  StripTarget target{pack_->display(), config_.format, out.pixels, out.stride, out.y0};
+  for (uint32_t t = 0; t < raster_.tile_count(); ++t)
+    raster::render_tile(raster_, t, tile_workspace_, shader, target, resume);
+  result.stats += raster_.stats();
+  if (!raster_.stats().complete()) result.status = FrameStatus::kIncomplete;
+}
+
+// A strip's change against the previous frame, recorded for the next.
+bool Renderer::strip_changed(uint32_t strip, const uint8_t* pixels, int32_t stride,
+                             int32_t rows) {
+  const uint32_t h =
+      strip_hash(pixels, stride, config_.width * bytes_per_pixel(config_.format), rows);
+  const bool changed = !have_previous_ || strip_hashes_[strip] != h;
+  strip_hashes_[strip] = h;
+  return changed;
+}
+
+FrameResult Renderer::begin(const FrameInput& input, OutputMode mode) {
+  FrameResult result;
+  if (pack_ == nullptr) return result;
+  if (config_.output != mode) {
+    result.status = FrameStatus::kWrongOutput;
+    return result;
+  }
+  result.status = prepare(input, result);
+  return result;
+}
+
+void Renderer::note_change(FrameResult& result, uint32_t strip, bool changed) {
+  if (changed) result.changed_bands |= uint64_t{1} << (strip < 63 ? strip : 63);
+}
+
+FrameResult Renderer::render(const FrameInput& input, const BandSink& sink) {
+  FrameResult result = begin(input, OutputMode::kStrips);
+  if (result.status != FrameStatus::kOk) return result;
+  const uint32_t rows_px = strip_rows_px(config_);
+  const int32_t stride = config_.width * bytes_per_pixel(config_.format);
+  for (uint32_t b = 0; b < strip_count_; ++b) {
+    const uint32_t slot = b & 1;
+    if (sent_[slot] && sink.wait != nullptr && !sink.wait(sink.user, slot)) {
+      result.status = FrameStatus::kDisplayTimeout;
+      return result;
+    }
+    sent_[slot] = false;
+    const int32_t y0 = int32_t(b * rows_px);
+    const int32_t rows = config_.height - y0 < int32_t(rows_px) ? config_.height - y0
+                                                                : int32_t(rows_px);
+    Output out{strips_[slot], stride, y0};
+    const uint32_t tile_rows = (uint32_t(rows) + raster::kTilePx - 1) / raster::kTilePx;
+    draw_window({0, b * config_.strip_tile_rows, raster_.frame_tiles_x(), tile_rows}, out,
+                result);
+    const bool changed = strip_changed(b, strips_[slot], stride, rows);
+    note_change(result, b, changed);
+    const Band band{b, slot, 0, y0, config_.width, rows, strips_[slot], stride, changed};
+    if (sink.send != nullptr) sink.send(sink.user, band);
+    sent_[slot] = true;
+  }
+  have_previous_ = true;
+  return result;
+}
+
+FrameResult Renderer::render(const FrameInput& input, uint8_t* framebuffer, int32_t stride) {
+  FrameResult result = begin(input, OutputMode::kFrame);
+  if (result.status != FrameStatus::kOk) return result;
+  Output out{framebuffer, stride, 0};
+  draw_window({0, 0, raster_.frame_tiles_x(), raster_.frame_tiles_y()}, out, result);
+  const uint32_t rows_px = strip_rows_px(config_);
+  for (uint32_t b = 0; b < strip_count_; ++b) {
+    const int32_t y0 = int32_t(b * rows_px);
+    const int32_t rows = config_.height - y0 < int32_t(rows_px) ? config_.height - y0
+                                                                : int32_t(rows_px);
+    note_change(result, b, strip_changed(b, framebuffer + y0 * stride, stride, rows));
+  }
+  have_previous_ = true;
+  return result;
+}
+
+}  // namespace spectrast::runtime

@@ -1,0 +1,156 @@
+// The firmware component: renders frames of an asset pack from a FrameInput, with everything in
+// one caller-owned buffer (Renderer::memory_bytes), no heap, no globals (any number of renderers
+// in one image), no OS. A frame goes to a whole framebuffer, or out in strips of tile rows to a
+// BandSink while the next strip renders (two strip buffers: a DMA-driven panel sends one while
+// the other fills, as LVGL's and Arm-2D's partial framebuffers do).
+//
+//   Renderer r;
+//   r.init(config, pack, memory, Renderer::memory_bytes(config, pack));   // once
+//   r.render(input, sink);                    // each frame, strips (OutputMode::kStrips)
+//   r.render(input, framebuffer, stride);     // or the whole frame (OutputMode::kFrame)
+//
+// Geometry runs per pass over a window of tiles: each visible meshlet (pack meshlets, at most
+// 64 vertices) whose back-face cone does not cull it and whose screen rows reach the window is
+// transformed (float), set up and binned, then the window's tiles are shaded in the fixed-point
+// microcontroller tier (spectral/fixed/mcu_kernels.h) in object space. A window whose triangles
+// do not fit `setup_capacity` is split in two and drawn again (counted in FrameResult::passes),
+// down to one tile, whose meshlets are then drawn in as many passes as they need, the tile's
+// colour and depth kept between them: the same frame as one pass. Only a meshlet that alone
+// does not fit (more than setup_capacity triangles after clipping) is drawn with what fitted,
+// and the frame says so (FrameStatus::kIncomplete): never a wrong picture presented as right.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "raster/rasterizer.h"
+#include "runtime/asset_pack.h"
+#include "runtime/frame_input.h"
+#include "spectral/fixed/mcu_kernels.h"
+
+namespace spectrast::runtime {
+
+enum class PixelFormat : uint8_t {
+  kRgb565,         // little-endian 16-bit words, 4x4 ordered dither
+  kRgb565Swapped,  // the same, high byte first (as SPI panels take it)
+  kRgb888,         // R, G, B bytes
+  kXrgb8888,       // little-endian 32-bit words 0x00RRGGBB
+};
+inline int32_t bytes_per_pixel(PixelFormat f) {
+  return f == PixelFormat::kXrgb8888 ? 4 : (f == PixelFormat::kRgb888 ? 3 : 2);
+}
+
+enum class OutputMode : uint8_t { kFrame, kStrips };
+
+struct RuntimeConfig {
+  int32_t width = 320, height = 240;
+  PixelFormat format = PixelFormat::kRgb565;
+  OutputMode output = OutputMode::kStrips;
+  uint32_t strip_tile_rows = 1;   // rows of tiles a strip (and a change-report band) holds
+  uint32_t max_instances = 4;     // instances one frame draws
+  uint32_t max_meshlets = 1024;   // meshlets of one frame's instances, summed
+  uint32_t setup_capacity = 1024; // triangles (after clipping) one pass sets up
+  uint32_t bin_chunks = 256;      // of raster::kBinChunkEntries references
+  uint32_t max_clipped = 64;      // triangles one pass clips geometrically
+};
+
+// A finished strip: rows [y, y + height) of the frame, all `width` pixels, `stride` bytes apart.
+struct Band {
+  uint32_t index;  // strip number from the top
+  uint32_t slot;   // which of the two strip buffers holds it (0 or 1)
+  int32_t x, y, width, height;
+  const uint8_t* pixels;
+  int32_t stride;
+  bool changed;  // its pixels differ from the same strip of the previous frame
+};
+
+struct BandSink {
+  void* user = nullptr;
+  // Takes a strip (starts its DMA, say) and returns; the renderer writes to that slot again only
+  // after wait(slot) has returned true.
+  void (*send)(void* user, const Band& band) = nullptr;
+  // Until the strip last sent from `slot` has left its buffer; false when the display did not
+  // finish in the application's time limit (the frame stops: FrameStatus::kDisplayTimeout).
+  // Null: send() is synchronous.
+  bool (*wait)(void* user, uint32_t slot) = nullptr;
+};
+
+enum class InitError : uint8_t {
+  kOk,
+  kPackNotOpen,
+  kConfig,       // a size or capacity of RuntimeConfig out of range (config_error says which)
+  kRaster,       // the rasterizer refused its config
+  kMemoryTooSmall,
+};
+const char* to_string(InitError error);
+
+enum class FrameStatus : uint8_t {
+  kOk,
+  kIncomplete,      // some tile's triangles did not fit even alone: stats.dropped_capacity
+  kBadInput,        // an instance's mesh or material, a light count, a matrix out of range
+  kDisplayTimeout,  // BandSink::wait gave up
+  kNotInitialised,
+  kWrongOutput,     // render() for the other OutputMode
+};
+const char* to_string(FrameStatus status);
+
+struct FrameResult {
+  FrameStatus status = FrameStatus::kNotInitialised;
+  uint32_t passes = 0;          // geometry passes (one per strip, or one per frame, when all fit)
+  uint32_t meshlets_drawn = 0;  // meshlet submissions over all passes
+  uint32_t meshlets_culled = 0; // skipped whole by their back-face cone, once per frame
+  raster::FrameStats stats;     // summed over the passes
+  uint64_t changed_bands = 0;   // bit i: strip i changed (strips past 63 share bit 63)
+};
+
+class Renderer {
+ public:
+  // Exact bytes init() needs for `config` with `pack`; 0 when either is unusable.
+  static size_t memory_bytes(const RuntimeConfig& config, const AssetPack& pack);
+  InitError init(const RuntimeConfig& config, const AssetPack& pack, void* memory, size_t size);
+
+  FrameResult render(const FrameInput& input, const BandSink& sink);
+  FrameResult render(const FrameInput& input, uint8_t* framebuffer, int32_t stride);
+
+  const RuntimeConfig& config() const { return config_; }
+  uint32_t strip_count() const { return strip_count_; }
+
+  struct InstanceState;  // per frame (renderer.cpp)
+  struct Output;
+
+ private:
+  struct Layout;
+  static size_t lay_out(const RuntimeConfig& config, const AssetPack& pack, uint8_t* base,
+                        size_t size, Layout* out);
+  static uint32_t strip_count(const RuntimeConfig& config);
+  FrameResult begin(const FrameInput& input, OutputMode mode);
+  FrameStatus prepare(const FrameInput& input, FrameResult& result);
+  void draw_window(const raster::TileWindow& window, Output& out, FrameResult& result);
+  void submit_meshlets(const raster::TileWindow& window, uint32_t first, uint32_t end,
+                       FrameResult& result);
+  void draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end, bool resume,
+                 Output& out, FrameResult& result);
+  void render_window(Output& out, bool resume, FrameResult& result);
+  bool strip_changed(uint32_t strip, const uint8_t* pixels, int32_t stride, int32_t rows);
+  static void note_change(FrameResult& result, uint32_t strip, bool changed);
+
+  RuntimeConfig config_{};
+  const AssetPack* pack_ = nullptr;
+  raster::Rasterizer raster_;
+  void* tile_workspace_ = nullptr;
+  InstanceState* instances_ = nullptr;  // config_.max_instances
+  uint32_t instance_count_ = 0;
+  // config_.max_meshlets: the pixels a meshlet can reach (x0, x1, y0, y1), or x0 > x1
+  int16_t (*meshlet_boxes_)[4] = nullptr;
+  uint32_t* meshlet_first_ = nullptr;  // per instance: its first entry in meshlet_boxes_
+  uint32_t frame_meshlets_ = 0;        // entries of meshlet_boxes_ this frame
+  raster::ClipVertex* clip_ = nullptr;    // kMeshletVertices
+  uint32_t* indices_ = nullptr;           // 3 * kMeshletTriangles
+  uint8_t* strips_[2] = {nullptr, nullptr};
+  uint32_t* strip_hashes_ = nullptr;  // per strip, the previous frame's
+  uint32_t strip_count_ = 0;
+  bool sent_[2] = {false, false};  // a strip buffer handed to the sink and not waited for
+  bool have_previous_ = false;
+};
+
+}  // namespace spectrast::runtime

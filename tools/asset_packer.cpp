@@ -1,0 +1,236 @@
+#include "tools/asset_packer.h"
+
+#include <meshoptimizer.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "platform/pixel_layout.h"
+#include "raster/cluster_cull.h"
+#include "runtime/asset_format.h"
+#include "scene/renderer.h"
+#include "spectral/color_space.h"
+
+namespace spectrast::tools {
+namespace {
+
+namespace fx = spectral::fixed;
+using runtime::kMeshletTriangles;
+using runtime::kMeshletVertices;
+
+class PackWriter {
+ public:
+  PackWriter() : bytes_(sizeof(runtime::PackHeader), 0) {}
+  // Appends `n` bytes at a 4-byte boundary; the offset they start at.
+  uint32_t append(const void* data, size_t n) {
+    while (bytes_.size() % 4) bytes_.push_back(0);
+    const auto at = uint32_t(bytes_.size());
+    const auto* p = static_cast<const uint8_t*>(data);
+    bytes_.insert(bytes_.end(), p, p + n);
+    return at;
+  }
+  template <class T>
+  uint32_t append(const std::vector<T>& v) {
+    return append(v.data(), v.size() * sizeof(T));
+  }
+  std::vector<uint8_t>& bytes() { return bytes_; }
+
+ private:
+  std::vector<uint8_t> bytes_;
+};
+
+int32_t narrow_checked(int64_t v, const scene::Scene& s) {
+  if (v < -runtime::kMaxPositionQ16 || v > runtime::kMaxPositionQ16)
+    throw scene::SceneError(s.path + ": a vertex lies beyond +-16384 units (the Q16.16 range)");
+  return int32_t(v);
+}
+
+runtime::MeshRecord pack_mesh(const scene::Scene& s, const scene::Object& o, PackWriter& w) {
+  const geometry::Mesh& mesh = o.mesh;
+  std::vector<uint32_t> indices(mesh.indices);
+  meshopt_optimizeVertexCache(indices.data(), indices.data(), indices.size(),
+                              mesh.positions.size());
+  std::vector<runtime::PackedVertex> vertices(mesh.positions.size());
+  // What the runtime transforms: the Q16.16 positions read back as float (its vertex stage).
+  std::vector<float> decoded(3 * mesh.positions.size());
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    const fx::Vec3 p = scene::fixed_position(mesh.positions[i]);
+    const fx::Vec3 n = scene::fixed_normal(mesh.normals[i]);
+    const int64_t pv[3] = {p.x, p.y, p.z}, nv[3] = {n.x, n.y, n.z};
+    for (int k = 0; k < 3; ++k) {
+      vertices[i].position[k] = narrow_checked(pv[k], s);
+      vertices[i].normal[k] = int32_t(nv[k]);
+      decoded[3 * i + k] = float(vertices[i].position[k]) * 0x1p-16f;
+    }
+  }
+  const size_t max_meshlets =
+      meshopt_buildMeshletsBound(indices.size(), kMeshletVertices, kMeshletTriangles);
+  std::vector<meshopt_Meshlet> meshlets(max_meshlets);
+  std::vector<uint32_t> meshlet_vertices(max_meshlets * kMeshletVertices);
+  std::vector<uint8_t> meshlet_triangles(max_meshlets * kMeshletTriangles * 3);
+  const size_t count = meshopt_buildMeshlets(
+      meshlets.data(), meshlet_vertices.data(), meshlet_triangles.data(), indices.data(),
+      indices.size(), &mesh.positions[0].x,
+      mesh.positions.size(), sizeof(glm::vec3), kMeshletVertices, kMeshletTriangles, 0.5f);
+  meshlets.resize(count);
+  std::vector<runtime::MeshletRecord> records;
+  std::vector<uint32_t> all_vertices;
+  std::vector<uint8_t> all_triangles;
+  const auto* xyz = reinterpret_cast<const float(*)[3]>(decoded.data());
+  for (const meshopt_Meshlet& m : meshlets) {
+    runtime::MeshletRecord r{};
+    std::vector<uint32_t> triangle_indices;  // mesh vertex numbers, for cluster_bounds
+    for (uint32_t k = 0; k < 3 * m.triangle_count; ++k) {
+      const uint8_t local = meshlet_triangles[m.triangle_offset + k];
+      triangle_indices.push_back(meshlet_vertices[m.vertex_offset + local]);
+    }
+    r.bounds = raster::cluster_bounds(xyz, triangle_indices.data(), 0, m.triangle_count);
+    r.first_vertex = uint32_t(all_vertices.size());
+    r.first_triangle_byte = uint32_t(all_triangles.size());
+    r.vertex_count = m.vertex_count;
+    r.triangle_count = m.triangle_count;
+    all_vertices.insert(all_vertices.end(), &meshlet_vertices[m.vertex_offset],
+                        &meshlet_vertices[m.vertex_offset] + m.vertex_count);
+    all_triangles.insert(all_triangles.end(), &meshlet_triangles[m.triangle_offset],
+                         &meshlet_triangles[m.triangle_offset] + 3 * m.triangle_count);
+    records.push_back(r);
+  }
+  runtime::MeshRecord rec{};
+  rec.vertex_count = uint32_t(vertices.size());
+  rec.vertices = w.append(vertices);
+  rec.meshlet_count = uint32_t(records.size());
+  rec.meshlets = w.append(records);
+  rec.meshlet_vertex_count = uint32_t(all_vertices.size());
+  rec.meshlet_vertices = w.append(all_vertices);
+  rec.meshlet_triangle_bytes = uint32_t(all_triangles.size());
+  rec.meshlet_triangles = w.append(all_triangles);
+  const raster::ClusterBounds whole =
+      raster::cluster_bounds(xyz, indices.data(), 0, uint32_t(indices.size() / 3));
+  for (int k = 0; k < 3; ++k) rec.center[k] = whole.center[k];
+  rec.radius = whole.radius;
+  rec.material = o.material;
+  return rec;
+}
+
+runtime::DisplayTables display_tables() {
+  runtime::DisplayTables t{};
+  for (int i = 0; i <= 4096; ++i)
+    t.srgb[i] = uint16_t(spectral::srgb_encode(i / 4096.0) * 65535.0 + 0.5);
+  // q << 5 | k: q the undithered value, k how many of the 16 Bayer values round up at it.
+  int32_t at_bayer[16][2];
+  for (int32_t y = 0; y < 4; ++y)
+    for (int32_t x = 0; x < 4; ++x) {
+      at_bayer[platform::kBayer4[y][x]][0] = x;
+      at_bayer[platform::kBayer4[y][x]][1] = y;
+    }
+  for (int i = 0; i <= 4096; ++i) {
+    for (const uint32_t bits : {5u, 6u}) {
+      const uint32_t q = uint32_t(t.srgb[i]) * ((1u << bits) - 1) / 65535;
+      uint32_t k = 0;
+      for (const auto& [x, y] : at_bayer)
+        k += platform::quantize_channel(t.srgb[i], bits, x, y) > q;
+      (bits == 5 ? t.quant5 : t.quant6)[i] = uint16_t(q << 5 | k);
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+std::vector<uint8_t> build_pack(const scene::Scene& s) {
+  if (s.camera.type == scene::CameraType::kScreen)
+    throw scene::SceneError(s.path + ": an asset pack needs a perspective camera");
+  if (s.lights.empty() || s.lights.size() > runtime::kMaxPackLights)
+    throw scene::SceneError(s.path + ": an asset pack holds 1 to 8 lights");
+  scene::RenderOptions o;
+  o.mode = spectral::ModeSpec{spectral::Mode::kBaked, 0};
+  o.numeric = scene::Numeric::kFixedMcu;
+  o.threads = 1;
+  scene::Renderer r(s, o);  // its frame plan bakes every (material, light) pair
+  const fx::FixedPlan& plan = *r.fixed_plan();
+  PackWriter w;
+  runtime::PackHeader h{};
+  std::vector<runtime::MeshRecord> meshes;
+  for (const scene::Object& obj : s.objects) meshes.push_back(pack_mesh(s, obj, w));
+  h.mesh_count = uint32_t(meshes.size());
+  h.meshes = w.append(meshes);
+  h.light_count = plan.lights().count;
+  std::vector<fx::PowerTable> powers;
+  std::vector<uint8_t> materials;
+  for (uint32_t m = 0; m < s.materials.size(); ++m) {
+    const fx::BakedMaterial& b = plan.baked(m);
+    runtime::MaterialRecord rec{uint32_t(b.model), uint32_t(b.specular), b.has_diffuse ? 1u : 0u,
+                                b.shininess_q8, runtime::kNoPower};
+    if (b.specular != spectral::BakedSpecular::kNone && b.model != spectral::Model::kLambert) {
+      rec.power = uint32_t(powers.size());
+      powers.push_back(plan.power(m));
+    }
+    const auto* p = reinterpret_cast<const uint8_t*>(&rec);
+    materials.insert(materials.end(), p, p + sizeof rec);
+    for (uint32_t l = 0; l < h.light_count; ++l) {
+      runtime::BakedPairRecord pair{};
+      std::memcpy(pair.kd, b.pair[l].kd, sizeof pair.kd);
+      std::memcpy(pair.ks, b.pair[l].ks, sizeof pair.ks);
+      std::memcpy(pair.table, b.pair[l].table, sizeof pair.table);
+      const auto* q = reinterpret_cast<const uint8_t*>(&pair);
+      materials.insert(materials.end(), q, q + sizeof pair);
+    }
+  }
+  if (powers.empty()) powers.emplace_back();  // Lambert scenes: one table the kernel never reads
+  h.material_count = uint32_t(s.materials.size());
+  h.materials = w.append(materials);
+  std::vector<runtime::LightRecord> lights;
+  for (const spectral::Light& l : s.lights) {
+    runtime::LightRecord rec{uint32_t(l.type), {}};
+    if (l.type == spectral::LightType::kPoint) {
+      rec.vector[0] = float(l.position.x), rec.vector[1] = float(l.position.y);
+      rec.vector[2] = float(l.position.z);
+    } else {
+      const double n = std::sqrt(l.direction.x * l.direction.x + l.direction.y * l.direction.y +
+                                 l.direction.z * l.direction.z);
+      rec.vector[0] = float(-l.direction.x / n), rec.vector[1] = float(-l.direction.y / n);
+      rec.vector[2] = float(-l.direction.z / n);
+    }
+    lights.push_back(rec);
+  }
+  h.lights = w.append(lights);
+  h.power_count = uint32_t(powers.size());
+  h.powers = w.append(powers);
+  const runtime::DisplayTables display = display_tables();
+  h.display = w.append(&display, sizeof display);
+  const glm::vec3* v3[3] = {&s.camera.eye, &s.camera.target, &s.camera.up};
+  float* out3[3] = {h.eye, h.target, h.up};
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) out3[i][k] = (*v3[i])[k];
+  h.fov_y_deg = s.camera.fov_y_deg;
+  h.z_near = s.camera.near_plane;
+  h.z_far = s.camera.far_plane;
+  h.width = uint32_t(s.image.width);
+  h.height = uint32_t(s.image.height);
+  std::vector<uint8_t>& bytes = w.bytes();
+  while (bytes.size() % 4) bytes.push_back(0);
+  h.magic = runtime::kPackMagic;
+  h.version = runtime::kPackVersion;
+  h.total_bytes = uint32_t(bytes.size());
+  h.checksum = runtime::fnv1a32(runtime::kFnv32Offset, bytes.data() + sizeof h,
+                                uint32_t(bytes.size() - sizeof h));
+  std::memcpy(bytes.data(), &h, sizeof h);
+  return bytes;
+}
+
+std::string pack_as_cpp(const std::vector<uint8_t>& pack, const std::string& name,
+                        const std::string& source) {
+  std::string out = "// Generated by tools/pack_assets from " + source + ". Do not edit.\n" +
+                    "#include <cstdint>\n\nalignas(8) extern const uint8_t " + name + "[] = {";
+  char buf[8];
+  for (size_t i = 0; i < pack.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%u", i == 0 ? "\n" : (i % 24 ? "," : ",\n"),
+                  unsigned(pack[i]));
+    out += buf;
+  }
+  out += "};\nextern const uint32_t " + name + "_bytes = " + std::to_string(pack.size()) + ";\n";
+  return out;
+}
+
+}  // namespace spectrast::tools
