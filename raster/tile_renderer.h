@@ -81,9 +81,9 @@ class TileJob {
     depth_ = reinterpret_cast<Stored*>(p);
   }
 
-  // resume: the tile was rendered with this workspace by the previous call and these are more of
-  // its triangles, in submission order: its colour and depth are kept, not cleared, so the tile
-  // ends as one call with all of them would leave it.
+  // resume: the tile was rendered with this workspace by the previous call, which had triangles
+  // (one without clears no depth), and these are more of its triangles, in submission order: its
+  // colour and depth are kept, not cleared, so the tile ends as one call with all would leave it.
   void run(Target& target, bool resume) {
     const Color clear = shader_.clear_color();
     bool empty = true;

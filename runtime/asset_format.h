@@ -97,7 +97,7 @@ struct BakedPairRecord {
 // A light as the scene placed it (the default a frame may override): its spectrum is baked into
 // every material's pairs, so a frame chooses its direction or position and a dimmer only.
 struct LightRecord {
-  uint32_t type;  // spectral::LightType
+  uint32_t type;    // spectral::LightType
   float vector[3];  // directional: towards the light (unit); point: position (world units)
 };
 

@@ -116,8 +116,7 @@ PackError AssetPack::open(const void* bytes, size_t size) {
     return PackError::kValueRange;
   }
   if (!section_ok(h->meshes, h->mesh_count, sizeof(MeshRecord), total) ||
-      !section_ok(h->materials, h->material_count, material_record_bytes(h->light_count),
-                  total) ||
+      !section_ok(h->materials, h->material_count, material_record_bytes(h->light_count), total) ||
       !section_ok(h->lights, h->light_count, sizeof(LightRecord), total) ||
       !section_ok(h->powers, h->power_count, sizeof(PowerRecord), total) ||
       !section_ok(h->display, 1, sizeof(DisplayTables), total)) {

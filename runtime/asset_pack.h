@@ -13,15 +13,15 @@ namespace spectrast::runtime {
 
 enum class PackError : uint8_t {
   kOk,
-  kTooSmall,      // shorter than a header
-  kMisaligned,    // the buffer does not start at a multiple of 4 bytes
-  kBadMagic,      // not an asset pack
-  kVersion,       // a layout version this runtime does not read
-  kTruncated,     // shorter than the header says
-  kChecksum,      // the bytes after the header are not the ones packed
-  kLayout,        // a section lies outside the pack or off a 4-byte boundary
-  kIndexRange,    // an index points past what it indexes
-  kValueRange,    // a number outside its format's range (positions, models, table shifts)
+  kTooSmall,    // shorter than a header
+  kMisaligned,  // the buffer does not start at a multiple of 4 bytes
+  kBadMagic,    // not an asset pack
+  kVersion,     // a layout version this runtime does not read
+  kTruncated,   // shorter than the header says
+  kChecksum,    // the bytes after the header are not the ones packed
+  kLayout,      // a section lies outside the pack or off a 4-byte boundary
+  kIndexRange,  // an index points past what it indexes
+  kValueRange,  // a number outside its format's range (positions, models, table shifts)
 };
 
 const char* to_string(PackError error);

@@ -42,8 +42,8 @@ inline uint8_t channel8(const DisplayTables& t, int32_t linear_q24) {
 }
 
 // One pixel of `format` at `out` (x, y: its frame position, for the dither).
-inline void store_pixel(const DisplayTables& t, PixelFormat format,
-                        const spectral::fixed::Rgb24& c, int32_t x, int32_t y, uint8_t* out) {
+inline void store_pixel(const DisplayTables& t, PixelFormat format, const spectral::fixed::Rgb24& c,
+                        int32_t x, int32_t y, uint8_t* out) {
   switch (format) {
     case PixelFormat::kRgb565:
     case PixelFormat::kRgb565Swapped: {

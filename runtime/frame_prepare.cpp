@@ -121,7 +121,8 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
     // World point p to object: A^T (p - t) / s^2.
     const auto to_object = [&](const float p[3], float out[3]) {
       const float d[3] = {p[0] - a[0][3], p[1] - a[1][3], p[2] - a[2][3]};
-      for (int c = 0; c < 3; ++c) out[c] = ((a[0][c] * d[0] + a[1][c] * d[1]) + a[2][c] * d[2]) / s2;
+      for (int c = 0; c < 3; ++c)
+        out[c] = ((a[0][c] * d[0] + a[1][c] * d[1]) + a[2][c] * d[2]) / s2;
     };
     const float q16 = 65536.0f, q30 = 1073741824.0f, range = float(kMaxPositionQ16);
     float e[3];

@@ -24,8 +24,8 @@ using Kernel = fx::Rgb24 (*)(const fx::McuInput&, const fx::BakedMaterial&, cons
 struct Renderer::InstanceState {
   MeshView mesh;
   float clip_from_object[4][4];
-  fx::Lights lights;    // object space: unit Q2.30 directions, Q16.16 positions
-  fx::Vec3 eye;         // object space, Q16.16
+  fx::Lights lights;  // object space: unit Q2.30 directions, Q16.16 positions
+  fx::Vec3 eye;       // object space, Q16.16
   Kernel kernel;
   const fx::PowerTable* power;
   fx::BakedMaterial material;  // the packed pairs times each light's dimmer

@@ -8,9 +8,8 @@ using spectral::Model;
 
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
 Kernel pick_lights(bool all_directional) {
-  return all_directional
-             ? &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, fx::LightSet::kDirectional>
-             : &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, fx::LightSet::kAny>;
+  return all_directional ? &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, fx::LightSet::kDirectional>
+                         : &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, fx::LightSet::kAny>;
 }
 
 template <Model kModel, BakedSpecular kSpec>

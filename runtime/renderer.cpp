@@ -107,8 +107,8 @@ const char* to_string(FrameStatus s) {
 
 // The layout of `memory`, from its start; base == nullptr only measures. The bytes used, or 0
 // when the config or pack is unusable or the memory too small.
-size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t* base,
-                         size_t size, Layout* out) {
+size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t* base, size_t size,
+                         Layout* out) {
   if (!config_ok(c) || !pack.is_open()) return 0;
   const raster::RasterConfig rc = raster_config(c);
   const size_t raster_bytes = raster::Rasterizer::arena_bytes(rc);
@@ -116,8 +116,7 @@ size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t*
   raster::Arena arena(base, size);
   out->raster_bytes = raster_bytes;
   out->raster_arena = arena.take<uint64_t>((raster_bytes + 7) / 8);
-  out->tile_workspace =
-      arena.take<uint64_t>((raster::tile_workspace_bytes<fx::Rgb24>(rc) + 7) / 8);
+  out->tile_workspace = arena.take<uint64_t>((raster::tile_workspace_bytes<fx::Rgb24>(rc) + 7) / 8);
   out->instances = arena.take<InstanceState>(c.max_instances);
   out->meshlet_boxes = reinterpret_cast<int16_t(*)[4]>(arena.take<uint64_t>(c.max_meshlets));
   out->meshlet_first = arena.take<uint32_t>(c.max_instances);
@@ -193,15 +192,13 @@ void Renderer::submit_meshlets(const raster::TileWindow& window, uint32_t first,
     const uint32_t k1 = end - base < count ? end - base : count;
     for (uint32_t k = k0; k < k1; ++k) {
       const int16_t* box = meshlet_boxes_[base + k];  // x0, x1, y0, y1, or x0 > x1
-      if (box[0] > box[1] || box[1] < x0 || box[0] >= x1 || box[3] < y0 || box[2] >= y1)
-        continue;
+      if (box[0] > box[1] || box[1] < x0 || box[0] >= x1 || box[3] < y0 || box[2] >= y1) continue;
       const MeshletRecord& ml = s.mesh.meshlets[k];
       const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
       for (uint32_t v = 0; v < ml.vertex_count; ++v) {
         const int32_t* q = s.mesh.vertices[to_mesh[v]].position;
         // Q16.16 to float: exact below 2^24, correctly rounded above (the same on every target).
-        const float p[3] = {float(q[0]) * 0x1p-16f, float(q[1]) * 0x1p-16f,
-                            float(q[2]) * 0x1p-16f};
+        const float p[3] = {float(q[0]) * 0x1p-16f, float(q[1]) * 0x1p-16f, float(q[2]) * 0x1p-16f};
         float out[4];
         for (int r = 0; r < 4; ++r)
           out[r] = ((m[r][0] * p[0] + m[r][1] * p[1]) + m[r][2] * p[2]) + m[r][3];
@@ -224,8 +221,9 @@ void Renderer::draw_window(const raster::TileWindow& window, Output& out, FrameR
     return;
   }
   if (window.rows == 1 && window.columns == 1) {  // one tile: its meshlets in several passes
-    draw_tile(window, 0, frame_meshlets_ / 2, false, out, result);
-    draw_tile(window, frame_meshlets_ / 2, frame_meshlets_, true, out, result);
+    bool started = false;
+    draw_tile(window, 0, frame_meshlets_ / 2, started, out, result);
+    draw_tile(window, frame_meshlets_ / 2, frame_meshlets_, started, out, result);
     return;
   }
   // Too many triangles for one pass: each half again, rows first (a strip stays whole).
@@ -241,20 +239,23 @@ void Renderer::draw_window(const raster::TileWindow& window, Output& out, FrameR
   draw_window(b, out, result);
 }
 
-// Meshlets [first, end) into one tile, continuing what the previous call drew there when
-// `resume` (raster::render_tile's): the same tile as one pass would give, submission order kept.
+// Meshlets [first, end) into one tile, continuing what earlier calls drew there once one had
+// triangles (`started`; raster::render_tile's resume): the same tile as one pass would give,
+// submission order kept.
 void Renderer::draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end,
-                         bool resume, Output& out, FrameResult& result) {
+                         bool& started, Output& out, FrameResult& result) {
   raster_.begin_frame(tile);
   submit_meshlets(tile, first, end, result);
   ++result.passes;
   if (!raster_.stats().complete() && end - first > 1) {
     const uint32_t mid = first + (end - first) / 2;
-    draw_tile(tile, first, mid, resume, out, result);
-    draw_tile(tile, mid, end, true, out, result);
+    draw_tile(tile, first, mid, started, out, result);
+    draw_tile(tile, mid, end, started, out, result);
     return;
   }
-  render_window(out, resume, result);
+  const bool has_triangles = raster_.bins().head(0) != raster::kNoChunk;
+  render_window(out, started, result);
+  started = started || has_triangles;
 }
 
 void Renderer::render_window(Output& out, bool resume, FrameResult& result) {
@@ -267,8 +268,7 @@ void Renderer::render_window(Output& out, bool resume, FrameResult& result) {
 }
 
 // A strip's change against the previous frame, recorded for the next.
-bool Renderer::strip_changed(uint32_t strip, const uint8_t* pixels, int32_t stride,
-                             int32_t rows) {
+bool Renderer::strip_changed(uint32_t strip, const uint8_t* pixels, int32_t stride, int32_t rows) {
   const uint32_t h =
       strip_hash(pixels, stride, config_.width * bytes_per_pixel(config_.format), rows);
   const bool changed = !have_previous_ || strip_hashes_[strip] != h;
@@ -304,12 +304,11 @@ FrameResult Renderer::render(const FrameInput& input, const BandSink& sink) {
     }
     sent_[slot] = false;
     const int32_t y0 = int32_t(b * rows_px);
-    const int32_t rows = config_.height - y0 < int32_t(rows_px) ? config_.height - y0
-                                                                : int32_t(rows_px);
+    const int32_t rows =
+        config_.height - y0 < int32_t(rows_px) ? config_.height - y0 : int32_t(rows_px);
     Output out{strips_[slot], stride, y0};
     const uint32_t tile_rows = (uint32_t(rows) + raster::kTilePx - 1) / raster::kTilePx;
-    draw_window({0, b * config_.strip_tile_rows, raster_.frame_tiles_x(), tile_rows}, out,
-                result);
+    draw_window({0, b * config_.strip_tile_rows, raster_.frame_tiles_x(), tile_rows}, out, result);
     const bool changed = strip_changed(b, strips_[slot], stride, rows);
     note_change(result, b, changed);
     const Band band{b, slot, 0, y0, config_.width, rows, strips_[slot], stride, changed};
@@ -328,8 +327,8 @@ FrameResult Renderer::render(const FrameInput& input, uint8_t* framebuffer, int3
   const uint32_t rows_px = strip_rows_px(config_);
   for (uint32_t b = 0; b < strip_count_; ++b) {
     const int32_t y0 = int32_t(b * rows_px);
-    const int32_t rows = config_.height - y0 < int32_t(rows_px) ? config_.height - y0
-                                                                : int32_t(rows_px);
+    const int32_t rows =
+        config_.height - y0 < int32_t(rows_px) ? config_.height - y0 : int32_t(rows_px);
     note_change(result, b, strip_changed(b, framebuffer + y0 * stride, stride, rows));
   }
   have_previous_ = true;

@@ -46,12 +46,12 @@ struct RuntimeConfig {
   int32_t width = 320, height = 240;
   PixelFormat format = PixelFormat::kRgb565;
   OutputMode output = OutputMode::kStrips;
-  uint32_t strip_tile_rows = 1;   // rows of tiles a strip (and a change-report band) holds
-  uint32_t max_instances = 4;     // instances one frame draws
-  uint32_t max_meshlets = 1024;   // meshlets of one frame's instances, summed
-  uint32_t setup_capacity = 1024; // triangles (after clipping) one pass sets up
-  uint32_t bin_chunks = 256;      // of raster::kBinChunkEntries references
-  uint32_t max_clipped = 64;      // triangles one pass clips geometrically
+  uint32_t strip_tile_rows = 1;    // rows of tiles a strip (and a change-report band) holds
+  uint32_t max_instances = 4;      // instances one frame draws
+  uint32_t max_meshlets = 1024;    // meshlets of one frame's instances, summed
+  uint32_t setup_capacity = 1024;  // triangles (after clipping) one pass sets up
+  uint32_t bin_chunks = 256;       // of raster::kBinChunkEntries references
+  uint32_t max_clipped = 64;       // triangles one pass clips geometrically
 };
 
 // A finished strip: rows [y, y + height) of the frame, all `width` pixels, `stride` bytes apart.
@@ -78,8 +78,8 @@ struct BandSink {
 enum class InitError : uint8_t {
   kOk,
   kPackNotOpen,
-  kConfig,       // a size or capacity of RuntimeConfig out of range (config_error says which)
-  kRaster,       // the rasterizer refused its config
+  kConfig,  // a size or capacity of RuntimeConfig out of range (config_error says which)
+  kRaster,  // the rasterizer refused its config
   kMemoryTooSmall,
 };
 const char* to_string(InitError error);
@@ -90,17 +90,17 @@ enum class FrameStatus : uint8_t {
   kBadInput,        // an instance's mesh or material, a light count, a matrix out of range
   kDisplayTimeout,  // BandSink::wait gave up
   kNotInitialised,
-  kWrongOutput,     // render() for the other OutputMode
+  kWrongOutput,  // render() for the other OutputMode
 };
 const char* to_string(FrameStatus status);
 
 struct FrameResult {
   FrameStatus status = FrameStatus::kNotInitialised;
-  uint32_t passes = 0;          // geometry passes (one per strip, or one per frame, when all fit)
-  uint32_t meshlets_drawn = 0;  // meshlet submissions over all passes
-  uint32_t meshlets_culled = 0; // skipped whole by their back-face cone, once per frame
-  raster::FrameStats stats;     // summed over the passes
-  uint64_t changed_bands = 0;   // bit i: strip i changed (strips past 63 share bit 63)
+  uint32_t passes = 0;           // geometry passes (one per strip, or one per frame, when all fit)
+  uint32_t meshlets_drawn = 0;   // meshlet submissions over all passes
+  uint32_t meshlets_culled = 0;  // skipped whole by their back-face cone, once per frame
+  raster::FrameStats stats;      // summed over the passes
+  uint64_t changed_bands = 0;    // bit i: strip i changed (strips past 63 share bit 63)
 };
 
 class Renderer {
@@ -128,7 +128,7 @@ class Renderer {
   void draw_window(const raster::TileWindow& window, Output& out, FrameResult& result);
   void submit_meshlets(const raster::TileWindow& window, uint32_t first, uint32_t end,
                        FrameResult& result);
-  void draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end, bool resume,
+  void draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end, bool& started,
                  Output& out, FrameResult& result);
   void render_window(Output& out, bool resume, FrameResult& result);
   bool strip_changed(uint32_t strip, const uint8_t* pixels, int32_t stride, int32_t rows);
@@ -142,10 +142,10 @@ class Renderer {
   uint32_t instance_count_ = 0;
   // config_.max_meshlets: the pixels a meshlet can reach (x0, x1, y0, y1), or x0 > x1
   int16_t (*meshlet_boxes_)[4] = nullptr;
-  uint32_t* meshlet_first_ = nullptr;  // per instance: its first entry in meshlet_boxes_
-  uint32_t frame_meshlets_ = 0;        // entries of meshlet_boxes_ this frame
-  raster::ClipVertex* clip_ = nullptr;    // kMeshletVertices
-  uint32_t* indices_ = nullptr;           // 3 * kMeshletTriangles
+  uint32_t* meshlet_first_ = nullptr;   // per instance: its first entry in meshlet_boxes_
+  uint32_t frame_meshlets_ = 0;         // entries of meshlet_boxes_ this frame
+  raster::ClipVertex* clip_ = nullptr;  // kMeshletVertices
+  uint32_t* indices_ = nullptr;         // 3 * kMeshletTriangles
   uint8_t* strips_[2] = {nullptr, nullptr};
   uint32_t* strip_hashes_ = nullptr;  // per strip, the previous frame's
   uint32_t strip_count_ = 0;

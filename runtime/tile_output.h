@@ -31,9 +31,9 @@ struct RuntimeShader {
     int32_t w[3];
     fx::bary_q30_inside(f.bary, w);
     const auto vec = [](const int32_t* v) { return fx::Vec3i{v[0], v[1], v[2]}; };
-    const fx::McuInput in = fx::mcu_input(
-        fx::interpolate_mcu(w, vec(a.position), vec(b.position), vec(c.position)),
-        fx::interpolate_mcu(w, vec(a.normal), vec(b.normal), vec(c.normal)), s.eye);
+    const fx::McuInput in =
+        fx::mcu_input(fx::interpolate_mcu(w, vec(a.position), vec(b.position), vec(c.position)),
+                      fx::interpolate_mcu(w, vec(a.normal), vec(b.normal), vec(c.normal)), s.eye);
     return s.kernel(in, s.material, *s.power, s.lights);
   }
   void shade_to(const raster::Fragment& f, Color* out) const { *out = shade(f); }

@@ -71,8 +71,8 @@ runtime::MeshRecord pack_mesh(const scene::Scene& s, const scene::Object& o, Pac
   std::vector<uint8_t> meshlet_triangles(max_meshlets * kMeshletTriangles * 3);
   const size_t count = meshopt_buildMeshlets(
       meshlets.data(), meshlet_vertices.data(), meshlet_triangles.data(), indices.data(),
-      indices.size(), &mesh.positions[0].x,
-      mesh.positions.size(), sizeof(glm::vec3), kMeshletVertices, kMeshletTriangles, 0.5f);
+      indices.size(), &mesh.positions[0].x, mesh.positions.size(), sizeof(glm::vec3),
+      kMeshletVertices, kMeshletTriangles, 0.5f);
   meshlets.resize(count);
   std::vector<runtime::MeshletRecord> records;
   std::vector<uint32_t> all_vertices;

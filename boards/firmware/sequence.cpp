@@ -19,8 +19,8 @@ void sin_cos_turns(double turns, double* s, double* c) {
   *c = cos_sum;
 }
 
-void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t height,
-                    uint32_t frame, uint32_t frames, SequenceFrame* out) {
+void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t height, uint32_t frame,
+                    uint32_t frames, SequenceFrame* out) {
   const runtime::PackHeader& h = pack.header();
   const double turn = frames == 0 ? 0.0 : double(frame) / double(frames);
   double s, c;
@@ -36,8 +36,8 @@ void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t heigh
                        out->input.camera.projection);
   double so, co;
   sin_cos_turns(2.0 * turn, &so, &co);
-  const uint32_t n = pack.mesh_count() < kSequenceInstances ? pack.mesh_count()
-                                                            : kSequenceInstances;
+  const uint32_t n =
+      pack.mesh_count() < kSequenceInstances ? pack.mesh_count() : kSequenceInstances;
   for (uint32_t i = 0; i < n; ++i) {
     runtime::Instance& inst = out->instances[i];
     const runtime::MeshRecord& m = *pack.mesh(i).record;
@@ -89,8 +89,7 @@ runtime::BandSink HashingSink::sink() {
 }
 
 runtime::FrameResult render_sequence_frame(runtime::Renderer& r, const runtime::AssetPack& pack,
-                                           uint32_t index, uint8_t* framebuffer,
-                                           uint64_t* hash) {
+                                           uint32_t index, uint8_t* framebuffer, uint64_t* hash) {
   const runtime::RuntimeConfig& c = r.config();
   SequenceFrame f;
   sequence_frame(pack, c.width, c.height, index, kSequenceFrames, &f);
@@ -99,7 +98,8 @@ runtime::FrameResult render_sequence_frame(runtime::Renderer& r, const runtime::
     const runtime::FrameResult result = r.render(f.input, framebuffer, row);
     if (hash != nullptr) {
       uint64_t h = kFrameHashOffset;
-      for (int32_t y = 0; y < c.height; ++y) h = frame_hash(h, framebuffer + y * row, uint32_t(row));
+      for (int32_t y = 0; y < c.height; ++y)
+        h = frame_hash(h, framebuffer + y * row, uint32_t(row));
       *hash = h;
     }
     return result;

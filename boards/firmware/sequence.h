@@ -21,8 +21,8 @@ struct SequenceFrame {
 };
 
 // Frame `frame` of `frames` for `pack` seen at width x height.
-void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t height,
-                    uint32_t frame, uint32_t frames, SequenceFrame* out);
+void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t height, uint32_t frame,
+                    uint32_t frames, SequenceFrame* out);
 
 // sin and cos of 2 pi `turns` by their Taylor series (double, IEEE operations only): the same
 // bits on every target, unlike libm's.
@@ -51,7 +51,6 @@ struct HashingSink {
 // Frame `index` of the sequence rendered by `r` (strips into `sink`, or the whole frame into
 // `framebuffer`), its hash in `hash` (0 when hash is null: nothing but the frame is done).
 runtime::FrameResult render_sequence_frame(runtime::Renderer& r, const runtime::AssetPack& pack,
-                                           uint32_t index, uint8_t* framebuffer,
-                                           uint64_t* hash);
+                                           uint32_t index, uint8_t* framebuffer, uint64_t* hash);
 
 }  // namespace spectrast::firmware

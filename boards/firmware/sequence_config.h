@@ -15,7 +15,7 @@ inline runtime::RuntimeConfig sequence_config(const runtime::AssetPack& pack,
   c.format = runtime::PixelFormat::kRgb565;
   c.output = output;
   c.strip_tile_rows = strip_tile_rows;
-  c.max_instances = 8;
+  c.max_instances = pack.mesh_count();  // one instance a mesh
   c.max_meshlets = 1024;
   c.setup_capacity = 1024;
   c.bin_chunks = 192;

@@ -47,17 +47,9 @@ int main(int argc, char** argv) {
         firmware::render_sequence_frame(r, pack, i, framebuffer.data(), &hash);
     std::printf("frame %u hash %016llx %s\n", unsigned(i), (unsigned long long)hash,
                 runtime::to_string(f.status));
-    std::fprintf(stderr, "frame %u: %u passes, %u meshlets drawn, %u culled, %u triangles drawn, %u dropped\n",
+    std::fprintf(stderr, "frame %u: %u passes, %u meshlets drawn, %u culled, %u triangles drawn\n",
                  unsigned(i), unsigned(f.passes), unsigned(f.meshlets_drawn),
-                 unsigned(f.meshlets_culled), unsigned(f.stats.drawn),
-                 unsigned(f.stats.dropped_capacity));
-    if (const char* dump = std::getenv("SPECTRAST_DUMP_PPM"); dump != nullptr && i == 0) {
-      std::vector<uint8_t> full(size_t(c.width) * c.height * 2);
-      firmware::HashingSink copy;
-      copy.frame = full.data();
-      copy.frame_stride = c.width * 2;
-      (void)copy;
-    }
+                 unsigned(f.meshlets_culled), unsigned(f.stats.drawn));
     if (f.status != runtime::FrameStatus::kOk) status = 1;
   }
   return status;

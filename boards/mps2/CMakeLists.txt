@@ -11,6 +11,14 @@ foreach(image firmware_mps2 firmware_mps2_budget)
   target_link_libraries(${image} PRIVATE spectrast_freestanding spectrast_warnings)
 endforeach()
 target_link_libraries(firmware_mps2 PRIVATE spectrast_firmware_scene)
+
+# The firmware component's image: the animated sequence from the pack linked into flash.
+add_executable(runtime_mps2 startup.cpp runtime_main.cpp)
+set_target_properties(runtime_mps2 PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
+target_link_options(runtime_mps2 PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -nostartfiles
+                    --specs=rdimon.specs -Wl,--gc-sections -Wl,-Map=runtime_mps2.map)
+target_link_libraries(runtime_mps2 PRIVATE spectrast_sequence spectrast_freestanding
+                      spectrast_warnings)
 target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 
 if(SPECTRAST_BUILD_TESTS)
@@ -26,4 +34,12 @@ if(SPECTRAST_BUILD_TESTS)
                    $<TARGET_FILE:firmware_mps2_budget> ${SPECTRAST_HOST_BUILD}/boards/firmware_host_budget)
   set_tests_properties(budget_frame_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host PROPERTIES
                        LABELS "board;firmware" TIMEOUT 900)
+  # The firmware component: every frame of the sequence, strips and whole frames, against the
+  # host's; its instructions per frame, RAM (the stack measured) and flash.
+  add_test(NAME runtime_sequence_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_mps2.sh ${QEMU_SYSTEM_ARM} ${SPECTRAST_MPS2_BOARD}
+                   $<TARGET_FILE:runtime_mps2> ${SPECTRAST_HOST_BUILD}/boards/runtime_sequence
+                   ${SPECTRAST_GENERATED}/mcu_sequence.spak)
+  set_tests_properties(runtime_sequence_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host PROPERTIES
+                       LABELS "board;firmware" TIMEOUT 1200)
 endif()

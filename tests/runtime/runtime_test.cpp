@@ -1,0 +1,269 @@
+// The firmware component against its promises: bad asset buffers get their error code, never a
+// crash; memory_bytes is exact; strips and whole frames are the same pixels in every format and
+// at every strip height and capacity; two renderers in one program do not meet; changed strips
+// are reported; a display that does not finish stops the frame; bad frame input is refused.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "apps/cli_common.h"
+#include "boards/firmware/sequence.h"
+#include "boards/firmware/sequence_config.h"
+#include "platform/pixel_layout.h"
+#include "runtime/display_pack.h"
+#include "tools/asset_packer.h"
+
+namespace spectrast::test {
+namespace {
+
+using runtime::AssetPack;
+using runtime::PackError;
+
+std::vector<uint32_t> pack_words(const char* scene_file) {
+  const auto lib = apps::load_library();
+  const auto scene = scene::load_scene(scene_file, *lib);
+  const std::vector<uint8_t> bytes = tools::build_pack(*scene);
+  std::vector<uint32_t> words(bytes.size() / 4);
+  std::memcpy(words.data(), bytes.data(), bytes.size());
+  return words;
+}
+
+const std::vector<uint32_t>& sequence_pack() {
+  static const std::vector<uint32_t> words =
+      pack_words(SPECTRAST_SOURCE "/scenes/mcu-sequence.json");
+  return words;
+}
+
+void fix_checksum(std::vector<uint32_t>& w) {
+  auto* h = reinterpret_cast<runtime::PackHeader*>(w.data());
+  h->checksum = runtime::fnv1a32(runtime::kFnv32Offset,
+                                 reinterpret_cast<const uint8_t*>(w.data()) + sizeof *h,
+                                 h->total_bytes - uint32_t(sizeof *h));
+}
+
+TEST(AssetPack, OpensWhatThePackerWrote) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  EXPECT_EQ(p.mesh_count(), 2u);
+  EXPECT_EQ(p.material_count(), 2u);
+  EXPECT_EQ(p.light_count(), 1u);
+}
+
+TEST(AssetPack, EveryTruncationIsRefused) {
+  const auto& w = sequence_pack();
+  const size_t total = w.size() * 4;
+  AssetPack p;
+  // Every length up to the first kilobyte, then a spread of longer ones and the last bytes.
+  for (size_t n = 0; n < total; n += n < 1024 ? 1 : 997) {
+    std::vector<uint32_t> copy(w.begin(), w.begin() + long((n + 3) / 4));
+    EXPECT_NE(p.open(copy.data(), n), PackError::kOk) << n;
+    EXPECT_FALSE(p.is_open());
+  }
+  EXPECT_EQ(p.open(w.data(), total - 1), PackError::kTruncated);
+}
+
+TEST(AssetPack, OtherVersionsMagicAndCorruptBytesAreRefused) {
+  std::vector<uint32_t> w = sequence_pack();
+  AssetPack p;
+  auto* h = reinterpret_cast<runtime::PackHeader*>(w.data());
+  h->version = 2;
+  EXPECT_EQ(p.open(w.data(), w.size() * 4), PackError::kVersion);
+  h->version = runtime::kPackVersion;
+  h->magic ^= 1;
+  EXPECT_EQ(p.open(w.data(), w.size() * 4), PackError::kBadMagic);
+  h->magic ^= 1;
+  w[w.size() / 2] ^= 0x100;
+  EXPECT_EQ(p.open(w.data(), w.size() * 4), PackError::kChecksum);
+  w[w.size() / 2] ^= 0x100;
+  EXPECT_EQ(p.open(reinterpret_cast<const uint8_t*>(w.data()) + 1, w.size() * 4 - 1),
+            PackError::kMisaligned);
+  EXPECT_EQ(p.open(w.data(), w.size() * 4), PackError::kOk);
+}
+
+TEST(AssetPack, OutOfRangeIndicesAndValuesAreRefusedWithAValidChecksum) {
+  AssetPack p;
+  const auto with = [&](auto&& change) {
+    std::vector<uint32_t> w = sequence_pack();
+    AssetPack good;
+    EXPECT_EQ(good.open(w.data(), w.size() * 4), PackError::kOk);
+    change(w, good);
+    fix_checksum(w);
+    return p.open(w.data(), w.size() * 4);
+  };
+  const auto word_of = [](std::vector<uint32_t>& w, const AssetPack& good, const void* at) {
+    return &w[size_t(static_cast<const uint8_t*>(at) -
+                     reinterpret_cast<const uint8_t*>(&good.header())) /
+              4];
+  };
+  // A meshlet's vertex pointing past its mesh.
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              *word_of(w, g, &g.mesh(0).meshlet_vertices[5]) = g.mesh(0).record->vertex_count;
+            }),
+            PackError::kIndexRange);
+  // A local triangle index past its meshlet's vertices.
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              auto* bytes = reinterpret_cast<uint8_t*>(w.data());
+              const auto* base = reinterpret_cast<const uint8_t*>(&g.header());
+              bytes[g.mesh(1).meshlet_triangles + 7 - base] = 200;
+            }),
+            PackError::kIndexRange);
+  // A mesh's vertices reaching past the pack.
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              *word_of(w, g, &g.mesh(0).record->vertex_count) = 0x7fffffffu;
+            }),
+            PackError::kLayout);
+  // A position beyond the Q16.16 range, a material's model and its power table.
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              *word_of(w, g, &g.mesh(0).vertices[3].position[1]) = 0x7fffffffu;
+            }),
+            PackError::kValueRange);
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              *word_of(w, g, &g.material(1).model) = 3;
+            }),
+            PackError::kValueRange);
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              *word_of(w, g, &g.material(0).power) = 99;
+            }),
+            PackError::kIndexRange);
+}
+
+struct Rendered {
+  std::vector<uint64_t> memory;
+  runtime::Renderer r;
+};
+
+std::unique_ptr<Rendered> renderer(const AssetPack& p, const runtime::RuntimeConfig& c) {
+  auto out = std::make_unique<Rendered>();
+  out->memory.resize((runtime::Renderer::memory_bytes(c, p) + 7) / 8);
+  EXPECT_EQ(out->r.init(c, p, out->memory.data(), out->memory.size() * 8), runtime::InitError::kOk);
+  return out;
+}
+
+uint64_t frame(runtime::Renderer& r, const AssetPack& p, uint32_t i) {
+  std::vector<uint8_t> fb(size_t(r.config().width) * r.config().height * 4);
+  uint64_t h = 0;
+  EXPECT_EQ(firmware::render_sequence_frame(r, p, i, fb.data(), &h).status,
+            runtime::FrameStatus::kOk);
+  return h;
+}
+
+TEST(Runtime, MemoryBytesIsExact) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  for (const auto mode : {runtime::OutputMode::kStrips, runtime::OutputMode::kFrame}) {
+    const runtime::RuntimeConfig c = firmware::sequence_config(p, mode);
+    const size_t n = runtime::Renderer::memory_bytes(c, p);
+    ASSERT_GT(n, 0u);
+    std::vector<uint64_t> m((n + 7) / 8);
+    runtime::Renderer r;
+    EXPECT_EQ(r.init(c, p, m.data(), n - 1), runtime::InitError::kMemoryTooSmall);
+    EXPECT_EQ(r.init(c, p, m.data(), n), runtime::InitError::kOk);
+  }
+}
+
+TEST(Runtime, StripsEqualWholeFramesAtEveryHeightCapacityAndFormat) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  for (const auto format : {runtime::PixelFormat::kRgb565, runtime::PixelFormat::kRgb565Swapped,
+                            runtime::PixelFormat::kRgb888, runtime::PixelFormat::kXrgb8888}) {
+    runtime::RuntimeConfig whole = firmware::sequence_config(p, runtime::OutputMode::kFrame);
+    whole.format = format;
+    whole.setup_capacity = 16384;  // one pass: the reference
+    whole.bin_chunks = 4096;
+    auto ref = renderer(p, whole);
+    for (const uint32_t i : {0u, 7u, 20u}) {
+      const uint64_t want = frame(ref->r, p, i);
+      for (const auto& [rows, capacity] : {std::pair{1u, 1024u}, {2u, 300u}, {3u, 128u}}) {
+        runtime::RuntimeConfig c = firmware::sequence_config(p, runtime::OutputMode::kStrips, rows);
+        c.format = format;
+        c.setup_capacity = capacity;
+        auto strips = renderer(p, c);
+        EXPECT_EQ(frame(strips->r, p, i), want) << int(format) << " " << rows << " " << capacity;
+      }
+    }
+  }
+}
+
+// The RGB565 packer from the pack's tables gives platform::pack_pixel's pixels.
+TEST(Runtime, Rgb565PackerMatchesTheLayoutPacker) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(runtime::kBayer4[y][x], platform::kBayer4[y][x]);
+  for (int32_t v = 0; v <= (1 << 24); v += 997) {
+    const spectral::fixed::Rgb24 c{v, (v * 7) & 0xffffff, (v * 13) & 0xffffff};
+    for (int y = 0; y < 4; ++y) {
+      for (int x = 0; x < 4; ++x) {
+        const uint16_t code[3] = {p.display().srgb[runtime::lut_index(c.r)],
+                                  p.display().srgb[runtime::lut_index(c.g)],
+                                  p.display().srgb[runtime::lut_index(c.b)]};
+        ASSERT_EQ(runtime::pack_rgb565(p.display(), c, runtime::rgb565_round_up(x, y)),
+                  platform::pack_pixel(platform::kLayoutRgb565, code, x, y));
+      }
+    }
+  }
+}
+
+TEST(Runtime, TwoRenderersInOneProgramGiveEachOthersFrames) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  auto a = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips));
+  auto b = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kFrame));
+  auto alone = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips));
+  std::vector<uint64_t> want;
+  for (uint32_t i = 0; i < 4; ++i) want.push_back(frame(alone->r, p, i));
+  for (uint32_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(frame(a->r, p, i), want[i]);
+    EXPECT_EQ(frame(b->r, p, 3 - i), want[3 - i]);
+  }
+}
+
+TEST(Runtime, ReportsChangedStripsAndStopsOnADisplayTimeout) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  auto s = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips));
+  firmware::SequenceFrame f;
+  firmware::sequence_frame(p, 320, 240, 3, firmware::kSequenceFrames, &f);
+  const uint64_t all = (uint64_t{1} << s->r.strip_count()) - 1;
+  EXPECT_EQ(s->r.render(f.input, runtime::BandSink{}).changed_bands, all);  // the first frame
+  EXPECT_EQ(s->r.render(f.input, runtime::BandSink{}).changed_bands, 0u);
+  f.lights[0].dimmer = 0.5f;
+  const runtime::FrameResult dimmed = s->r.render(f.input, runtime::BandSink{});
+  EXPECT_NE(dimmed.changed_bands, 0u);
+  EXPECT_NE(dimmed.changed_bands & 1u, 1u);  // the top strip is background only
+  runtime::BandSink stuck;
+  stuck.send = [](void*, const runtime::Band&) {};
+  stuck.wait = [](void*, uint32_t) { return false; };
+  EXPECT_EQ(s->r.render(f.input, stuck).status, runtime::FrameStatus::kDisplayTimeout);
+}
+
+TEST(Runtime, RefusesBadFrameInput) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  auto s = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips));
+  const auto status = [&](auto&& change) {
+    firmware::SequenceFrame f;
+    firmware::sequence_frame(p, 320, 240, 0, firmware::kSequenceFrames, &f);
+    change(f);
+    return s->r.render(f.input, runtime::BandSink{}).status;
+  };
+  EXPECT_EQ(status([](firmware::SequenceFrame&) {}), runtime::FrameStatus::kOk);
+  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.instances[0].mesh = 2; }),
+            runtime::FrameStatus::kBadInput);
+  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.instances[1].material = 9; }),
+            runtime::FrameStatus::kBadInput);
+  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.instances[0].model[0][0] = 2; }),
+            runtime::FrameStatus::kBadInput);  // not a rotation times a uniform scale
+  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.input.light_count = 0; }),
+            runtime::FrameStatus::kBadInput);
+  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.lights[0].dimmer = -1; }),
+            runtime::FrameStatus::kBadInput);
+  std::vector<uint8_t> fb(320 * 240 * 2);
+  firmware::SequenceFrame f;
+  firmware::sequence_frame(p, 320, 240, 0, firmware::kSequenceFrames, &f);
+  EXPECT_EQ(s->r.render(f.input, fb.data(), 640).status, runtime::FrameStatus::kWrongOutput);
+}
+
+}  // namespace
+}  // namespace spectrast::test
