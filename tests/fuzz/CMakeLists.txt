@@ -1,10 +1,12 @@
 # Fuzz targets. With SPECTRAST_FUZZ (clang, scripts/fuzz.sh) each links libFuzzer; in every build
 # each also runs as a regression over its corpus (seeds and past findings) under CTest.
-set(fuzz_targets scene obj spectrum raster)
+set(fuzz_targets scene obj spectrum raster asset_pack)
 foreach(t ${fuzz_targets})
   set(libs spectrast_cli)
   if(t STREQUAL "raster")
     set(libs spectrast_raster)
+  elseif(t STREQUAL "asset_pack")
+    set(libs spectrast_sequence)
   endif()
   add_executable(fuzz_regression_${t} fuzz_${t}.cpp regression_main.cpp)
   target_link_libraries(fuzz_regression_${t} PRIVATE ${libs} spectrast_warnings)
