@@ -49,6 +49,12 @@ constexpr size_t tile_workspace_bytes(const RasterConfig& config) {
 // Fragments a block-shading shader receives per call, at most.
 inline constexpr int kFragmentBlock = 16;
 
+// How a render_tile call stands to the tile's other calls. A tile whose triangles do not fit one
+// setup may be drawn in passes with one workspace, nothing else rendered between them: kFirst
+// clears its colour and depth whether or not it has triangles, each kMore keeps them and adds
+// its triangles in submission order, so the tile ends as one kWhole call with all would leave it.
+enum class TilePass : uint8_t { kWhole, kFirst, kMore };
+
 namespace detail {
 
 // kDefaultDepth: the config's depth state is the default (kLess, writes on), known at compile
@@ -81,19 +87,17 @@ class TileJob {
     depth_ = reinterpret_cast<Stored*>(p);
   }
 
-  // resume: the tile was rendered with this workspace by the previous call, which had triangles
-  // (one without clears no depth), and these are more of its triangles, in submission order: its
-  // colour and depth are kept, not cleared, so the tile ends as one call with all would leave it.
-  void run(Target& target, bool resume) {
+  void run(Target& target, TilePass pass) {
     const Color clear = shader_.clear_color();
     bool empty = true;
     for (uint32_t k = 0; k < part_count_; ++k)
       empty = empty && parts_[k]->bins().head(tile_) == kNoChunk;
-    if (empty && resume) return;
-    if (empty) {  // no triangle: every pixel is the clear colour
+    if (empty && pass == TilePass::kMore) return;
+    if (empty && pass == TilePass::kWhole) {  // no triangle: every pixel is the clear colour
       store_clear(area(), cfg_.samples, shader_, clear, color_, target);
       return;
     }
+    const bool resume = pass == TilePass::kMore;
     const size_t n = static_cast<size_t>(kTilePx) * kTilePx * cfg_.samples;
     const Stored clear_depth = Depth::encode(cfg_.depth_clear);
     if constexpr (kDirectTarget) {
@@ -451,29 +455,29 @@ class TileJob {
 // Renders tile `tile` (0 .. tile_count() - 1) of the frame that `part_count` rasterizers set up
 // in consecutive shares, in submission order (TileJob), using `workspace`, which must hold
 // tile_workspace_bytes<Shader::Color>(config) bytes and belong to this call alone.
-// resume: more triangles of the tile the previous call rendered with this workspace (TileJob::run).
 template <class Shader, class Target>
 void render_tile(const Rasterizer* const* parts, uint32_t part_count, uint32_t tile,
-                 void* workspace, const Shader& shader, Target& target, bool resume = false) {
+                 void* workspace, const Shader& shader, Target& target,
+                 TilePass pass = TilePass::kWhole) {
   const RasterConfig& c = parts[0]->config();
   if (c.depth_format == DepthFormat::kUnorm16) {
     detail::TileJob<Shader, Target, DepthUnorm16>(parts, part_count, tile, workspace, shader)
-        .run(target, resume);
+        .run(target, pass);
   } else if (c.depth_func == DepthFunc::kLess && c.depth_write) {
     detail::TileJob<Shader, Target, DepthFloat32, true>(parts, part_count, tile, workspace, shader)
-        .run(target, resume);
+        .run(target, pass);
   } else {
     detail::TileJob<Shader, Target, DepthFloat32>(parts, part_count, tile, workspace, shader)
-        .run(target, resume);
+        .run(target, pass);
   }
 }
 
 // The same for a frame that one rasterizer set up.
 template <class Shader, class Target>
 void render_tile(const Rasterizer& r, uint32_t tile, void* workspace, const Shader& shader,
-                 Target& target, bool resume = false) {
+                 Target& target, TilePass pass = TilePass::kWhole) {
   const Rasterizer* const parts[1] = {&r};
-  render_tile(parts, 1, tile, workspace, shader, target, resume);
+  render_tile(parts, 1, tile, workspace, shader, target, pass);
 }
 
 }  // namespace spectrast::raster

@@ -20,21 +20,36 @@ inline int32_t lut_index(int32_t linear_q24) {
   return linear_q24 <= 0 ? 0 : (linear_q24 >= (1 << 24) ? 4096 : linear_q24 >> 12);
 }
 
-// 31 - b for the Bayer value b at (x, y): a channel's entry t = 32 q + k (k of the 16 Bayer
-// values round up) packs as (t + 31 - b) >> 5 = q + (b < k), since k + 31 - b lies in [16, 47].
+// 31 - b for the Bayer value b at pixel (x, y). A channel's quantised entry t = 32 q + k (k: how
+// many of the 16 Bayer values round it up; 0 at the channel's maximum) rounds up when b < k:
+// q + (b < k) = (t + 31 - b) >> 5, since k + 31 - b lies in [16, 47] and reaches 32 exactly when
+// k > b. An add and a shift a channel, with 31 - b shared by the three.
+struct Rgb565RoundUp {
+  uint8_t at[4][4];
+  constexpr Rgb565RoundUp() : at() {
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) at[y][x] = uint8_t(31 - kBayer4[y][x]);
+  }
+};
+inline constexpr Rgb565RoundUp kRgb565RoundUp{};
 inline uint32_t rgb565_round_up(int32_t x, int32_t y) {
-  return 31u - kBayer4[y & 3][x & 3];
+  return kRgb565RoundUp.at[y & 3][x & 3];
 }
 
-inline uint16_t pack_rgb565(const DisplayTables& t, const spectral::fixed::Rgb24& c,
-                            uint32_t round_up) {
+// The RGB565 pixel of c from the 5- and 6-bit quantised tables.
+inline uint16_t pack_rgb565(const uint16_t* quant5, const uint16_t* quant6,
+                            const spectral::fixed::Rgb24& c, uint32_t round_up) {
   // Channels in [0, 1), nearly every lit pixel's, index the tables after one test for all three.
   const bool in_range = ((c.r | c.g | c.b) >> 24) == 0;
   const int32_t r = in_range ? c.r >> 12 : lut_index(c.r);
   const int32_t g = in_range ? c.g >> 12 : lut_index(c.g);
   const int32_t b = in_range ? c.b >> 12 : lut_index(c.b);
-  return uint16_t(((t.quant5[r] + round_up) >> 5) << 11 | ((t.quant6[g] + round_up) >> 5) << 5 |
-                  ((t.quant5[b] + round_up) >> 5));
+  return uint16_t(((quant5[r] + round_up) >> 5) << 11 | ((quant6[g] + round_up) >> 5) << 5 |
+                  ((quant5[b] + round_up) >> 5));
+}
+inline uint16_t pack_rgb565(const DisplayTables& t, const spectral::fixed::Rgb24& c,
+                            uint32_t round_up) {
+  return pack_rgb565(t.quant5, t.quant6, c, round_up);
 }
 
 inline uint8_t channel8(const DisplayTables& t, int32_t linear_q24) {

@@ -53,15 +53,16 @@ bool config_ok(const RuntimeConfig& c) {
          c.bin_chunks >= 1 && c.max_clipped >= 1;
 }
 
-// The strip's bytes as 32-bit words, FNV-1a style, then the tail: a change detector, not a check
-// against tampering (a word a multiply, a quarter of byte-wise FNV's cost).
+// The strip's bytes as native 32-bit words, FNV-1a style, then the tail: a change detector
+// compared only with the same device's previous frame (so byte order does not matter), a
+// quarter of byte-wise FNV's multiplies.
 uint32_t strip_hash(const uint8_t* p, int32_t stride, int32_t row_bytes, int32_t rows) {
   uint32_t h = kFnv32Offset;
   for (int32_t y = 0; y < rows; ++y, p += stride) {
     int32_t i = 0;
     for (; i + 4 <= row_bytes; i += 4) {
-      const uint32_t w = uint32_t(p[i]) | uint32_t(p[i + 1]) << 8 | uint32_t(p[i + 2]) << 16 |
-                         uint32_t(p[i + 3]) << 24;
+      uint32_t w;
+      __builtin_memcpy(&w, p + i, 4);
       h = (h ^ w) * 16777619u;
     }
     for (; i < row_bytes; ++i) h = (h ^ p[i]) * 16777619u;
@@ -173,6 +174,14 @@ uint32_t Renderer::strip_count(const RuntimeConfig& c) {
   return (uint32_t(c.height) + strip_rows_px(c) - 1) / strip_rows_px(c);
 }
 
+int32_t Renderer::strip_top(uint32_t strip) const {
+  return int32_t(strip * strip_rows_px(config_));
+}
+int32_t Renderer::strip_height(uint32_t strip) const {
+  const int32_t left = config_.height - strip_top(strip), rows = int32_t(strip_rows_px(config_));
+  return left < rows ? left : rows;
+}
+
 // Meshlets [first, end) of the frame (numbered over its instances in order) that reach the
 // window's pixels.
 void Renderer::submit_meshlets(const raster::TileWindow& window, uint32_t first, uint32_t end,
@@ -213,17 +222,15 @@ void Renderer::submit_meshlets(const raster::TileWindow& window, uint32_t first,
 }
 
 void Renderer::draw_window(const raster::TileWindow& window, Output& out, FrameResult& result) {
+  if (window.rows == 1 && window.columns == 1) {  // one tile: its meshlets in as many passes
+    draw_tile(window, 0, frame_meshlets_, raster::TilePass::kWhole, out, result);
+    return;
+  }
   raster_.begin_frame(window);
   submit_meshlets(window, 0, frame_meshlets_, result);
   ++result.passes;
   if (raster_.stats().complete()) {
-    render_window(out, false, result);
-    return;
-  }
-  if (window.rows == 1 && window.columns == 1) {  // one tile: its meshlets in several passes
-    bool started = false;
-    draw_tile(window, 0, frame_meshlets_ / 2, started, out, result);
-    draw_tile(window, frame_meshlets_ / 2, frame_meshlets_, started, out, result);
+    render_window(out, raster::TilePass::kWhole, result);
     return;
   }
   // Too many triangles for one pass: each half again, rows first (a strip stays whole).
@@ -239,30 +246,48 @@ void Renderer::draw_window(const raster::TileWindow& window, Output& out, FrameR
   draw_window(b, out, result);
 }
 
-// Meshlets [first, end) into one tile, continuing what earlier calls drew there once one had
-// triangles (`started`; raster::render_tile's resume): the same tile as one pass would give,
-// submission order kept.
+// Meshlets [first, end) into one tile, as the tile's `pass` (raster::TilePass: kWhole when they
+// are all of its meshlets): halves of a range that does not fit are its kFirst and kMore passes,
+// submission order kept, so the tile is the one a single pass would give.
 void Renderer::draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end,
-                         bool& started, Output& out, FrameResult& result) {
+                         raster::TilePass pass, Output& out, FrameResult& result) {
   raster_.begin_frame(tile);
   submit_meshlets(tile, first, end, result);
   ++result.passes;
   if (!raster_.stats().complete() && end - first > 1) {
     const uint32_t mid = first + (end - first) / 2;
-    draw_tile(tile, first, mid, started, out, result);
-    draw_tile(tile, mid, end, started, out, result);
+    using raster::TilePass;
+    draw_tile(tile, first, mid, pass == TilePass::kMore ? TilePass::kMore : TilePass::kFirst, out,
+              result);
+    draw_tile(tile, mid, end, TilePass::kMore, out, result);
     return;
   }
-  const bool has_triangles = raster_.bins().head(0) != raster::kNoChunk;
-  render_window(out, started, result);
-  started = started || has_triangles;
+  render_window(out, pass, result);
 }
 
-void Renderer::render_window(Output& out, bool resume, FrameResult& result) {
+template <PixelFormat kFormat>
+void Renderer::render_tiles(Output& out, raster::TilePass pass) {
   const RuntimeShader shader{instances_};
-  StripTarget target{pack_->display(), config_.format, out.pixels, out.stride, out.y0};
+  StripTarget<kFormat> target{pack_->display(), out.pixels, out.stride, out.y0};
   for (uint32_t t = 0; t < raster_.tile_count(); ++t)
-    raster::render_tile(raster_, t, tile_workspace_, shader, target, resume);
+    raster::render_tile(raster_, t, tile_workspace_, shader, target, pass);
+}
+
+void Renderer::render_window(Output& out, raster::TilePass pass, FrameResult& result) {
+  switch (config_.format) {
+    case PixelFormat::kRgb565:
+      render_tiles<PixelFormat::kRgb565>(out, pass);
+      break;
+    case PixelFormat::kRgb565Swapped:
+      render_tiles<PixelFormat::kRgb565Swapped>(out, pass);
+      break;
+    case PixelFormat::kRgb888:
+      render_tiles<PixelFormat::kRgb888>(out, pass);
+      break;
+    case PixelFormat::kXrgb8888:
+      render_tiles<PixelFormat::kXrgb8888>(out, pass);
+      break;
+  }
   result.stats += raster_.stats();
   if (!raster_.stats().complete()) result.status = FrameStatus::kIncomplete;
 }
@@ -294,7 +319,6 @@ void Renderer::note_change(FrameResult& result, uint32_t strip, bool changed) {
 FrameResult Renderer::render(const FrameInput& input, const BandSink& sink) {
   FrameResult result = begin(input, OutputMode::kStrips);
   if (result.status != FrameStatus::kOk) return result;
-  const uint32_t rows_px = strip_rows_px(config_);
   const int32_t stride = config_.width * bytes_per_pixel(config_.format);
   for (uint32_t b = 0; b < strip_count_; ++b) {
     const uint32_t slot = b & 1;
@@ -303,9 +327,7 @@ FrameResult Renderer::render(const FrameInput& input, const BandSink& sink) {
       return result;
     }
     sent_[slot] = false;
-    const int32_t y0 = int32_t(b * rows_px);
-    const int32_t rows =
-        config_.height - y0 < int32_t(rows_px) ? config_.height - y0 : int32_t(rows_px);
+    const int32_t y0 = strip_top(b), rows = strip_height(b);
     Output out{strips_[slot], stride, y0};
     const uint32_t tile_rows = (uint32_t(rows) + raster::kTilePx - 1) / raster::kTilePx;
     draw_window({0, b * config_.strip_tile_rows, raster_.frame_tiles_x(), tile_rows}, out, result);
@@ -324,12 +346,9 @@ FrameResult Renderer::render(const FrameInput& input, uint8_t* framebuffer, int3
   if (result.status != FrameStatus::kOk) return result;
   Output out{framebuffer, stride, 0};
   draw_window({0, 0, raster_.frame_tiles_x(), raster_.frame_tiles_y()}, out, result);
-  const uint32_t rows_px = strip_rows_px(config_);
   for (uint32_t b = 0; b < strip_count_; ++b) {
-    const int32_t y0 = int32_t(b * rows_px);
-    const int32_t rows =
-        config_.height - y0 < int32_t(rows_px) ? config_.height - y0 : int32_t(rows_px);
-    note_change(result, b, strip_changed(b, framebuffer + y0 * stride, stride, rows));
+    note_change(result, b,
+                strip_changed(b, framebuffer + strip_top(b) * stride, stride, strip_height(b)));
   }
   have_previous_ = true;
   return result;

@@ -15,9 +15,10 @@
 // microcontroller tier (spectral/fixed/mcu_kernels.h) in object space. A window whose triangles
 // do not fit `setup_capacity` is split in two and drawn again (counted in FrameResult::passes),
 // down to one tile, whose meshlets are then drawn in as many passes as they need, the tile's
-// colour and depth kept between them: the same frame as one pass. Only a meshlet that alone
-// does not fit (more than setup_capacity triangles after clipping) is drawn with what fitted,
-// and the frame says so (FrameStatus::kIncomplete): never a wrong picture presented as right.
+// colour and depth kept between them (raster::TilePass): the same frame as one pass. Only a meshlet
+// that alone does not fit (more than setup_capacity triangles after clipping) is drawn with what
+// fitted, and the frame says so (FrameStatus::kIncomplete): never a wrong picture presented as
+// right.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +28,10 @@
 #include "runtime/asset_pack.h"
 #include "runtime/frame_input.h"
 #include "spectral/fixed/mcu_kernels.h"
+
+namespace spectrast::raster {
+enum class TilePass : uint8_t;  // raster/tile_renderer.h
+}  // namespace spectrast::raster
 
 namespace spectrast::runtime {
 
@@ -128,9 +133,13 @@ class Renderer {
   void draw_window(const raster::TileWindow& window, Output& out, FrameResult& result);
   void submit_meshlets(const raster::TileWindow& window, uint32_t first, uint32_t end,
                        FrameResult& result);
-  void draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end, bool& started,
-                 Output& out, FrameResult& result);
-  void render_window(Output& out, bool resume, FrameResult& result);
+  void draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end,
+                 raster::TilePass pass, Output& out, FrameResult& result);
+  void render_window(Output& out, raster::TilePass pass, FrameResult& result);
+  template <PixelFormat kFormat>
+  void render_tiles(Output& out, raster::TilePass pass);
+  int32_t strip_top(uint32_t strip) const;     // first frame row
+  int32_t strip_height(uint32_t strip) const;  // rows (the last strip may be shorter)
   bool strip_changed(uint32_t strip, const uint8_t* pixels, int32_t stride, int32_t rows);
   static void note_change(FrameResult& result, uint32_t strip, bool changed);
 

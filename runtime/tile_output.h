@@ -37,35 +37,45 @@ struct RuntimeShader {
     return s.kernel(in, s.material, *s.power, s.lights);
   }
   void shade_to(const raster::Fragment& f, Color* out) const { *out = shade(f); }
-  Color resolve(const Color* s, int n) const {  // one sample a pixel: n is 1
-    return n == 1 ? s[0] : Color{s[0].r, s[0].g, s[0].b};
-  }
+  // One sample a pixel (the runtime's raster config): the tile job never averages.
+  Color resolve(const Color* s, int) const { return s[0]; }
 };
 
+// The pixel format is a template parameter, chosen once per pass (Renderer::render_window), not
+// per pixel.
+template <PixelFormat kFormat>
 struct StripTarget {
+  static constexpr int32_t kBytes = kFormat == PixelFormat::kXrgb8888 ? 4
+                                    : kFormat == PixelFormat::kRgb888 ? 3
+                                                                      : 2;
   const DisplayTables& tables;
-  PixelFormat format;
   uint8_t* pixels;  // frame row y0, column 0
   int32_t stride, y0;
 
-  uint8_t* at(int32_t x, int32_t y) const {
-    return pixels + (y - y0) * stride + x * bytes_per_pixel(format);
-  }
+  uint8_t* at(int32_t x, int32_t y) const { return pixels + (y - y0) * stride + x * kBytes; }
   void store(int32_t x, int32_t y, const fx::Rgb24& c) {
-    store_pixel(tables, format, c, x, y, at(x, y));
+    store_pixel(tables, kFormat, c, x, y, at(x, y));
   }
   void store_row(int32_t x, int32_t y, const fx::Rgb24* c, int32_t n) {
     uint8_t* out = at(x, y);
-    const int32_t step = bytes_per_pixel(format);
-    for (int32_t i = 0; i < n; ++i, out += step) store_pixel(tables, format, c[i], x + i, y, out);
+    for (int32_t i = 0; i < n; ++i, out += kBytes)
+      store_pixel(tables, kFormat, c[i], x + i, y, out);
   }
+  // A rectangle of one colour (tiles no triangle reaches, and each tile's clear): the dither
+  // repeats every four pixels across and down, so the 4 x 4 pattern is packed once and copied.
   void store_fill(const raster::detail::TileArea& a, const fx::Rgb24& c) {
-    for (int32_t y = a.y0; y < a.y1; ++y)
-      for (int32_t x = a.x0; x < a.x1; ++x) store(x, y, c);
+    uint8_t pattern[4][4][kBytes];
+    for (int32_t j = 0; j < 4; ++j)
+      for (int32_t i = 0; i < 4; ++i) store_pixel(tables, kFormat, c, i, j, pattern[j][i]);
+    for (int32_t y = a.y0; y < a.y1; ++y) {
+      uint8_t* out = at(a.x0, y);
+      for (int32_t x = a.x0; x < a.x1; ++x, out += kBytes)
+        for (int32_t k = 0; k < kBytes; ++k) out[k] = pattern[y & 3][x & 3][k];
+    }
   }
   // RGB565 panels take each fragment straight from the tile job: no tile colour buffer.
   bool shades_direct() const {
-    return format == PixelFormat::kRgb565 || format == PixelFormat::kRgb565Swapped;
+    return kFormat == PixelFormat::kRgb565 || kFormat == PixelFormat::kRgb565Swapped;
   }
   void shade_direct(const RuntimeShader& shader, const raster::Fragment& f) {
     store(f.x, f.y, shader.shade(f));

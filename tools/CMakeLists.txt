@@ -27,9 +27,6 @@ add_library(spectrast_builtin_tables STATIC ${generated})
 target_include_directories(spectrast_builtin_tables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectrast_builtin_tables PRIVATE spectrast_freestanding)
 
-add_executable(bake_firmware_scene bake_firmware_scene.cpp)
-target_link_libraries(bake_firmware_scene PRIVATE spectrast_cli spectrast_warnings)
-
 # The firmware component's asset packs (runtime/asset_format.h).
 find_package(meshoptimizer REQUIRED)
 add_library(spectrast_packer STATIC asset_packer.cpp)
@@ -37,3 +34,6 @@ target_link_libraries(spectrast_packer PUBLIC spectrast_scene spectrast_runtime
                       PRIVATE meshoptimizer::meshoptimizer spectrast_warnings)
 add_executable(pack_assets pack_assets.cpp)
 target_link_libraries(pack_assets PRIVATE spectrast_packer spectrast_cli spectrast_warnings)
+
+add_executable(bake_firmware_scene bake_firmware_scene.cpp)
+target_link_libraries(bake_firmware_scene PRIVATE spectrast_cli spectrast_packer spectrast_warnings)

@@ -113,12 +113,13 @@ runtime::MeshRecord pack_mesh(const scene::Scene& s, const scene::Object& o, Pac
   return rec;
 }
 
-runtime::DisplayTables display_tables() {
+}  // namespace
+
+runtime::DisplayTables make_display_tables() {
   runtime::DisplayTables t{};
   for (int i = 0; i <= 4096; ++i)
     t.srgb[i] = uint16_t(spectral::srgb_encode(i / 4096.0) * 65535.0 + 0.5);
-  // q << 5 | k: q the undithered value, k how many of the 16 Bayer values round up at it.
-  int32_t at_bayer[16][2];
+  int32_t at_bayer[16][2];  // a pixel (x, y) of each Bayer value
   for (int32_t y = 0; y < 4; ++y)
     for (int32_t x = 0; x < 4; ++x) {
       at_bayer[platform::kBayer4[y][x]][0] = x;
@@ -135,8 +136,6 @@ runtime::DisplayTables display_tables() {
   }
   return t;
 }
-
-}  // namespace
 
 std::vector<uint8_t> build_pack(const scene::Scene& s) {
   if (s.camera.type == scene::CameraType::kScreen)
@@ -197,7 +196,7 @@ std::vector<uint8_t> build_pack(const scene::Scene& s) {
   h.lights = w.append(lights);
   h.power_count = uint32_t(powers.size());
   h.powers = w.append(powers);
-  const runtime::DisplayTables display = display_tables();
+  const runtime::DisplayTables display = make_display_tables();
   h.display = w.append(&display, sizeof display);
   const glm::vec3* v3[3] = {&s.camera.eye, &s.camera.target, &s.camera.up};
   float* out3[3] = {h.eye, h.target, h.up};

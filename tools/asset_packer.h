@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/asset_format.h"
 #include "scene/scene.h"
 
 namespace spectrast::tools {
@@ -15,6 +16,12 @@ namespace spectrast::tools {
 // Throws scene::SceneError (naming the scene file) for what a pack cannot hold: an object
 // beyond +-16384 units, more than 8 lights, a screen-space camera.
 std::vector<uint8_t> build_pack(const scene::Scene& scene);
+
+// The display packer's tables: the 16-bit sRGB code of linear i / 4096, and that code quantised
+// to 5 and 6 bits for RGB565 as q << 5 | k, q the undithered value and k how many of the 16
+// Bayer values platform::quantize_channel rounds up at (the threshold grows with the Bayer
+// value: exactly those below k).
+runtime::DisplayTables make_display_tables();
 
 // The pack as C++: `alignas(8) extern const uint8_t NAME[] = {...};` and its size, so firmware
 // links it into flash and opens it in place.

@@ -13,6 +13,7 @@
 #include "raster/cluster_cull.h"
 #include "raster/rasterizer.h"
 #include "scene/renderer.h"
+#include "tools/asset_packer.h"
 
 namespace {
 
@@ -197,32 +198,15 @@ int main(int argc, char** argv) {
           }
           std::fprintf(f, "};\nconst fx::Vec3 kEye = ");
           vec(f, scene::fixed_position(r.eye()));
-          std::fprintf(f, ";\n\nconst uint16_t kSrgbLut[4097] = {");
-          uint16_t lut[4097];
-          for (int i = 0; i <= 4096; ++i) {
-            const double v = spectral::srgb_encode(i / 4096.0) * 65535.0 + 0.5;
-            lut[i] = uint16_t(v);
-            std::fprintf(f, "%s%u", separator(size_t(i), 16), unsigned(lut[i]));
-          }
-          // The same codes quantised to 5 and 6 bits for RGB565 (pixel_pack.h): q << 5 | k, q the
-          // undithered value and k how many of the 16 Bayer values platform::quantize_channel
-          // rounds up at (the threshold grows with the Bayer value: exactly those below k).
-          int32_t at_bayer[16][2];  // a pixel (x, y) of each Bayer value
-          for (int32_t y = 0; y < 4; ++y) {
-            for (int32_t x = 0; x < 4; ++x) {
-              at_bayer[platform::kBayer4[y][x]][0] = x;
-              at_bayer[platform::kBayer4[y][x]][1] = y;
-            }
-          }
-          for (const uint32_t bits : {5u, 6u}) {
-            std::fprintf(f, "};\nconst uint16_t kQuant%u[4097] = {", bits);
-            for (int i = 0; i <= 4096; ++i) {
-              const uint32_t q = uint32_t(lut[i]) * ((1u << bits) - 1) / 65535;
-              uint32_t k = 0;
-              for (const auto& [x, y] : at_bayer)
-                k += platform::quantize_channel(lut[i], bits, x, y) > q;
-              std::fprintf(f, "%s%u", separator(size_t(i), 16), unsigned(q << 5 | k));
-            }
+          // The display packer's tables, as the asset packs hold them (tools/asset_packer.h).
+          const runtime::DisplayTables display = tools::make_display_tables();
+          const std::pair<const char*, const uint16_t*> tables[3] = {
+              {"kSrgbLut", display.srgb}, {"kQuant5", display.quant5}, {"kQuant6", display.quant6}};
+          for (const auto& [name, values] : tables) {
+            std::fprintf(f, "%s\nconst uint16_t %s[4097] = {",
+                         name == tables[0].first ? ";\n" : "};", name);
+            for (int i = 0; i <= 4096; ++i)
+              std::fprintf(f, "%s%u", separator(size_t(i), 16), unsigned(values[i]));
           }
           std::fprintf(f, "};\n\nnamespace {\n\nconst fx::Lights kLights = {%u, {\n",
                        plan.lights().count);

@@ -76,14 +76,8 @@ runtime::BandSink HashingSink::sink() {
   s.send = [](void* user, const runtime::Band& b) {
     auto* self = static_cast<HashingSink*>(user);
     const uint32_t row = uint32_t(b.stride);  // a strip buffer holds rows of exactly its width
-    for (int32_t y = 0; y < b.height; ++y) {
-      const uint8_t* p = b.pixels + y * b.stride;
-      self->hash = frame_hash(self->hash, p, row);
-      if (self->frame != nullptr) {
-        uint8_t* to = self->frame + (b.y + y) * self->frame_stride;
-        for (uint32_t i = 0; i < row; ++i) to[i] = p[i];
-      }
-    }
+    for (int32_t y = 0; y < b.height; ++y)
+      self->hash = fnv1a(self->hash, b.pixels + y * b.stride, row);
   };
   return s;
 }
@@ -96,12 +90,8 @@ runtime::FrameResult render_sequence_frame(runtime::Renderer& r, const runtime::
   const int32_t row = c.width * runtime::bytes_per_pixel(c.format);
   if (c.output == runtime::OutputMode::kFrame) {
     const runtime::FrameResult result = r.render(f.input, framebuffer, row);
-    if (hash != nullptr) {
-      uint64_t h = kFrameHashOffset;
-      for (int32_t y = 0; y < c.height; ++y)
-        h = frame_hash(h, framebuffer + y * row, uint32_t(row));
-      *hash = h;
-    }
+    // Rows without padding: the frame's bytes in one run.
+    if (hash != nullptr) *hash = fnv1a(kFnvOffset, framebuffer, uint32_t(row * c.height));
     return result;
   }
   if (hash == nullptr) return r.render(f.input, runtime::BandSink{});

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "boards/firmware/frame_hash.h"
 #include "runtime/renderer.h"
 
 namespace spectrast::firmware {
@@ -32,19 +33,10 @@ void sin_cos_turns(double turns, double* s, double* c);
 
 namespace spectrast::firmware {
 
-// FNV-1a 64 of a frame's rows in order, without stride padding: what every program prints.
-inline constexpr uint64_t kFrameHashOffset = 1469598103934665603ull;
-inline uint64_t frame_hash(uint64_t h, const uint8_t* bytes, uint32_t n) {
-  for (uint32_t i = 0; i < n; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-  return h;
-}
-
-// A BandSink that hashes each strip's rows as it arrives (strips come top to bottom, so the
-// result is the whole frame's hash) and, when `frame` is set, copies them there too.
+// A BandSink that hashes each strip's rows as it arrives (frame_hash.h): strips come top to
+// bottom, so the result is the whole frame's hash.
 struct HashingSink {
-  uint64_t hash = kFrameHashOffset;
-  uint8_t* frame = nullptr;
-  int32_t frame_stride = 0;
+  uint64_t hash = kFnvOffset;
   runtime::BandSink sink();
 };
 
