@@ -61,6 +61,28 @@ class BinPool {
     chunk.setup[chunk.count++] = setup_index;
   }
 
+  // Forgets what was appended to bins [0, tiles) since chunks_used() was `chunks` and the next
+  // setup `first_setup`: each bin's chunks are in allocation order and its references in setup
+  // order, so its old tail is its last chunk below `chunks`, cut after its last reference below
+  // `first_setup`.
+  void rewind(uint32_t tiles, uint32_t chunks, uint32_t first_setup) {
+    for (uint32_t t = 0; t < tiles && t < tile_count_; ++t) {
+      TileBin& bin = bins_[t];
+      if (bin.head == kNoChunk) continue;
+      if (bin.head >= chunks) {
+        bin = {kNoChunk, kNoChunk};
+        continue;
+      }
+      uint32_t c = bin.head;
+      while (chunks_[c].next != kNoChunk && chunks_[c].next < chunks) c = chunks_[c].next;
+      chunks_[c].next = kNoChunk;
+      while (chunks_[c].count > 0 && chunks_[c].setup[chunks_[c].count - 1] >= first_setup)
+        --chunks_[c].count;
+      bin.tail = c;
+    }
+    used_ = chunks;
+  }
+
   uint32_t head(uint32_t tile) const { return bins_[tile].head; }
   const BinChunk& chunk(uint32_t index) const { return chunks_[index]; }
 

@@ -43,6 +43,17 @@ class Rasterizer {
   ConfigError init(const RasterConfig& config, void* arena, size_t arena_size);
 
   void begin_frame();
+  // What has been set up so far, to go back to: a pass that runs out of room for a batch of
+  // triangles rewinds to before it, draws what it has and takes the batch again (the firmware
+  // component's strips), so nothing is drawn in part or counted twice.
+  struct Mark {
+    uint32_t setups, polygons, chunks;
+    FrameStats stats;
+  };
+  Mark mark() const { return {setup_count_, polygon_count_, bins_.chunks_used(), stats_}; }
+  // Forgets the triangles submitted since `m`: their setups, clip polygons, bin references and
+  // counts. Only within the frame (or window) the mark was taken in.
+  void rewind(const Mark& m);
   // False (and nothing changed) when the window is empty or reaches past the frame's tiles.
   // Tiles are then numbered within the window: tile t is column t % tiles_x(), row t / tiles_x()
   // counted from the window's corner (origin_x(), origin_y() in pixels). The clip planes, the

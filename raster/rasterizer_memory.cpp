@@ -92,4 +92,11 @@ bool Rasterizer::begin_frame(const TileWindow& w) {
   return true;
 }
 
+void Rasterizer::rewind(const Mark& m) {
+  bins_.rewind(tile_count(), m.chunks, m.setups);
+  setup_count_ = m.setups;
+  polygon_count_ = m.polygons;
+  stats_ = m.stats;
+}
+
 }  // namespace spectrast::raster

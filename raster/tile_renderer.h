@@ -69,7 +69,7 @@ class TileJob {
   // order, with the same width, height, samples and depth state (one, unless setup ran on
   // several threads).
   TileJob(const Rasterizer* const* parts, uint32_t part_count, uint32_t tile, void* workspace,
-          const Shader& shader)
+          const Shader& shader, Stored* depth_only = nullptr)
       : parts_(parts),
         part_count_(part_count),
         cfg_(parts[0]->config()),
@@ -78,6 +78,10 @@ class TileJob {
         tile_(tile) {
     tx0_ = parts[0]->origin_x() + static_cast<int32_t>(tile % parts[0]->tiles_x()) * kTilePx;
     ty0_ = parts[0]->origin_y() + static_cast<int32_t>(tile / parts[0]->tiles_x()) * kTilePx;
+    if (depth_only != nullptr) {  // render_tile_direct: the target keeps the colour
+      depth_ = depth_only;
+      return;
+    }
     const size_t n = static_cast<size_t>(kTilePx) * kTilePx * cfg_.samples;
     uintptr_t p = reinterpret_cast<uintptr_t>(workspace);
     p = (p + alignof(Color) - 1) & ~(uintptr_t{alignof(Color)} - 1);
@@ -478,6 +482,49 @@ void render_tile(const Rasterizer& r, uint32_t tile, void* workspace, const Shad
                  Target& target, TilePass pass = TilePass::kWhole) {
   const Rasterizer* const parts[1] = {&r};
   render_tile(parts, 1, tile, workspace, shader, target, pass);
+}
+
+// Bytes of one tile's depth buffer alone (render_tile_direct's).
+constexpr size_t tile_depth_bytes(const RasterConfig& config) {
+  return static_cast<size_t>(kTilePx) * kTilePx * config.samples *
+         (config.depth_format == DepthFormat::kUnorm16 ? 2 : 4);
+}
+
+// render_tile for one sample a pixel and a target that takes fragments straight from the tile
+// job (shades_direct() true, checked): the tile has no colour buffer, only `depth`
+// (tile_depth_bytes, aligned for a float), its own, so a tile drawn in passes (TilePass) with
+// other tiles between them keeps its depth in it.
+template <class Shader, class Target>
+void render_tile_direct(const Rasterizer& r, uint32_t tile, void* depth, const Shader& shader,
+                        Target& target, TilePass pass = TilePass::kWhole) {
+  const Rasterizer* const parts[1] = {&r};
+  const RasterConfig& c = r.config();
+  static_assert(
+      requires(Target & t, const Shader& s, const Fragment& f) {
+        t.shades_direct();
+        t.shade_direct(s, f);
+        t.store_fill(detail::TileArea{}, s.clear_color());
+      },
+      "render_tile_direct needs a target that takes fragments straight from the tile job");
+  static_assert(
+      !requires(const Shader& s, const Fragment* f, typename Shader::Color* o) {
+        s.shade_block(f, 0, o);
+      },
+      "a block-shading shader keeps colours in the tile");
+  if (c.samples != 1 || !target.shades_direct()) return;  // the tile would need its colour buffer
+  if (c.depth_format == DepthFormat::kUnorm16) {
+    detail::TileJob<Shader, Target, DepthUnorm16>(parts, 1, tile, nullptr, shader,
+                                                  static_cast<DepthUnorm16::Stored*>(depth))
+        .run(target, pass);
+  } else if (c.depth_func == DepthFunc::kLess && c.depth_write) {
+    detail::TileJob<Shader, Target, DepthFloat32, true>(parts, 1, tile, nullptr, shader,
+                                                        static_cast<DepthFloat32::Stored*>(depth))
+        .run(target, pass);
+  } else {
+    detail::TileJob<Shader, Target, DepthFloat32>(parts, 1, tile, nullptr, shader,
+                                                  static_cast<DepthFloat32::Stored*>(depth))
+        .run(target, pass);
+  }
 }
 
 }  // namespace spectrast::raster

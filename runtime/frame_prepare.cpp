@@ -86,7 +86,6 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
 
   uint32_t meshlets = 0;
   instance_count_ = 0;
-  frame_meshlets_ = 0;
   for (uint32_t i = 0; i < in.instance_count; ++i) {
     const Instance& inst = in.instances[i];
     if (inst.mesh >= pack.mesh_count() || inst.material >= pack.material_count())
@@ -191,7 +190,6 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
     }
     meshlets += s.mesh.record->meshlet_count;
   }
-  frame_meshlets_ = meshlets;
   return FrameStatus::kOk;
 }
 

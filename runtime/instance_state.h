@@ -18,7 +18,18 @@ namespace spectrast::runtime {
 
 namespace fx = spectral::fixed;
 
-using Kernel = fx::Rgb24 (*)(const fx::McuInput&, const fx::BakedMaterial&, const fx::PowerTable&,
+// A packed material as one instance shades it: the record's fields, and one pair per light of
+// the pack (the packed coefficients times the light's dimmer) in the renderer's memory, where
+// fx::BakedMaterial would hold kMaxLights of them (12.5 KB) whatever the pack's light count.
+struct DimmedMaterial {
+  spectral::Model model;
+  spectral::BakedSpecular specular;
+  bool has_diffuse;
+  uint32_t shininess_q8;
+  fx::BakedPair* pair;
+};
+
+using Kernel = fx::Rgb24 (*)(const fx::McuInput&, const DimmedMaterial&, const fx::PowerTable&,
                              const fx::Lights&);
 
 struct Renderer::InstanceState {
@@ -28,7 +39,7 @@ struct Renderer::InstanceState {
   fx::Vec3 eye;       // object space, Q16.16
   Kernel kernel;
   const fx::PowerTable* power;
-  fx::BakedMaterial material;  // the packed pairs times each light's dimmer
+  DimmedMaterial material;
 };
 
 // A prim number: instance (8 bits), meshlet of its mesh (17 bits), triangle of the meshlet (7).

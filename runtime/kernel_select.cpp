@@ -8,8 +8,10 @@ using spectral::Model;
 
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
 Kernel pick_lights(bool all_directional) {
-  return all_directional ? &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, fx::LightSet::kDirectional>
-                         : &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, fx::LightSet::kAny>;
+  using fx::LightSet;
+  return all_directional
+             ? &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, LightSet::kDirectional, DimmedMaterial>
+             : &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, LightSet::kAny, DimmedMaterial>;
 }
 
 template <Model kModel, BakedSpecular kSpec>

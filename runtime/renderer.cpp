@@ -10,8 +10,9 @@ namespace spectrast::runtime {
 struct Renderer::Layout {
   void* raster_arena;
   size_t raster_bytes;
-  void* tile_workspace;
+  void* tile_depth;  // a strip's tiles' depth buffers
   InstanceState* instances;
+  fx::BakedPair* pairs;  // light_count per instance
   int16_t (*meshlet_boxes)[4];
   uint32_t* meshlet_first;
   raster::ClipVertex* clip;
@@ -45,11 +46,16 @@ uint32_t strip_rows_px(const RuntimeConfig& c) {
   return c.strip_tile_rows * uint32_t(raster::kTilePx);
 }
 
+// Tiles of a strip (whole tiles across the frame, strip_tile_rows down).
+size_t strip_tiles(const RuntimeConfig& c) {
+  return size_t((c.width + raster::kTilePx - 1) / raster::kTilePx) * c.strip_tile_rows;
+}
+
 bool config_ok(const RuntimeConfig& c) {
   return c.width >= 1 && c.height >= 1 && c.width <= raster::kMaxViewportPx &&
          c.height <= raster::kMaxViewportPx && c.strip_tile_rows >= 1 &&
          c.strip_tile_rows <= 4096 / raster::kTilePx && c.max_instances >= 1 &&
-         c.max_instances <= 256 && c.max_meshlets >= 1 && c.setup_capacity >= 1 &&
+         c.max_instances <= 256 && c.max_meshlets >= 1 && c.setup_capacity >= kMeshletTriangles &&
          c.bin_chunks >= 1 && c.max_clipped >= 1;
 }
 
@@ -117,8 +123,9 @@ size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t*
   raster::Arena arena(base, size);
   out->raster_bytes = raster_bytes;
   out->raster_arena = arena.take<uint64_t>((raster_bytes + 7) / 8);
-  out->tile_workspace = arena.take<uint64_t>((raster::tile_workspace_bytes<fx::Rgb24>(rc) + 7) / 8);
+  out->tile_depth = arena.take<uint64_t>(strip_tiles(c) * raster::tile_depth_bytes(rc) / 8);
   out->instances = arena.take<InstanceState>(c.max_instances);
+  out->pairs = arena.take<fx::BakedPair>(size_t{c.max_instances} * pack.light_count());
   out->meshlet_boxes = reinterpret_cast<int16_t(*)[4]>(arena.take<uint64_t>(c.max_meshlets));
   out->meshlet_first = arena.take<uint32_t>(c.max_instances);
   out->clip = arena.take<raster::ClipVertex>(kMeshletVertices);
@@ -154,8 +161,10 @@ InitError Renderer::init(const RuntimeConfig& config, const AssetPack& pack, voi
     return InitError::kRaster;
   }
   config_ = config;
-  tile_workspace_ = l.tile_workspace;
+  tile_depth_ = static_cast<uint8_t*>(l.tile_depth);
   instances_ = l.instances;
+  for (uint32_t i = 0; i < config.max_instances; ++i)
+    instances_[i].material.pair = l.pairs + size_t{i} * pack.light_count();
   meshlet_boxes_ = l.meshlet_boxes;
   meshlet_first_ = l.meshlet_first;
   clip_ = l.clip;
@@ -177,15 +186,19 @@ uint32_t Renderer::strip_count(const RuntimeConfig& c) {
 int32_t Renderer::strip_top(uint32_t strip) const {
   return int32_t(strip * strip_rows_px(config_));
 }
+raster::TileWindow Renderer::strip_window(uint32_t strip) const {
+  const uint32_t rows = (uint32_t(strip_height(strip)) + raster::kTilePx - 1) / raster::kTilePx;
+  return {0, strip * config_.strip_tile_rows, raster_.frame_tiles_x(), rows};
+}
 int32_t Renderer::strip_height(uint32_t strip) const {
   const int32_t left = config_.height - strip_top(strip), rows = int32_t(strip_rows_px(config_));
   return left < rows ? left : rows;
 }
 
-// Meshlets [first, end) of the frame (numbered over its instances in order) that reach the
-// window's pixels.
-void Renderer::submit_meshlets(const raster::TileWindow& window, uint32_t first, uint32_t end,
-                               FrameResult& result) {
+// Calls visit(instance, meshlet of its mesh) for the frame's meshlets that can reach the window's
+// pixels, instance by instance, each in its mesh's order (the order of a single pass).
+template <class Visit>
+void Renderer::for_each_meshlet(const raster::TileWindow& window, Visit&& visit) const {
   const int32_t x0 = int32_t(window.x0) * raster::kTilePx;
   const int32_t x1 = int32_t(window.x0 + window.columns) * raster::kTilePx;
   const int32_t y0 = int32_t(window.y0) * raster::kTilePx;
@@ -193,84 +206,75 @@ void Renderer::submit_meshlets(const raster::TileWindow& window, uint32_t first,
   for (uint32_t i = 0; i < instance_count_; ++i) {
     const InstanceState& s = instances_[i];
     if (s.mesh.record == nullptr) continue;  // not visible
-    const float(*m)[4] = s.clip_from_object;
-    const uint32_t base = meshlet_first_[i];
-    const uint32_t count = s.mesh.record->meshlet_count;
-    if (base >= end || base + count <= first) continue;
-    const uint32_t k0 = first > base ? first - base : 0;
-    const uint32_t k1 = end - base < count ? end - base : count;
-    for (uint32_t k = k0; k < k1; ++k) {
-      const int16_t* box = meshlet_boxes_[base + k];  // x0, x1, y0, y1, or x0 > x1
+    const int16_t(*boxes)[4] = meshlet_boxes_ + meshlet_first_[i];
+    for (uint32_t k = 0; k < s.mesh.record->meshlet_count; ++k) {
+      const int16_t* box = boxes[k];  // x0, x1, y0, y1, or x0 > x1
       if (box[0] > box[1] || box[1] < x0 || box[0] >= x1 || box[3] < y0 || box[2] >= y1) continue;
-      const MeshletRecord& ml = s.mesh.meshlets[k];
-      const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
-      for (uint32_t v = 0; v < ml.vertex_count; ++v) {
-        const int32_t* q = s.mesh.vertices[to_mesh[v]].position;
-        // Q16.16 to float: exact below 2^24, correctly rounded above (the same on every target).
-        const float p[3] = {float(q[0]) * 0x1p-16f, float(q[1]) * 0x1p-16f, float(q[2]) * 0x1p-16f};
-        float out[4];
-        for (int r = 0; r < 4; ++r)
-          out[r] = ((m[r][0] * p[0] + m[r][1] * p[1]) + m[r][2] * p[2]) + m[r][3];
-        clip_[v] = {out[0], out[1], out[2], out[3]};
-      }
-      const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;
-      for (uint32_t j = 0; j < 3 * ml.triangle_count; ++j) indices_[j] = tri[j];
-      raster_.submit_clip(clip_, ml.vertex_count, indices_, ml.triangle_count, prim_base(i, k));
-      ++result.meshlets_drawn;
+      visit(i, k);
     }
   }
 }
 
-void Renderer::draw_window(const raster::TileWindow& window, Output& out, FrameResult& result) {
-  if (window.rows == 1 && window.columns == 1) {  // one tile: its meshlets in as many passes
-    draw_tile(window, 0, frame_meshlets_, raster::TilePass::kWhole, out, result);
-    return;
+// Meshlet k of instance i, transformed and submitted.
+void Renderer::submit_meshlet(uint32_t i, uint32_t k) {
+  const InstanceState& s = instances_[i];
+  const float(*m)[4] = s.clip_from_object;
+  const MeshletRecord& ml = s.mesh.meshlets[k];
+  const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
+  for (uint32_t v = 0; v < ml.vertex_count; ++v) {
+    const int32_t* q = s.mesh.vertices[to_mesh[v]].position;
+    // Q16.16 to float: exact below 2^24, correctly rounded above (the same on every target).
+    const float p[3] = {float(q[0]) * 0x1p-16f, float(q[1]) * 0x1p-16f, float(q[2]) * 0x1p-16f};
+    float out[4];
+    for (int r = 0; r < 4; ++r)
+      out[r] = ((m[r][0] * p[0] + m[r][1] * p[1]) + m[r][2] * p[2]) + m[r][3];
+    clip_[v] = {out[0], out[1], out[2], out[3]};
   }
-  raster_.begin_frame(window);
-  submit_meshlets(window, 0, frame_meshlets_, result);
-  ++result.passes;
-  if (raster_.stats().complete()) {
-    render_window(out, raster::TilePass::kWhole, result);
-    return;
-  }
-  // Too many triangles for one pass: each half again, rows first (a strip stays whole).
-  raster::TileWindow a = window, b = window;
-  if (window.rows > 1) {
-    a.rows = window.rows / 2;
-    b.y0 = window.y0 + a.rows, b.rows = window.rows - a.rows;
-  } else {
-    a.columns = window.columns / 2;
-    b.x0 = window.x0 + a.columns, b.columns = window.columns - a.columns;
-  }
-  draw_window(a, out, result);
-  draw_window(b, out, result);
+  const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;
+  for (uint32_t j = 0; j < 3 * ml.triangle_count; ++j) indices_[j] = tri[j];
+  raster_.submit_clip(clip_, ml.vertex_count, indices_, ml.triangle_count, prim_base(i, k));
 }
 
-// Meshlets [first, end) into one tile, as the tile's `pass` (raster::TilePass: kWhole when they
-// are all of its meshlets): halves of a range that does not fit are its kFirst and kMore passes,
-// submission order kept, so the tile is the one a single pass would give.
-void Renderer::draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end,
-                         raster::TilePass pass, Output& out, FrameResult& result) {
-  raster_.begin_frame(tile);
-  submit_meshlets(tile, first, end, result);
-  ++result.passes;
-  if (!raster_.stats().complete() && end - first > 1) {
-    const uint32_t mid = first + (end - first) / 2;
-    using raster::TilePass;
-    draw_tile(tile, first, mid, pass == TilePass::kMore ? TilePass::kMore : TilePass::kFirst, out,
-              result);
-    draw_tile(tile, mid, end, TilePass::kMore, out, result);
-    return;
-  }
-  render_window(out, pass, result);
+// One strip: the meshlets that can reach it, in order, each set up once. When one does not fit
+// what the pass has left, the pass is rewound to before it and drawn (each tile keeping its
+// depth in tile_depth_: raster::TilePass), and the meshlet taken again by a new pass: the strip is
+// the one a single pass with room for everything would give. Only a meshlet that does not fit an
+// empty pass (setup_capacity below its triangles after clipping) is drawn in part, and the frame
+// says so.
+void Renderer::draw_strip(const raster::TileWindow& strip, Output& out, FrameResult& result) {
+  using raster::TilePass;
+  bool drawn_before = false;  // an earlier pass of this strip has been drawn
+  const auto draw = [&](bool last) {
+    render_window(
+        out, drawn_before ? TilePass::kMore : (last ? TilePass::kWhole : TilePass::kFirst), result);
+    drawn_before = true;
+    ++result.passes;
+    raster_.begin_frame(strip);
+  };
+  raster_.begin_frame(strip);
+  for_each_meshlet(strip, [&](uint32_t i, uint32_t k) {
+    const raster::Rasterizer::Mark before = raster_.mark();
+    submit_meshlet(i, k);
+    ++result.meshlets_drawn;
+    if (raster_.stats().complete()) return;
+    if (before.setups > 0) {  // room made by drawing what the pass holds
+      raster_.rewind(before);
+      draw(false);
+      submit_meshlet(i, k);
+      ++result.meshlets_drawn;
+    }
+    if (!raster_.stats().complete()) draw(false);  // in part, counted as dropped
+  });
+  draw(true);
 }
 
 template <PixelFormat kFormat>
 void Renderer::render_tiles(Output& out, raster::TilePass pass) {
   const RuntimeShader shader{instances_};
   StripTarget<kFormat> target{pack_->display(), out.pixels, out.stride, out.y0};
+  const size_t depth_bytes = raster::tile_depth_bytes(raster_.config());
   for (uint32_t t = 0; t < raster_.tile_count(); ++t)
-    raster::render_tile(raster_, t, tile_workspace_, shader, target, pass);
+    raster::render_tile_direct(raster_, t, tile_depth_ + t * depth_bytes, shader, target, pass);
 }
 
 void Renderer::render_window(Output& out, raster::TilePass pass, FrameResult& result) {
@@ -329,8 +333,7 @@ FrameResult Renderer::render(const FrameInput& input, const BandSink& sink) {
     sent_[slot] = false;
     const int32_t y0 = strip_top(b), rows = strip_height(b);
     Output out{strips_[slot], stride, y0};
-    const uint32_t tile_rows = (uint32_t(rows) + raster::kTilePx - 1) / raster::kTilePx;
-    draw_window({0, b * config_.strip_tile_rows, raster_.frame_tiles_x(), tile_rows}, out, result);
+    draw_strip(strip_window(b), out, result);
     const bool changed = strip_changed(b, strips_[slot], stride, rows);
     note_change(result, b, changed);
     const Band band{b, slot, 0, y0, config_.width, rows, strips_[slot], stride, changed};
@@ -345,8 +348,8 @@ FrameResult Renderer::render(const FrameInput& input, uint8_t* framebuffer, int3
   FrameResult result = begin(input, OutputMode::kFrame);
   if (result.status != FrameStatus::kOk) return result;
   Output out{framebuffer, stride, 0};
-  draw_window({0, 0, raster_.frame_tiles_x(), raster_.frame_tiles_y()}, out, result);
-  for (uint32_t b = 0; b < strip_count_; ++b) {
+  for (uint32_t b = 0; b < strip_count_; ++b) {  // strips too: a strip's tiles keep depth
+    draw_strip(strip_window(b), out, result);
     note_change(result, b,
                 strip_changed(b, framebuffer + strip_top(b) * stride, stride, strip_height(b)));
   }

@@ -9,16 +9,16 @@
 //   r.render(input, sink);                    // each frame, strips (OutputMode::kStrips)
 //   r.render(input, framebuffer, stride);     // or the whole frame (OutputMode::kFrame)
 //
-// Geometry runs per pass over a window of tiles: each visible meshlet (pack meshlets, at most
-// 64 vertices) whose back-face cone does not cull it and whose screen rows reach the window is
-// transformed (float), set up and binned, then the window's tiles are shaded in the fixed-point
-// microcontroller tier (spectral/fixed/mcu_kernels.h) in object space. A window whose triangles
-// do not fit `setup_capacity` is split in two and drawn again (counted in FrameResult::passes),
-// down to one tile, whose meshlets are then drawn in as many passes as they need, the tile's
-// colour and depth kept between them (raster::TilePass): the same frame as one pass. Only a meshlet
-// that alone does not fit (more than setup_capacity triangles after clipping) is drawn with what
-// fitted, and the frame says so (FrameStatus::kIncomplete): never a wrong picture presented as
-// right.
+// Both outputs are drawn strip by strip. For a strip, each visible meshlet (at most 64 vertices)
+// whose back-face cone does not cull it and whose screen box reaches the strip is transformed
+// (float), set up and binned once; the strip's tiles are shaded in the fixed-point
+// microcontroller tier (spectral/fixed/mcu_kernels.h) in object space, each fragment straight
+// into the strip's pixels. When a meshlet does not fit what `setup_capacity` has left, the pass is
+// drawn with what it holds and a new one takes the meshlet, each tile keeping its depth between
+// them (raster::TilePass): the same pixels as one pass with room for all, the passes counted in
+// FrameResult::passes. Only a meshlet that alone does not fit (more triangles after clipping than
+// setup_capacity) is drawn in part, and the frame says so (FrameStatus::kIncomplete): never a
+// wrong picture presented as right.
 #pragma once
 
 #include <cstddef>
@@ -51,12 +51,14 @@ struct RuntimeConfig {
   int32_t width = 320, height = 240;
   PixelFormat format = PixelFormat::kRgb565;
   OutputMode output = OutputMode::kStrips;
-  uint32_t strip_tile_rows = 1;    // rows of tiles a strip (and a change-report band) holds
-  uint32_t max_instances = 4;      // instances one frame draws
-  uint32_t max_meshlets = 1024;    // meshlets of one frame's instances, summed
-  uint32_t setup_capacity = 1024;  // triangles (after clipping) one pass sets up
-  uint32_t bin_chunks = 256;       // of raster::kBinChunkEntries references
-  uint32_t max_clipped = 64;       // triangles one pass clips geometrically
+  uint32_t strip_tile_rows = 1;  // rows of tiles a strip (and a change-report band) holds
+  uint32_t max_instances = 4;    // instances one frame draws
+  uint32_t max_meshlets = 1024;  // meshlets of one frame's instances, summed
+  // Triangles one pass sets up (120 bytes each), at least a meshlet's 124: clipping can make one
+  // triangle up to 8, so 992 or more guarantee that any meshlet fits an empty pass.
+  uint32_t setup_capacity = 1024;
+  uint32_t bin_chunks = 256;  // of raster::kBinChunkEntries references
+  uint32_t max_clipped = 64;  // triangles one pass clips geometrically
 };
 
 // A finished strip: rows [y, y + height) of the frame, all `width` pixels, `stride` bytes apart.
@@ -101,8 +103,9 @@ const char* to_string(FrameStatus status);
 
 struct FrameResult {
   FrameStatus status = FrameStatus::kNotInitialised;
-  uint32_t passes = 0;           // geometry passes (one per strip, or one per frame, when all fit)
-  uint32_t meshlets_drawn = 0;   // meshlet submissions over all passes
+  uint32_t passes = 0;           // passes drawn (one per strip when each fits one)
+  uint32_t meshlets_drawn = 0;   // meshlet submissions (once per strip it reaches, twice when it
+                                 // opened a new pass)
   uint32_t meshlets_culled = 0;  // skipped whole by their back-face cone, once per frame
   raster::FrameStats stats;      // summed over the passes
   uint64_t changed_bands = 0;    // bit i: strip i changed (strips past 63 share bit 63)
@@ -130,14 +133,14 @@ class Renderer {
   static uint32_t strip_count(const RuntimeConfig& config);
   FrameResult begin(const FrameInput& input, OutputMode mode);
   FrameStatus prepare(const FrameInput& input, FrameResult& result);
-  void draw_window(const raster::TileWindow& window, Output& out, FrameResult& result);
-  void submit_meshlets(const raster::TileWindow& window, uint32_t first, uint32_t end,
-                       FrameResult& result);
-  void draw_tile(const raster::TileWindow& tile, uint32_t first, uint32_t end,
-                 raster::TilePass pass, Output& out, FrameResult& result);
+  template <class Visit>
+  void for_each_meshlet(const raster::TileWindow& window, Visit&& visit) const;
+  void submit_meshlet(uint32_t instance, uint32_t meshlet);
+  void draw_strip(const raster::TileWindow& strip, Output& out, FrameResult& result);
   void render_window(Output& out, raster::TilePass pass, FrameResult& result);
   template <PixelFormat kFormat>
   void render_tiles(Output& out, raster::TilePass pass);
+  raster::TileWindow strip_window(uint32_t strip) const;
   int32_t strip_top(uint32_t strip) const;     // first frame row
   int32_t strip_height(uint32_t strip) const;  // rows (the last strip may be shorter)
   bool strip_changed(uint32_t strip, const uint8_t* pixels, int32_t stride, int32_t rows);
@@ -146,13 +149,12 @@ class Renderer {
   RuntimeConfig config_{};
   const AssetPack* pack_ = nullptr;
   raster::Rasterizer raster_;
-  void* tile_workspace_ = nullptr;
+  uint8_t* tile_depth_ = nullptr;       // each tile of a strip its depth (raster::tile_depth_bytes)
   InstanceState* instances_ = nullptr;  // config_.max_instances
   uint32_t instance_count_ = 0;
   // config_.max_meshlets: the pixels a meshlet can reach (x0, x1, y0, y1), or x0 > x1
   int16_t (*meshlet_boxes_)[4] = nullptr;
   uint32_t* meshlet_first_ = nullptr;   // per instance: its first entry in meshlet_boxes_
-  uint32_t frame_meshlets_ = 0;         // entries of meshlet_boxes_ this frame
   raster::ClipVertex* clip_ = nullptr;  // kMeshletVertices
   uint32_t* indices_ = nullptr;         // 3 * kMeshletTriangles
   uint8_t* strips_[2] = {nullptr, nullptr};

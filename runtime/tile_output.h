@@ -73,10 +73,9 @@ struct StripTarget {
         for (int32_t k = 0; k < kBytes; ++k) out[k] = pattern[y & 3][x & 3][k];
     }
   }
-  // RGB565 panels take each fragment straight from the tile job: no tile colour buffer.
-  bool shades_direct() const {
-    return kFormat == PixelFormat::kRgb565 || kFormat == PixelFormat::kRgb565Swapped;
-  }
+  // Each fragment goes straight from the tile job to its pixel: tiles keep no colour buffer
+  // (raster::render_tile_direct), only depth.
+  bool shades_direct() const { return true; }
   void shade_direct(const RuntimeShader& shader, const raster::Fragment& f) {
     store(f.x, f.y, shader.shade(f));
   }

@@ -94,9 +94,11 @@ enum class LightSet : uint8_t { kAny, kDirectional };
 
 // The lights' sum of a baked kernel at `position` (Q16.16), in Q8.24: each light's vector, the
 // model's terms from it (`terms(l)`: the tier's, with its unit N and V) and the colour. Shared by
-// the fast and microcontroller tiers, which differ in their vector arithmetic only.
-template <BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class Terms>
-Rgb24 sum_lights(const Vec3& position, const BakedMaterial& m, const Lights& lights,
+// the fast and microcontroller tiers, which differ in their vector arithmetic only. Material:
+// BakedMaterial, or any type with its fields whose pair[li] is a BakedPair (the firmware
+// component's, whose pairs live beside it, one per light of its pack).
+template <BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class Terms, class Material>
+Rgb24 sum_lights(const Vec3& position, const Material& m, const Lights& lights,
                  const Terms& terms) {
   // Q8.24 sums: every term is below 2^38 (cd < 2^31, |coefficient| <= 2^31, shifted by 24), so
   // 8 lights of two terms cannot overflow and nothing saturates before the end.
@@ -130,8 +132,9 @@ Rgb24 sum_lights(const Vec3& position, const BakedMaterial& m, const Lights& lig
   return {saturate_i32(acc[0]), saturate_i32(acc[1]), saturate_i32(acc[2])};
 }
 
-template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny>
-Rgb24 shade_baked_fast(const ShadingInput& in, const BakedMaterial& m, const PowerTable& power,
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny,
+          class Material = BakedMaterial>
+Rgb24 shade_baked_fast(const ShadingInput& in, const Material& m, const PowerTable& power,
                        const Lights& lights) {
   Vec3i n = narrow(in.normal), v = narrow(in.eye - in.position);
   if (!normalize_fast(n) || !normalize_fast(v)) return {0, 0, 0};

@@ -106,15 +106,16 @@ inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
   }
 }
 
-template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny>
-Rgb24 shade_baked_mcu(const McuInput& in, const BakedMaterial& m, const PowerTable& power,
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny,
+          class Material = BakedMaterial>  // sum_lights's
+Rgb24 shade_baked_mcu(const McuInput& in, const Material& m, const PowerTable& power,
                       const Lights& lights) {
   if (kModel != Model::kLambert && m.shininess_q8 > kMcuMaxShininessQ8) {
     const Vec3 p{in.position.x, in.position.y, in.position.z};
     const ShadingInput fast{p,
                             {in.normal.x, in.normal.y, in.normal.z},
                             {p.x + in.to_eye.x, p.y + in.to_eye.y, p.z + in.to_eye.z}};
-    return shade_baked_fast<kModel, kSpec, kDiffuse, kLights>(fast, m, power, lights);
+    return shade_baked_fast<kModel, kSpec, kDiffuse, kLights, Material>(fast, m, power, lights);
   }
   Vec3i n = in.normal, v = in.to_eye;
   if (!normalize_mcu(n) || !normalize_mcu(v)) return {0, 0, 0};

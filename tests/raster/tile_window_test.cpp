@@ -140,6 +140,32 @@ TYPED_TEST(Windows, ResumedTilesGiveTheWholeFrame) {
   }
 }
 
+// A pass rewound to a mark holds what it held then: the same pixels and counts as never having
+// taken what followed, in a window and in the whole frame.
+TYPED_TEST(Windows, RewindForgetsWhatFollowedTheMark) {
+  raster::Rasterizer& r = this->r_;
+  const uint32_t half = this->scene_.triangles() / 2;
+  for (const bool window : {false, true}) {
+    TypeParam want, got;
+    const raster::TileWindow w{1, 1, r.frame_tiles_x() - 1, 1};
+    window ? (void)r.begin_frame(w) : r.begin_frame();
+    this->scene_.submit(r, 0, half);
+    const raster::FrameStats stats = r.stats();
+    this->render(want);
+    window ? (void)r.begin_frame(w) : r.begin_frame();
+    this->scene_.submit(r, 0, half);
+    const raster::Rasterizer::Mark mark = r.mark();
+    this->scene_.submit(r, half, this->scene_.triangles());
+    ASSERT_GT(r.stats().setups, stats.setups);
+    r.rewind(mark);
+    EXPECT_EQ(r.stats().setups, stats.setups);
+    EXPECT_EQ(r.stats().bin_entries, stats.bin_entries);
+    EXPECT_EQ(r.stats().submitted, stats.submitted);
+    this->render(got);
+    EXPECT_EQ(got.px, want.px) << (window ? "window" : "frame");
+  }
+}
+
 TYPED_TEST(Windows, WindowsPastTheFrameAreRefused) {
   raster::Rasterizer& r = this->r_;
   const uint32_t tx = r.frame_tiles_x(), ty = r.frame_tiles_y();
