@@ -74,6 +74,7 @@ struct PackedVertex {
 
 struct MeshletRecord {
   raster::ClusterBounds bounds;  // object space (cluster_cull.h: cone, sphere, minima)
+  float box_min[3], box_max[3];  // its vertices' bounding box, object space (screen boxes)
   uint32_t first_vertex;         // into the mesh's meshlet_vertices
   uint32_t first_triangle_byte;  // into the mesh's meshlet_triangles
   uint32_t vertex_count;         // 1 .. kMeshletVertices

@@ -78,6 +78,14 @@ PackError AssetPack::check_mesh(const MeshRecord& m) const {
     }
     for (uint32_t k = 0; k < 3 * r.triangle_count; ++k)
       if (tri[r.first_triangle_byte + k] >= r.vertex_count) return PackError::kIndexRange;
+    // The box must hold the vertices as the vertex stage reads them, or a visible meshlet could
+    // be left out of a strip (NaN fails every comparison).
+    for (uint32_t k = 0; k < r.vertex_count; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        const float p = float(v[mv[r.first_vertex + k]].position[c]) * 0x1p-16f;
+        if (!(p >= r.box_min[c] && p <= r.box_max[c])) return PackError::kValueRange;
+      }
+    }
   }
   return PackError::kOk;
 }

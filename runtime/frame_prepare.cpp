@@ -31,23 +31,22 @@ int32_t dim(int32_t a, int64_t dimmer_q16) {
   return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : int32_t(v));
 }
 
-// The pixels a meshlet can reach: its sphere lies in the cube of side 2 r around its centre,
-// whose projection is the convex hull of its eight corners' while all lie in front of the eye
-// (w > 0). Padded by 2 pixels for the float rounding here against the rasterizer's double
-// snapping. False when it reaches no pixel; the whole frame when a corner is not in front.
+// The pixels a meshlet can reach: its vertices lie in its box, whose projection is the convex
+// hull of its eight corners' while all lie in front of the eye (w > 0). Padded by 2 pixels for
+// the float rounding here against the rasterizer's double snapping. False when it reaches no
+// pixel; the whole frame when a corner is not in front.
 bool pixel_range(float lo, float hi, int32_t size, int16_t out[2]) {
   if (!(hi >= -2.0f) || !(lo <= float(size) + 2.0f)) return false;
   out[0] = int16_t(lo < 2.0f ? 0 : int32_t(lo) - 2);
   out[1] = int16_t(hi > float(size - 3) ? size - 1 : int32_t(hi) + 2);
   return true;
 }
-bool meshlet_box(const raster::ClusterBounds& b, const Mat4 m, int32_t width, int32_t height,
+bool meshlet_box(const MeshletRecord& r, const Mat4 m, int32_t width, int32_t height,
                  int16_t box[4]) {
   float x_lo = 3.0e38f, x_hi = -3.0e38f, lo = 3.0e38f, hi = -3.0e38f;
   for (int k = 0; k < 8; ++k) {
-    const float p[3] = {b.center[0] + (k & 1 ? b.radius : -b.radius),
-                        b.center[1] + (k & 2 ? b.radius : -b.radius),
-                        b.center[2] + (k & 4 ? b.radius : -b.radius)};
+    const float p[3] = {k & 1 ? r.box_max[0] : r.box_min[0], k & 2 ? r.box_max[1] : r.box_min[1],
+                        k & 4 ? r.box_max[2] : r.box_min[2]};
     const float x = ((m[0][0] * p[0] + m[0][1] * p[1]) + m[0][2] * p[2]) + m[0][3];
     const float y = ((m[1][0] * p[0] + m[1][1] * p[1]) + m[1][2] * p[2]) + m[1][3];
     const float w = ((m[3][0] * p[0] + m[3][1] * p[1]) + m[3][2] * p[2]) + m[3][3];
@@ -181,9 +180,9 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
     const raster::ClusterView view = raster::cluster_view(s.clip_from_object, raster_.config());
     for (uint32_t k = 0; k < s.mesh.record->meshlet_count; ++k) {
       int16_t* box = meshlet_boxes_[meshlets + k];
-      const raster::ClusterBounds& b = s.mesh.meshlets[k].bounds;
-      if (raster::cluster_never_drawn(b, view) ||
-          !meshlet_box(b, s.clip_from_object, config_.width, config_.height, box)) {
+      const MeshletRecord& ml = s.mesh.meshlets[k];
+      if (raster::cluster_never_drawn(ml.bounds, view) ||
+          !meshlet_box(ml, s.clip_from_object, config_.width, config_.height, box)) {
         box[0] = 1, box[1] = 0;
         ++result.meshlets_culled;
       }

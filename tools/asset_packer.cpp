@@ -86,6 +86,14 @@ runtime::MeshRecord pack_mesh(const scene::Scene& s, const scene::Object& o, Pac
       triangle_indices.push_back(meshlet_vertices[m.vertex_offset + local]);
     }
     r.bounds = raster::cluster_bounds(xyz, triangle_indices.data(), 0, m.triangle_count);
+    for (int c = 0; c < 3; ++c) r.box_min[c] = 3.0e38f, r.box_max[c] = -3.0e38f;
+    for (uint32_t v = 0; v < m.vertex_count; ++v) {
+      for (int c = 0; c < 3; ++c) {
+        const float p = xyz[meshlet_vertices[m.vertex_offset + v]][c];
+        r.box_min[c] = p < r.box_min[c] ? p : r.box_min[c];
+        r.box_max[c] = p > r.box_max[c] ? p : r.box_max[c];
+      }
+    }
     r.first_vertex = uint32_t(all_vertices.size());
     r.first_triangle_byte = uint32_t(all_triangles.size());
     r.vertex_count = m.vertex_count;

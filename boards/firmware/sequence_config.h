@@ -16,9 +16,13 @@ inline runtime::RuntimeConfig sequence_config(const runtime::AssetPack& pack,
   c.output = output;
   c.strip_tile_rows = strip_tile_rows;
   c.max_instances = pack.mesh_count();  // one instance a mesh
-  c.max_meshlets = 1024;
-  c.setup_capacity = 1024;
-  c.bin_chunks = 192;
+  c.max_meshlets = 0;
+  for (uint32_t m = 0; m < pack.mesh_count(); ++m)
+    c.max_meshlets += pack.mesh(m).record->meshlet_count;
+  // Room for any meshlet, clipped or not (renderer.h); a pass that runs out of setups or bin
+  // chunks is drawn and the next takes over, the frame the same whatever the two (tested).
+  c.setup_capacity = 992;
+  c.bin_chunks = 96;
   c.max_clipped = 64;
   return c;
 }

@@ -19,6 +19,9 @@ target_link_options(runtime_mps2 PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -
                     --specs=rdimon.specs -Wl,--gc-sections -Wl,-Map=runtime_mps2.map)
 target_link_libraries(runtime_mps2 PRIVATE spectrast_sequence spectrast_freestanding
                       spectrast_warnings)
+set(SPECTRAST_RUNTIME_STRIP_ROWS 1 CACHE STRING "Strip height (tile rows) of the runtime image")
+target_compile_definitions(runtime_mps2 PRIVATE
+                           SPECTRAST_RUNTIME_STRIP_ROWS=${SPECTRAST_RUNTIME_STRIP_ROWS})
 target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 
 if(SPECTRAST_BUILD_TESTS)

@@ -22,6 +22,12 @@ using namespace spectrast;
 // The stack's bound, stated (docs/firmware.md) and checked: the deepest frame measured plus room.
 constexpr uint32_t kStackBound = 8 * 1024;
 constexpr uint32_t kPaint = 0x5a5aa5a5u;
+// Strip height in tile rows (-DSPECTRAST_RUNTIME_STRIP_ROWS=N at configure time measures others;
+// the frames are the same at every height).
+#ifndef SPECTRAST_RUNTIME_STRIP_ROWS
+#define SPECTRAST_RUNTIME_STRIP_ROWS 1
+#endif
+constexpr uint32_t kStripTileRows = SPECTRAST_RUNTIME_STRIP_ROWS;
 constexpr uint32_t kStackBytes = 64 * 1024;  // mps2.ld STACK_BYTES
 
 // The renderer's memory and, for whole frames, the framebuffer after it: the caller-owned buffer
@@ -96,7 +102,7 @@ int main() {
   for (const runtime::OutputMode mode :
        {runtime::OutputMode::kStrips, runtime::OutputMode::kFrame}) {
     const bool strips = mode == runtime::OutputMode::kStrips;
-    const runtime::RuntimeConfig c = firmware::sequence_config(pack, mode);
+    const runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripTileRows);
     const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
     uint8_t* framebuffer = ram + ((bytes + 7) & ~size_t{7});
     const size_t frame_bytes = strips ? 0 : size_t(c.width) * c.height * 2;
@@ -150,7 +156,8 @@ int main() {
       unsigned(data_bss), unsigned(used[0]), unsigned(used[1]), unsigned(stack),
       unsigned(kStackBound), unsigned(data_bss + used[0] + stack),
       unsigned(data_bss + used[1] + stack));
-  std::printf("pack in flash: %u bytes\n", unsigned(kSequencePack_bytes));
+  std::printf("pack in flash: %u bytes; strips of %u tile rows of %d pixels\n",
+              unsigned(kSequencePack_bytes), unsigned(kStripTileRows), int(raster::kTilePx));
   if (stack > kStackBound) {
     std::printf("runtime: the stack reached %u bytes, past its bound of %u\n", unsigned(stack),
                 unsigned(kStackBound));

@@ -122,6 +122,16 @@ TEST(AssetPack, OutOfRangeIndicesAndValuesAreRefusedWithAValidChecksum) {
               *word_of(w, g, &g.material(1).model) = 3;
             }),
             PackError::kValueRange);
+  // A meshlet's screen box from a box that leaves out one of its vertices (or is NaN).
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              const float smaller = g.mesh(0).meshlets[9].box_max[1] - 0.25f;
+              std::memcpy(word_of(w, g, &g.mesh(0).meshlets[9].box_max[1]), &smaller, 4);
+            }),
+            PackError::kValueRange);
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              *word_of(w, g, &g.mesh(1).meshlets[2].box_min[0]) = 0x7fc00000u;
+            }),
+            PackError::kValueRange);
   EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
               *word_of(w, g, &g.material(0).power) = 99;
             }),
