@@ -29,9 +29,8 @@ class BinPool {
     chunk_count_ = chunk_count;
   }
 
-  // Empties bins [0, tiles) (a tile window's; at most the pool's tile count).
-  void clear(uint32_t tiles) {
-    for (uint32_t t = 0; t < tiles && t < tile_count_; ++t) bins_[t] = {kNoChunk, kNoChunk};
+  void clear() {
+    for (uint32_t t = 0; t < tile_count_; ++t) bins_[t] = {kNoChunk, kNoChunk};
     used_ = 0;
   }
 
@@ -61,12 +60,11 @@ class BinPool {
     chunk.setup[chunk.count++] = setup_index;
   }
 
-  // Forgets what was appended to bins [0, tiles) since chunks_used() was `chunks` and the next
-  // setup `first_setup`: each bin's chunks are in allocation order and its references in setup
-  // order, so its old tail is its last chunk below `chunks`, cut after its last reference below
-  // `first_setup`.
-  void rewind(uint32_t tiles, uint32_t chunks, uint32_t first_setup) {
-    for (uint32_t t = 0; t < tiles && t < tile_count_; ++t) {
+  // Forgets what was appended since chunks_used() was `chunks` and the next setup `first_setup`:
+  // each bin's chunks are in allocation order and its references in setup order, so its old
+  // tail is its last chunk below `chunks`, cut after its last reference below `first_setup`.
+  void rewind(uint32_t chunks, uint32_t first_setup) {
+    for (uint32_t t = 0; t < tile_count_; ++t) {
       TileBin& bin = bins_[t];
       if (bin.head == kNoChunk) continue;
       if (bin.head >= chunks) {

@@ -303,6 +303,15 @@ SetupResult Rasterizer::add(const SnappedVertex v[3], int64_t area2, uint32_t pr
   TriangleSetup& t = setups_[setup_count_];
   const SetupResult result = setup_triangle(v, area2, setup_state_, &t);
   if (result != SetupResult::kOk) return result;
+  // A tile window's left and top end, here rather than in setup, which whole frames (origin 0)
+  // then run as before: its snapped coordinates stay the frame's, so edge values, and every
+  // covered sample and its barycentrics, are the same whichever window sets a triangle up.
+  if (offset_window_) {
+    const int32_t x0 = origin_x(), y0 = origin_y();
+    t.px0 = t.px0 < x0 ? x0 : t.px0;
+    t.py0 = t.py0 < y0 ? y0 : t.py0;
+    if (t.px0 >= t.px1 || t.py0 >= t.py1) return SetupResult::kOutside;
+  }
   t.prim = prim;
   t.clip_poly = clip_poly;
   for (int k = 0; k < 3; ++k) t.fan[k] = fan[k];
@@ -315,14 +324,14 @@ SetupResult Rasterizer::add(const SnappedVertex v[3], int64_t area2, uint32_t pr
 
 bool Rasterizer::bin(uint32_t setup_index) {
   const TriangleSetup& t = setups_[setup_index];
-  // The box is inside the tile window (setup clamps it), so unsigned division: one shift each.
-  const int32_t wx = setup_state_.x0, wy = setup_state_.y0;
-  const uint32_t tx0 = static_cast<uint32_t>(t.px0 - wx) / kTilePx;
-  const uint32_t ty0 = static_cast<uint32_t>(t.py0 - wy) / kTilePx;
-  const uint32_t tx1 = static_cast<uint32_t>(t.px1 - 1 - wx) / kTilePx;
-  const uint32_t ty1 = static_cast<uint32_t>(t.py1 - 1 - wy) / kTilePx;
+  // The box is inside the viewport (setup clamps it to the tile window), so unsigned division:
+  // one shift each. Bins are the frame's tiles' (bin_index), whatever the window.
+  const uint32_t tx0 = static_cast<uint32_t>(t.px0) / kTilePx;
+  const uint32_t ty0 = static_cast<uint32_t>(t.py0) / kTilePx;
+  const uint32_t tx1 = static_cast<uint32_t>(t.px1 - 1) / kTilePx;
+  const uint32_t ty1 = static_cast<uint32_t>(t.py1 - 1) / kTilePx;
   if (tx0 == tx1 && ty0 == ty1) {  // most triangles of a fine mesh: one tile, no edge tests
-    const uint32_t tile = ty0 * tiles_x_ + tx0;
+    const uint32_t tile = ty0 * frame_tiles_x_ + tx0;
     if (bins_.chunks_needed(tile) > bins_.chunks_free()) return false;
     append(tile, setup_index);
     return true;
@@ -330,19 +339,20 @@ bool Rasterizer::bin(uint32_t setup_index) {
   // Take the triangle whole or not at all: count the chunks it could need first.
   uint32_t needed = 0;
   for (uint32_t ty = ty0; ty <= ty1; ++ty) {
-    for (uint32_t tx = tx0; tx <= tx1; ++tx) needed += bins_.chunks_needed(ty * tiles_x_ + tx);
+    for (uint32_t tx = tx0; tx <= tx1; ++tx)
+      needed += bins_.chunks_needed(ty * frame_tiles_x_ + tx);
   }
   if (needed > bins_.chunks_free()) return false;
   for (uint32_t ty = ty0; ty <= ty1; ++ty) {
     for (uint32_t tx = tx0; tx <= tx1; ++tx) {
-      const int32_t x0 = wx + static_cast<int32_t>(tx) * kTilePx,
-                    y0 = wy + static_cast<int32_t>(ty) * kTilePx;
+      const int32_t x0 = static_cast<int32_t>(tx) * kTilePx,
+                    y0 = static_cast<int32_t>(ty) * kTilePx;
       const int32_t x1 = x0 + kTilePx, y1 = y0 + kTilePx;
       const SampleRect r =
           sample_rect(x0 > t.px0 ? x0 : t.px0, y0 > t.py0 ? y0 : t.py0, x1 < t.px1 ? x1 : t.px1,
                       y1 < t.py1 ? y1 : t.py1, setup_state_.sample_reach);
       if (edge_max(t, 0, r) < 0 || edge_max(t, 1, r) < 0 || edge_max(t, 2, r) < 0) continue;
-      append(ty * tiles_x_ + tx, setup_index);
+      append(ty * frame_tiles_x_ + tx, setup_index);
     }
   }
   return true;

@@ -79,8 +79,12 @@ class Rasterizer {
   uint32_t tiles_x() const { return tiles_x_; }
   uint32_t tiles_y() const { return tiles_y_; }
   uint32_t tile_count() const { return tiles_x_ * tiles_y_; }
-  int32_t origin_x() const { return setup_state_.x0; }
-  int32_t origin_y() const { return setup_state_.y0; }
+  // The bin of the window's tile `tile` (bins() holds the frame's tiles, row by row).
+  uint32_t bin_index(uint32_t tile) const {
+    return (window_y0_ + tile / tiles_x_) * frame_tiles_x_ + window_x0_ + tile % tiles_x_;
+  }
+  int32_t origin_x() const { return static_cast<int32_t>(window_x0_) * kTilePx; }
+  int32_t origin_y() const { return static_cast<int32_t>(window_y0_) * kTilePx; }
   uint32_t frame_tiles_x() const { return frame_tiles_x_; }
   uint32_t frame_tiles_y() const { return frame_tiles_y_; }
 
@@ -133,6 +137,8 @@ class Rasterizer {
   SetupState setup_state_{};
   uint32_t tiles_x_ = 0, tiles_y_ = 0;              // the current window's
   uint32_t frame_tiles_x_ = 0, frame_tiles_y_ = 0;  // the frame's
+  uint32_t window_x0_ = 0, window_y0_ = 0;          // the window's first tile column and row
+  bool offset_window_ = false;                      // either is not 0
 
   VertexState* vertex_states_ = nullptr;
   TriangleSetup* setups_ = nullptr;

@@ -79,13 +79,14 @@ bool Rasterizer::begin_frame(const TileWindow& w) {
   }
   tiles_x_ = w.columns;
   tiles_y_ = w.rows;
-  setup_state_.x0 = static_cast<int32_t>(w.x0) * kTilePx;
-  setup_state_.y0 = static_cast<int32_t>(w.y0) * kTilePx;
+  window_x0_ = w.x0;
+  window_y0_ = w.y0;
+  offset_window_ = w.x0 != 0 || w.y0 != 0;
   const int32_t x1 = static_cast<int32_t>(w.x0 + w.columns) * kTilePx;
   const int32_t y1 = static_cast<int32_t>(w.y0 + w.rows) * kTilePx;
   setup_state_.width = x1 < config_.width ? x1 : config_.width;
   setup_state_.height = y1 < config_.height ? y1 : config_.height;
-  bins_.clear(tile_count());
+  bins_.clear();
   setup_count_ = 0;
   polygon_count_ = 0;
   stats_ = FrameStats{};
@@ -93,7 +94,7 @@ bool Rasterizer::begin_frame(const TileWindow& w) {
 }
 
 void Rasterizer::rewind(const Mark& m) {
-  bins_.rewind(tile_count(), m.chunks, m.setups);
+  bins_.rewind(m.chunks, m.setups);
   setup_count_ = m.setups;
   polygon_count_ = m.polygons;
   stats_ = m.stats;

@@ -40,8 +40,8 @@ SetupResult setup_triangle(const SnappedVertex v[3], int64_t area2, const SetupS
   int32_t py0 = -floor_div_subpixel(-(ymin - kSubpixelHalf - reach));
   int32_t px1 = floor_div_subpixel(xmax - kSubpixelHalf + reach) + 1;
   int32_t py1 = floor_div_subpixel(ymax - kSubpixelHalf + reach) + 1;
-  px0 = px0 < state.x0 ? state.x0 : px0;
-  py0 = py0 < state.y0 ? state.y0 : py0;
+  px0 = px0 < 0 ? 0 : px0;
+  py0 = py0 < 0 ? 0 : py0;
   px1 = px1 > state.width ? state.width : px1;
   py1 = py1 > state.height ? state.height : py1;
   if (px0 >= px1 || py0 >= py1) return SetupResult::kOutside;

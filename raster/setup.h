@@ -65,13 +65,11 @@ inline int64_t edge_min(const TriangleSetup& t, int k, const SampleRect& r) {
 enum class SetupResult : uint8_t { kOk, kDegenerate, kCulled, kOutside, kDropped };
 
 struct SetupState {
-  int32_t width, height;    // right and bottom end of the pixels set up (the viewport's size)
+  // Right and bottom end of the pixels set up: the viewport's size, or a tile window's end
+  // (Rasterizer::begin_frame), whose left and top end the rasterizer applies after setup.
+  int32_t width, height;
   int32_t sample_reach;     // largest sample offset from a pixel centre, in subpixels
   int8_t keep_orientation;  // +1 keep only clockwise-on-screen, -1 only counter-clockwise, 0 both
-  // Left and top end: a tile window (Rasterizer::begin_frame) sets up only its own pixels. The
-  // snapped coordinates stay the frame's, so edge values, and so every covered sample and its
-  // barycentrics, are the same whichever window a triangle is set up in.
-  int32_t x0 = 0, y0 = 0;
 };
 
 // Twice the signed area of a snapped triangle: > 0 when it runs clockwise on the y-down screen.

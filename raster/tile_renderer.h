@@ -75,7 +75,7 @@ class TileJob {
         cfg_(parts[0]->config()),
         shader_(shader),
         offsets_(sample_offsets(cfg_.samples)),
-        tile_(tile) {
+        bin_(parts[0]->bin_index(tile)) {
     tx0_ = parts[0]->origin_x() + static_cast<int32_t>(tile % parts[0]->tiles_x()) * kTilePx;
     ty0_ = parts[0]->origin_y() + static_cast<int32_t>(tile / parts[0]->tiles_x()) * kTilePx;
     if (depth_only != nullptr) {  // render_tile_direct: the target keeps the colour
@@ -95,7 +95,7 @@ class TileJob {
     const Color clear = shader_.clear_color();
     bool empty = true;
     for (uint32_t k = 0; k < part_count_; ++k)
-      empty = empty && parts_[k]->bins().head(tile_) == kNoChunk;
+      empty = empty && parts_[k]->bins().head(bin_) == kNoChunk;
     if (empty && pass == TilePass::kMore) return;
     if (empty && pass == TilePass::kWhole) {  // no triangle: every pixel is the clear colour
       store_clear(area(), cfg_.samples, shader_, clear, color_, target);
@@ -124,7 +124,7 @@ class TileJob {
     for (uint32_t k = 0; k < part_count_; ++k) {
       part_ = parts_[k];
       const BinPool& bins = part_->bins();
-      for (uint32_t c = bins.head(tile_); c != kNoChunk; c = bins.chunk(c).next) {
+      for (uint32_t c = bins.head(bin_); c != kNoChunk; c = bins.chunk(c).next) {
         const BinChunk& chunk = bins.chunk(c);
         for (uint32_t i = 0; i < chunk.count; ++i) {
           t_ = &part_->setup(chunk.setup[i]);
@@ -438,7 +438,7 @@ class TileJob {
   const RasterConfig& cfg_;
   const Shader& shader_;
   const SampleOffset* offsets_;
-  uint32_t tile_;
+  uint32_t bin_;                      // the frame's bin of the tile (Rasterizer::bin_index)
   const Rasterizer* part_ = nullptr;  // the rasterizer that set up t_
   const TriangleSetup* t_ = nullptr;
   Target* direct_ = nullptr;  // the target fragments go straight to, when it takes them

@@ -1,9 +1,21 @@
 # runtime/: the firmware component (renderer.h). Freestanding like raster/ and spectral/: no heap,
 # exceptions, RTTI or OS calls; firmware links it with an asset pack (tools/pack_assets.cpp).
+#
+# Its tile size may differ from the rest of the build's: a strip is a row of tiles, and its RAM
+# (two strip buffers and a depth buffer a tile) grows with the tile, so the Cortex-M presets
+# build the component with 32-pixel tiles and the baked still frames with 64. A consumer links
+# either, never both (the tile size is a compile definition of the raster target).
+set(SPECTRAST_RUNTIME_TILE_SIZE ${SPECTRAST_TILE_SIZE} CACHE STRING
+    "Tile edge of the firmware component's rasterizer (16, 32 or 64)")
+set(runtime_raster spectrast_raster)
+if(NOT SPECTRAST_RUNTIME_TILE_SIZE EQUAL SPECTRAST_TILE_SIZE)
+  spectrast_add_raster(spectrast_raster_runtime ${SPECTRAST_RUNTIME_TILE_SIZE})
+  set(runtime_raster spectrast_raster_runtime)
+endif()
 add_library(spectrast_runtime STATIC asset_pack.cpp frame_input.cpp frame_prepare.cpp
             kernel_select.cpp renderer.cpp)
 target_include_directories(spectrast_runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spectrast_runtime PUBLIC spectrast_raster
+target_link_libraries(spectrast_runtime PUBLIC ${runtime_raster}
                       PRIVATE spectrast_warnings spectrast_freestanding)
 if(SPECTRAST_BARE_METAL)
   target_compile_options(spectrast_runtime PRIVATE -ffunction-sections -fdata-sections)
