@@ -34,6 +34,10 @@ void to_homogeneous(const WindowVertex& v, double out[4]) {
 bool finite(const ClipVertex& v) {
   return is_finite(v.x) && is_finite(v.y) && is_finite(v.z) && is_finite(v.w);
 }
+int32_t max3(int32_t a, int32_t b, int32_t c) {
+  const int32_t m = a > b ? a : b;
+  return m > c ? m : c;
+}
 bool finite(const WindowVertex& v) {
   return is_finite(v.x) && is_finite(v.y) && is_finite(v.z);
 }
@@ -301,11 +305,19 @@ SetupResult Rasterizer::add(const SnappedVertex v[3], int64_t area2, uint32_t pr
                             int32_t clip_poly, const uint8_t fan[3]) {
   if (setup_count_ == config_.max_triangles) return SetupResult::kDropped;
   TriangleSetup& t = setups_[setup_count_];
+  // A tile window's left and top end are applied here rather than in setup, which whole frames
+  // (origin 0) then run as before (the test in its loop cost the baked M7 budget frame 88 k
+  // instructions). Its snapped coordinates stay the frame's, so edge values, and every covered
+  // sample and its barycentrics, are the same whichever window sets a triangle up. A triangle
+  // whose samples all lie above or left of the window is not set up at all.
+  // (Its samples lie within sample_reach of pixel centres, which lie half a pixel inside.)
+  const int32_t reach = setup_state_.sample_reach + kSubpixelHalf;
+  if (offset_window_ && (max3(v[0].y, v[1].y, v[2].y) < origin_y() * kSubpixelOne - reach ||
+                         max3(v[0].x, v[1].x, v[2].x) < origin_x() * kSubpixelOne - reach)) {
+    return SetupResult::kOutside;
+  }
   const SetupResult result = setup_triangle(v, area2, setup_state_, &t);
   if (result != SetupResult::kOk) return result;
-  // A tile window's left and top end, here rather than in setup, which whole frames (origin 0)
-  // then run as before: its snapped coordinates stay the frame's, so edge values, and every
-  // covered sample and its barycentrics, are the same whichever window sets a triangle up.
   if (offset_window_) {
     const int32_t x0 = origin_x(), y0 = origin_y();
     t.px0 = t.px0 < x0 ? x0 : t.px0;
