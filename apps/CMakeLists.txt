@@ -13,4 +13,5 @@ target_link_libraries(spectrast PRIVATE spectrast_cli CLI11::CLI11 spectrast_war
 target_compile_definitions(spectrast PRIVATE SPECTRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(spectrast-sim spectrast_sim.cpp)
-target_link_libraries(spectrast-sim PRIVATE spectrast_cli spectrast_boards CLI11::CLI11 spectrast_warnings)
+target_link_libraries(spectrast-sim PRIVATE spectrast_cli spectrast_boards spectrast_runtime_display
+                      spectrast_packer CLI11::CLI11 spectrast_warnings)

@@ -1,12 +1,16 @@
 // spectrast-sim: the firmware frame loop on a desktop, against a simulated board: an SDL2 window
 // (or, headless, a file-backed memory-mapped framebuffer in the board's exact pixel format) and
-// GPIO lines recorded as a Value Change Dump.
-//   spectrast-sim --board boards/host-sim.json SCENE.json [--frames N] [--headless]
-//                 [--snapshot OUT.png] [--vcd OUT.vcd] [--orbit] [--fb PATH]
+// GPIO lines recorded as a Value Change Dump. With --firmware the frame is the firmware
+// component's (runtime/), the same bits as the boards and the MPS2 images show; without, the
+// host renderer's.
+//   spectrast-sim --board boards/host-sim.json SCENE.json|PACK.spak [--firmware [--spin]
+//                 [--hashes]] [--frames N] [--headless] [--snapshot OUT.png] [--vcd OUT.vcd]
+//                 [--orbit] [--fb PATH]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -17,9 +21,12 @@
 #include "apps/cli_common.h"
 #include "boards/board_io.h"
 #include "boards/board_profile.h"
+#include "boards/firmware/sequence.h"
 #include "boards/firmware_loop.h"
+#include "boards/runtime_display.h"
 #include "platform/png_writer.h"
 #include "platform/vcd.h"
+#include "tools/asset_packer.h"
 
 namespace {
 
@@ -28,7 +35,8 @@ using namespace spectrast;
 struct SimArgs {
   std::string board, scene, snapshot, vcd, fb, spectral, numeric = "float";
   int frames = 10;
-  bool headless = false, orbit = false, quiet = false;
+  bool headless = false, orbit = false, quiet = false, firmware = false, spin = false,
+       hashes = false;
   unsigned threads = 0;
 };
 
@@ -59,17 +67,117 @@ std::vector<uint8_t> unpack(const platform::DisplayGeometry& g, const uint8_t* p
   return rgb;
 }
 
+bool is_pack_file(const std::string& path) {
+  return path.size() > 5 && path.compare(path.size() - 5, 5, ".spak") == 0;
+}
+
+// What a frame does: the host renderer's frame packed into the display, or the firmware
+// component's strips copied into it.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual boards::FrameWork work(int frame, platform::Display& display) = 0;
+  virtual std::string describe() const = 0;
+};
+
+class HostFrames : public FrameSource {
+ public:
+  HostFrames(const SimArgs& a, const boards::BoardProfile& board)
+      : orbit_(a.orbit), frames_(a.frames) {
+    if (is_pack_file(a.scene))
+      throw scene::SceneError(a.scene +
+                              ": an asset pack is drawn by the firmware component: add --firmware");
+    const auto lib = apps::load_library();
+    scene_ = scene::load_scene(a.scene, *lib);
+    scene::RenderOptions o;
+    o.width = board.display.width;
+    o.height = board.display.height;
+    o.threads = a.threads;
+    if (!a.spectral.empty()) o.mode = apps::parse_mode(a.spectral);
+    o.numeric = apps::parse_numeric(a.numeric);
+    numeric_ = a.numeric;
+    renderer_ = std::make_unique<scene::Renderer>(*scene_, o);
+  }
+  boards::FrameWork work(int i, platform::Display&) override {
+    if (orbit_) {
+      const glm::vec3 target = scene_->camera.target, offset = scene_->camera.eye - target;
+      const float angle = float(2 * std::numbers::pi * i / std::max(frames_, 1));
+      const glm::vec3 e{offset.x * std::cos(angle) + offset.z * std::sin(angle), offset.y,
+                        -offset.x * std::sin(angle) + offset.z * std::cos(angle)};
+      renderer_->set_eye(target + e);
+    }
+    return {[this] { renderer_->render(frame_); },
+            [this](platform::Display& d) { pack_frame(frame_, d); }};
+  }
+  std::string describe() const override {
+    return "host renderer, " + apps::mode_name(renderer_->mode()) + ", " + numeric_;
+  }
+
+ private:
+  bool orbit_;
+  int frames_;
+  std::string numeric_;
+  std::unique_ptr<scene::Scene> scene_;
+  std::unique_ptr<scene::Renderer> renderer_;
+  scene::Frame frame_;
+};
+
+// The firmware component: a pack file, or the scene packed here as tools/pack_assets would, drawn
+// at the display's size; frame i of the firmware's sequence (boards/firmware/sequence.h) with the
+// motions asked for.
+class FirmwareFrames : public FrameSource {
+ public:
+  FirmwareFrames(const SimArgs& a, const boards::BoardProfile& board)
+      : frames_(uint32_t(a.frames)), hashes_(a.hashes) {
+    std::string e;
+    if (is_pack_file(a.scene)) {
+      e = boards::open_pack_file(a.scene, &storage_, &pack_);
+    } else {
+      const auto lib = apps::load_library();
+      const auto scene = scene::load_scene(a.scene, *lib);
+      e = boards::open_pack(a.scene, tools::build_pack(*scene), &storage_, &pack_);
+    }
+    if (e.empty()) e = display_.init(pack_, board.display);
+    if (!e.empty()) throw scene::SceneError(e);
+    motion_.orbit = a.orbit;
+    motion_.spin = a.spin;
+  }
+  boards::FrameWork work(int i, platform::Display& d) override {
+    firmware::sequence_frame(pack_, d.geometry().width, d.geometry().height, uint32_t(i), frames_,
+                             &frame_, motion_);
+    return {[this, i, &d] {
+              uint64_t hash = 0;
+              const runtime::FrameResult r = display_.render(frame_.input, d.pixels(), &hash);
+              if (r.status != runtime::FrameStatus::kOk)
+                throw scene::SceneError("frame " + std::to_string(i) + ": " +
+                                        runtime::to_string(r.status));
+              if (hashes_) std::printf("frame %d hash %016llx ok\n", i, (unsigned long long)hash);
+            },
+            [](platform::Display&) {}};  // the strips went into the display as they finished
+  }
+  std::string describe() const override {
+    return std::string("firmware component, ") +
+           (display_.repacks() ? "repacked into the display's layout" : "the display's format");
+  }
+
+ private:
+  uint32_t frames_;
+  bool hashes_;
+  std::vector<uint64_t> storage_;
+  runtime::AssetPack pack_;
+  boards::RuntimeDisplay display_;
+  firmware::Motion motion_;
+  firmware::SequenceFrame frame_;
+};
+
 int simulate(const SimArgs& a) {
   const boards::BoardProfile board = boards::load_board(a.board);
-  const auto lib = apps::load_library();
-  auto scene = scene::load_scene(a.scene, *lib);
-  scene::RenderOptions o;
-  o.width = board.display.width;
-  o.height = board.display.height;
-  o.threads = a.threads;
-  if (!a.spectral.empty()) o.mode = apps::parse_mode(a.spectral);
-  o.numeric = apps::parse_numeric(a.numeric);
-  scene::Renderer renderer(*scene, o);
+  std::unique_ptr<FrameSource> source;
+  if (a.firmware) {
+    source = std::make_unique<FirmwareFrames>(a, board);
+  } else {
+    source = std::make_unique<HostFrames>(a, board);
+  }
 
   std::string error, why_headless = a.headless ? "--headless" : "";
   boards::BoardDevices dev;
@@ -78,6 +186,13 @@ int simulate(const SimArgs& a) {
     if (!dev.display) why_headless = error;
   }
   const std::string fb = a.fb.empty() ? "out/" + board.name + ".fb" : a.fb;
+  if (!dev.display && a.fb.empty()) {  // the default's folder is ours to make
+    std::error_code ec;
+    std::filesystem::create_directories("out", ec);
+    if (ec)
+      throw scene::SceneError("cannot create out/ for the headless framebuffer " + fb + " (" +
+                              ec.message() + "): give --fb PATH");
+  }
   if (!dev.display) {
     dev.display = platform::open_mapped_display(fb, board.display, true, &error);
     if (!dev.display) throw scene::SceneError(error);
@@ -90,19 +205,9 @@ int simulate(const SimArgs& a) {
 
   std::vector<double> totals, renders;
   int te_timeouts = 0;
-  scene::Frame frame;
-  const boards::FrameWork work{[&] { renderer.render(frame); },
-                               [&](platform::Display& d) { pack_frame(frame, d); }};
-  const glm::vec3 target = scene->camera.target, offset = scene->camera.eye - target;
   for (int i = 0; i < a.frames; ++i) {
-    if (a.orbit) {
-      const float angle = float(2 * std::numbers::pi * i / std::max(a.frames, 1));
-      const glm::vec3 e{offset.x * std::cos(angle) + offset.z * std::sin(angle), offset.y,
-                        -offset.x * std::sin(angle) + offset.z * std::cos(angle)};
-      renderer.set_eye(target + e);
-    }
     boards::FrameTiming t;
-    if (std::string e = boards::run_frame(work, io, &t); !e.empty()) {
+    if (std::string e = boards::run_frame(source->work(i, *display), io, &t); !e.empty()) {
       if (e == "window closed") break;
       throw scene::SceneError(e);
     }
@@ -127,19 +232,21 @@ int simulate(const SimArgs& a) {
       return std::vector<double>{v.front(), v[v.size() / 2], v.back()};
     };
     const auto s = stats(totals), r = stats(renders);
-    std::printf("spectrast-sim: board %s, %dx%d %s (stride %d), %s, %zu frames, %s, %s\n",
+    std::printf("spectrast-sim: board %s, %dx%d %s (stride %d), %s, %zu frames, %s\n",
                 board.name.c_str(), board.display.width, board.display.height,
                 platform::describe(board.display.layout).c_str(), board.display.stride,
                 why_headless.empty() ? "SDL2 window" : ("headless framebuffer " + fb).c_str(),
-                totals.size(), apps::mode_name(renderer.mode()).c_str(), a.numeric.c_str());
+                totals.size(), source->describe().c_str());
     if (!why_headless.empty() && !a.headless)
       std::printf("  headless because: %s\n", why_headless.c_str());
     std::printf("  frame time min %.2f ms, median %.2f ms, max %.2f ms (render median %.2f ms)\n",
                 s[0], s[1], s[2], r[1]);
-    std::printf("  the board would reach %.1f fps (target %.1f fps: %s)%s\n", 1000.0 / s[1],
-                board.fps, 1000.0 / s[1] >= board.fps ? "met" : "missed",
-                te_timeouts
-                    ? (", " + std::to_string(te_timeouts) + " tearing-effect timeouts").c_str()
+    // A board's own rate is its core's instructions per frame at its clock (docs/firmware.md),
+    // not this host's.
+    std::printf(
+        "  this host's rate: %.1f fps (the board's target %.1f fps is measured on the board)%s\n",
+        1000.0 / s[1], board.fps,
+        te_timeouts ? (", " + std::to_string(te_timeouts) + " tearing-effect timeouts").c_str()
                     : "");
     if (!a.vcd.empty())
       std::printf("  GPIO: %zu line changes in %s\n", vcd.change_count(), a.vcd.c_str());
@@ -157,10 +264,20 @@ int main(int argc, char** argv) {
   app.add_option("scene", a.scene, "Scene file")->required();
   app.add_option("--frames", a.frames, "Frames to run")->check(CLI::Range(1, 1000000));
   app.add_flag("--headless", a.headless, "No window: a file-backed memory-mapped framebuffer");
-  app.add_option("--fb", a.fb, "The headless framebuffer file (default out/BOARD.fb)");
+  app.add_option("--fb", a.fb,
+                 "The headless framebuffer file (default out/BOARD.fb, out/ made when missing)");
   app.add_option("--snapshot", a.snapshot, "Save what the display shows as PNG");
   app.add_option("--vcd", a.vcd, "Write every GPIO change as a Value Change Dump");
   app.add_flag("--orbit", a.orbit, "Move the camera around its target, one turn over the frames");
+  app.add_flag("--firmware", a.firmware,
+               "Draw with the firmware component (runtime/): the scene packed here, or a .spak "
+               "pack, in the boards' bits");
+  app.add_flag("--spin", a.spin,
+               "With --firmware: each mesh also turns about its centre, twice over the frames "
+               "(with --orbit, the firmware's own sequence)");
+  app.add_flag("--hashes", a.hashes,
+               "With --firmware: print each frame's hash, as runtime_sequence and the MPS2 "
+               "images do");
   app.add_option("--spectral", a.spectral, "reference | baked | sampled:N");
   app.add_option("--numeric", a.numeric,
                  "float | fixed | fixed-fast (32-bit tables, baked) | fixed-mcu (32-bit high-word "

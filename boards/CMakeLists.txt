@@ -11,6 +11,10 @@ add_executable(firmware_host_budget firmware/host_main.cpp)
 target_link_libraries(firmware_host_budget PRIVATE spectrast_firmware_budget)
 # The firmware component's sequence from its pack file (the MPS2 images' frames to compare).
 add_executable(runtime_sequence firmware/sequence_host.cpp)
+# The firmware component on a board's display: the simulator's and the Linux boards' frame.
+add_library(spectrast_runtime_display STATIC runtime_display.cpp)
+target_link_libraries(spectrast_runtime_display PUBLIC spectrast_sequence spectrast_platform_core
+                      PRIVATE spectrast_warnings)
 target_link_libraries(runtime_sequence PRIVATE spectrast_sequence spectrast_warnings)
 
 # The firmware on a Linux board: fbdev display, libgpiod lines. Cross builds link it statically

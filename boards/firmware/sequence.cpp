@@ -20,11 +20,11 @@ void sin_cos_turns(double turns, double* s, double* c) {
 }
 
 void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t height, uint32_t frame,
-                    uint32_t frames, SequenceFrame* out) {
+                    uint32_t frames, SequenceFrame* out, Motion motion) {
   const runtime::PackHeader& h = pack.header();
   const double turn = frames == 0 ? 0.0 : double(frame) / double(frames);
   double s, c;
-  sin_cos_turns(turn, &s, &c);
+  sin_cos_turns(motion.orbit ? turn : 0.0, &s, &c);
   // The eye turns about the vertical through the target.
   const float d[3] = {h.eye[0] - h.target[0], h.eye[1] - h.target[1], h.eye[2] - h.target[2]};
   const float eye[3] = {h.target[0] + float(c * d[0] + s * d[2]), h.eye[1],
@@ -35,7 +35,7 @@ void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t heigh
   runtime::perspective(float(sh / ch), float(width) / float(height), h.z_near, h.z_far,
                        out->input.camera.projection);
   double so, co;
-  sin_cos_turns(2.0 * turn, &so, &co);
+  sin_cos_turns(motion.spin ? 2.0 * turn : 0.0, &so, &co);
   const uint32_t n =
       pack.mesh_count() < kSequenceInstances ? pack.mesh_count() : kSequenceInstances;
   for (uint32_t i = 0; i < n; ++i) {

@@ -1,8 +1,9 @@
 // The animated sequence the firmware budget and the tests measure: over `frames` frames the
 // camera makes one turn around the pack's target, at the pack's eye height, while each packed
 // mesh, placed as in its scene, also turns about its own centre (mesh i about axis x when i is
-// even, y when odd, twice per sequence). Built from + - * / only, so every target builds the
-// same frame inputs bit for bit.
+// even, y when odd, twice per sequence). Either motion can be left out (Motion): the simulator's
+// and the boards' --orbit is the camera's alone. Built from + - * / only, so every target builds
+// the same frame inputs bit for bit.
 #pragma once
 
 #include <cstdint>
@@ -21,9 +22,14 @@ struct SequenceFrame {
   runtime::FrameInput input;
 };
 
+struct Motion {
+  bool orbit = true;  // the camera turns about the target
+  bool spin = true;   // each mesh turns about its centre
+};
+
 // Frame `frame` of `frames` for `pack` seen at width x height.
 void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t height, uint32_t frame,
-                    uint32_t frames, SequenceFrame* out);
+                    uint32_t frames, SequenceFrame* out, Motion motion = {});
 
 // sin and cos of 2 pi `turns` by their Taylor series (double, IEEE operations only): the same
 // bits on every target, unlike libm's.

@@ -13,11 +13,14 @@ if(NOT SPECTRAST_HOST_TOOLS)
   return()
 endif()
 
-add_executable(board_tests simulator_test.cpp)
+add_executable(board_tests simulator_test.cpp sim_firmware_test.cpp)
 target_compile_definitions(board_tests PRIVATE SPECTRAST_SIM="$<TARGET_FILE:spectrast-sim>"
-                           SPECTRAST_SOURCE="${PROJECT_SOURCE_DIR}")
-add_dependencies(board_tests spectrast-sim)
-target_link_libraries(board_tests PRIVATE spectrast_cli GTest::gtest_main spectrast_warnings)
+                           SPECTRAST_SOURCE="${PROJECT_SOURCE_DIR}"
+                           SPECTRAST_RUNTIME_SEQUENCE="$<TARGET_FILE:runtime_sequence>"
+                           SPECTRAST_SEQUENCE_PACK="${SPECTRAST_GENERATED}/mcu_sequence.spak")
+add_dependencies(board_tests spectrast-sim runtime_sequence spectrast_sequence_pack)
+target_link_libraries(board_tests PRIVATE spectrast_cli spectrast_runtime_display GTest::gtest_main
+                      spectrast_warnings)
 gtest_discover_tests(board_tests PROPERTIES LABELS "sim")
 
 add_executable(firmware_tests firmware_test.cpp)

@@ -180,7 +180,7 @@ TEST(Simulator, VcdRecordsEveryFrame) {
   EXPECT_EQ(dones, kFrames);
   EXPECT_EQ(te, kFrames);  // one tearing-effect edge waited for per frame
   EXPECT_NE(out.find("frame time min"), std::string::npos) << out;
-  EXPECT_NE(out.find("the board would reach"), std::string::npos) << out;
+  EXPECT_NE(out.find("this host's rate"), std::string::npos) << out;
   // sigrok-cli (installed by scripts/bootstrap.sh) reads the same file as a logic capture.
   {
     const CommandResult sigrok = run_command("sigrok-cli -I vcd -i " + vcd.string() + " --show");
@@ -205,6 +205,20 @@ TEST(Simulator, BadBoardProfileIsAClearError) {
             std::string::npos)
       << out;
   fs::remove(board);
+}
+
+// Without --fb the headless framebuffer is out/BOARD.fb under the working directory, the folder
+// made when it is missing, and the summary says where.
+TEST(Simulator, HeadlessWithoutFbMakesItsFolder) {
+  const fs::path dir = temp("cwd");
+  fs::create_directories(dir);
+  const CommandResult r =
+      run_command("cd " + dir.string() + " && " + SPECTRAST_SIM + " --board " + SPECTRAST_SOURCE +
+                  "/boards/host-sim.json " + kScene + " --headless --frames 1");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(dir / "out" / "host-sim.fb"));
+  EXPECT_NE(r.output.find("headless framebuffer out/host-sim.fb"), std::string::npos) << r.output;
+  fs::remove_all(dir);
 }
 
 }  // namespace
