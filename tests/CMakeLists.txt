@@ -33,4 +33,10 @@ if(SPECTRAST_HOST_TOOLS)
   add_subdirectory(stability)
   add_subdirectory(fuzz)
   add_subdirectory(vboard)
+  # The embedding guide's example (docs/embedding.md), built with the compilers alone.
+  add_test(NAME embed_example_builds_with_the_compilers_alone_and_draws_the_same_frames
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embed/embed_example.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:pack_assets> ${CMAKE_BINARY_DIR}/embed_example)
+  set_tests_properties(embed_example_builds_with_the_compilers_alone_and_draws_the_same_frames
+                       PROPERTIES LABELS "firmware" TIMEOUT 600)
 endif()

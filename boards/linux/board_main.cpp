@@ -1,32 +1,43 @@
-// spectrast-board: the firmware on a Linux board (or the virtual one under QEMU). Renders the
-// scene baked into the image, in fixed point, straight into the board's display (/dev/fbN or a
-// mapped region) while driving its frame-start and frame-done lines (libgpiod), waiting on the
-// tearing-effect input when the profile has one.
-//   spectrast-board BOARD.json [--frames N] [--vcd OUT.vcd] [--check-gpio-errors]
+// spectrast-board: the firmware on a Linux board (or the virtual one under QEMU). Draws with the
+// firmware component (runtime/): the asset pack linked into the image (the sequence's scene,
+// boards/firmware/sequence.h) or one given with --pack, at the display's size, each strip copied
+// into the board's display (/dev/fbN or a mapped region) as it finishes, while driving its
+// frame-start and frame-done lines (libgpiod), waiting on the tearing-effect input when the
+// profile has one. --baked draws the older image instead: one picture baked into it at build time.
+//   spectrast-board BOARD.json [--pack PACK.spak] [--orbit] [--spin] [--baked] [--frames N]
+//                   [--vcd OUT.vcd] [--check-gpio-errors]
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "boards/board_io.h"
 #include "boards/firmware/firmware_scene.h"
 #include "boards/firmware/render_frame.h"
+#include "boards/firmware/sequence.h"
+#include "boards/runtime_display.h"
 #include "platform/gpiod_lines.h"
 #include "scene/scene_error.h"
+
+extern const uint8_t kSequencePack[];
+extern const uint32_t kSequencePack_bytes;
 
 namespace {
 
 using namespace spectrast;
 
 struct Args {
-  std::string board, vcd;
+  std::string board, vcd, pack;
   int frames = 3;
-  bool check_gpio_errors = false;
+  bool check_gpio_errors = false, baked = false, orbit = false, spin = false;
 };
 
 int usage(const char* why) {
   std::fprintf(stderr,
-               "spectrast-board: %s\nusage: spectrast-board BOARD.json [--frames N] "
-               "[--vcd OUT.vcd] [--check-gpio-errors]\n",
+               "spectrast-board: %s\nusage: spectrast-board BOARD.json [--pack PACK.spak] "
+               "[--orbit] [--spin] [--baked] [--frames N] [--vcd OUT.vcd] [--check-gpio-errors]\n",
                why);
   return 2;
 }
@@ -56,12 +67,78 @@ int check_gpio_errors(const boards::BoardProfile& b, platform::GpioOutput* held)
   return refused == 4 ? 0 : 1;
 }
 
+// What a frame draws, and its hash once drawn.
+class Frames {
+ public:
+  virtual ~Frames() = default;
+  virtual std::function<void()> render(int frame) = 0;
+  virtual uint64_t hash() const = 0;
+  virtual bool ok() const = 0;
+};
+
+// The firmware component: frame i of the sequence's motions asked for, over `frames` frames.
+class RuntimeFrames : public Frames {
+ public:
+  std::string init(const Args& a, platform::Display& display, int32_t width, int32_t height) {
+    std::string e = a.pack.empty()
+                        ? boards::open_pack("the linked pack",
+                                            {kSequencePack, kSequencePack + kSequencePack_bytes},
+                                            &storage_, &pack_)
+                        : boards::open_pack_file(a.pack, &storage_, &pack_);
+    if (!e.empty()) return e;
+    platform::DisplayGeometry g = display.geometry();
+    g.width = width, g.height = height;
+    display_ = &display;
+    frames_ = uint32_t(a.frames);
+    motion_ = {a.orbit, a.spin};
+    return renderer_.init(pack_, g);
+  }
+  std::function<void()> render(int i) override {
+    return [this, i] {
+      firmware::sequence_frame(pack_, renderer_.config().width, renderer_.config().height,
+                               uint32_t(i), frames_, &frame_, motion_);
+      result_ = renderer_.render(frame_.input, display_->pixels(), &hash_);
+    };
+  }
+  uint64_t hash() const override { return hash_; }
+  bool ok() const override { return result_.status == runtime::FrameStatus::kOk; }
+
+ private:
+  std::vector<uint64_t> storage_;
+  runtime::AssetPack pack_;
+  boards::RuntimeDisplay renderer_;
+  platform::Display* display_ = nullptr;
+  uint32_t frames_ = 1;
+  firmware::Motion motion_;
+  firmware::SequenceFrame frame_;
+  runtime::FrameResult result_;
+  uint64_t hash_ = 0;
+};
+
+// The baked image's one picture, packed as each tile resolves.
+class BakedFrames : public Frames {
+ public:
+  explicit BakedFrames(platform::Display& d) : display_(d) {}
+  std::function<void()> render(int) override {
+    return [this] {
+      const platform::DisplayGeometry& g = display_.geometry();
+      result_ = firmware::render_frame({display_.pixels(), g.stride, g.layout});
+    };
+  }
+  uint64_t hash() const override { return result_.hash; }
+  bool ok() const override { return result_.ok; }
+
+ private:
+  platform::Display& display_;
+  firmware::FrameResult result_{};
+};
+
 int run(const Args& a) {
   const boards::BoardProfile board = boards::load_board(a.board);
   const firmware::SceneInfo& s = firmware::kScene;
-  if (board.display.width != s.width || board.display.height != s.height) {
+  if (a.baked && (board.display.width != s.width || board.display.height != s.height)) {
     std::fprintf(stderr,
-                 "spectrast-board: %s: /display is %dx%d but this image renders %dx%d (set "
+                 "spectrast-board: %s: /display is %dx%d but the baked image renders %dx%d (set "
                  "SPECTRAST_FIRMWARE_SIZE to the board's size and rebuild)\n",
                  board.path.c_str(), board.display.width, board.display.height, s.width, s.height);
     return 2;
@@ -74,13 +151,26 @@ int run(const Args& a) {
     return 1;
   }
   const platform::DisplayGeometry& g = dev.display->geometry();
-  if (g.width < s.width || g.height < s.height) {
+  const int32_t width = board.display.width, height = board.display.height;
+  if (g.width < width || g.height < height) {
     std::fprintf(stderr, "spectrast-board: the display is %dx%d, smaller than the %dx%d frame\n",
-                 g.width, g.height, s.width, s.height);
+                 g.width, g.height, width, height);
     return 1;
   }
-  std::printf("spectrast-board: %s, display %s\n", board.name.c_str(),
-              dev.display->describe().c_str());
+  std::unique_ptr<Frames> frames;
+  if (a.baked) {
+    frames = std::make_unique<BakedFrames>(*dev.display);
+  } else {
+    auto r = std::make_unique<RuntimeFrames>();
+    if (std::string e = r->init(a, *dev.display, width, height); !e.empty()) {
+      std::fprintf(stderr, "spectrast-board: %s\n", e.c_str());
+      return 1;
+    }
+    frames = std::move(r);
+  }
+  std::printf("spectrast-board: %s, display %s, %s\n", board.name.c_str(),
+              dev.display->describe().c_str(),
+              a.baked ? "the baked image" : "the firmware component");
   // For a host that checks the screen: the layout as numbers.
   std::printf("FB-LAYOUT %d %d %d %d %d %d %d %d %d\n", g.width, g.height, g.layout.bits_per_pixel,
               g.layout.red.offset, g.layout.red.length, g.layout.green.offset,
@@ -88,23 +178,19 @@ int run(const Args& a) {
   int status = 0;
   if (a.check_gpio_errors) status = check_gpio_errors(board, dev.frame_done.get());
 
-  firmware::FrameResult result{};
-  const boards::FrameWork work{
-      [&] {
-        result = firmware::render_frame({dev.display->pixels(), g.stride, g.layout});
-      },
-      [](platform::Display&) {}};  // the firmware packs as it resolves each tile
   const boards::BoardIo io = dev.io(board.te_timeout_ms);
   for (int i = 0; i < a.frames; ++i) {
+    // The firmware packs into the display as it goes: nothing to pack after.
+    const boards::FrameWork work{frames->render(i), [](platform::Display&) {}};
     boards::FrameTiming t;
     if (std::string e = boards::run_frame(work, io, &t); !e.empty()) {
       std::fprintf(stderr, "spectrast-board: frame %d: %s\n", i, e.c_str());
       return 1;
     }
-    std::printf("FRAME %d %dx%d hash %016llx render %.1f ms total %.1f ms%s%s\n", i, s.width,
-                s.height, static_cast<unsigned long long>(result.hash), t.render_ms, t.total_ms,
-                result.ok ? "" : " INCOMPLETE", t.te_timed_out ? " te-timeout" : "");
-    if (!result.ok) status = 1;
+    std::printf("FRAME %d %dx%d hash %016llx render %.1f ms total %.1f ms%s%s\n", i, width, height,
+                static_cast<unsigned long long>(frames->hash()), t.render_ms, t.total_ms,
+                frames->ok() ? "" : " INCOMPLETE", t.te_timed_out ? " te-timeout" : "");
+    if (!frames->ok()) status = 1;
   }
   std::printf("spectrast-board: after %d frames: %s\n", a.frames, dev.display->describe().c_str());
   if (!a.vcd.empty()) {
@@ -130,8 +216,16 @@ int main(int argc, char** argv) {
       a.frames = int(n);
     } else if (arg == "--vcd" && i + 1 < argc) {
       a.vcd = argv[++i];
+    } else if (arg == "--pack" && i + 1 < argc) {
+      a.pack = argv[++i];
     } else if (arg == "--check-gpio-errors") {
       a.check_gpio_errors = true;
+    } else if (arg == "--baked") {
+      a.baked = true;
+    } else if (arg == "--orbit") {
+      a.orbit = true;
+    } else if (arg == "--spin") {
+      a.spin = true;
     } else if (!arg.empty() && arg[0] != '-' && a.board.empty()) {
       a.board = arg;
     } else {

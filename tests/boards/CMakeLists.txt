@@ -52,8 +52,10 @@ set_tests_properties(simulator_opens_an_sdl2_window_under_xvfb PROPERTIES LABELS
 
 add_executable(board_app_tests board_app_test.cpp)
 target_compile_definitions(board_app_tests PRIVATE SPECTRAST_BOARD="$<TARGET_FILE:spectrast-board>"
-                           SPECTRAST_FIRMWARE_SCENE="${SPECTRAST_FIRMWARE_SCENE}")
-add_dependencies(board_app_tests spectrast-board)
+                           SPECTRAST_FIRMWARE_SCENE="${SPECTRAST_FIRMWARE_SCENE}"
+                           SPECTRAST_RUNTIME_SEQUENCE="$<TARGET_FILE:runtime_sequence>"
+                           SPECTRAST_SEQUENCE_PACK="${SPECTRAST_GENERATED}/mcu_sequence.spak")
+add_dependencies(board_app_tests spectrast-board runtime_sequence spectrast_sequence_pack)
 target_link_libraries(board_app_tests PRIVATE spectrast_cli spectrast_firmware_scene
                       GTest::gtest_main spectrast_warnings)
 gtest_discover_tests(board_app_tests PROPERTIES LABELS "boards")

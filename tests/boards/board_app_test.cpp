@@ -1,6 +1,8 @@
 // spectrast-board, the firmware on a Linux board, run on this host against a mapped display and
-// simulated lines (its frame must equal the host renderer's), and every way a profile's devices
-// can be missing: each an error naming the device or line, never a hang.
+// simulated lines: the firmware component's frames are the sequence's (the hashes
+// runtime_sequence and the MPS2 images print), the baked image's frame the host renderer's; and
+// every way a profile's devices can be missing: each an error naming the device or line, never a
+// hang.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -8,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 #include "tests/support/firmware_reference.h"
 #include "tests/support/process.h"
@@ -32,13 +35,59 @@ CommandResult run_board(const std::string& display, const std::string& gpio,
 const std::string kSimLines =
     R"({"frame_start": {"chip": "sim", "name": "fs"}, "frame_done": {"chip": "sim", "name": "fd"}})";
 
+std::string hash_lines(const std::string& output, bool board) {
+  std::istringstream in(output);
+  std::string line, kept;
+  while (std::getline(in, line)) {
+    std::istringstream w(line);
+    std::string word, index, size, key, hash;
+    w >> word >> index;
+    if (board && word == "FRAME" && (w >> size >> key >> hash)) {
+      kept += "frame " + index + " hash " + hash + "\n";
+    } else if (!board && word == "frame" && (w >> key >> hash) && key == "hash") {
+      kept += "frame " + index + " hash " + hash + "\n";
+    }
+  }
+  return kept;
+}
+
+TEST(BoardApp, TheFirmwareComponentShowsTheSequencesFrames) {
+  const fs::path fb = temp("seq.fb");
+  const CommandResult r = run_board(
+      R"({"width": 320, "height": 240, "format": "RGB565", "device": ")" + fb.string() + "\"}",
+      kSimLines, "--orbit --spin --frames 36");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("the firmware component"), std::string::npos) << r.output;
+  const CommandResult host =
+      run_command(std::string(SPECTRAST_RUNTIME_SEQUENCE) + " " + SPECTRAST_SEQUENCE_PACK);
+  ASSERT_EQ(host.status, 0) << host.output;
+  const std::string want = hash_lines(host.output, false);
+  EXPECT_NE(want.find("frame 35 hash"), std::string::npos) << host.output;
+  EXPECT_EQ(hash_lines(r.output, true), want);
+  // The same from the pack as a file, and a pack that is not one is refused by name.
+  const CommandResult file = run_board(
+      R"({"width": 320, "height": 240, "format": "RGB565", "device": ")" + fb.string() + "\"}",
+      kSimLines, std::string("--orbit --spin --frames 36 --pack ") + SPECTRAST_SEQUENCE_PACK);
+  EXPECT_EQ(hash_lines(file.output, true), want);
+  const fs::path junk = temp("junk.spak");
+  std::ofstream(junk) << "not a pack";
+  const CommandResult bad = run_board(
+      R"({"width": 320, "height": 240, "format": "RGB565", "device": ")" + fb.string() + "\"}",
+      kSimLines, "--pack " + junk.string());
+  EXPECT_EQ(bad.status, 1) << bad.output;
+  EXPECT_NE(bad.output.find(junk.string() + ": not a usable asset pack"), std::string::npos)
+      << bad.output;
+  fs::remove(fb);
+  fs::remove(junk);
+}
+
 TEST(BoardApp, RendersTheHostsFrameIntoAMappedXrgbDisplay) {
   const fs::path fb = temp("xrgb.fb"), vcd = temp("lines.vcd");
   const int32_t stride = 160 * 4 + 64;
   const CommandResult r =
       run_board(R"({"width": 160, "height": 120, "format": "XRGB8888", "stride": )" +
                     std::to_string(stride) + R"(, "device": ")" + fb.string() + "\"}",
-                kSimLines, "--frames 2 --vcd " + vcd.string());
+                kSimLines, "--baked --frames 2 --vcd " + vcd.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("FRAME 1 160x120 hash"), std::string::npos) << r.output;
   std::ifstream in(fb, std::ios::binary);
@@ -113,11 +162,11 @@ TEST(BoardApp, AnFbdevProfileDoesNotTakeAFormat) {
       << r.output;
 }
 
-TEST(BoardApp, AProfileForAnotherFrameSizeIsRefused) {
+TEST(BoardApp, AProfileForAnotherFrameSizeIsRefusedByTheBakedImage) {
   const CommandResult r =
-      run_board(R"({"width": 320, "height": 240, "format": "RGB565"})", kSimLines);
+      run_board(R"({"width": 320, "height": 240, "format": "RGB565"})", kSimLines, "--baked");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("this image renders 160x120"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the baked image renders 160x120"), std::string::npos) << r.output;
 }
 
 }  // namespace

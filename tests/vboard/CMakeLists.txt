@@ -2,8 +2,8 @@
 # aarch64 firmware from the `aarch64` preset's build.
 add_executable(vboard_expected_screen expected_screen.cpp)
 target_compile_definitions(vboard_expected_screen PRIVATE
-                           SPECTRAST_FIRMWARE_SCENE="${SPECTRAST_FIRMWARE_SCENE}")
-target_link_libraries(vboard_expected_screen PRIVATE spectrast_cli spectrast_firmware_scene
+                           SPECTRAST_VBOARD_PROFILE="${PROJECT_SOURCE_DIR}/boards/qemu-virt-a53.json")
+target_link_libraries(vboard_expected_screen PRIVATE spectrast_boards spectrast_runtime_display
                       spectrast_warnings)
 set(SPECTRAST_AARCH64_BUILD ${PROJECT_SOURCE_DIR}/build-aarch64 CACHE PATH
     "The aarch64 preset's build, whose spectrast-board the virtual board boots")

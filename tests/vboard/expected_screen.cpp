@@ -1,13 +1,19 @@
-// Writes the screen the virtual board should show: the host renderer's frame of the firmware scene
-// (fixed point) packed in the guest framebuffer's layout at the top left of an otherwise black
+// Writes the screen the virtual board should show: the firmware component's frame of the linked
+// pack (boards/firmware/sequence.h, no motion: every frame the same), drawn here at the board
+// profile's size into the guest framebuffer's layout, at the top left of an otherwise black
 // canvas, as 8-bit RGB in a binary PPM (what QEMU's screendump writes).
 //   vboard_expected_screen OUT.ppm XRES YRES BPP R_OFF R_LEN G_OFF G_LEN B_OFF B_LEN
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
+#include "boards/board_profile.h"
+#include "boards/firmware/sequence.h"
+#include "boards/runtime_display.h"
 #include "platform/pixel_format.h"
-#include "tests/support/firmware_reference.h"
+
+extern const uint8_t kSequencePack[];
+extern const uint32_t kSequencePack_bytes;
 
 int main(int argc, char** argv) {
   using namespace spectrast;
@@ -26,13 +32,35 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s\n", argv[0], why);
     return 2;
   }
-  const test::PackedFrame f = test::host_firmware_frame(SPECTRAST_FIRMWARE_SCENE, l);
+  const boards::BoardProfile board = boards::load_board(SPECTRAST_VBOARD_PROFILE);
+  std::vector<uint64_t> storage;
+  runtime::AssetPack pack;
+  platform::DisplayGeometry g;
+  g.width = board.display.width;
+  g.height = board.display.height;
+  g.stride = g.width * l.bytes_per_pixel();
+  g.layout = l;
+  boards::RuntimeDisplay display;
+  std::string e = boards::open_pack("the linked pack",
+                                    {kSequencePack, kSequencePack + kSequencePack_bytes}, &storage,
+                                    &pack);
+  if (e.empty()) e = display.init(pack, g);
+  if (!e.empty()) {
+    std::fprintf(stderr, "%s: %s\n", argv[0], e.c_str());
+    return 1;
+  }
+  firmware::SequenceFrame f;
+  firmware::sequence_frame(pack, g.width, g.height, 0, 1, &f, {false, false});
+  std::vector<uint8_t> frame(size_t(g.stride) * g.height);
+  if (display.render(f.input, frame.data(), nullptr).status != runtime::FrameStatus::kOk) {
+    std::fprintf(stderr, "%s: the frame did not complete\n", argv[0]);
+    return 1;
+  }
   const int w = v[0], h = v[1];
   std::vector<uint8_t> rgb(size_t(w) * h * 3, 0);
-  for (int y = 0; y < f.height && y < h; ++y) {
-    for (int x = 0; x < f.width && x < w; ++x) {
-      platform::unpack_pixel_rgb8(l,
-                                  &f.bytes[size_t(y) * f.stride + size_t(x) * l.bytes_per_pixel()],
+  for (int y = 0; y < g.height && y < h; ++y) {
+    for (int x = 0; x < g.width && x < w; ++x) {
+      platform::unpack_pixel_rgb8(l, &frame[size_t(y) * g.stride + size_t(x) * l.bytes_per_pixel()],
                                   &rgb[3 * (size_t(y) * w + x)]);
     }
   }

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Boots the virtual board under qemu-system-aarch64 (TCG), waits for the firmware to finish,
-takes a QMP screendump, quits QEMU, and checks: the screendump equals the host's frame of the
+takes a QMP screendump, quits QEMU, and checks: the screendump equals the host's firmware-component frame of the
 same board pixel for pixel, each frame pulsed the PL061's frame-done and frame-start lines once
 (QEMU's pl061_set_output trace), and the firmware's GPIO error checks were refused.
 Every wait is bounded; QEMU is killed by process group on any timeout. No network: -nic none,
@@ -128,7 +128,7 @@ def main():
     check((w, h) == (ew, eh), "screendump %dx%d, expected %dx%d" % (w, h, ew, eh))
     if (w, h) == (ew, eh):
         differ = sum(1 for i in range(0, len(got), 3) if got[i:i + 3] != exp[i:i + 3])
-        check(differ == 0, "screendump equals the host's frame (%d of %d pixels differ)" % (differ, w * h))
+        check(differ == 0, "screendump equals the host's firmware-component frame (%d of %d pixels differ)" % (differ, w * h))
     # QEMU 7.2: "pl061_set_output <id> setting output <line> to <level>"
     events = re.findall(r"pl061_set_output.*? setting output (\d+) to (-?\d+)",
                         open(trace).read() if os.path.exists(trace) else "")

@@ -1,0 +1,15 @@
+// The example firmware's application, the part a product writes around the firmware component:
+// it opens the asset pack, gives the renderer its memory, drives a panel driver with the strips,
+// and moves the camera. The same source runs on the board (mps2_main.cpp) and on a desktop
+// (host_main.cpp), and prints the same frame checksums on both.
+#pragma once
+
+#include <cstdint>
+
+namespace example {
+
+// Renders `frames` frames of the pack, the camera turning about the pack's target, printing one
+// line a frame through `print`. Returns 0, or 1 after printing what went wrong.
+int run_app(const uint8_t* pack, uint32_t pack_bytes, uint32_t frames, void (*print)(const char*));
+
+}  // namespace example
