@@ -1,9 +1,12 @@
 // The firmware component against its promises: bad asset buffers get their error code, never a
 // crash; memory_bytes is exact; strips and whole frames are the same pixels in every format and
 // at every strip height and capacity; two renderers in one program do not meet; changed strips
-// are reported; a display that does not finish stops the frame; bad frame input is refused.
+// are reported; a display that does not finish stops the frame; bad frame input is refused; and
+// its frame is the host renderer's float frame to within a level or two of 8-bit sRGB.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -273,6 +276,76 @@ TEST(Runtime, RefusesBadFrameInput) {
   firmware::SequenceFrame f;
   firmware::sequence_frame(p, 320, 240, 0, firmware::kSequenceFrames, &f);
   EXPECT_EQ(s->r.render(f.input, fb.data(), 640).status, runtime::FrameStatus::kWrongOutput);
+}
+
+}  // namespace
+}  // namespace spectrast::test
+
+namespace spectrast::test {
+namespace {
+
+// IEC 61966-2-1's encoding, to 8 bits: independent of the display tables.
+uint8_t srgb8(double linear) {
+  const double c = std::clamp(linear, 0.0, 1.0);
+  const double e = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+  return uint8_t(std::floor(e * 255 + 0.5));
+}
+
+// The firmware component's frame against the host renderer's, baked in float (the reference
+// path: world-space shading in float, no fixed-point kernel, its own camera
+// maths): the same picture but at silhouettes (the two transform the vertices in different
+// orders, so a sample on an edge can fall either way) and within a level or two of 8-bit sRGB
+// elsewhere (the microcontroller tier's cosines and tables).
+TEST(Runtime, AgreesWithTheHostRenderersFloatFrame) {
+  const std::vector<uint32_t>& words = sequence_pack();
+  AssetPack pack;
+  ASSERT_EQ(pack.open(words.data(), words.size() * 4), PackError::kOk);
+  const int w = 320, h = 240;
+  runtime::RuntimeConfig c = firmware::sequence_config(pack, runtime::OutputMode::kFrame);
+  c.format = runtime::PixelFormat::kRgb888;
+  std::vector<uint64_t> memory((runtime::Renderer::memory_bytes(c, pack) + 7) / 8);
+  runtime::Renderer r;
+  ASSERT_EQ(r.init(c, pack, memory.data(), memory.size() * 8), runtime::InitError::kOk);
+  firmware::SequenceFrame f;
+  firmware::sequence_frame(pack, w, h, 0, 1, &f, {false, false});
+  std::vector<uint8_t> got(size_t(w) * h * 3);
+  ASSERT_EQ(r.render(f.input, got.data(), w * 3).status, runtime::FrameStatus::kOk);
+
+  const auto lib = apps::load_library();
+  const auto s = scene::load_scene(SPECTRAST_SOURCE "/scenes/mcu-sequence.json", *lib);
+  scene::RenderOptions o;
+  o.mode = spectral::ModeSpec{spectral::Mode::kBaked, 0};
+  o.width = w;
+  o.height = h;
+  o.threads = 2;
+  o.primid = true;
+  scene::Renderer host(*s, o);
+  scene::Frame ref;
+  host.render(ref);
+
+  size_t lit = 0, far = 0;
+  double sum = 0;
+  int worst_inside = 0;
+  for (size_t i = 0; i < size_t(w) * h; ++i) {
+    int d = 0;
+    for (int k = 0; k < 3; ++k)
+      d = std::max(d, std::abs(int(got[3 * i + k]) - int(srgb8(ref.rgb[3 * i + k]))));
+    sum += d;
+    far += d > 2;
+    lit += ref.primid[i] != scene::kNoPrimitive;
+    const int32_t x = int32_t(i % w), y = int32_t(i / w);
+    // Away from silhouettes: the pixel and its 8 neighbours all covered in the reference.
+    bool inside = x > 0 && y > 0 && x + 1 < w && y + 1 < h;
+    for (int dy = -1; inside && dy <= 1; ++dy)
+      for (int dx = -1; inside && dx <= 1; ++dx)
+        inside = ref.primid[size_t(y + dy) * w + size_t(x + dx)] != scene::kNoPrimitive;
+    if (inside) worst_inside = std::max(worst_inside, d);
+  }
+  // Measured: 25,830 pixels lit, none more than 2 levels apart, at most 1 inside, mean 0.078.
+  EXPECT_GT(lit, size_t(w * h / 5));
+  EXPECT_LE(far, lit / 200) << "pixels more than 2 levels from the reference";
+  EXPECT_LE(worst_inside, 2) << "away from silhouettes";
+  EXPECT_LT(sum / (w * h), 0.25) << "mean difference in 8-bit levels";
 }
 
 }  // namespace
