@@ -71,10 +71,25 @@ int run_app(const uint8_t* pack_bytes_ptr, uint32_t pack_bytes, uint32_t frames,
     return 1;
   }
   runtime::RuntimeConfig config;  // 320x240 RGB565 in strips of one tile row
+  // Room for any meshlet after clipping (8 pieces for each of its 124 triangles): a pass that
+  // fills up is drawn and the next one takes over, so these trade RAM against passes, never
+  // against the picture.
+  config.setup_capacity = 992;
+  config.bin_chunks = 96;
   config.max_instances = pack.mesh_count();
   config.max_meshlets = 0;
   for (uint32_t m = 0; m < pack.mesh_count(); ++m)
     config.max_meshlets += pack.mesh(m).record->meshlet_count;
+  {
+    char line[96], *out = line;
+    append(out, "example: renderer memory ");
+    append_number(out, uint32_t(runtime::Renderer::memory_bytes(config, pack)), 10, 1);
+    append(out, " of ");
+    append_number(out, uint32_t(sizeof g_memory), 10, 1);
+    append(out, " bytes\n");
+    *out = '\0';
+    print(line);
+  }
   runtime::Renderer renderer;
   const runtime::InitError ie = renderer.init(config, pack, g_memory, sizeof g_memory);
   if (ie != runtime::InitError::kOk) {

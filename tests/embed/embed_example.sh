@@ -22,8 +22,12 @@ done
 run_board mps2-an500 "$work/example-m7.elf" > "$work/m7.txt"
 run_board mps2-an385 "$work/example-m3.elf" > "$work/m3.txt"
 cat "$work/host.txt"
-[ "$(grep -c ' ok$' "$work/host.txt")" = 8 ] || { echo "the host run did not draw 8 frames" >&2; exit 1; }
+[ "$(grep -c '^frame [0-7] crc32 [0-9a-f]* ok$' "$work/host.txt")" = 8 ] || { echo "the host run did not draw 8 frames" >&2; exit 1; }
+# The frames, not the memory line: a 64-bit host's pointers make its renderer state larger.
+frames() { grep '^frame ' "$1"; }
 for target in m7 m3; do
-  cmp "$work/host.txt" "$work/$target.txt" || { echo "the $target frames differ from the host's:" >&2; cat "$work/$target.txt" >&2; exit 1; }
+  cat "$work/$target.txt"
+  [ "$(frames "$work/host.txt")" = "$(frames "$work/$target.txt")" ] ||
+    { echo "the $target frames differ from the host's" >&2; exit 1; }
 done
 echo "embed example: host, Cortex-M7 and Cortex-M3 frames equal"
