@@ -241,6 +241,29 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
   }
 }
 
+void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count,
+                                const uint32_t* indices, uint32_t triangle_count,
+                                uint32_t prim_base) {
+  constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
+  stats_.submitted += triangle_count;
+  for (uint32_t t = 0; t < triangle_count; ++t) {
+    const uint32_t* tri = indices + 3 * t;
+    const uint32_t top = tri[0] > tri[1] ? tri[0] : tri[1];
+    if ((top > tri[2] ? top : tri[2]) >= vertex_count) {
+      ++stats_.non_finite;
+      continue;
+    }
+    const SnappedVertex v[3] = {vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]};
+    const int64_t area2 = signed_area2(v[0], v[1], v[2]);
+    const SetupResult early = orientation_result(area2, setup_state_);  // as submit_triangles
+    if (early != SetupResult::kOk && setup_count_ < config_.max_triangles) {
+      count(early);
+      continue;
+    }
+    count(add(v, area2, prim_base + t, -1, kWholeTriangle));
+  }
+}
+
 void Rasterizer::count(SetupResult result) {
   switch (result) {
     case SetupResult::kOk:

@@ -64,6 +64,13 @@ class Rasterizer {
                    uint32_t triangle_count, uint32_t prim_base);
   void submit_window(const WindowVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                      uint32_t triangle_count, uint32_t prim_base);
+  // Triangles whose vertices a caller's own vertex stage has already put in window space and
+  // snapped (the firmware component's fixed-point stage, runtime/fixed_vertex.h), each vertex
+  // inside the guard band with w > 0 and 0 <= z <= 1, so none needs clipping: then culled,
+  // degenerate and outside triangles are dropped and the rest set up and binned as submit_clip
+  // does with such vertices.
+  void submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+                      uint32_t triangle_count, uint32_t prim_base);
   // submit_clip (prim_base 0) for a mesh in clusters of `cluster_triangles` consecutive triangles
   // (the last may be shorter), clusters[c] the bounds of cluster c: a cluster the rasterizer would
   // cull whole (cluster_cull.h, against `view`, the frame's) is skipped, and a vertex is projected

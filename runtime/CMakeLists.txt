@@ -12,7 +12,7 @@ if(NOT SPECTRAST_RUNTIME_TILE_SIZE EQUAL SPECTRAST_TILE_SIZE)
   spectrast_add_raster(spectrast_raster_runtime ${SPECTRAST_RUNTIME_TILE_SIZE})
   set(runtime_raster spectrast_raster_runtime)
 endif()
-add_library(spectrast_runtime STATIC asset_pack.cpp frame_input.cpp frame_prepare.cpp
+add_library(spectrast_runtime STATIC asset_pack.cpp fixed_vertex.cpp frame_input.cpp frame_prepare.cpp
             kernel_select.cpp renderer.cpp)
 target_include_directories(spectrast_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectrast_runtime PUBLIC ${runtime_raster}

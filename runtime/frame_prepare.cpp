@@ -116,6 +116,9 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
                         {a[2][0], a[2][1], a[2][2], a[2][3]},
                         {0, 0, 0, 1}};
     multiply(view_projection, model, s.clip_from_object);
+    if (config_.vertex_stage == VertexStage::kFixed)
+      s.window_from_object =
+          fixed_window_transform(s.clip_from_object, config_.width, config_.height);
     // World point p to object: A^T (p - t) / s^2.
     const auto to_object = [&](const float p[3], float out[3]) {
       const float d[3] = {p[0] - a[0][3], p[1] - a[1][3], p[2] - a[2][3]};

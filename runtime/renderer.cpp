@@ -16,6 +16,7 @@ struct Renderer::Layout {
   int16_t (*meshlet_boxes)[4];
   uint32_t* meshlet_first;
   raster::ClipVertex* clip;
+  raster::SnappedVertex* snapped;
   uint32_t* indices;
   uint8_t* strips[2];
   uint32_t* strip_hashes;
@@ -56,7 +57,8 @@ bool config_ok(const RuntimeConfig& c) {
          c.height <= raster::kMaxViewportPx && c.strip_tile_rows >= 1 &&
          c.strip_tile_rows <= 4096 / raster::kTilePx && c.max_instances >= 1 &&
          c.max_instances <= 256 && c.max_meshlets >= 1 && c.setup_capacity >= kMeshletTriangles &&
-         c.bin_chunks >= 1 && c.max_clipped >= 1;
+         c.bin_chunks >= 1 && c.max_clipped >= 1 &&
+         (c.vertex_stage == VertexStage::kFloat || c.vertex_stage == VertexStage::kFixed);
 }
 
 // The strip's bytes as native 32-bit words, FNV-1a style, then the tail: a change detector
@@ -129,6 +131,7 @@ size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t*
   out->meshlet_boxes = reinterpret_cast<int16_t(*)[4]>(arena.take<uint64_t>(c.max_meshlets));
   out->meshlet_first = arena.take<uint32_t>(c.max_instances);
   out->clip = arena.take<raster::ClipVertex>(kMeshletVertices);
+  out->snapped = arena.take<raster::SnappedVertex>(kMeshletVertices);
   out->indices = arena.take<uint32_t>(3 * kMeshletTriangles);
   const size_t strip_bytes = size_t(c.width) * bytes_per_pixel(c.format) * strip_rows_px(c);
   for (uint8_t*& s : out->strips)
@@ -168,6 +171,7 @@ InitError Renderer::init(const RuntimeConfig& config, const AssetPack& pack, voi
   meshlet_boxes_ = l.meshlet_boxes;
   meshlet_first_ = l.meshlet_first;
   clip_ = l.clip;
+  snapped_ = l.snapped;
   indices_ = l.indices;
   strips_[0] = l.strips[0];
   strips_[1] = l.strips[1];
@@ -215,11 +219,28 @@ void Renderer::for_each_meshlet(const raster::TileWindow& window, Visit&& visit)
   }
 }
 
+// The meshlet's vertices snapped by the fixed-point stage into snapped_; false when one of them
+// needs the float stage's clipping.
+bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml) {
+  const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
+  for (uint32_t v = 0; v < ml.vertex_count; ++v) {
+    if (!fixed_snap(s.window_from_object, s.mesh.vertices[to_mesh[v]].position, &snapped_[v]))
+      return false;
+  }
+  return true;
+}
+
 // Meshlet k of instance i, transformed and submitted.
 void Renderer::submit_meshlet(uint32_t i, uint32_t k) {
   const InstanceState& s = instances_[i];
-  const float(*m)[4] = s.clip_from_object;
   const MeshletRecord& ml = s.mesh.meshlets[k];
+  const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;
+  for (uint32_t j = 0; j < 3 * ml.triangle_count; ++j) indices_[j] = tri[j];
+  if (config_.vertex_stage == VertexStage::kFixed && snap_fixed(s, ml)) {
+    raster_.submit_snapped(snapped_, ml.vertex_count, indices_, ml.triangle_count, prim_base(i, k));
+    return;
+  }
+  const float(*m)[4] = s.clip_from_object;
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   for (uint32_t v = 0; v < ml.vertex_count; ++v) {
     const int32_t* q = s.mesh.vertices[to_mesh[v]].position;
@@ -230,8 +251,6 @@ void Renderer::submit_meshlet(uint32_t i, uint32_t k) {
       out[r] = ((m[r][0] * p[0] + m[r][1] * p[1]) + m[r][2] * p[2]) + m[r][3];
     clip_[v] = {out[0], out[1], out[2], out[3]};
   }
-  const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;
-  for (uint32_t j = 0; j < 3 * ml.triangle_count; ++j) indices_[j] = tri[j];
   raster_.submit_clip(clip_, ml.vertex_count, indices_, ml.triangle_count, prim_base(i, k));
 }
 

@@ -47,11 +47,23 @@ inline int32_t bytes_per_pixel(PixelFormat f) {
 
 enum class OutputMode : uint8_t { kFrame, kStrips };
 
+// Positions to snapped window vertices: float where the core has an FPU, integers where it has
+// none (runtime/fixed_vertex.h; a meshlet that needs clipping still takes the float stage).
+// Each stage gives the same bits on every target; the two differ from each other only in
+// samples that lie exactly on an edge.
+enum class VertexStage : uint8_t { kFloat, kFixed };
+#if defined(__arm__) && !defined(__ARM_FP)
+inline constexpr VertexStage kNativeVertexStage = VertexStage::kFixed;
+#else
+inline constexpr VertexStage kNativeVertexStage = VertexStage::kFloat;
+#endif
+
 struct RuntimeConfig {
   int32_t width = 320, height = 240;
   PixelFormat format = PixelFormat::kRgb565;
   OutputMode output = OutputMode::kStrips;
   uint32_t strip_tile_rows = 1;  // rows of tiles a strip (and a change-report band) holds
+  VertexStage vertex_stage = kNativeVertexStage;
   uint32_t max_instances = 4;    // instances one frame draws
   uint32_t max_meshlets = 1024;  // meshlets of one frame's instances, summed
   // Triangles one pass sets up (120 bytes each), at least a meshlet's 124: clipping can make one
@@ -136,6 +148,7 @@ class Renderer {
   template <class Visit>
   void for_each_meshlet(const raster::TileWindow& window, Visit&& visit) const;
   void submit_meshlet(uint32_t instance, uint32_t meshlet);
+  bool snap_fixed(const InstanceState& s, const MeshletRecord& ml);
   void draw_strip(const raster::TileWindow& strip, Output& out, FrameResult& result);
   void render_window(Output& out, raster::TilePass pass, FrameResult& result);
   template <PixelFormat kFormat>
@@ -154,9 +167,10 @@ class Renderer {
   uint32_t instance_count_ = 0;
   // config_.max_meshlets: the pixels a meshlet can reach (x0, x1, y0, y1), or x0 > x1
   int16_t (*meshlet_boxes_)[4] = nullptr;
-  uint32_t* meshlet_first_ = nullptr;   // per instance: its first entry in meshlet_boxes_
-  raster::ClipVertex* clip_ = nullptr;  // kMeshletVertices
-  uint32_t* indices_ = nullptr;         // 3 * kMeshletTriangles
+  uint32_t* meshlet_first_ = nullptr;         // per instance: its first entry in meshlet_boxes_
+  raster::ClipVertex* clip_ = nullptr;        // kMeshletVertices
+  raster::SnappedVertex* snapped_ = nullptr;  // kMeshletVertices
+  uint32_t* indices_ = nullptr;               // 3 * kMeshletTriangles
   uint8_t* strips_[2] = {nullptr, nullptr};
   uint32_t* strip_hashes_ = nullptr;  // per strip, the previous frame's
   uint32_t strip_count_ = 0;

@@ -14,7 +14,8 @@
 int main(int argc, char** argv) {
   using namespace spectrast;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s PACK.spak [frame | strips [TILE_ROWS]]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s PACK.spak [frame | strips [TILE_ROWS [float | fixed]]]\n",
+                 argv[0]);
     return 2;
   }
   std::ifstream in(argv[1], std::ios::binary);
@@ -30,8 +31,17 @@ int main(int argc, char** argv) {
   }
   const bool frame = argc > 2 && std::strcmp(argv[2], "frame") == 0;
   const uint32_t rows = argc > 3 ? uint32_t(std::atoi(argv[3])) : 1;
-  const runtime::RuntimeConfig c = firmware::sequence_config(
+  runtime::RuntimeConfig c = firmware::sequence_config(
       pack, frame ? runtime::OutputMode::kFrame : runtime::OutputMode::kStrips, rows);
+  if (argc > 4) {
+    if (std::strcmp(argv[4], "fixed") != 0 && std::strcmp(argv[4], "float") != 0) {
+      std::fprintf(stderr, "runtime_sequence: the vertex stage is float or fixed, not %s\n",
+                   argv[4]);
+      return 2;
+    }
+    c.vertex_stage = std::strcmp(argv[4], "fixed") == 0 ? runtime::VertexStage::kFixed
+                                                        : runtime::VertexStage::kFloat;
+  }
   std::vector<uint64_t> memory((runtime::Renderer::memory_bytes(c, pack) + 7) / 8);
   runtime::Renderer r;
   const runtime::InitError ie = r.init(c, pack, memory.data(), memory.size() * 8);

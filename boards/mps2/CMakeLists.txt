@@ -12,16 +12,28 @@ foreach(image firmware_mps2 firmware_mps2_budget)
 endforeach()
 target_link_libraries(firmware_mps2 PRIVATE spectrast_firmware_scene)
 
-# The firmware component's image: the animated sequence from the pack linked into flash.
-add_executable(runtime_mps2 startup.cpp runtime_main.cpp)
-set_target_properties(runtime_mps2 PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
-target_link_options(runtime_mps2 PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -nostartfiles
-                    --specs=rdimon.specs -Wl,--gc-sections -Wl,-Map=runtime_mps2.map)
-target_link_libraries(runtime_mps2 PRIVATE spectrast_sequence spectrast_freestanding
-                      spectrast_warnings)
+# The firmware component's image: the animated sequence from the pack linked into flash, with
+# the core's own vertex stage (float with an FPU, fixed point without); on a core with an FPU,
+# runtime_mps2_fixed runs the fixed-point stage too.
 set(SPECTRAST_RUNTIME_STRIP_ROWS 1 CACHE STRING "Strip height (tile rows) of the runtime image")
-target_compile_definitions(runtime_mps2 PRIVATE
-                           SPECTRAST_RUNTIME_STRIP_ROWS=${SPECTRAST_RUNTIME_STRIP_ROWS})
+set(runtime_images runtime_mps2)
+if(SPECTRAST_MCU_FLAGS MATCHES "mfpu")
+  list(APPEND runtime_images runtime_mps2_fixed)
+endif()
+foreach(image ${runtime_images})
+  add_executable(${image} startup.cpp runtime_main.cpp)
+  set_target_properties(${image} PROPERTIES SUFFIX ".elf"
+                        LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
+  target_link_options(${image} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -nostartfiles
+                      --specs=rdimon.specs -Wl,--gc-sections -Wl,-Map=${image}.map)
+  target_link_libraries(${image} PRIVATE spectrast_sequence spectrast_freestanding
+                        spectrast_warnings)
+  target_compile_definitions(${image} PRIVATE
+                             SPECTRAST_RUNTIME_STRIP_ROWS=${SPECTRAST_RUNTIME_STRIP_ROWS})
+endforeach()
+if(TARGET runtime_mps2_fixed)
+  target_compile_definitions(runtime_mps2_fixed PRIVATE SPECTRAST_RUNTIME_FIXED_VERTEX)
+endif()
 target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 
 if(SPECTRAST_BUILD_TESTS)
@@ -39,10 +51,18 @@ if(SPECTRAST_BUILD_TESTS)
                        LABELS "board;firmware" TIMEOUT 900)
   # The firmware component: every frame of the sequence, strips and whole frames, against the
   # host's; its instructions per frame, RAM (the stack measured) and flash.
-  add_test(NAME runtime_sequence_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_mps2.sh ${QEMU_SYSTEM_ARM} ${SPECTRAST_MPS2_BOARD}
-                   $<TARGET_FILE:runtime_mps2> ${SPECTRAST_HOST_BUILD}/boards/runtime_sequence
-                   ${SPECTRAST_GENERATED}/mcu_sequence.spak)
-  set_tests_properties(runtime_sequence_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host PROPERTIES
-                       LABELS "board;firmware" TIMEOUT 1200)
+  # (Against the host's frames from the same vertex stage.)
+  foreach(image ${runtime_images})
+    if(image STREQUAL runtime_mps2_fixed OR NOT SPECTRAST_MCU_FLAGS MATCHES "mfpu")
+      set(stage fixed)
+    else()
+      set(stage float)
+    endif()
+    add_test(NAME ${image}_sequence_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_mps2.sh ${QEMU_SYSTEM_ARM} ${SPECTRAST_MPS2_BOARD}
+                     $<TARGET_FILE:${image}> ${SPECTRAST_HOST_BUILD}/boards/runtime_sequence
+                     ${SPECTRAST_GENERATED}/mcu_sequence.spak strips 1 ${stage})
+    set_tests_properties(${image}_sequence_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host
+                         PROPERTIES LABELS "board;firmware" TIMEOUT 1200)
+  endforeach()
 endif()

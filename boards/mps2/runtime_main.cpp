@@ -28,6 +28,13 @@ constexpr uint32_t kPaint = 0x5a5aa5a5u;
 #define SPECTRAST_RUNTIME_STRIP_ROWS 1
 #endif
 constexpr uint32_t kStripTileRows = SPECTRAST_RUNTIME_STRIP_ROWS;
+// The vertex stage: the core's own (fixed point without an FPU) unless the build names one
+// (-DSPECTRAST_RUNTIME_FIXED_VERTEX: the fixed-point stage on a core with an FPU too).
+#ifdef SPECTRAST_RUNTIME_FIXED_VERTEX
+constexpr runtime::VertexStage kVertexStage = runtime::VertexStage::kFixed;
+#else
+constexpr runtime::VertexStage kVertexStage = runtime::kNativeVertexStage;
+#endif
 constexpr uint32_t kStackBytes = 64 * 1024;  // mps2.ld STACK_BYTES
 
 // The renderer's memory and, for whole frames, the framebuffer after it: the caller-owned buffer
@@ -102,7 +109,8 @@ int main() {
   for (const runtime::OutputMode mode :
        {runtime::OutputMode::kStrips, runtime::OutputMode::kFrame}) {
     const bool strips = mode == runtime::OutputMode::kStrips;
-    const runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripTileRows);
+    runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripTileRows);
+    c.vertex_stage = kVertexStage;
     const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
     uint8_t* framebuffer = ram + ((bytes + 7) & ~size_t{7});
     const size_t frame_bytes = strips ? 0 : size_t(c.width) * c.height * 2;
@@ -156,8 +164,9 @@ int main() {
       unsigned(data_bss), unsigned(used[0]), unsigned(used[1]), unsigned(stack),
       unsigned(kStackBound), unsigned(data_bss + used[0] + stack),
       unsigned(data_bss + used[1] + stack));
-  std::printf("pack in flash: %u bytes; strips of %u tile rows of %d pixels\n",
-              unsigned(kSequencePack_bytes), unsigned(kStripTileRows), int(raster::kTilePx));
+  std::printf("pack in flash: %u bytes; strips of %u tile rows of %d pixels; %s vertex stage\n",
+              unsigned(kSequencePack_bytes), unsigned(kStripTileRows), int(raster::kTilePx),
+              kVertexStage == runtime::VertexStage::kFixed ? "fixed-point" : "float");
   if (stack > kStackBound) {
     std::printf("runtime: the stack reached %u bytes, past its bound of %u\n", unsigned(stack),
                 unsigned(kStackBound));

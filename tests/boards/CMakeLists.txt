@@ -10,6 +10,16 @@ if(NOT SPECTRAST_HOST_TOOLS)
                    ${SPECTRAST_HOST_BUILD}/boards/firmware_host --
                    ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:firmware_host>)
   set_tests_properties(firmware_hash_equals_the_hosts PROPERTIES LABELS "cross;firmware" TIMEOUT 600)
+  # The firmware component's sequence, both vertex stages, against the host's frames.
+  foreach(stage float fixed)
+    set(args ${SPECTRAST_GENERATED}/mcu_sequence.spak strips 1 ${stage})
+    add_test(NAME runtime_sequence_${stage}_equals_the_hosts
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/determinism/same_output.sh
+                     ${SPECTRAST_HOST_BUILD}/boards/runtime_sequence ${args} --
+                     ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:runtime_sequence> ${args})
+    set_tests_properties(runtime_sequence_${stage}_equals_the_hosts PROPERTIES
+                         LABELS "cross;firmware" TIMEOUT 900)
+  endforeach()
   return()
 endif()
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -175,12 +176,21 @@ TEST(Runtime, MemoryBytesIsExact) {
   }
 }
 
-TEST(Runtime, StripsEqualWholeFramesAtEveryHeightCapacityAndFormat) {
+class EveryVertexStage : public ::testing::TestWithParam<runtime::VertexStage> {};
+INSTANTIATE_TEST_SUITE_P(Runtime, EveryVertexStage,
+                         ::testing::Values(runtime::VertexStage::kFloat,
+                                           runtime::VertexStage::kFixed),
+                         [](const auto& info) {
+                           return info.param == runtime::VertexStage::kFixed ? "Fixed" : "Float";
+                         });
+
+TEST_P(EveryVertexStage, StripsEqualWholeFramesAtEveryHeightCapacityAndFormat) {
   AssetPack p;
   ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
   for (const auto format : {runtime::PixelFormat::kRgb565, runtime::PixelFormat::kRgb565Swapped,
                             runtime::PixelFormat::kRgb888, runtime::PixelFormat::kXrgb8888}) {
     runtime::RuntimeConfig whole = firmware::sequence_config(p, runtime::OutputMode::kFrame);
+    whole.vertex_stage = GetParam();
     whole.format = format;
     whole.setup_capacity = 16384;  // one pass: the reference
     whole.bin_chunks = 4096;
@@ -189,6 +199,7 @@ TEST(Runtime, StripsEqualWholeFramesAtEveryHeightCapacityAndFormat) {
       const uint64_t want = frame(ref->r, p, i);
       for (const auto& [rows, capacity] : {std::pair{1u, 1024u}, {2u, 300u}, {3u, 128u}}) {
         runtime::RuntimeConfig c = firmware::sequence_config(p, runtime::OutputMode::kStrips, rows);
+        c.vertex_stage = GetParam();
         c.format = format;
         c.setup_capacity = capacity;
         auto strips = renderer(p, c);
@@ -296,13 +307,14 @@ uint8_t srgb8(double linear) {
 // maths): the same picture but at silhouettes (the two transform the vertices in different
 // orders, so a sample on an edge can fall either way) and within a level or two of 8-bit sRGB
 // elsewhere (the microcontroller tier's cosines and tables).
-TEST(Runtime, AgreesWithTheHostRenderersFloatFrame) {
+TEST_P(EveryVertexStage, AgreesWithTheHostRenderersFloatFrame) {
   const std::vector<uint32_t>& words = sequence_pack();
   AssetPack pack;
   ASSERT_EQ(pack.open(words.data(), words.size() * 4), PackError::kOk);
   const int w = 320, h = 240;
   runtime::RuntimeConfig c = firmware::sequence_config(pack, runtime::OutputMode::kFrame);
   c.format = runtime::PixelFormat::kRgb888;
+  c.vertex_stage = GetParam();
   std::vector<uint64_t> memory((runtime::Renderer::memory_bytes(c, pack) + 7) / 8);
   runtime::Renderer r;
   ASSERT_EQ(r.init(c, pack, memory.data(), memory.size() * 8), runtime::InitError::kOk);
@@ -341,6 +353,8 @@ TEST(Runtime, AgreesWithTheHostRenderersFloatFrame) {
         inside = ref.primid[size_t(y + dy) * w + size_t(x + dx)] != scene::kNoPrimitive;
     if (inside) worst_inside = std::max(worst_inside, d);
   }
+  std::printf("lit %zu, far %zu, mean %.4f, worst inside %d\n", lit, far, sum / (w * h),
+              worst_inside);
   // Measured: 25,830 pixels lit, none more than 2 levels apart, at most 1 inside, mean 0.078.
   EXPECT_GT(lit, size_t(w * h / 5));
   EXPECT_LE(far, lit / 200) << "pixels more than 2 levels from the reference";
