@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -353,9 +352,8 @@ TEST_P(EveryVertexStage, AgreesWithTheHostRenderersFloatFrame) {
         inside = ref.primid[size_t(y + dy) * w + size_t(x + dx)] != scene::kNoPrimitive;
     if (inside) worst_inside = std::max(worst_inside, d);
   }
-  std::printf("lit %zu, far %zu, mean %.4f, worst inside %d\n", lit, far, sum / (w * h),
-              worst_inside);
-  // Measured: 25,830 pixels lit, none more than 2 levels apart, at most 1 inside, mean 0.078.
+  // Measured, both stages: 25,830 pixels lit, none more than 2 levels apart, at most 1 away from
+  // silhouettes, mean 0.078.
   EXPECT_GT(lit, size_t(w * h / 5));
   EXPECT_LE(far, lit / 200) << "pixels more than 2 levels from the reference";
   EXPECT_LE(worst_inside, 2) << "away from silhouettes";
