@@ -12,8 +12,25 @@ if(NOT SPECTRAST_RUNTIME_TILE_SIZE EQUAL SPECTRAST_TILE_SIZE)
   spectrast_add_raster(spectrast_raster_runtime ${SPECTRAST_RUNTIME_TILE_SIZE})
   set(runtime_raster spectrast_raster_runtime)
 endif()
-add_library(spectrast_runtime STATIC asset_pack.cpp fixed_vertex.cpp frame_input.cpp frame_prepare.cpp
-            kernel_select.cpp renderer.cpp)
+# component_sources.txt lists every source a firmware build compiles (docs/embedding.md,
+# examples/embed/build.sh): runtime/'s are this library's, and raster/'s must be the raster
+# library's, checked here so the list cannot drift.
+file(STRINGS component_sources.txt component_sources)
+set(runtime_sources "")
+set(raster_sources "")
+foreach(f ${component_sources})
+  if(f MATCHES "^runtime/")
+    list(APPEND runtime_sources ${PROJECT_SOURCE_DIR}/${f})
+  else()
+    list(APPEND raster_sources ${PROJECT_SOURCE_DIR}/${f})
+  endif()
+endforeach()
+get_target_property(raster_target_sources ${runtime_raster} SOURCES)
+if(NOT raster_sources STREQUAL raster_target_sources)
+  message(FATAL_ERROR "runtime/component_sources.txt lists raster sources ${raster_sources}, "
+                      "but ${runtime_raster} builds ${raster_target_sources}")
+endif()
+add_library(spectrast_runtime STATIC ${runtime_sources})
 target_include_directories(spectrast_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectrast_runtime PUBLIC ${runtime_raster}
                       PRIVATE spectrast_warnings spectrast_freestanding)

@@ -13,12 +13,9 @@ out="$3"
 target="$4"
 here="$(cd "$(dirname "$0")" && pwd)"
 mkdir -p "$out"
-# The firmware component: runtime/ and the rasterizer it draws with (headers from spectral/).
-sources=(
-  raster/clip.cpp raster/cluster_cull.cpp raster/rasterizer.cpp raster/rasterizer_memory.cpp
-  raster/setup.cpp runtime/asset_pack.cpp runtime/frame_input.cpp runtime/frame_prepare.cpp
-  runtime/kernel_select.cpp runtime/renderer.cpp
-)
+# The firmware component: runtime/ and the rasterizer it draws with (headers from spectral/),
+# listed in runtime/component_sources.txt.
+mapfile -t sources < "$src/runtime/component_sources.txt"
 common=(-std=c++20 -O2 -ffp-contract=off -fno-exceptions -fno-rtti -DSPECTRAST_TILE_SIZE=32
         -I "$src" -I "$here")
 files=("${sources[@]/#/$src/}" "$here/app.cpp" "$pack_cpp")
