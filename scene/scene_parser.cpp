@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -92,6 +93,13 @@ class Parser {
     if (!(c.far_plane > c.near_plane)) r_.fail(child(p, "far"), "far must exceed near");
     if (glm::length(c.target - c.eye) == 0)
       r_.fail(child(p, "target"), "target must differ from eye");
+    const glm::vec3 view = glm::normalize(c.target - c.eye);
+    if (!(glm::length(c.up) > 0) ||
+        glm::length(glm::cross(view, c.up / glm::length(c.up))) < 1e-6f) {
+      r_.fail(child(p, "up"), std::string("up must not be zero or parallel to the view direction "
+                                          "(eye to target)") +
+                                  (j.contains("up") ? "" : "; it is [0, 1, 0] when not given"));
+    }
   }
 
   void mode(const Json& j, const std::string& p) {
@@ -180,6 +188,39 @@ class Parser {
             spectra_.parse(j["kappa"], child(p, "kappa"), SpectrumUse::kOpticalConstant)};
   }
 
+  // k_d + k_s at normal incidence (k_s itself, Schlick's F0, or Fresnel's
+  // ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2)) at most 1 at every wavelength: a surface reflects no
+  // more than it receives.
+  void check_energy(const spectral::Material& m, const std::string& p) const {
+    double worst = 0, worst_nm = 0;
+    for (int nm = 360; nm <= 830; ++nm) {
+      double ks = 0;
+      const double a = m.ks.a.at(nm), b = m.ks.b.at(nm);
+      switch (m.ks.kind) {
+        case spectral::SpecularKind::kConstant:
+        case spectral::SpecularKind::kSchlick:
+          ks = a;
+          break;
+        case spectral::SpecularKind::kDielectric:
+        case spectral::SpecularKind::kConductor:
+          ks = ((a - 1) * (a - 1) + b * b) / ((a + 1) * (a + 1) + b * b);
+          break;
+        default:
+          break;
+      }
+      const double sum = m.kd.at(nm) + ks;
+      if (sum > worst) worst = sum, worst_nm = nm;
+    }
+    if (worst > 1 + 1e-9) {
+      char what[160];
+      std::snprintf(what, sizeof what,
+                    "kd + ks at normal incidence reaches %.4g at %.0f nm: a surface cannot reflect "
+                    "more than it receives (lower kd)",
+                    worst, worst_nm);
+      r_.fail(p, what);
+    }
+  }
+
   void material(const std::string& name, const Json& j, const std::string& p) {
     r_.expect_keys(j, p, {"model", "kd", "ks", "shininess"});
     spectral::Material m;
@@ -192,6 +233,7 @@ class Parser {
     m.kd = j.contains("kd") ? spectra_.parse(j["kd"], child(p, "kd"), SpectrumUse::kReflectance)
                             : spectral::Spectrum::constant(0);
     if (j.contains("ks")) m.ks = specular(j["ks"], child(p, "ks"));
+    check_energy(m, p);
     if (j.contains("shininess"))
       m.shininess = r_.number_in(j["shininess"], child(p, "shininess"), 1, 1e6);
     scene_.material_names.push_back(name);

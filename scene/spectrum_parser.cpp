@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -79,8 +80,40 @@ spectral::Spectrum SpectrumParser::from_text(const std::string& text, const std:
   return table(std::move(nm), std::move(value), path + " (" + resolved + ")", resolved);
 }
 
+double SpectrumParser::peak(const spectral::Spectrum& s, double* at_nm) {
+  double best = -1;
+  for (int nm = 360; nm <= 830; ++nm) {
+    const double v = s.at(nm);
+    if (v > best) best = v, *at_nm = nm;
+  }
+  return best;
+}
+
+double SpectrumParser::unit_scale(const Json& j, const std::string& path) const {
+  if (!j.contains("unit")) return 1.0;
+  return r_.choice(j["unit"], child(path, "unit"), {"fraction", "percent"}) == "percent" ? 0.01
+                                                                                         : 1.0;
+}
+
 spectral::Spectrum SpectrumParser::parse(const Json& j, const std::string& path,
                                          SpectrumUse use) const {
+  const spectral::Spectrum s = parse_any(j, path, use);
+  if (use == SpectrumUse::kReflectance) {
+    double nm = 0;
+    const double top = peak(s, &nm);
+    if (top > 1 + 1e-9) {
+      char what[160];
+      std::snprintf(what, sizeof what,
+                    "a reflectance must lie in [0, 1], but this one reaches %.4g at %.0f nm%s", top,
+                    nm, j.is_object() ? " (a table in percent takes \"unit\": \"percent\")" : "");
+      r_.fail(path, what);
+    }
+  }
+  return s;
+}
+
+spectral::Spectrum SpectrumParser::parse_any(const Json& j, const std::string& path,
+                                             SpectrumUse use) const {
   if (j.is_number()) {
     const double v = r_.number(j, path);
     if (v < 0) r_.fail(path, "a spectrum must not be negative");
@@ -136,7 +169,7 @@ spectral::Spectrum SpectrumParser::parse(const Json& j, const std::string& path,
     return spectral::Spectrum::lines({lines.data(), uint32_t(lines.size())});
   }
   if (j.contains("nm") || j.contains("value")) {
-    r_.expect_keys(j, path, {"nm", "value"});
+    r_.expect_keys(j, path, {"nm", "value", "unit"});
     if (!j.contains("nm") || !j.contains("value") || !j["nm"].is_array() ||
         !j["value"].is_array()) {
       r_.fail(path, "a table needs arrays \"nm\" and \"value\"");
@@ -150,11 +183,12 @@ spectral::Spectrum SpectrumParser::parse(const Json& j, const std::string& path,
       nm.push_back(r_.number(j["nm"][i], child(child(path, "nm"), i)));
       value.push_back(r_.number(j["value"][i], child(child(path, "value"), i)));
     }
-    return table(std::move(nm), std::move(value), path, path);
+    return table(std::move(nm), std::move(value), path, path).scaled(unit_scale(j, path));
   }
   if (j.contains("file")) {
-    r_.expect_keys(j, path, {"file"});
-    return from_file(r_.string(j["file"], child(path, "file")), child(path, "file"));
+    r_.expect_keys(j, path, {"file", "unit"});
+    return from_file(r_.string(j["file"], child(path, "file")), child(path, "file"))
+        .scaled(unit_scale(j, path));
   }
   r_.fail(path,
           "expected a spectrum: a number, a name, {\"blackbody\"}, {\"gaussian\"}, {\"line\"}, "

@@ -1,5 +1,6 @@
 // Spectra in a scene file: a number, a library name, a blackbody, a Gaussian, a line (or lines),
-// a table, or a file (two columns nm,value, or CGATS).
+// a table, or a file (two columns nm,value, or CGATS). Tables and files take "unit": "fraction"
+// (the default) or "percent". A reflectance must lie in [0, 1] at every wavelength of 360-830 nm.
 #pragma once
 
 #include "scene/json_reader.h"
@@ -16,6 +17,8 @@ class SpectrumParser {
       : r_(reader), lib_(lib), scene_(scene), base_dir_(std::move(base_dir)) {}
 
   spectral::Spectrum parse(const Json& j, const std::string& path, SpectrumUse use) const;
+  // The largest value over 360-830 nm (at every nm) and where.
+  static double peak(const spectral::Spectrum& s, double* at_nm);
   std::string resolve(const std::string& relative) const;
   // A spectrum file's contents: two columns (nm, value) or CGATS. `resolved` names it in messages.
   spectral::Spectrum from_text(const std::string& text, const std::string& resolved,
@@ -25,6 +28,8 @@ class SpectrumParser {
   spectral::Spectrum table(std::vector<double> nm, std::vector<double> value,
                            const std::string& path, const std::string& name) const;
   spectral::Spectrum from_file(const std::string& file, const std::string& path) const;
+  spectral::Spectrum parse_any(const Json& j, const std::string& path, SpectrumUse use) const;
+  double unit_scale(const Json& j, const std::string& path) const;  // "unit": 1 or 1/100
 
   const JsonReader& r_;
   const platform::SpectralLibrary& lib_;

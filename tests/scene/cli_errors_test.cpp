@@ -18,7 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-CommandResult run(const std::string& args) { return run_command(std::string(SPECTRAST_BINARY) + " " + args); }
+CommandResult run(const std::string& args) {
+  return run_command(std::string(SPECTRAST_BINARY) + " " + args);
+}
 
 class BadInput : public ::testing::Test {
  protected:
@@ -143,6 +145,48 @@ TEST_F(BadInput, WavelengthOutsideRangeIsRefused) {
   expect_error(
       scene(R"({"direction": [0, 0, -1], "spectrum": {"line": {"nm": 1064}}})", paper(), ball()),
       "/lights/0/spectrum/line/nm: expected a number from 300 to 900, found 1064");
+}
+
+TEST_F(BadInput, ReflectanceAboveOneIsRefusedUnlessInPercent) {
+  expect_error(scene(light(), R"("paper": {"kd": 1.5})", ball()),
+               "/materials/paper/kd: a reflectance must lie in [0, 1], but this one reaches 1.5");
+  expect_error(
+      scene(light(), R"("paper": {"kd": {"nm": [400, 700], "value": [50, 60]}})", ball()),
+      "/materials/paper/kd: a reflectance must lie in [0, 1], but this one reaches 60 at 700 nm "
+      "(a table in percent takes \"unit\": \"percent\")");
+  const fs::path file = dir_ / "percent.json";
+  std::ofstream(file) << scene(
+      light(), R"("paper": {"kd": {"nm": [400, 700], "value": [50, 60], "unit": "percent"}})",
+      ball());
+  const CommandResult r = run("render " + file.string() + " -o " + (dir_ / "p.exr").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
+TEST_F(BadInput, KdPlusKsAboveOneIsRefused) {
+  expect_error(scene(light(), R"("paper": {"model": "phong", "kd": 0.9, "ks": 0.2})", ball()),
+               "/materials/paper: kd + ks at normal incidence reaches 1.1 at 360 nm");
+}
+
+TEST_F(BadInput, UpAlongTheViewIsRefused) {
+  expect_error(
+      R"({"image": {"width": 32, "height": 24}, "camera": {"eye": [0, 5, 0], "target": [0, 0, 0]},
+                  "lights": [)" +
+          light() + R"(], "materials": {)" + paper() + R"(}, "objects": [)" + ball() + "]}",
+      "/camera/up: up must not be zero or parallel to the view direction (eye to target); "
+      "it is [0, 1, 0] when not given");
+}
+
+TEST_F(BadInput, AMissingOutputFolderNamesTheUsersPath) {
+  const fs::path file = dir_ / "scene.json";
+  std::ofstream(file) << scene(light(), paper(), ball());
+  const fs::path exr = dir_ / "no-such-folder" / "x.exr";
+  const CommandResult r = run("render " + file.string() + " -o " + exr.string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find(exr.string() + ": the folder " + exr.parent_path().string() +
+                          " does not exist"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find(".tmp."), std::string::npos) << r.output;
 }
 
 TEST_F(BadInput, BadCommandLineValuesAreRefused) {
