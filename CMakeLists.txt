@@ -46,6 +46,16 @@ else()
   set(SPECTRAST_BUILD_BENCH OFF CACHE BOOL "" FORCE)
 endif()
 
+# The version and source revision the programs print (--version), fixed at configure time.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty
+                OUTPUT_VARIABLE SPECTRAST_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SPECTRAST_REVISION)
+  set(SPECTRAST_REVISION "unknown")
+endif()
+configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/version/spectrast_version.h @ONLY)
+add_library(spectrast_version INTERFACE)
+target_include_directories(spectrast_version INTERFACE ${CMAKE_BINARY_DIR}/version)
+
 # Float results must not depend on whether the compiler fuses a*b+c: the same source gives the
 # same bits on x86-64, aarch64 and armhf.
 add_compile_options(-ffp-contract=off)

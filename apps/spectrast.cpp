@@ -22,6 +22,7 @@
 #include "scene/frame_error.h"
 #include "scene/renderer.h"
 #include "scene/stability.h"
+#include "spectrast_version.h"
 
 namespace {
 
@@ -169,6 +170,8 @@ int report_command(const ReportArgs& a) {
 
 int main(int argc, char** argv) {
   CLI::App app{"spectrast: a spectral software rasterizer"};
+  app.set_version_flag(
+      "--version", std::string("spectrast ") + SPECTRAST_VERSION + " (" + SPECTRAST_REVISION + ")");
   app.require_subcommand(1);
   RenderArgs r;
   CLI::App* render =

@@ -26,6 +26,7 @@
 #include "boards/runtime_display.h"
 #include "platform/png_writer.h"
 #include "platform/vcd.h"
+#include "spectrast_version.h"
 #include "tools/asset_packer.h"
 
 namespace {
@@ -259,6 +260,8 @@ int simulate(const SimArgs& a) {
 
 int main(int argc, char** argv) {
   CLI::App app{"spectrast-sim: the firmware frame loop against a simulated board"};
+  app.set_version_flag("--version", std::string("spectrast-sim ") + SPECTRAST_VERSION + " (" +
+                                        SPECTRAST_REVISION + ")");
   SimArgs a;
   app.add_option("--board", a.board, "Board profile (boards/NAME.json)")->required();
   app.add_option("scene", a.scene, "Scene file")->required();

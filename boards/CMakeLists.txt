@@ -21,8 +21,7 @@ target_link_libraries(runtime_sequence PRIVATE spectrast_sequence spectrast_warn
 # so the image runs from an initramfs with nothing else in it.
 add_executable(spectrast-board linux/board_main.cpp)
 target_link_libraries(spectrast-board PRIVATE spectrast_boards spectrast_firmware_scene
-                      spectrast_runtime_display
-                      spectrast_warnings)
+                      spectrast_runtime_display spectrast_version spectrast_warnings)
 if(CMAKE_CROSSCOMPILING)
   target_link_options(spectrast-board PRIVATE -static)
   target_link_options(firmware_host PRIVATE -static)

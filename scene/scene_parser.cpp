@@ -18,7 +18,9 @@ class Parser {
       : r_(file), lib_(lib), scene_(scene), spectra_(r_, lib, scene, folder_of(file)) {}
 
   void parse(const Json& root) {
-    r_.expect_keys(root, "", {"image", "camera", "spectral", "lights", "materials", "objects"});
+    // "$schema" is for editors that validate against scenes/scene.schema.json.
+    r_.expect_keys(root, "",
+                   {"$schema", "image", "camera", "spectral", "lights", "materials", "objects"});
     if (root.contains("image")) image(root["image"], "/image");
     if (root.contains("camera")) camera(root["camera"], "/camera");
     if (root.contains("spectral")) mode(root["spectral"], "/spectral");

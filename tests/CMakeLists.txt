@@ -33,6 +33,11 @@ if(SPECTRAST_HOST_TOOLS)
   add_subdirectory(stability)
   add_subdirectory(fuzz)
   add_subdirectory(vboard)
+  add_test(NAME programs_print_their_version
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_check.sh ${PROJECT_VERSION}
+                   $<TARGET_FILE:spectrast> $<TARGET_FILE:spectrast-sim>
+                   $<TARGET_FILE:spectrast-board> $<TARGET_FILE:pack_assets>)
+  set_tests_properties(programs_print_their_version PROPERTIES LABELS "unit")
   # The embedding guide's example (docs/embedding.md), built with the compilers alone.
   add_test(NAME embed_example_builds_with_the_compilers_alone_and_draws_the_same_frames
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embed/embed_example.sh ${PROJECT_SOURCE_DIR}

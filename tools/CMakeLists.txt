@@ -33,7 +33,8 @@ add_library(spectrast_packer STATIC asset_packer.cpp)
 target_link_libraries(spectrast_packer PUBLIC spectrast_scene spectrast_runtime
                       PRIVATE meshoptimizer::meshoptimizer spectrast_warnings)
 add_executable(pack_assets pack_assets.cpp)
-target_link_libraries(pack_assets PRIVATE spectrast_packer spectrast_cli spectrast_warnings)
+target_link_libraries(pack_assets PRIVATE spectrast_packer spectrast_cli spectrast_version
+                      spectrast_warnings)
 
 add_executable(bake_firmware_scene bake_firmware_scene.cpp)
 target_link_libraries(bake_firmware_scene PRIVATE spectrast_cli spectrast_packer spectrast_warnings)

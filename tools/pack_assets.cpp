@@ -9,10 +9,16 @@
 
 #include "apps/cli_common.h"
 #include "platform/atomic_file.h"
+#include "spectrast_version.h"
 #include "tools/asset_packer.h"
 
 int main(int argc, char** argv) {
   using namespace spectrast;
+  if (argc == 2 && std::strcmp(argv[1], "--version") == 0) {
+    std::printf("pack_assets %s (%s), pack layout version %u\n", SPECTRAST_VERSION,
+                SPECTRAST_REVISION, unsigned(runtime::kPackVersion));
+    return 0;
+  }
   if (argc != 3 && !(argc == 6 && std::strcmp(argv[3], "--cpp") == 0)) {
     std::fprintf(stderr, "usage: %s SCENE.json OUT.spak [--cpp OUT.cpp NAME]\n", argv[0]);
     return 2;

@@ -20,6 +20,7 @@
 #include "boards/runtime_display.h"
 #include "platform/gpiod_lines.h"
 #include "scene/scene_error.h"
+#include "spectrast_version.h"
 
 extern const uint8_t kSequencePack[];
 extern const uint32_t kSequencePack_bytes;
@@ -209,6 +210,10 @@ int main(int argc, char** argv) {
   Args a;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (arg == "--version") {
+      std::printf("spectrast-board %s (%s)\n", SPECTRAST_VERSION, SPECTRAST_REVISION);
+      return 0;
+    }
     if (arg == "--frames" && i + 1 < argc) {
       char* end = nullptr;
       const long n = std::strtol(argv[++i], &end, 10);

@@ -77,6 +77,14 @@ TEST_F(BadInput, ValidSceneRendersAndWritesBoth) {
   EXPECT_TRUE(fs::exists(dir_ / "a.png"));
 }
 
+TEST_F(BadInput, ASchemaKeyIsAcceptedAndIgnored) {
+  const fs::path file = dir_ / "scene.json";
+  std::ofstream(file) << R"({"$schema": "../scenes/scene.schema.json", )" +
+                             scene(light(), paper(), ball()).substr(1);
+  const CommandResult r = run("render " + file.string() + " -o " + (dir_ / "s.exr").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
 TEST_F(BadInput, JsonSyntaxErrorHasLineAndColumn) {
   expect_error("{\n  \"image\": {\"width\": 32,,\n}", "scene.json:2:25: JSON syntax error");
 }
