@@ -36,6 +36,18 @@ if(TARGET runtime_mps2_fixed)
 endif()
 target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 
+# Images that fault on purpose: a bus fault and an undefined instruction (run_fault.sh).
+foreach(kind bus undefined)
+  add_executable(fault_mps2_${kind} startup.cpp fault_main.cpp)
+  set_target_properties(fault_mps2_${kind} PROPERTIES SUFFIX ".elf"
+                        LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
+  target_link_options(fault_mps2_${kind} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld
+                      -nostartfiles --specs=rdimon.specs -Wl,--gc-sections)
+  target_include_directories(fault_mps2_${kind} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fault_mps2_${kind} PRIVATE spectrast_freestanding spectrast_warnings)
+endforeach()
+target_compile_definitions(fault_mps2_undefined PRIVATE SPECTRAST_FAULT_UNDEFINED)
+
 if(SPECTRAST_BUILD_TESTS)
   find_program(QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
   add_test(NAME firmware_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host
@@ -51,6 +63,14 @@ if(SPECTRAST_BUILD_TESTS)
                        LABELS "board;firmware" TIMEOUT 900)
   # The firmware component: every frame of the sequence, strips and whole frames, against the
   # host's; its instructions per frame, RAM (the stack measured) and flash.
+  # A fault is reported with its registers and a failing exit, never a lockup.
+  foreach(kind bus undefined)
+    add_test(NAME a_${kind}_fault_on_${SPECTRAST_MPS2_BOARD}_is_reported
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fault.sh ${QEMU_SYSTEM_ARM}
+                     ${SPECTRAST_MPS2_BOARD} $<TARGET_FILE:fault_mps2_${kind}> ${kind})
+    set_tests_properties(a_${kind}_fault_on_${SPECTRAST_MPS2_BOARD}_is_reported PROPERTIES
+                         LABELS "board;firmware" TIMEOUT 120)
+  endforeach()
   # (Against the host's frames from the same vertex stage.)
   foreach(image ${runtime_images})
     if(image STREQUAL runtime_mps2_fixed OR NOT SPECTRAST_MCU_FLAGS MATCHES "mfpu")
