@@ -3,7 +3,7 @@
 // GPIO lines recorded as a Value Change Dump. With --firmware the frame is the firmware
 // component's (runtime/), the same bits as the boards and the MPS2 images show; without, the
 // host renderer's.
-//   spectrast-sim --board boards/host-sim.json SCENE.json|PACK.spak [--firmware [--spin]
+//   spectrast-sim --board boards/host-sim.json SCENE.json|PACK.spak [--firmware [--still]
 //                 [--hashes]] [--frames N] [--headless] [--snapshot OUT.png] [--vcd OUT.vcd]
 //                 [--orbit] [--fb PATH]
 #include <algorithm>
@@ -36,7 +36,7 @@ using namespace spectrast;
 struct SimArgs {
   std::string board, scene, snapshot, vcd, fb, spectral, numeric = "float";
   int frames = 10;
-  bool headless = false, orbit = false, quiet = false, firmware = false, spin = false,
+  bool headless = false, orbit = false, quiet = false, firmware = false, still = false,
        hashes = false;
   unsigned threads = 0;
 };
@@ -124,12 +124,16 @@ class HostFrames : public FrameSource {
 };
 
 // The firmware component: a pack file, or the scene packed here as tools/pack_assets would, drawn
-// at the display's size; frame i of the firmware's sequence (boards/firmware/sequence.h) with the
-// motions asked for.
+// at the display's size; frame i of the scene's animation (runtime/animation.h), as the boards
+// play it, or its first frame held (--still).
 class FirmwareFrames : public FrameSource {
  public:
   FirmwareFrames(const SimArgs& a, const boards::BoardProfile& board)
-      : frames_(uint32_t(a.frames)), hashes_(a.hashes) {
+      : still_(a.still), hashes_(a.hashes) {
+    if (a.orbit)
+      throw scene::SceneError(
+          "--orbit moves the host renderer's camera; the firmware component plays the scene's "
+          "\"animation\" (its \"orbit_turns\")");
     std::string e;
     if (is_pack_file(a.scene)) {
       e = boards::open_pack_file(a.scene, &storage_, &pack_);
@@ -140,12 +144,10 @@ class FirmwareFrames : public FrameSource {
     }
     if (e.empty()) e = display_.init(pack_, board.display);
     if (!e.empty()) throw scene::SceneError(e);
-    motion_.orbit = a.orbit;
-    motion_.spin = a.spin;
   }
   boards::FrameWork work(int i, platform::Display& d) override {
-    firmware::sequence_frame(pack_, d.geometry().width, d.geometry().height, uint32_t(i), frames_,
-                             &frame_, motion_);
+    firmware::sequence_frame(pack_, d.geometry().width, d.geometry().height,
+                             still_ ? 0 : uint32_t(i), &frame_);
     return {[this, i, &d] {
               uint64_t hash = 0;
               const runtime::FrameResult r = display_.render(frame_.input, d.pixels(), &hash);
@@ -162,12 +164,10 @@ class FirmwareFrames : public FrameSource {
   }
 
  private:
-  uint32_t frames_;
-  bool hashes_;
+  bool still_, hashes_;
   std::vector<uint64_t> storage_;
   runtime::AssetPack pack_;
   boards::RuntimeDisplay display_;
-  firmware::Motion motion_;
   firmware::SequenceFrame frame_;
 };
 
@@ -274,10 +274,9 @@ int main(int argc, char** argv) {
   app.add_flag("--orbit", a.orbit, "Move the camera around its target, one turn over the frames");
   app.add_flag("--firmware", a.firmware,
                "Draw with the firmware component (runtime/): the scene packed here, or a .spak "
-               "pack, in the boards' bits");
-  app.add_flag("--spin", a.spin,
-               "With --firmware: each mesh also turns about its centre, twice over the frames "
-               "(with --orbit, the firmware's own sequence)");
+               "pack, in the boards' bits, playing the scene's animation");
+  app.add_flag("--still", a.still,
+               "With --firmware: hold the first frame of the scene's animation");
   app.add_flag("--hashes", a.hashes,
                "With --firmware: print each frame's hash, as runtime_sequence and the MPS2 "
                "images do");

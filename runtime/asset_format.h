@@ -1,5 +1,5 @@
 // The asset pack: what the firmware draws, prepared on the host (tools/pack_assets.cpp) and read
-// in place, from flash or from any byte buffer (open_pack, asset_pack.h). Layout version 1,
+// in place, from flash or from any byte buffer (open_pack, asset_pack.h). Layout version 2,
 // documented in docs/firmware.md:
 //
 //   offset             | record                        | count
@@ -31,7 +31,7 @@
 namespace spectrast::runtime {
 
 inline constexpr uint32_t kPackMagic = 0x4b415053u;  // "SPAK" read as a little-endian word
-inline constexpr uint32_t kPackVersion = 1;
+inline constexpr uint32_t kPackVersion = 2;  // 2: the scene's animation
 
 // Meshlet limits: a meshlet's vertices are transformed into a scratch array of kMeshletVertices
 // clip-space vertices, and a triangle's prim number keeps its meshlet-local index in 7 bits.
@@ -56,6 +56,10 @@ struct PackHeader {
   float eye[3], target[3], up[3];
   float fov_y_deg, z_near, z_far;
   uint32_t width, height;  // the scene's image size (a renderer may take any other)
+  // The scene's animation (runtime/animation.h): frames, and the camera's turns about the
+  // vertical through the target over them.
+  uint32_t animation_frames;  // 1 .. 100000
+  float orbit_turns;          // |turns| <= 1000
 };
 
 struct MeshRecord {
@@ -65,6 +69,8 @@ struct MeshRecord {
   uint32_t meshlet_triangle_bytes, meshlet_triangles;
   float center[3], radius;  // a sphere holding every vertex (object space)
   uint32_t material;        // the scene's material for it (a frame may choose another)
+  // Its spin in the animation: turns about a unit axis (world) through `center`.
+  float spin_axis[3], spin_turns;
 };
 
 struct PackedVertex {

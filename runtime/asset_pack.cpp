@@ -90,6 +90,25 @@ PackError AssetPack::check_mesh(const MeshRecord& m) const {
   return PackError::kOk;
 }
 
+// The view and the animation a program builds frames from (animation.h): finite, a field of view
+// and depth range a projection can take, an orbit and spins of at most 1000 turns about unit axes.
+bool AssetPack::animation_ok(const PackHeader& h) {
+  const auto finite = [](float v) { return v - v == 0.0f; };
+  for (int k = 0; k < 3; ++k)
+    if (!finite(h.eye[k]) || !finite(h.target[k]) || !finite(h.up[k])) return false;
+  const float orbit = h.orbit_turns < 0 ? -h.orbit_turns : h.orbit_turns;
+  return h.fov_y_deg > 0 && h.fov_y_deg < 180 && h.z_near > 0 && h.z_far > h.z_near &&
+         finite(h.z_far) && h.animation_frames >= 1 && h.animation_frames <= 100000 &&
+         orbit <= 1000;
+}
+
+bool AssetPack::spin_ok(const MeshRecord& m) {
+  const float turns = m.spin_turns < 0 ? -m.spin_turns : m.spin_turns;
+  const float a2 = (m.spin_axis[0] * m.spin_axis[0] + m.spin_axis[1] * m.spin_axis[1]) +
+                   m.spin_axis[2] * m.spin_axis[2];
+  return turns <= 1000 && a2 > 0.999f && a2 < 1.001f;
+}
+
 PackError AssetPack::check_material(uint32_t index) const {
   const MaterialRecord& m = material(index);
   if (m.model > uint32_t(spectral::Model::kBlinn) ||
@@ -120,7 +139,7 @@ PackError AssetPack::open(const void* bytes, size_t size) {
     return PackError::kChecksum;
   const uint32_t total = h->total_bytes;
   if (h->light_count == 0 || h->light_count > kMaxPackLights || h->mesh_count == 0 ||
-      h->material_count == 0 || h->power_count == 0) {
+      h->material_count == 0 || h->power_count == 0 || !animation_ok(*h)) {
     return PackError::kValueRange;
   }
   if (!section_ok(h->meshes, h->mesh_count, sizeof(MeshRecord), total) ||
@@ -137,6 +156,7 @@ PackError AssetPack::open(const void* bytes, size_t size) {
     e = check_mesh(at<MeshRecord>(h->meshes)[i]);
     if (e == PackError::kOk && at<MeshRecord>(h->meshes)[i].material >= h->material_count)
       e = PackError::kIndexRange;
+    if (e == PackError::kOk && !spin_ok(at<MeshRecord>(h->meshes)[i])) e = PackError::kValueRange;
   }
   for (uint32_t i = 0; i < h->material_count && e == PackError::kOk; ++i) e = check_material(i);
   for (uint32_t i = 0; i < h->light_count && e == PackError::kOk; ++i)

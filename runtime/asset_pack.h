@@ -59,6 +59,8 @@ class AssetPack {
   }
   PackError check_mesh(const MeshRecord& m) const;
   PackError check_material(uint32_t index) const;
+  static bool animation_ok(const PackHeader& h);
+  static bool spin_ok(const MeshRecord& m);
 
   const uint8_t* base_ = nullptr;
   const PackHeader* header_ = nullptr;

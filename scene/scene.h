@@ -10,8 +10,8 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/mesh.h"
-#include "scene/scene_error.h"
 #include "platform/spectral_data.h"
+#include "scene/scene_error.h"
 #include "spectral/color_space.h"
 #include "spectral/frame_plan.h"
 
@@ -34,9 +34,25 @@ struct Image {
 };
 
 // One object's triangles in world space (screen camera: window pixels, z depth).
+// How an object turns in the scene's animation: about `axis` (unit, world) through the centre of
+// its bounding sphere, `turns` whole turns over the animation's frames.
+struct Spin {
+  glm::vec3 axis{0, 1, 0};
+  double turns = 0;
+};
+
 struct Object {
   geometry::Mesh mesh;
   uint32_t material = 0;
+  Spin spin;
+};
+
+// The scene's animation ("animation" in the file): `frames` frames, over which the camera makes
+// `orbit_turns` turns about the vertical through its target and each object its own spin. What
+// the firmware component plays (its pack carries it) and spectrast-sim --firmware shows.
+struct Animation {
+  uint32_t frames = 1;
+  double orbit_turns = 0;
 };
 
 struct Scene {
@@ -48,6 +64,7 @@ struct Scene {
   std::vector<std::string> material_names;
   std::vector<spectral::Material> materials;
   std::vector<Object> objects;
+  Animation animation;
 
   const spectral::Observer* observer = nullptr;  // the library's, for reference integrals
 

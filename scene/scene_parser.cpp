@@ -19,8 +19,10 @@ class Parser {
 
   void parse(const Json& root) {
     // "$schema" is for editors that validate against scenes/scene.schema.json.
-    r_.expect_keys(root, "",
-                   {"$schema", "image", "camera", "spectral", "lights", "materials", "objects"});
+    r_.expect_keys(
+        root, "",
+        {"$schema", "image", "camera", "spectral", "lights", "materials", "objects", "animation"});
+    if (root.contains("animation")) animation(root["animation"], "/animation");
     if (root.contains("image")) image(root["image"], "/image");
     if (root.contains("camera")) camera(root["camera"], "/camera");
     if (root.contains("spectral")) mode(root["spectral"], "/spectral");
@@ -262,8 +264,29 @@ class Parser {
     return t;
   }
 
+  void animation(const Json& j, const std::string& p) {
+    r_.expect_keys(j, p, {"frames", "orbit_turns"});
+    Animation& a = scene_.animation;
+    if (j.contains("frames"))
+      a.frames = uint32_t(r_.integer_in(j["frames"], child(p, "frames"), 1, 100000));
+    if (j.contains("orbit_turns"))
+      a.orbit_turns = r_.number_in(j["orbit_turns"], child(p, "orbit_turns"), -1000, 1000);
+  }
+
+  Spin spin(const Json& j, const std::string& p) {
+    r_.expect_keys(j, p, {"axis", "turns"});
+    Spin s;
+    if (j.contains("axis")) {
+      const glm::vec3 a = r_.vec3(j["axis"], child(p, "axis"));
+      if (!(glm::length(a) > 0)) r_.fail(child(p, "axis"), "the axis must not be zero");
+      s.axis = glm::normalize(a);
+    }
+    if (j.contains("turns")) s.turns = r_.number_in(j["turns"], child(p, "turns"), -1000, 1000);
+    return s;
+  }
+
   void object(const Json& j, const std::string& p) {
-    r_.expect_keys(j, p, {"mesh", "material", "translate", "rotate_deg", "scale"});
+    r_.expect_keys(j, p, {"mesh", "material", "translate", "rotate_deg", "scale", "spin"});
     if (!j.contains("material")) r_.fail(child(p, "material"), "expected the name of a material");
     const std::string name = r_.string(j["material"], child(p, "material"));
     const auto it = std::find(scene_.material_names.begin(), scene_.material_names.end(), name);
@@ -281,6 +304,7 @@ class Parser {
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(t)));
     for (auto& v : o.mesh.positions) v = glm::vec3(t * glm::vec4(v, 1));
     for (auto& n : o.mesh.normals) n = glm::normalize(normal_matrix * n);
+    if (j.contains("spin")) o.spin = spin(j["spin"], child(p, "spin"));
     scene_.objects.push_back(std::move(o));
   }
 

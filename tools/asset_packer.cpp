@@ -118,6 +118,8 @@ runtime::MeshRecord pack_mesh(const scene::Scene& s, const scene::Object& o, Pac
   for (int k = 0; k < 3; ++k) rec.center[k] = whole.center[k];
   rec.radius = whole.radius;
   rec.material = o.material;
+  for (int k = 0; k < 3; ++k) rec.spin_axis[k] = o.spin.axis[k];
+  rec.spin_turns = float(o.spin.turns);
   return rec;
 }
 
@@ -215,6 +217,8 @@ std::vector<uint8_t> build_pack(const scene::Scene& s) {
   h.z_far = s.camera.far_plane;
   h.width = uint32_t(s.image.width);
   h.height = uint32_t(s.image.height);
+  h.animation_frames = s.animation.frames;
+  h.orbit_turns = float(s.animation.orbit_turns);
   std::vector<uint8_t>& bytes = w.bytes();
   while (bytes.size() % 4) bytes.push_back(0);
   h.magic = runtime::kPackMagic;

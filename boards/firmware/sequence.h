@@ -1,39 +1,25 @@
-// The animated sequence the firmware budget and the tests measure: over `frames` frames the
-// camera makes one turn around the pack's target, at the pack's eye height, while each packed
-// mesh, placed as in its scene, also turns about its own centre (mesh i about axis x when i is
-// even, y when odd, twice per sequence). Either motion can be left out (Motion): the simulator's
-// and the boards' --orbit is the camera's alone. Built from + - * / only, so every target builds
-// the same frame inputs bit for bit.
+// The animated sequence the firmware budget and the tests measure: the pack's own animation
+// (runtime/animation.h; scenes/mcu-sequence.json states it: 36 frames, the camera one turn about
+// the target, the sphere two turns about x and the torus two about y).
 #pragma once
 
 #include <cstdint>
 
 #include "boards/firmware/frame_hash.h"
+#include "runtime/animation.h"
 #include "runtime/renderer.h"
 
 namespace spectrast::firmware {
 
-inline constexpr uint32_t kSequenceFrames = 36;
-inline constexpr uint32_t kSequenceInstances = 8;
+inline constexpr uint32_t kSequenceFrames = 36;  // the sequence scene's "animation": "frames"
 
-struct SequenceFrame {
-  runtime::Instance instances[kSequenceInstances];
-  runtime::LightState lights[runtime::kMaxPackLights];
-  runtime::FrameInput input;
-};
+using SequenceFrame = runtime::AnimationFrame;
 
-struct Motion {
-  bool orbit = true;  // the camera turns about the target
-  bool spin = true;   // each mesh turns about its centre
-};
-
-// Frame `frame` of `frames` for `pack` seen at width x height.
-void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t height, uint32_t frame,
-                    uint32_t frames, SequenceFrame* out, Motion motion = {});
-
-// sin and cos of 2 pi `turns` by their Taylor series (double, IEEE operations only): the same
-// bits on every target, unlike libm's.
-void sin_cos_turns(double turns, double* s, double* c);
+// Frame `frame` of the pack's animation seen at width x height.
+inline void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t height,
+                           uint32_t frame, SequenceFrame* out) {
+  runtime::animation_frame(pack, width, height, frame, out);
+}
 
 }  // namespace spectrast::firmware
 

@@ -1,10 +1,11 @@
 // spectrast-board: the firmware on a Linux board (or the virtual one under QEMU). Draws with the
-// firmware component (runtime/): the asset pack linked into the image (the sequence's scene,
-// boards/firmware/sequence.h) or one given with --pack, at the display's size, each strip copied
-// into the board's display (/dev/fbN or a mapped region) as it finishes, while driving its
-// frame-start and frame-done lines (libgpiod), waiting on the tearing-effect input when the
-// profile has one. --baked draws the older image instead: one picture baked into it at build time.
-//   spectrast-board BOARD.json [--pack PACK.spak] [--orbit] [--spin] [--baked] [--frames N]
+// firmware component (runtime/) the animation of the asset pack linked into the image (the
+// sequence's scene, boards/firmware/sequence.h) or of one given with --pack, at the display's
+// size, each strip copied into the board's display (/dev/fbN or a mapped region) as it finishes,
+// while driving its frame-start and frame-done lines (libgpiod), waiting on the tearing-effect
+// input when the profile has one. --still holds the animation's first frame; --baked draws the
+// older image instead: one picture baked into it at build time.
+//   spectrast-board BOARD.json [--pack PACK.spak] [--still] [--baked] [--frames N]
 //                   [--vcd OUT.vcd] [--check-gpio-errors]
 #include <cstdio>
 #include <cstdlib>
@@ -32,13 +33,13 @@ using namespace spectrast;
 struct Args {
   std::string board, vcd, pack;
   int frames = 3;
-  bool check_gpio_errors = false, baked = false, orbit = false, spin = false;
+  bool check_gpio_errors = false, baked = false, still = false;
 };
 
 int usage(const char* why) {
   std::fprintf(stderr,
                "spectrast-board: %s\nusage: spectrast-board BOARD.json [--pack PACK.spak] "
-               "[--orbit] [--spin] [--baked] [--frames N] [--vcd OUT.vcd] [--check-gpio-errors]\n",
+               "[--still] [--baked] [--frames N] [--vcd OUT.vcd] [--check-gpio-errors]\n",
                why);
   return 2;
 }
@@ -77,7 +78,7 @@ class Frames {
   virtual bool ok() const = 0;
 };
 
-// The firmware component: frame i of the sequence's motions asked for, over `frames` frames.
+// The firmware component: frame i of the pack's animation (its first, held, with --still).
 class RuntimeFrames : public Frames {
  public:
   std::string init(const Args& a, platform::Display& display, int32_t width, int32_t height) {
@@ -90,14 +91,13 @@ class RuntimeFrames : public Frames {
     platform::DisplayGeometry g = display.geometry();
     g.width = width, g.height = height;
     display_ = &display;
-    frames_ = uint32_t(a.frames);
-    motion_ = {a.orbit, a.spin};
+    still_ = a.still;
     return renderer_.init(pack_, g);
   }
   std::function<void()> render(int i) override {
     return [this, i] {
       firmware::sequence_frame(pack_, renderer_.config().width, renderer_.config().height,
-                               uint32_t(i), frames_, &frame_, motion_);
+                               still_ ? 0 : uint32_t(i), &frame_);
       result_ = renderer_.render(frame_.input, display_->pixels(), &hash_);
     };
   }
@@ -109,8 +109,7 @@ class RuntimeFrames : public Frames {
   runtime::AssetPack pack_;
   boards::RuntimeDisplay renderer_;
   platform::Display* display_ = nullptr;
-  uint32_t frames_ = 1;
-  firmware::Motion motion_;
+  bool still_ = false;
   firmware::SequenceFrame frame_;
   runtime::FrameResult result_;
   uint64_t hash_ = 0;
@@ -227,10 +226,8 @@ int main(int argc, char** argv) {
       a.check_gpio_errors = true;
     } else if (arg == "--baked") {
       a.baked = true;
-    } else if (arg == "--orbit") {
-      a.orbit = true;
-    } else if (arg == "--spin") {
-      a.spin = true;
+    } else if (arg == "--still") {
+      a.still = true;
     } else if (!arg.empty() && arg[0] != '-' && a.board.empty()) {
       a.board = arg;
     } else {

@@ -36,6 +36,26 @@ if(TARGET runtime_mps2_fixed)
 endif()
 target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 
+# Images of a large scene's sizes (2.5 MB of constants and 3.3 MB of bss: they must boot) and of
+# too large ones (past flash, past RAM: they must not link, with ld's message of by how much).
+foreach(image memory_fits memory_flash_overflow memory_ram_overflow)
+  add_executable(${image}_mps2 startup.cpp memory_main.cpp)
+  set_target_properties(${image}_mps2 PROPERTIES SUFFIX ".elf"
+                        LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
+  target_include_directories(${image}_mps2 PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_options(${image}_mps2 PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -nostartfiles
+                      --specs=rdimon.specs -Wl,--gc-sections)
+  target_link_libraries(${image}_mps2 PRIVATE spectrast_freestanding spectrast_warnings)
+endforeach()
+target_compile_definitions(memory_fits_mps2 PRIVATE SPECTRAST_FLASH_BYTES=2500000
+                           SPECTRAST_RAM_BYTES=3300000)
+target_compile_definitions(memory_flash_overflow_mps2 PRIVATE SPECTRAST_FLASH_BYTES=4300000
+                           SPECTRAST_RAM_BYTES=1000)
+target_compile_definitions(memory_ram_overflow_mps2 PRIVATE SPECTRAST_FLASH_BYTES=1000
+                           SPECTRAST_RAM_BYTES=4200000)
+set_target_properties(memory_flash_overflow_mps2 memory_ram_overflow_mps2 PROPERTIES
+                      EXCLUDE_FROM_ALL ON)
+
 # Images that fault on purpose: a bus fault and an undefined instruction (run_fault.sh).
 foreach(kind bus undefined)
   add_executable(fault_mps2_${kind} startup.cpp fault_main.cpp)
@@ -63,6 +83,23 @@ if(SPECTRAST_BUILD_TESTS)
                        LABELS "board;firmware" TIMEOUT 900)
   # The firmware component: every frame of the sequence, strips and whole frames, against the
   # host's; its instructions per frame, RAM (the stack measured) and flash.
+  # A large scene's image boots; one past flash or RAM fails to link, saying by how much.
+  add_test(NAME an_image_of_2_5_MB_code_and_3_3_MB_bss_boots_on_${SPECTRAST_MPS2_BOARD}
+           COMMAND ${QEMU_SYSTEM_ARM} -M ${SPECTRAST_MPS2_BOARD} -nographic -monitor none
+                   -serial null -semihosting-config enable=on,target=native
+                   -kernel $<TARGET_FILE:memory_fits_mps2>)
+  set_tests_properties(an_image_of_2_5_MB_code_and_3_3_MB_bss_boots_on_${SPECTRAST_MPS2_BOARD}
+                       PROPERTIES LABELS "board;firmware" TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "bytes of bss: intact")
+  foreach(region flash ram)
+    string(TOUPPER ${region} upper)
+    add_test(NAME an_image_past_${region}_does_not_link_and_says_by_how_much
+             COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target
+                     memory_${region}_overflow_mps2)
+    set_tests_properties(an_image_past_${region}_does_not_link_and_says_by_how_much PROPERTIES
+                         LABELS "firmware" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "region `${upper}' overflowed by [0-9]+ bytes")
+  endforeach()
   # A fault is reported with its registers and a failing exit, never a lockup.
   foreach(kind bus undefined)
     add_test(NAME a_${kind}_fault_on_${SPECTRAST_MPS2_BOARD}_is_reported

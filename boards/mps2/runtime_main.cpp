@@ -94,6 +94,11 @@ int main() {
     std::printf("runtime: the linked pack: %s\n", runtime::to_string(pe));
     return 1;
   }
+  if (pack.header().animation_frames != firmware::kSequenceFrames) {
+    std::printf("runtime: the linked pack's animation has %u frames, the sequence %u\n",
+                unsigned(pack.header().animation_frames), unsigned(firmware::kSequenceFrames));
+    return 1;
+  }
   mps2::CycleTimer timer;
   timer.start();
   const uint32_t loop_ticks = timer.ticks_for_loop(1000000);  // 2,000,000 instructions
@@ -130,7 +135,7 @@ int main() {
     DisplayStub display;
     for (uint32_t i = 0; i < firmware::kSequenceFrames; ++i) {
       firmware::SequenceFrame f;
-      firmware::sequence_frame(pack, c.width, c.height, i, firmware::kSequenceFrames, &f);
+      firmware::sequence_frame(pack, c.width, c.height, i, &f);
       const uint32_t before = timer.ticks();
       const runtime::FrameResult m =
           strips ? r.render(f.input, display.sink()) : r.render(f.input, framebuffer, c.width * 2);

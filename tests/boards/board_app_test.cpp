@@ -55,7 +55,7 @@ TEST(BoardApp, TheFirmwareComponentShowsTheSequencesFrames) {
   const fs::path fb = temp("seq.fb");
   const CommandResult r = run_board(
       R"({"width": 320, "height": 240, "format": "RGB565", "device": ")" + fb.string() + "\"}",
-      kSimLines, "--orbit --spin --frames 36");
+      kSimLines, "--frames 36");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("the firmware component"), std::string::npos) << r.output;
   const CommandResult host =
@@ -67,7 +67,7 @@ TEST(BoardApp, TheFirmwareComponentShowsTheSequencesFrames) {
   // The same from the pack as a file, and a pack that is not one is refused by name.
   const CommandResult file = run_board(
       R"({"width": 320, "height": 240, "format": "RGB565", "device": ")" + fb.string() + "\"}",
-      kSimLines, std::string("--orbit --spin --frames 36 --pack ") + SPECTRAST_SEQUENCE_PACK);
+      kSimLines, std::string("--frames 36 --pack ") + SPECTRAST_SEQUENCE_PACK);
   EXPECT_EQ(hash_lines(file.output, true), want);
   const fs::path junk = temp("junk.spak");
   std::ofstream(junk) << "not a pack";

@@ -59,17 +59,17 @@ TEST(SimFirmware, ShowsTheFirmwaresSequenceBitForBit) {
                                    std::string(SPECTRAST_SOURCE) + "/scenes/mcu-sequence.json"}) {
     const CommandResult sim = run_command(
         std::string(SPECTRAST_SIM) + " --board " + SPECTRAST_SOURCE + "/boards/host-sim.json " +
-        input + " --firmware --orbit --spin --hashes --frames 36 --headless --fb " + fb.string());
+        input + " --firmware --hashes --frames 36 --headless --fb " + fb.string());
     ASSERT_EQ(sim.status, 0) << sim.output;
     EXPECT_EQ(hash_lines(sim.output), want) << input;
   }
   fs::remove(fb);
 }
 
-// A whole frame of the sequence (frame `index` of `frames`, the camera's orbit alone) as the
-// runtime renders it here in `format`, rows without padding.
+// A whole frame of the pack's animation (frame `index`) as the runtime renders it here in
+// `format`, rows without padding.
 std::vector<uint8_t> runtime_frame(const runtime::AssetPack& pack, int w, int h,
-                                   runtime::PixelFormat format, uint32_t index, uint32_t frames) {
+                                   runtime::PixelFormat format, uint32_t index) {
   runtime::RuntimeConfig c = firmware::sequence_config(pack, runtime::OutputMode::kFrame);
   c.width = w, c.height = h;
   c.format = format;
@@ -77,7 +77,7 @@ std::vector<uint8_t> runtime_frame(const runtime::AssetPack& pack, int w, int h,
   runtime::Renderer r;
   EXPECT_EQ(r.init(c, pack, memory.data(), memory.size() * 8), runtime::InitError::kOk);
   firmware::SequenceFrame f;
-  firmware::sequence_frame(pack, w, h, index, frames, &f, {true, false});
+  firmware::sequence_frame(pack, w, h, index, &f);
   const int row = w * runtime::bytes_per_pixel(format);
   std::vector<uint8_t> frame(size_t(row) * h);
   EXPECT_EQ(r.render(f.input, frame.data(), row).status, runtime::FrameStatus::kOk);
@@ -92,14 +92,13 @@ TEST(SimFirmware, TheDisplayHoldsTheRuntimesFrameAtItsStride) {
   ASSERT_EQ(boards::open_pack_file(SPECTRAST_SEQUENCE_PACK, &storage, &pack), "");
   const int w = 96, h = 72, stride = w * 4 + 40;
   const fs::path board = board_file("xrgb", w, h, "XRGB8888", stride), fb = temp("xrgb.fb");
-  const CommandResult sim = run_command(
-      std::string(SPECTRAST_SIM) + " --board " + board.string() + " " + SPECTRAST_SEQUENCE_PACK +
-      " --firmware --orbit --frames 4 --headless --fb " + fb.string());
+  const CommandResult sim = run_command(std::string(SPECTRAST_SIM) + " --board " + board.string() +
+                                        " " + SPECTRAST_SEQUENCE_PACK +
+                                        " --firmware --frames 4 --headless --fb " + fb.string());
   ASSERT_EQ(sim.status, 0) << sim.output;
   const std::vector<uint8_t> got = read_bytes(fb);
   ASSERT_EQ(got.size(), size_t(stride) * h);
-  const std::vector<uint8_t> want =
-      runtime_frame(pack, w, h, runtime::PixelFormat::kXrgb8888, 3, 4);
+  const std::vector<uint8_t> want = runtime_frame(pack, w, h, runtime::PixelFormat::kXrgb8888, 3);
   size_t differ = 0, lit = 0;
   for (int y = 0; y < h; ++y) {
     differ += std::memcmp(&got[size_t(y) * stride], &want[size_t(y) * w * 4], size_t(w) * 4) != 0;
@@ -129,10 +128,10 @@ TEST(SimFirmware, ALayoutTheRuntimeDoesNotWriteIsRepacked) {
   ASSERT_EQ(display.init(pack, g), "");
   EXPECT_TRUE(display.repacks());
   firmware::SequenceFrame f;
-  firmware::sequence_frame(pack, w, h, 0, 1, &f, {true, false});
+  firmware::sequence_frame(pack, w, h, 0, &f);
   std::vector<uint8_t> got(size_t(stride) * h, 0);
   ASSERT_EQ(display.render(f.input, got.data(), nullptr).status, runtime::FrameStatus::kOk);
-  const std::vector<uint8_t> rgb = runtime_frame(pack, w, h, runtime::PixelFormat::kRgb888, 0, 1);
+  const std::vector<uint8_t> rgb = runtime_frame(pack, w, h, runtime::PixelFormat::kRgb888, 0);
   size_t differ = 0;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {

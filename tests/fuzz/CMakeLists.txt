@@ -18,3 +18,14 @@ foreach(t ${fuzz_targets})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()
+
+# The asset pack target's seed is the packer's output for asset_pack_seed.json: regenerate it with
+# `pack_assets tests/fuzz/asset_pack_seed.json tests/fuzz/corpus/asset_pack/box-point-light.spak`
+# when the pack layout changes (this test fails until then, so the seed cannot go stale).
+add_test(NAME fuzz_asset_pack_seed_is_the_packers_output
+         COMMAND ${CMAKE_COMMAND} -DPACKER=$<TARGET_FILE:pack_assets>
+                 -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/asset_pack_seed.json
+                 -DSEED=${CMAKE_CURRENT_SOURCE_DIR}/corpus/asset_pack/box-point-light.spak
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/asset_pack_seed.spak
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_pack.cmake)
+set_tests_properties(fuzz_asset_pack_seed_is_the_packers_output PROPERTIES LABELS "fuzz")

@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Renderer r;
   if (r.init(c, pack, memory.data(), memory.size() * 8) != InitError::kOk) return 0;
   spectrast::firmware::SequenceFrame f;
-  spectrast::firmware::sequence_frame(pack, c.width, c.height, 1, 36, &f);
+  spectrast::firmware::sequence_frame(pack, c.width, c.height, 1, &f);
   (void)r.render(f.input, BandSink{});
   return 0;
 }

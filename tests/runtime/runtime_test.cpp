@@ -70,8 +70,10 @@ TEST(AssetPack, OtherVersionsMagicAndCorruptBytesAreRefused) {
   std::vector<uint32_t> w = sequence_pack();
   AssetPack p;
   auto* h = reinterpret_cast<runtime::PackHeader*>(w.data());
-  h->version = 2;
-  EXPECT_EQ(p.open(w.data(), w.size() * 4), PackError::kVersion);
+  for (const uint32_t other : {runtime::kPackVersion - 1, runtime::kPackVersion + 1}) {
+    h->version = other;
+    EXPECT_EQ(p.open(w.data(), w.size() * 4), PackError::kVersion) << other;
+  }
   h->version = runtime::kPackVersion;
   h->magic ^= 1;
   EXPECT_EQ(p.open(w.data(), w.size() * 4), PackError::kBadMagic);
@@ -111,6 +113,26 @@ TEST(AssetPack, OutOfRangeIndicesAndValuesAreRefusedWithAValidChecksum) {
               bytes[g.mesh(1).meshlet_triangles + 7 - base] = 200;
             }),
             PackError::kIndexRange);
+  // An animation of no frames, an orbit that is not a number, a spin about a non-unit axis.
+  const auto header_word = [](std::vector<uint32_t>& w, const void* field) {
+    return &w[size_t(static_cast<const uint8_t*>(field) -
+                     static_cast<const uint8_t*>(static_cast<const void*>(w.data()))) /
+              4];
+  };
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack&) {
+              reinterpret_cast<runtime::PackHeader*>(w.data())->animation_frames = 0;
+            }),
+            PackError::kValueRange);
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack&) {
+              auto* h = reinterpret_cast<runtime::PackHeader*>(w.data());
+              *header_word(w, &h->orbit_turns) = 0x7fc00000u;  // NaN
+            }),
+            PackError::kValueRange);
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              float two = 2.0f;
+              std::memcpy(word_of(w, g, &g.mesh(1).record->spin_axis[1]), &two, 4);
+            }),
+            PackError::kValueRange);
   // A mesh's vertices reaching past the pack.
   EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
               *word_of(w, g, &g.mesh(0).record->vertex_count) = 0x7fffffffu;
@@ -159,6 +181,48 @@ uint64_t frame(runtime::Renderer& r, const AssetPack& p, uint32_t i) {
   EXPECT_EQ(firmware::render_sequence_frame(r, p, i, fb.data(), &h).status,
             runtime::FrameStatus::kOk);
   return h;
+}
+
+// The pack carries the scene's animation: 36 frames, one orbit, the sphere two turns about x and
+// the torus two about y. A quarter of the way (frame 9) the sphere has made half a turn
+// (diag(1, -1, -1) about its centre), the torus too (diag(-1, 1, -1)), and the camera, a quarter
+// turn about the vertical through the target, looks along -x (the eye moved from +z to +x).
+TEST(Runtime, TheAnimationIsTheScenes) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  EXPECT_EQ(p.header().animation_frames, 36u);
+  runtime::AnimationFrame f;
+  runtime::animation_frame(p, 320, 240, 9, &f);
+  const float want[2][3] = {{1, -1, -1}, {-1, 1, -1}};
+  for (int i = 0; i < 2; ++i) {
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(f.instances[i].model[r][c], r == c ? want[i][r] : 0.0f, 1e-6f) << i;
+      // The centre stays where it is: R c + t = c.
+      const float* centre = p.mesh(uint32_t(i)).record->center;
+      const float moved = f.instances[i].model[r][0] * centre[0] +
+                          f.instances[i].model[r][1] * centre[1] +
+                          f.instances[i].model[r][2] * centre[2] + f.instances[i].model[r][3];
+      EXPECT_NEAR(moved, centre[r], 1e-5f);
+    }
+  }
+  // The view's third row is the camera's backward axis: +x after a quarter turn from +z.
+  const float(*v)[4] = f.input.camera.view;
+  const float len = std::sqrt(v[2][0] * v[2][0] + v[2][2] * v[2][2]);
+  EXPECT_NEAR(v[2][0] / len, 1.0f, 1e-5f);
+  EXPECT_NEAR(v[2][2] / len, 0.0f, 1e-5f);
+  // Frame 36 is frame 0 again.
+  runtime::AnimationFrame again, first;
+  runtime::animation_frame(p, 320, 240, 36, &again);
+  runtime::animation_frame(p, 320, 240, 0, &first);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(std::memcmp(again.instances[i].model, first.instances[i].model,
+                          sizeof first.instances[i].model),
+              0);
+  }
+  EXPECT_EQ(
+      std::memcmp(again.input.camera.view, first.input.camera.view, sizeof first.input.camera.view),
+      0);
 }
 
 TEST(Runtime, MemoryBytesIsExact) {
@@ -247,7 +311,7 @@ TEST(Runtime, ReportsChangedStripsAndStopsOnADisplayTimeout) {
   ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
   auto s = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips));
   firmware::SequenceFrame f;
-  firmware::sequence_frame(p, 320, 240, 3, firmware::kSequenceFrames, &f);
+  firmware::sequence_frame(p, 320, 240, 3, &f);
   const uint64_t all = (uint64_t{1} << s->r.strip_count()) - 1;
   EXPECT_EQ(s->r.render(f.input, runtime::BandSink{}).changed_bands, all);  // the first frame
   EXPECT_EQ(s->r.render(f.input, runtime::BandSink{}).changed_bands, 0u);
@@ -267,7 +331,7 @@ TEST(Runtime, RefusesBadFrameInput) {
   auto s = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips));
   const auto status = [&](auto&& change) {
     firmware::SequenceFrame f;
-    firmware::sequence_frame(p, 320, 240, 0, firmware::kSequenceFrames, &f);
+    firmware::sequence_frame(p, 320, 240, 0, &f);
     change(f);
     return s->r.render(f.input, runtime::BandSink{}).status;
   };
@@ -284,7 +348,7 @@ TEST(Runtime, RefusesBadFrameInput) {
             runtime::FrameStatus::kBadInput);
   std::vector<uint8_t> fb(320 * 240 * 2);
   firmware::SequenceFrame f;
-  firmware::sequence_frame(p, 320, 240, 0, firmware::kSequenceFrames, &f);
+  firmware::sequence_frame(p, 320, 240, 0, &f);
   EXPECT_EQ(s->r.render(f.input, fb.data(), 640).status, runtime::FrameStatus::kWrongOutput);
 }
 
@@ -318,7 +382,7 @@ TEST_P(EveryVertexStage, AgreesWithTheHostRenderersFloatFrame) {
   runtime::Renderer r;
   ASSERT_EQ(r.init(c, pack, memory.data(), memory.size() * 8), runtime::InitError::kOk);
   firmware::SequenceFrame f;
-  firmware::sequence_frame(pack, w, h, 0, 1, &f, {false, false});
+  firmware::sequence_frame(pack, w, h, 0, &f);  // the animation's first: no motion yet
   std::vector<uint8_t> got(size_t(w) * h * 3);
   ASSERT_EQ(r.render(f.input, got.data(), w * 3).status, runtime::FrameStatus::kOk);
 

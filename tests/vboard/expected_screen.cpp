@@ -1,5 +1,6 @@
 // Writes the screen the virtual board should show: the firmware component's frame of the linked
-// pack (boards/firmware/sequence.h, no motion: every frame the same), drawn here at the board
+// pack (boards/firmware/sequence.h: its first frame, which the board holds with --still), drawn
+// here at the board
 // profile's size into the guest framebuffer's layout, at the top left of an otherwise black
 // canvas, as 8-bit RGB in a binary PPM (what QEMU's screendump writes).
 //   vboard_expected_screen OUT.ppm XRES YRES BPP R_OFF R_LEN G_OFF G_LEN B_OFF B_LEN
@@ -41,16 +42,15 @@ int main(int argc, char** argv) {
   g.stride = g.width * l.bytes_per_pixel();
   g.layout = l;
   boards::RuntimeDisplay display;
-  std::string e = boards::open_pack("the linked pack",
-                                    {kSequencePack, kSequencePack + kSequencePack_bytes}, &storage,
-                                    &pack);
+  std::string e = boards::open_pack(
+      "the linked pack", {kSequencePack, kSequencePack + kSequencePack_bytes}, &storage, &pack);
   if (e.empty()) e = display.init(pack, g);
   if (!e.empty()) {
     std::fprintf(stderr, "%s: %s\n", argv[0], e.c_str());
     return 1;
   }
   firmware::SequenceFrame f;
-  firmware::sequence_frame(pack, g.width, g.height, 0, 1, &f, {false, false});
+  firmware::sequence_frame(pack, g.width, g.height, 0, &f);  // the board runs --still
   std::vector<uint8_t> frame(size_t(g.stride) * g.height);
   if (display.render(f.input, frame.data(), nullptr).status != runtime::FrameStatus::kOk) {
     std::fprintf(stderr, "%s: the frame did not complete\n", argv[0]);

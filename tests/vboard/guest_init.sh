@@ -11,7 +11,7 @@ i=0
 while [ ! -e /dev/fb0 ] && [ $i -lt 100 ]; do sleep 0.1; i=$((i + 1)); done
 echo "VBOARD: fb $(cat /proc/fb | tr '\n' ' ')"
 ls /dev/gpiochip* > /dev/null 2>&1 || echo "VBOARD: no GPIO chips"
-/spectrast-board /board.json --frames "$(cat /etc/frames)" --check-gpio-errors
+/spectrast-board /board.json --still --frames "$(cat /etc/frames)" --check-gpio-errors
 echo "VBOARD: firmware exit $?"
 echo "VBOARD: READY"
 sleep 120
