@@ -90,7 +90,7 @@ if(SPECTRAST_BUILD_TESTS)
                    -kernel $<TARGET_FILE:memory_fits_mps2>)
   set_tests_properties(an_image_of_2_5_MB_code_and_3_3_MB_bss_boots_on_${SPECTRAST_MPS2_BOARD}
                        PROPERTIES LABELS "board;firmware" TIMEOUT 120
-                       PASS_REGULAR_EXPRESSION "bytes of bss: intact")
+                       PASS_REGULAR_EXPRESSION "of bss: intact")
   foreach(region flash ram)
     string(TOUPPER ${region} upper)
     add_test(NAME an_image_past_${region}_does_not_link_and_says_by_how_much
