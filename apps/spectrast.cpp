@@ -15,6 +15,7 @@
 
 #include "apps/cli_common.h"
 #include "platform/atomic_file.h"
+#include "platform/child_process.h"
 #include "platform/exr_file.h"
 #include "platform/plan_report.h"
 #include "platform/png_writer.h"
@@ -117,6 +118,7 @@ int render_command(const RenderArgs& a) {
 }
 
 struct ReportArgs {
+  std::vector<std::string> scenes;  // empty: the bundled accuracy scenes
   std::string out;
   bool quick = false;
   int repeats = 5, width = 160, height = 120;
@@ -135,6 +137,7 @@ int report_command(const ReportArgs& a) {
     cfg.scenes = {dir + "tcs-d65.json", dir + "lasers.json", dir + "metals.json"};
     cfg.bands = {2, 4, 8, 16, 32};
   }
+  if (!a.scenes.empty()) cfg.scenes = a.scenes;
   cfg.repeats = a.repeats;
   cfg.width = a.width;
   cfg.height = a.height;
@@ -156,9 +159,11 @@ int report_command(const ReportArgs& a) {
         });
     if (!e.empty()) throw scene::SceneError(e);
   }
-  const std::string plot =
-      "/usr/bin/python3 " + std::string(SPECTRAST_SOURCE_DIR) + "/scripts/plot_report.py " + a.out;
-  if (std::system(plot.c_str()) != 0) throw scene::SceneError("plotting failed: " + plot);
+  // The plot script by its argument vector: no shell reads the output folder's name.
+  const std::string e = platform::run_program(
+      {"/usr/bin/python3", std::string(SPECTRAST_SOURCE_DIR) + "/scripts/plot_report.py", a.out},
+      600);
+  if (!e.empty()) throw scene::SceneError("plotting " + a.out + ": " + e);
   std::printf(
       "report: %zu configurations of %zu scenes -> %s/report.md, report.csv and one plot per "
       "scene\n",
@@ -209,6 +214,10 @@ int main(int argc, char** argv) {
   ReportArgs rep;
   CLI::App* report = app.add_subcommand(
       "report", "Error against run time of every fast mode on the accuracy scenes");
+  report
+      ->add_option("scenes", rep.scenes,
+                   "Scene files to report on (default: the bundled accuracy scenes)")
+      ->check(CLI::ExistingFile);
   report->add_option("--out", rep.out, "Folder for report.csv, report.md and the plots")
       ->required();
   report->add_flag("--quick", rep.quick, "A few scenes and band counts only");

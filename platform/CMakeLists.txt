@@ -9,7 +9,7 @@ find_path(GPIOD_INCLUDE_DIR gpiod.h REQUIRED)
 # The static archive where there is one: a board's firmware image carries its GPIO library.
 find_library(GPIOD_LIBRARY NAMES libgpiod.a gpiod REQUIRED)
 
-add_library(spectrast_platform_core STATIC thread_pool.cpp atomic_file.cpp plan_report.cpp
+add_library(spectrast_platform_core STATIC thread_pool.cpp atomic_file.cpp child_process.cpp plan_report.cpp
             pixel_format.cpp mapped_display.cpp fbdev_display.cpp vcd.cpp gpiod_lines.cpp)
 target_include_directories(spectrast_platform_core PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${GPIOD_INCLUDE_DIR})
