@@ -102,8 +102,10 @@ std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& f) {
 }
 
 std::string write_outputs(const scene::Scene& scene, const scene::Frame& f, const std::string& exr,
-                          const std::string& png, bool full_float, std::string* note) {
+                          const std::string& png, bool full_float,
+                          const std::map<std::string, std::string>& provenance, std::string* note) {
   platform::ExrImage image;
+  image.string_attributes = provenance;
   image.width = f.width;
   image.height = f.height;
   image.chromaticities = scene.image.color_space;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -38,9 +39,11 @@ class ProgressBar {
 };
 
 // EXR (always) and PNG (when png is not empty). `note` says what was adapted (half overflow).
+// `provenance` becomes string attributes of the EXR: how it was made, so a file found later can
+// be made again.
 std::string write_outputs(const scene::Scene& scene, const scene::Frame& frame,
                           const std::string& exr, const std::string& png, bool full_float,
-                          std::string* note);
+                          const std::map<std::string, std::string>& provenance, std::string* note);
 
 // 8-bit sRGB of a frame's linear display RGB (converted to sRGB primaries when they differ).
 std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& frame);

@@ -72,7 +72,15 @@ int render_command(const RenderArgs& a) {
 
   const auto w0 = std::chrono::steady_clock::now();
   std::string note;
-  const std::string error = apps::write_outputs(*scene, frame, a.exr, a.png, a.full_float, &note);
+  std::error_code ec;
+  const std::map<std::string, std::string> provenance = {
+      {"software", std::string("spectrast ") + SPECTRAST_VERSION + " (" + SPECTRAST_REVISION + ")"},
+      {"spectrastScene", std::filesystem::absolute(a.scene, ec).string()},
+      {"spectrastSpectralMode", apps::mode_name(renderer.mode())},
+      {"spectrastNumeric", a.numeric},
+  };
+  const std::string error =
+      apps::write_outputs(*scene, frame, a.exr, a.png, a.full_float, provenance, &note);
   if (!error.empty()) throw scene::SceneError(error);
   const double write_ms = apps::ms_since(w0);
 

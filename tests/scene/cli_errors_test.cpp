@@ -2,6 +2,7 @@
 // the place, a non-zero exit, and no output file.
 #include <gtest/gtest.h>
 
+#include "platform/exr_file.h"
 #include "tests/support/process.h"
 
 #include <sys/wait.h>
@@ -75,6 +76,24 @@ TEST_F(BadInput, ValidSceneRendersAndWritesBoth) {
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "a.exr"));
   EXPECT_TRUE(fs::exists(dir_ / "a.png"));
+}
+
+// The EXR says how it was made: the program and revision, the scene file, the spectral mode and
+// bands, the numeric tier.
+TEST_F(BadInput, TheExrSaysHowItWasMade) {
+  const fs::path file = dir_ / "scene.json";
+  std::ofstream(file) << scene(light(), paper(), ball());
+  const fs::path exr = dir_ / "made.exr";
+  const CommandResult r = run("render " + file.string() + " -o " + exr.string() +
+                              " --spectral sampled:8 --numeric fixed --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  platform::ExrReadback back;
+  ASSERT_EQ(platform::read_exr(exr.string(), &back), "");
+  EXPECT_EQ(back.string_attributes["software"].rfind("spectrast 0.", 0), 0u)
+      << back.string_attributes["software"];
+  EXPECT_EQ(back.string_attributes["spectrastScene"], fs::absolute(file).string());
+  EXPECT_EQ(back.string_attributes["spectrastSpectralMode"], "sampled:8");
+  EXPECT_EQ(back.string_attributes["spectrastNumeric"], "fixed");
 }
 
 TEST_F(BadInput, ASchemaKeyIsAcceptedAndIgnored) {

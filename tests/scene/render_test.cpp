@@ -46,7 +46,7 @@ TEST(ExrRoundTrip, ChannelsAttributesAndValuesReadBack) {
   r.render(f);
   const fs::path exr = temp("roundtrip.exr");
   std::string note;
-  ASSERT_EQ(apps::write_outputs(*s, f, exr.string(), "", false, &note), "");
+  ASSERT_EQ(apps::write_outputs(*s, f, exr.string(), "", false, {}, &note), "");
   platform::ExrReadback back;
   ASSERT_EQ(platform::read_exr(exr.string(), &back), "");
   fs::remove(exr);
@@ -101,7 +101,7 @@ TEST(ExrRoundTrip, HalfOverflowSwitchesToFloatAndSaysSo) {
   r.render(f);
   const fs::path exr = temp("bright.exr");
   std::string note;
-  ASSERT_EQ(apps::write_outputs(*s, f, exr.string(), "", false, &note), "");
+  ASSERT_EQ(apps::write_outputs(*s, f, exr.string(), "", false, {}, &note), "");
   EXPECT_NE(note.find("half-float range"), std::string::npos);
   platform::ExrReadback back;
   ASSERT_EQ(platform::read_exr(exr.string(), &back), "");
