@@ -13,6 +13,7 @@
 #include "apps/cli_common.h"
 #include "boards/firmware/sequence.h"
 #include "boards/firmware/sequence_config.h"
+#include "geometry/mesh.h"
 #include "platform/pixel_layout.h"
 #include "runtime/display_pack.h"
 #include "tools/asset_packer.h"
@@ -223,6 +224,36 @@ TEST(Runtime, TheAnimationIsTheScenes) {
   EXPECT_EQ(
       std::memcmp(again.input.camera.view, first.input.camera.view, sizeof first.input.camera.view),
       0);
+}
+
+// A mesh three times the sequence's (the 67,080-triangle sphere that once locked the MPS2 image
+// up) packs, opens and draws complete frames in the sequence's configuration, whose memory grows
+// only by the meshlet boxes (8 bytes a meshlet).
+TEST(Runtime, ALargeMeshDrawsInTheSameMemory) {
+  const auto lib = apps::load_library();
+  auto scene = scene::load_scene(SPECTRAST_SOURCE "/scenes/bench/mcu-20k.json", *lib);
+  auto mesh = geometry::uv_sphere(1.0f, 260, 130);
+  scene->objects[0].mesh = std::move(mesh);
+  ASSERT_EQ(scene->triangle_count(), 67080u);
+  const std::vector<uint8_t> bytes = tools::build_pack(*scene);
+  std::vector<uint32_t> words(bytes.size() / 4);
+  std::memcpy(words.data(), bytes.data(), bytes.size());
+  AssetPack big, seq;
+  ASSERT_EQ(big.open(words.data(), bytes.size()), PackError::kOk);
+  ASSERT_EQ(seq.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  const runtime::RuntimeConfig c = firmware::sequence_config(big, runtime::OutputMode::kStrips);
+  const runtime::RuntimeConfig cs = firmware::sequence_config(seq, runtime::OutputMode::kStrips);
+  // The sequence has two instances and its meshlets; this one instance and more meshlets.
+  EXPECT_LE(runtime::Renderer::memory_bytes(c, big),
+            runtime::Renderer::memory_bytes(cs, seq) + 8 * size_t(c.max_meshlets));
+  auto r = renderer(big, c);
+  for (const uint32_t i : {0u, 5u}) {
+    runtime::AnimationFrame f;
+    runtime::animation_frame(big, c.width, c.height, i, &f);
+    const runtime::FrameResult result = r->r.render(f.input, runtime::BandSink{});
+    EXPECT_EQ(result.status, runtime::FrameStatus::kOk) << i;
+    EXPECT_GT(result.stats.drawn, 10000u);
+  }
 }
 
 TEST(Runtime, MemoryBytesIsExact) {
