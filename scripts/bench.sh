@@ -19,7 +19,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-scripts/bootstrap.sh
+scripts/bootstrap.sh --all
 jobs="$(nproc)"
 cmake --preset default >/dev/null
 cmake --build --preset default -j "${jobs}" >/dev/null

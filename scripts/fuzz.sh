@@ -16,7 +16,7 @@ else
   limit=(-max_total_time="$seconds")
   what="${seconds}s"
 fi
-scripts/bootstrap.sh >/dev/null
+scripts/bootstrap.sh --all >/dev/null
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DSPECTRAST_FUZZ=ON -DSPECTRAST_WERROR=OFF -DSPECTRAST_BUILD_BENCH=OFF >/dev/null
 targets=(scene obj spectrum raster asset_pack)

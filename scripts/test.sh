@@ -6,7 +6,7 @@
 # and the fuzz targets. Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/bootstrap.sh
+scripts/bootstrap.sh --all
 jobs="$(nproc)"
 
 build() {

@@ -15,33 +15,21 @@ work="$4"
 frames="${5:-3}"
 die() { echo "vboard: $*" >&2; exit 1; }
 [ -x "$board_bin" ] || die "$board_bin is missing: build the aarch64 preset (cmake --preset aarch64 && cmake --build --preset aarch64)"
-for tool in qemu-system-aarch64 cpio gzip modprobe apt-get dpkg python3; do
-  command -v "$tool" > /dev/null || die "$tool is missing; scripts/bootstrap.sh installs it"
+for tool in qemu-system-aarch64 cpio gzip modprobe dpkg python3; do
+  command -v "$tool" > /dev/null || die "$tool is missing; scripts/bootstrap.sh --all installs it"
 done
-# Whole outputs are captured before matching: under pipefail, a reader that stops early (grep -q,
-# head, awk exit) kills the writer with SIGPIPE and fails the pipeline at random.
-foreign_archs=$(dpkg --print-foreign-architectures)
-grep -qx arm64 <<< "$foreign_archs" || die "dpkg has no arm64 architecture; scripts/bootstrap.sh adds it"
-mkdir -p "$work/dl"
+mkdir -p "$work"
 
-# 1. Kernel and busybox from Debian (downloaded once, kept in dl/).
-kdeps=$(timeout 120 apt-cache depends linux-image-arm64:arm64)
-kpkg=$(awk '/Depends: linux-image-6/ && !found {sub(/:.*/, "", $2); print $2; found = 1}' <<< "$kdeps")
-[ -n "$kpkg" ] || die "cannot resolve linux-image-arm64 (apt-get update?)"
-kver=${kpkg#linux-image-}
-fetch() {  # fetch PACKAGE:ARCH -> path of its .deb in dl/
-  local name=${1%%:*} debs
-  debs=("$work/dl/${name}_"*_arm64.deb)
-  if [ ! -f "${debs[0]}" ]; then
-    (cd "$work/dl" && timeout 900 apt-get -q -o APT::Sandbox::User=root download "$1" > /dev/null) || die "apt-get download $1 failed"
-    debs=("$work/dl/${name}_"*_arm64.deb)
-    [ -f "${debs[0]}" ] || die "apt-get download $1 left no .deb in $work/dl"
-  fi
-  echo "${debs[0]}"
-}
-kdeb=$(fetch "$kpkg:arm64")
-bdeb=$(fetch busybox-static:arm64)
-echo "vboard: kernel $(basename "$kdeb"), $(basename "$bdeb")"
+# 1. Kernel and busybox from Debian, downloaded by scripts/bootstrap.sh --all
+# (tests/vboard/fetch_packages.sh): the test itself needs no network.
+cache="${SPECTRAST_VBOARD_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/spectrast/vboard}"
+for f in kernel.deb busybox.deb kernel-version; do
+  [ -e "$cache/$f" ] || die "$cache/$f is missing: run scripts/bootstrap.sh --all (or tests/vboard/fetch_packages.sh), which downloads the virtual board's kernel and busybox"
+done
+kdeb="$cache/kernel.deb"
+bdeb="$cache/busybox.deb"
+kver=$(cat "$cache/kernel-version")
+echo "vboard: kernel $(readlink "$kdeb"), $(readlink "$bdeb")"
 rm -rf "$work/kernel" "$work/busybox" "$work/root"
 timeout 300 dpkg -x "$kdeb" "$work/kernel"
 timeout 120 dpkg -x "$bdeb" "$work/busybox"
