@@ -31,7 +31,7 @@
 namespace spectrast::runtime {
 
 inline constexpr uint32_t kPackMagic = 0x4b415053u;  // "SPAK" read as a little-endian word
-inline constexpr uint32_t kPackVersion = 2;  // 2: the scene's animation
+inline constexpr uint32_t kPackVersion = 2;          // 2: the scene's animation
 
 // Meshlet limits: a meshlet's vertices are transformed into a scratch array of kMeshletVertices
 // clip-space vertices, and a triangle's prim number keeps its meshlet-local index in 7 bits.

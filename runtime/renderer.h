@@ -13,12 +13,12 @@
 // whose back-face cone does not cull it and whose screen box reaches the strip is transformed
 // (VertexStage: float, or integers without an FPU), set up and binned once; the strip's tiles
 // are shaded in the fixed-point microcontroller tier (spectral/fixed/mcu_kernels.h) in object
-// space, each fragment straight into the strip's pixels. When a meshlet does not fit what `setup_capacity` has left, the pass is
-// drawn with what it holds and a new one takes the meshlet, each tile keeping its depth between
-// them (raster::TilePass): the same pixels as one pass with room for all, the passes counted in
-// FrameResult::passes. Only a meshlet that alone does not fit (more triangles after clipping than
-// setup_capacity) is drawn in part, and the frame says so (FrameStatus::kIncomplete): never a
-// wrong picture presented as right.
+// space, each fragment straight into the strip's pixels. When a meshlet does not fit what
+// `setup_capacity` has left, the pass is drawn with what it holds and a new one takes the meshlet,
+// each tile keeping its depth between them (raster::TilePass): the same pixels as one pass with
+// room for all, the passes counted in FrameResult::passes. Only a meshlet that alone does not fit
+// (more triangles after clipping than setup_capacity) is drawn in part, and the frame says so
+// (FrameStatus::kIncomplete): never a wrong picture presented as right.
 #pragma once
 
 #include <cstddef>
