@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/cli_common.h"
+#include "apps/command_line.h"
 #include "platform/atomic_file.h"
 #include "platform/child_process.h"
 #include "platform/exr_file.h"
@@ -235,7 +236,7 @@ int main(int argc, char** argv) {
   report->add_option("--height", rep.height, "Frame height")->check(CLI::Range(8, 4096));
   CLI::App* stability = app.add_subcommand(
       "stability", "Run every stiff and extreme case and print whether it holds");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = apps::parse_command_line(app, argc, argv)) return *code;
   try {
     if (stability->parsed()) {
       const auto lib = apps::load_library();

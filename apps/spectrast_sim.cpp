@@ -19,6 +19,7 @@
 #include <glm/geometric.hpp>
 
 #include "apps/cli_common.h"
+#include "apps/command_line.h"
 #include "boards/board_io.h"
 #include "boards/board_profile.h"
 #include "boards/firmware/sequence.h"
@@ -287,7 +288,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"float", "fixed", "fixed-fast", "fixed-mcu"}));
   app.add_option("--threads", a.threads, "Worker threads (0: every core)");
   app.add_flag("--quiet", a.quiet, "Print nothing but errors");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = apps::parse_command_line(app, argc, argv)) return *code;
   try {
     return simulate(a);
   } catch (const std::exception& e) {

@@ -38,6 +38,11 @@ if(SPECTRAST_HOST_TOOLS)
                    $<TARGET_FILE:spectrast> $<TARGET_FILE:spectrast-sim>
                    $<TARGET_FILE:spectrast-board> $<TARGET_FILE:pack_assets>)
   set_tests_properties(programs_print_their_version PROPERTIES LABELS "unit")
+  add_test(NAME programs_exit_with_the_documented_codes
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh $<TARGET_FILE:spectrast>
+                   $<TARGET_FILE:spectrast-sim> $<TARGET_FILE:spectrast-board>
+                   $<TARGET_FILE:pack_assets> ${CMAKE_BINARY_DIR}/exit_codes)
+  set_tests_properties(programs_exit_with_the_documented_codes PROPERTIES LABELS "unit")
   # The embedding guide's example (docs/embedding.md), built with the compilers alone.
   add_test(NAME embed_example_builds_with_the_compilers_alone_and_draws_the_same_frames
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embed/embed_example.sh ${PROJECT_SOURCE_DIR}

@@ -141,7 +141,7 @@ int run(const Args& a) {
                  "spectrast-board: %s: /display is %dx%d but the baked image renders %dx%d (set "
                  "SPECTRAST_FIRMWARE_SIZE to the board's size and rebuild)\n",
                  board.path.c_str(), board.display.width, board.display.height, s.width, s.height);
-    return 2;
+    return 1;
   }
   platform::VcdRecorder vcd;
   boards::BoardDevices dev;
@@ -237,8 +237,8 @@ int main(int argc, char** argv) {
   if (a.board.empty()) return usage("a board profile is required");
   try {
     return run(a);
-  } catch (const scene::SceneError& e) {
+  } catch (const scene::SceneError& e) {  // a profile that cannot be used: bad input
     std::fprintf(stderr, "spectrast-board: %s\n", e.what());
-    return 2;
+    return 1;
   }
 }

@@ -138,7 +138,7 @@ TEST(BoardApp, AnInputOnAnOutputsLineIsRefusedWithItsJsonPath) {
       R"({"width": 160, "height": 120, "format": "RGB565"})",
       R"({"frame_start": {"chip": "gpiochip0", "offset": 1}, "frame_done": {"chip": "gpiochip0", "offset": 2},
           "tearing_effect": {"chip": "gpiochip0", "offset": 2}})");
-  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("/gpio/tearing_effect: an input cannot be a line"), std::string::npos)
       << r.output;
 }
@@ -156,7 +156,7 @@ TEST(BoardApp, AnFbdevProfileDoesNotTakeAFormat) {
   const CommandResult r = run_board(
       R"({"type": "fbdev", "device": "/dev/fb0", "width": 160, "height": 120, "format": "RGB565"})",
       kSimLines);
-  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("/display/format: an fbdev display takes this from the driver"),
             std::string::npos)
       << r.output;
@@ -165,7 +165,7 @@ TEST(BoardApp, AnFbdevProfileDoesNotTakeAFormat) {
 TEST(BoardApp, AProfileForAnotherFrameSizeIsRefusedByTheBakedImage) {
   const CommandResult r =
       run_board(R"({"width": 320, "height": 240, "format": "RGB565"})", kSimLines, "--baked");
-  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("the baked image renders 160x120"), std::string::npos) << r.output;
 }
 
