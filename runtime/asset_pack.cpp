@@ -164,6 +164,9 @@ PackError AssetPack::open(const void* bytes, size_t size) {
   for (uint32_t i = 0; i < h->power_count && e == PackError::kOk; ++i) {
     const PowerRecord& p = power(i);
     if (p.shift < 0 || p.shift > 63 || p.lo < 0 || p.lo > (1 << 30)) e = PackError::kValueRange;
+    // cos^n in Q2.30 lies in [0, 1], so power_of's differences of neighbours cannot overflow.
+    for (uint32_t k = 0; k <= spectral::fixed::kPowerIntervals && e == PackError::kOk; ++k)
+      if (p.value[k] < 0 || p.value[k] > (1 << 30)) e = PackError::kValueRange;
   }
   if (e != PackError::kOk) {
     base_ = nullptr;

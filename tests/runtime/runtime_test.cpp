@@ -114,6 +114,11 @@ TEST(AssetPack, OutOfRangeIndicesAndValuesAreRefusedWithAValidChecksum) {
               bytes[g.mesh(1).meshlet_triangles + 7 - base] = 200;
             }),
             PackError::kIndexRange);
+  // A cos^n table entry outside [0, 1] (Q2.30): power_of's neighbour differences would overflow.
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              *word_of(w, g, &g.power(0).value[3]) = 0x80000000u;
+            }),
+            PackError::kValueRange);
   // An animation of no frames, an orbit that is not a number, a spin about a non-unit axis.
   const auto header_word = [](std::vector<uint32_t>& w, const void* field) {
     return &w[size_t(static_cast<const uint8_t*>(field) -
