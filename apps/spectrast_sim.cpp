@@ -22,7 +22,6 @@
 #include "apps/command_line.h"
 #include "boards/board_io.h"
 #include "boards/board_profile.h"
-#include "boards/firmware/sequence.h"
 #include "boards/firmware_loop.h"
 #include "boards/runtime_display.h"
 #include "platform/png_writer.h"
@@ -147,11 +146,10 @@ class FirmwareFrames : public FrameSource {
     if (!e.empty()) throw scene::SceneError(e);
   }
   boards::FrameWork work(int i, platform::Display& d) override {
-    firmware::sequence_frame(pack_, d.geometry().width, d.geometry().height,
-                             still_ ? 0 : uint32_t(i), &frame_);
     return {[this, i, &d] {
               uint64_t hash = 0;
-              const runtime::FrameResult r = display_.render(frame_.input, d.pixels(), &hash);
+              const runtime::FrameResult r =
+                  display_.render_animation(still_ ? 0 : uint32_t(i), d.pixels(), &hash);
               if (r.status != runtime::FrameStatus::kOk)
                 throw scene::SceneError("frame " + std::to_string(i) + ": " +
                                         runtime::to_string(r.status));
@@ -169,7 +167,6 @@ class FirmwareFrames : public FrameSource {
   std::vector<uint64_t> storage_;
   runtime::AssetPack pack_;
   boards::RuntimeDisplay display_;
-  firmware::SequenceFrame frame_;
 };
 
 int simulate(const SimArgs& a) {

@@ -85,6 +85,7 @@ std::string RuntimeDisplay::init(const runtime::AssetPack& pack,
   if (const char* why = platform::layout_problem(display.layout))
     return std::string("the display's pixel layout: ") + why;
   display_ = display;
+  pack_ = &pack;
   runtime::RuntimeConfig c =
       firmware::sequence_config(pack, runtime::OutputMode::kStrips, strip_tile_rows);
   c.width = display.width;
@@ -113,6 +114,13 @@ runtime::FrameResult RuntimeDisplay::render(const runtime::FrameInput& input, ui
   const runtime::FrameResult r = renderer_.render(input, sink);
   if (hash != nullptr) *hash = copy.hash;
   return r;
+}
+
+runtime::FrameResult RuntimeDisplay::render_animation(uint32_t frame, uint8_t* pixels,
+                                                      uint64_t* hash) {
+  const runtime::RuntimeConfig& c = renderer_.config();
+  runtime::animation_frame(*pack_, c.width, c.height, frame, &frame_);
+  return render(frame_.input, pixels, hash);
 }
 
 }  // namespace spectrast::boards

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "platform/display.h"
+#include "runtime/animation.h"
 #include "runtime/renderer.h"
 
 namespace spectrast::boards {
@@ -25,11 +26,15 @@ class RuntimeDisplay {
   // null, gets the FNV-1a of the runtime's rows as it wrote them (boards/firmware/frame_hash.h),
   // the figure the MPS2 images and runtime_sequence print.
   runtime::FrameResult render(const runtime::FrameInput& input, uint8_t* pixels, uint64_t* hash);
+  // Frame `frame` of the pack's animation (runtime/animation.h), as render() draws it.
+  runtime::FrameResult render_animation(uint32_t frame, uint8_t* pixels, uint64_t* hash);
 
   const runtime::RuntimeConfig& config() const { return renderer_.config(); }
   bool repacks() const { return repack_; }  // the layout is not one the runtime writes
 
  private:
+  const runtime::AssetPack* pack_ = nullptr;
+  runtime::AnimationFrame frame_;
   std::vector<uint64_t> memory_;
   runtime::Renderer renderer_;
   platform::DisplayGeometry display_;

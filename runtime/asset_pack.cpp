@@ -1,5 +1,7 @@
 #include "runtime/asset_pack.h"
 
+#include "raster/snap.h"
+
 namespace spectrast::runtime {
 namespace {
 
@@ -93,7 +95,7 @@ PackError AssetPack::check_mesh(const MeshRecord& m) const {
 // The view and the animation a program builds frames from (animation.h): finite, a field of view
 // and depth range a projection can take, an orbit and spins of at most 1000 turns about unit axes.
 bool AssetPack::animation_ok(const PackHeader& h) {
-  const auto finite = [](float v) { return v - v == 0.0f; };
+  const auto finite = raster::is_finite;
   for (int k = 0; k < 3; ++k)
     if (!finite(h.eye[k]) || !finite(h.target[k]) || !finite(h.up[k])) return false;
   const float orbit = h.orbit_turns < 0 ? -h.orbit_turns : h.orbit_turns;

@@ -17,8 +17,8 @@ runtime::BandSink HashingSink::sink() {
 runtime::FrameResult render_sequence_frame(runtime::Renderer& r, const runtime::AssetPack& pack,
                                            uint32_t index, uint8_t* framebuffer, uint64_t* hash) {
   const runtime::RuntimeConfig& c = r.config();
-  SequenceFrame f;
-  sequence_frame(pack, c.width, c.height, index, &f);
+  runtime::AnimationFrame f;
+  runtime::animation_frame(pack, c.width, c.height, index, &f);
   const int32_t row = c.width * runtime::bytes_per_pixel(c.format);
   if (c.output == runtime::OutputMode::kFrame) {
     const runtime::FrameResult result = r.render(f.input, framebuffer, row);

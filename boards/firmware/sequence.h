@@ -13,14 +13,6 @@ namespace spectrast::firmware {
 
 inline constexpr uint32_t kSequenceFrames = 36;  // the sequence scene's "animation": "frames"
 
-using SequenceFrame = runtime::AnimationFrame;
-
-// Frame `frame` of the pack's animation seen at width x height.
-inline void sequence_frame(const runtime::AssetPack& pack, int32_t width, int32_t height,
-                           uint32_t frame, SequenceFrame* out) {
-  runtime::animation_frame(pack, width, height, frame, out);
-}
-
 }  // namespace spectrast::firmware
 
 namespace spectrast::firmware {

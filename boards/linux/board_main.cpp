@@ -17,7 +17,6 @@
 #include "boards/board_io.h"
 #include "boards/firmware/firmware_scene.h"
 #include "boards/firmware/render_frame.h"
-#include "boards/firmware/sequence.h"
 #include "boards/runtime_display.h"
 #include "platform/gpiod_lines.h"
 #include "scene/scene_error.h"
@@ -96,9 +95,7 @@ class RuntimeFrames : public Frames {
   }
   std::function<void()> render(int i) override {
     return [this, i] {
-      firmware::sequence_frame(pack_, renderer_.config().width, renderer_.config().height,
-                               still_ ? 0 : uint32_t(i), &frame_);
-      result_ = renderer_.render(frame_.input, display_->pixels(), &hash_);
+      result_ = renderer_.render_animation(still_ ? 0 : uint32_t(i), display_->pixels(), &hash_);
     };
   }
   uint64_t hash() const override { return hash_; }
@@ -110,7 +107,6 @@ class RuntimeFrames : public Frames {
   boards::RuntimeDisplay renderer_;
   platform::Display* display_ = nullptr;
   bool still_ = false;
-  firmware::SequenceFrame frame_;
   runtime::FrameResult result_;
   uint64_t hash_ = 0;
 };

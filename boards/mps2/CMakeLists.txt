@@ -1,16 +1,22 @@
 # The bare-metal firmware image for QEMU's MPS2 boards (cortex-m3: mps2-an385, cortex-m7:
 # mps2-an500). Newlib with librdimon carries stdio over semihosting.
 
-# firmware_mps2: the boards' scene; firmware_mps2_budget: the microcontroller budget's frame.
-foreach(image firmware_mps2 firmware_mps2_budget)
-  add_executable(${image} startup.cpp main.cpp)
-  set_target_properties(${image} PROPERTIES SUFFIX ".elf"
+# An MPS2 image: startup.cpp and `main`, linked by mps2.ld with newlib over semihosting.
+function(spectrast_mps2_image name main)
+  add_executable(${name} startup.cpp ${main})
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf"
                         LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
-  target_link_options(${image} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -nostartfiles
-                      --specs=rdimon.specs -Wl,--gc-sections -Wl,-Map=${image}.map)
-  target_link_libraries(${image} PRIVATE spectrast_freestanding spectrast_warnings)
-endforeach()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_options(${name} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -nostartfiles
+                      --specs=rdimon.specs -Wl,--gc-sections -Wl,-Map=${name}.map)
+  target_link_libraries(${name} PRIVATE spectrast_freestanding spectrast_warnings)
+endfunction()
+
+# firmware_mps2: the boards' scene; firmware_mps2_budget: the microcontroller budget's frame.
+spectrast_mps2_image(firmware_mps2 main.cpp)
 target_link_libraries(firmware_mps2 PRIVATE spectrast_firmware_scene)
+spectrast_mps2_image(firmware_mps2_budget main.cpp)
+target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 
 # The firmware component's image: the animated sequence from the pack linked into flash, with
 # the core's own vertex stage (float with an FPU, fixed point without); on a core with an FPU,
@@ -21,31 +27,19 @@ if(SPECTRAST_MCU_FLAGS MATCHES "mfpu")
   list(APPEND runtime_images runtime_mps2_fixed)
 endif()
 foreach(image ${runtime_images})
-  add_executable(${image} startup.cpp runtime_main.cpp)
-  set_target_properties(${image} PROPERTIES SUFFIX ".elf"
-                        LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
-  target_link_options(${image} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -nostartfiles
-                      --specs=rdimon.specs -Wl,--gc-sections -Wl,-Map=${image}.map)
-  target_link_libraries(${image} PRIVATE spectrast_sequence spectrast_freestanding
-                        spectrast_warnings)
+  spectrast_mps2_image(${image} runtime_main.cpp)
+  target_link_libraries(${image} PRIVATE spectrast_sequence)
   target_compile_definitions(${image} PRIVATE
                              SPECTRAST_RUNTIME_STRIP_ROWS=${SPECTRAST_RUNTIME_STRIP_ROWS})
 endforeach()
 if(TARGET runtime_mps2_fixed)
   target_compile_definitions(runtime_mps2_fixed PRIVATE SPECTRAST_RUNTIME_FIXED_VERTEX)
 endif()
-target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 
 # Images of a large scene's sizes (2.5 MB of constants and 3.3 MB of bss: they must boot) and of
 # too large ones (past flash, past RAM: they must not link, with ld's message of by how much).
 foreach(image memory_fits memory_flash_overflow memory_ram_overflow)
-  add_executable(${image}_mps2 startup.cpp memory_main.cpp)
-  set_target_properties(${image}_mps2 PROPERTIES SUFFIX ".elf"
-                        LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
-  target_include_directories(${image}_mps2 PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_options(${image}_mps2 PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld -nostartfiles
-                      --specs=rdimon.specs -Wl,--gc-sections)
-  target_link_libraries(${image}_mps2 PRIVATE spectrast_freestanding spectrast_warnings)
+  spectrast_mps2_image(${image}_mps2 memory_main.cpp)
 endforeach()
 target_compile_definitions(memory_fits_mps2 PRIVATE SPECTRAST_FLASH_BYTES=2500000
                            SPECTRAST_RAM_BYTES=3300000)
@@ -58,13 +52,7 @@ set_target_properties(memory_flash_overflow_mps2 memory_ram_overflow_mps2 PROPER
 
 # Images that fault on purpose: a bus fault and an undefined instruction (run_fault.sh).
 foreach(kind bus undefined)
-  add_executable(fault_mps2_${kind} startup.cpp fault_main.cpp)
-  set_target_properties(fault_mps2_${kind} PROPERTIES SUFFIX ".elf"
-                        LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
-  target_link_options(fault_mps2_${kind} PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld
-                      -nostartfiles --specs=rdimon.specs -Wl,--gc-sections)
-  target_include_directories(fault_mps2_${kind} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(fault_mps2_${kind} PRIVATE spectrast_freestanding spectrast_warnings)
+  spectrast_mps2_image(fault_mps2_${kind} fault_main.cpp)
 endforeach()
 target_compile_definitions(fault_mps2_undefined PRIVATE SPECTRAST_FAULT_UNDEFINED)
 

@@ -134,8 +134,8 @@ int main() {
     Counts counts;
     DisplayStub display;
     for (uint32_t i = 0; i < firmware::kSequenceFrames; ++i) {
-      firmware::SequenceFrame f;
-      firmware::sequence_frame(pack, c.width, c.height, i, &f);
+      runtime::AnimationFrame f;
+      runtime::animation_frame(pack, c.width, c.height, i, &f);
       const uint32_t before = timer.ticks();
       const runtime::FrameResult m =
           strips ? r.render(f.input, display.sink()) : r.render(f.input, framebuffer, c.width * 2);

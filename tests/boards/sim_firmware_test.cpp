@@ -76,8 +76,8 @@ std::vector<uint8_t> runtime_frame(const runtime::AssetPack& pack, int w, int h,
   std::vector<uint64_t> memory((runtime::Renderer::memory_bytes(c, pack) + 7) / 8);
   runtime::Renderer r;
   EXPECT_EQ(r.init(c, pack, memory.data(), memory.size() * 8), runtime::InitError::kOk);
-  firmware::SequenceFrame f;
-  firmware::sequence_frame(pack, w, h, index, &f);
+  runtime::AnimationFrame f;
+  runtime::animation_frame(pack, w, h, index, &f);
   const int row = w * runtime::bytes_per_pixel(format);
   std::vector<uint8_t> frame(size_t(row) * h);
   EXPECT_EQ(r.render(f.input, frame.data(), row).status, runtime::FrameStatus::kOk);
@@ -127,10 +127,8 @@ TEST(SimFirmware, ALayoutTheRuntimeDoesNotWriteIsRepacked) {
   boards::RuntimeDisplay display;
   ASSERT_EQ(display.init(pack, g), "");
   EXPECT_TRUE(display.repacks());
-  firmware::SequenceFrame f;
-  firmware::sequence_frame(pack, w, h, 0, &f);
   std::vector<uint8_t> got(size_t(stride) * h, 0);
-  ASSERT_EQ(display.render(f.input, got.data(), nullptr).status, runtime::FrameStatus::kOk);
+  ASSERT_EQ(display.render_animation(0, got.data(), nullptr).status, runtime::FrameStatus::kOk);
   const std::vector<uint8_t> rgb = runtime_frame(pack, w, h, runtime::PixelFormat::kRgb888, 0);
   size_t differ = 0;
   for (int y = 0; y < h; ++y) {

@@ -30,8 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<uint64_t> memory((Renderer::memory_bytes(c, pack) + 7) / 8);
   Renderer r;
   if (r.init(c, pack, memory.data(), memory.size() * 8) != InitError::kOk) return 0;
-  spectrast::firmware::SequenceFrame f;
-  spectrast::firmware::sequence_frame(pack, c.width, c.height, 1, &f);
+  spectrast::runtime::AnimationFrame f;
+  spectrast::runtime::animation_frame(pack, c.width, c.height, 1, &f);
   (void)r.render(f.input, BandSink{});
   return 0;
 }

@@ -346,8 +346,8 @@ TEST(Runtime, ReportsChangedStripsAndStopsOnADisplayTimeout) {
   AssetPack p;
   ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
   auto s = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips));
-  firmware::SequenceFrame f;
-  firmware::sequence_frame(p, 320, 240, 3, &f);
+  runtime::AnimationFrame f;
+  runtime::animation_frame(p, 320, 240, 3, &f);
   const uint64_t all = (uint64_t{1} << s->r.strip_count()) - 1;
   EXPECT_EQ(s->r.render(f.input, runtime::BandSink{}).changed_bands, all);  // the first frame
   EXPECT_EQ(s->r.render(f.input, runtime::BandSink{}).changed_bands, 0u);
@@ -366,25 +366,25 @@ TEST(Runtime, RefusesBadFrameInput) {
   ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
   auto s = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips));
   const auto status = [&](auto&& change) {
-    firmware::SequenceFrame f;
-    firmware::sequence_frame(p, 320, 240, 0, &f);
+    runtime::AnimationFrame f;
+    runtime::animation_frame(p, 320, 240, 0, &f);
     change(f);
     return s->r.render(f.input, runtime::BandSink{}).status;
   };
-  EXPECT_EQ(status([](firmware::SequenceFrame&) {}), runtime::FrameStatus::kOk);
-  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.instances[0].mesh = 2; }),
+  EXPECT_EQ(status([](runtime::AnimationFrame&) {}), runtime::FrameStatus::kOk);
+  EXPECT_EQ(status([](runtime::AnimationFrame& f) { f.instances[0].mesh = 2; }),
             runtime::FrameStatus::kBadInput);
-  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.instances[1].material = 9; }),
+  EXPECT_EQ(status([](runtime::AnimationFrame& f) { f.instances[1].material = 9; }),
             runtime::FrameStatus::kBadInput);
-  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.instances[0].model[0][0] = 2; }),
+  EXPECT_EQ(status([](runtime::AnimationFrame& f) { f.instances[0].model[0][0] = 2; }),
             runtime::FrameStatus::kBadInput);  // not a rotation times a uniform scale
-  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.input.light_count = 0; }),
+  EXPECT_EQ(status([](runtime::AnimationFrame& f) { f.input.light_count = 0; }),
             runtime::FrameStatus::kBadInput);
-  EXPECT_EQ(status([](firmware::SequenceFrame& f) { f.lights[0].dimmer = -1; }),
+  EXPECT_EQ(status([](runtime::AnimationFrame& f) { f.lights[0].dimmer = -1; }),
             runtime::FrameStatus::kBadInput);
   std::vector<uint8_t> fb(320 * 240 * 2);
-  firmware::SequenceFrame f;
-  firmware::sequence_frame(p, 320, 240, 0, &f);
+  runtime::AnimationFrame f;
+  runtime::animation_frame(p, 320, 240, 0, &f);
   EXPECT_EQ(s->r.render(f.input, fb.data(), 640).status, runtime::FrameStatus::kWrongOutput);
 }
 
@@ -417,8 +417,8 @@ TEST_P(EveryVertexStage, AgreesWithTheHostRenderersFloatFrame) {
   std::vector<uint64_t> memory((runtime::Renderer::memory_bytes(c, pack) + 7) / 8);
   runtime::Renderer r;
   ASSERT_EQ(r.init(c, pack, memory.data(), memory.size() * 8), runtime::InitError::kOk);
-  firmware::SequenceFrame f;
-  firmware::sequence_frame(pack, w, h, 0, &f);  // the animation's first: no motion yet
+  runtime::AnimationFrame f;
+  runtime::animation_frame(pack, w, h, 0, &f);  // the animation's first: no motion yet
   std::vector<uint8_t> got(size_t(w) * h * 3);
   ASSERT_EQ(r.render(f.input, got.data(), w * 3).status, runtime::FrameStatus::kOk);
 

@@ -9,7 +9,6 @@
 #include <fstream>
 
 #include "boards/board_profile.h"
-#include "boards/firmware/sequence.h"
 #include "boards/runtime_display.h"
 #include "platform/pixel_format.h"
 
@@ -49,10 +48,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s\n", argv[0], e.c_str());
     return 1;
   }
-  firmware::SequenceFrame f;
-  firmware::sequence_frame(pack, g.width, g.height, 0, &f);  // the board runs --still
   std::vector<uint8_t> frame(size_t(g.stride) * g.height);
-  if (display.render(f.input, frame.data(), nullptr).status != runtime::FrameStatus::kOk) {
+  // Frame 0: the board runs --still.
+  if (display.render_animation(0, frame.data(), nullptr).status != runtime::FrameStatus::kOk) {
     std::fprintf(stderr, "%s: the frame did not complete\n", argv[0]);
     return 1;
   }
