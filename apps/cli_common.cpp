@@ -154,3 +154,30 @@ std::string write_outputs(const scene::Scene& scene, const scene::Frame& f, cons
 }
 
 }  // namespace spectrast::apps
+
+namespace spectrast::apps {
+
+std::vector<std::string> fixed_range_notes(const scene::Renderer& renderer,
+                                           const scene::Frame& frame) {
+  std::vector<std::string> notes;
+  const spectral::fixed::FixedPlan* plan = renderer.fixed_plan();
+  if (plan == nullptr) return notes;
+  char text[256];
+  if (plan->range_shift() > 0) {
+    std::snprintf(text, sizeof text,
+                  "the scene's colour coefficients pass Q8.24's 128: prepared at 2^-%d and each "
+                  "output scaled back, saturating (resolution 2^%d of Q8.24's)",
+                  plan->range_shift(), plan->range_shift());
+    notes.emplace_back(text);
+  }
+  if (frame.saturated_samples > 0) {
+    std::snprintf(text, sizeof text,
+                  "%llu samples saturated the fixed-point range [-128, 128) in some channel "
+                  "(lower the irradiance or the exposure, or render --numeric float)",
+                  static_cast<unsigned long long>(frame.saturated_samples));
+    notes.emplace_back(text);
+  }
+  return notes;
+}
+
+}  // namespace spectrast::apps

@@ -45,6 +45,11 @@ std::string write_outputs(const scene::Scene& scene, const scene::Frame& frame,
                           const std::string& exr, const std::string& png, bool full_float,
                           const std::map<std::string, std::string>& provenance, std::string* note);
 
+// What the fixed-point path adapted or lost in this frame, one sentence each (none for float):
+// coefficients scaled to fit Q8.24 (spectral/fixed/prepare.h), samples that saturated.
+std::vector<std::string> fixed_range_notes(const scene::Renderer& renderer,
+                                           const scene::Frame& frame);
+
 // 8-bit sRGB of a frame's linear display RGB (converted to sRGB primaries when they differ).
 std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& frame);
 

@@ -97,6 +97,8 @@ int render_command(const RenderArgs& a) {
         "  plan %.2f ms, vertex %.2f ms, setup+bin %.2f ms, raster+shade %.2f ms, write %.2f ms\n",
         plan_ms, t.transform_ms, t.setup_ms, t.raster_ms, write_ms);
     if (!note.empty()) std::printf("  note: %s\n", note.c_str());
+    for (const std::string& n : apps::fixed_range_notes(renderer, frame))
+      std::printf("  note: %s\n", n.c_str());
     std::printf("  wrote %s%s%s\n", a.exr.c_str(), a.png.empty() ? "" : " and ", a.png.c_str());
   }
   if (a.error_vs_reference) {

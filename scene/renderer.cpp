@@ -168,6 +168,7 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   const spectral::fixed::Vec3 eye_q16{spectral::fixed::to_fixed(eye_.x, 16),
                                       spectral::fixed::to_fixed(eye_.y, 16),
                                       spectral::fixed::to_fixed(eye_.z, 16)};
+  std::atomic<uint64_t> saturated{0};
   ShadeContext ctx{&positions_,
                    &normals_,
                    &positions_q16_,
@@ -183,7 +184,8 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
                    screen,
                    scene_.camera.near_plane,
                    scene_.camera.far_plane,
-                   samples};
+                   samples,
+                   &saturated};
   const bool aovs = options_.xyz || options_.depth || options_.primid;
   if (fixed_) {
     run(SceneShader<false, true>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
@@ -201,6 +203,7 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
     run(RgbShader{{&ctx}}, RgbTarget{&frame}, progress);
   }
   times_.raster_ms = ms_since(t0);
+  frame.saturated_samples = saturated.load();
 }
 
 }  // namespace spectrast::scene

@@ -72,6 +72,7 @@ struct Frame {
   std::vector<double> wavelengths;  // the spectral samples' wavelengths (band centres, lines)
   std::vector<float> depth;         // view depth (screen camera: window z); inf where empty
   std::vector<uint32_t> primid;     // scene triangle that won the pixel, kNoPrimitive where none
+  uint64_t saturated_samples = 0;   // --numeric fixed: samples whose Q8.24 output saturated
 };
 
 struct StageTimes {

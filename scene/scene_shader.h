@@ -3,6 +3,7 @@
 // fragment, and the target that stores a resolved pixel of them into the Frame.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -45,7 +46,16 @@ struct ShadeContext {
   bool screen;
   float near_plane, far_plane;
   uint32_t sample_count;
+  // Fixed path: samples whose output saturated Q8.24 in some channel (rare outside a scene far
+  // brighter than its exposure, so the shared counter is not contended in ordinary frames).
+  std::atomic<uint64_t>* saturated;
 };
+
+// True when a fixed-point kernel's output reached the Q8.24 limit in a channel: it saturated.
+inline bool saturated(const spectral::fixed::Rgb24& q) {
+  const auto at_limit = [](int32_t v) { return v == INT32_MAX || v == INT32_MIN; };
+  return at_limit(q.r) || at_limit(q.g) || at_limit(q.b);
+}
 
 template <bool kSpectral, bool kFixed>
 struct SceneShader {
@@ -80,6 +90,7 @@ struct SceneShader {
     spectral::Xyz xyz, rgb;
     if constexpr (kFixed) {
       const spectral::fixed::Rgb24 q = x.fixed->shade(m, spectral::fixed::to_fixed(in));
+      if (saturated(q)) x.saturated->fetch_add(1, std::memory_order_relaxed);
       c.rgb24[0] = q.r, c.rgb24[1] = q.g, c.rgb24[2] = q.b;
       rgb = {spectral::fixed::from_fixed(q.r, 24), spectral::fixed::from_fixed(q.g, 24),
              spectral::fixed::from_fixed(q.b, 24)};
@@ -118,6 +129,7 @@ struct SceneShader {
                              (*x.normals_q30)[v[2]]),
         x.eye_q16};
     const fx::Rgb24 q = x.fixed->shade((*x.material_of)[f.prim], in);
+    if (saturated(q)) x.saturated->fetch_add(1, std::memory_order_relaxed);
     Color c{};
     c.rgb24[0] = q.r, c.rgb24[1] = q.g, c.rgb24[2] = q.b;
     const spectral::Xyz rgb{fx::from_fixed(q.r, 24), fx::from_fixed(q.g, 24),

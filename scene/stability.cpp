@@ -11,26 +11,13 @@
 #include "platform/thread_pool.h"
 #include "raster/rasterizer.h"
 #include "raster/tile_renderer.h"
+#include "scene/stability_cases.h"
 #include "spectral/fixed/fixed_plan.h"
 #include "spectral/frame_plan.h"
 #include "spectral/fresnel.h"
 
 namespace spectrast::scene {
-namespace {
-
-namespace fx = spectral::fixed;
-using spectral::Light;
-using spectral::Material;
-using spectral::Mode;
-using spectral::Model;
-using spectral::ModeSpec;
-using spectral::SpecularKind;
-
-struct Plans {
-  std::unique_ptr<spectral::FramePlan> reference, sampled, baked, baked_for_fixed;
-  std::unique_ptr<fx::FixedPlan> fixed, fast, mcu;  // the exact, fast and microcontroller tiers
-  spectral::Mat3 to_rgb, to_xyz;
-};
+namespace stability_support {
 
 Plans plans(const platform::SpectralLibrary& lib, const Material& m, const Light& l) {
   Plans p;
@@ -62,8 +49,7 @@ const fx::FixedPlan& tier_plan(const Plans& p, fx::FixedTier tier) {
   return tier == fx::FixedTier::kFast ? *p.fast : (tier == fx::FixedTier::kMcu ? *p.mcu : *p.fixed);
 }
 
-double fixed_y(const Plans& p, const spectral::ShadingInput<float>& in,
-               fx::FixedTier tier = fx::FixedTier::kExact) {
+double fixed_y(const Plans& p, const spectral::ShadingInput<float>& in, fx::FixedTier tier) {
   const fx::Rgb24 c = tier_plan(p, tier).shade(0, fx::to_fixed(in));
   return (p.to_xyz *
           spectral::Xyz{fx::from_fixed(c.r, 24), fx::from_fixed(c.g, 24), fx::from_fixed(c.b, 24)})
@@ -76,13 +62,19 @@ StabilityCase make(std::string name, std::string measure, double worst, double t
 }
 
 Light light_of(const platform::SpectralLibrary& lib, const char* name, spectral::Vec3 dir,
-               double e = 1) {
+               double e) {
   Light l;
   l.direction = dir;
   l.spectrum = spectral::Spectrum::table(lib.find(name)->view());
   l.irradiance = e;
   return l;
 }
+
+}  // namespace stability_support
+
+namespace {
+
+using namespace stability_support;
 
 // --- Angular terms -------------------------------------------------------------------------
 
@@ -313,24 +305,6 @@ void spectra(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
   out.push_back(make("zero spectra (k_d = k_s = 0): black in every mode", "|Y|", y, 0));
 }
 
-void irradiance(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
-  Material white;
-  white.kd = spectral::Spectrum::constant(1);
-  double worst_float = 0, wraps = 0, previous = -1;
-  for (double e = 1e-6; e <= 1e9 * 1.001; e *= 10) {
-    const Plans p = plans(lib, white, light_of(lib, "CIE-D65", {0, 0, -1}, e));
-    const auto in = input({0, 0, 1}, {0, 0, 5});
-    worst_float = std::max(worst_float, std::fabs(p.baked->shade(0, in).y / e - 1));
-    const fx::Rgb24 q = p.fixed->shade(0, fx::to_fixed(in));
-    if (q.g < 0 || double(q.g) < previous) ++wraps;  // saturates, never wraps or falls
-    previous = q.g;
-  }
-  out.push_back(make("irradiance 1e-6..1e9, baked float: Y = irradiance", "relative error",
-                     worst_float, 1e-6));
-  out.push_back(make("irradiance 1e-6..1e9, baked fixed: saturates, never wraps", "wraps or falls",
-                     wraps, 0));
-}
-
 // --- Geometry --------------------------------------------------------------------------------
 
 struct CountShader {
@@ -509,7 +483,7 @@ std::vector<StabilityCase> run_stability(const platform::SpectralLibrary& lib) {
   degenerate_vectors(lib, out);
   fresnel(lib, out);
   spectra(lib, out);
-  irradiance(lib, out);
+  stability_support::range_cases(lib, out);
   geometry(out);
   return out;
 }

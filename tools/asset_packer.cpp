@@ -158,6 +158,11 @@ std::vector<uint8_t> build_pack(const scene::Scene& s) {
   o.threads = 1;
   scene::Renderer r(s, o);  // its frame plan bakes every (material, light) pair
   const fx::FixedPlan& plan = *r.fixed_plan();
+  // The runtime shades with the pack's coefficients as they are (no range shift to undo).
+  if (plan.range_shift() > 0)
+    throw scene::SceneError(s.path +
+                            ": a light's baked colour passes 128 in display RGB, the firmware's "
+                            "Q8.24 range: lower its irradiance (the runtime's dimmer raises it)");
   PackWriter w;
   runtime::PackHeader h{};
   std::vector<runtime::MeshRecord> meshes;

@@ -133,6 +133,8 @@ int main(int argc, char** argv) {
     scene::Frame frame;
     r.render(frame);  // fills the clip-space vertices
     const fx::FixedPlan& plan = *r.fixed_plan();
+    if (plan.range_shift() > 0)  // the baked image shades the coefficients as they are
+      throw scene::SceneError("a light's baked colour passes 128 in display RGB (Q8.24)");
     // Capacities measured on this very frame (plus an eighth), so the image's RAM is what the
     // scene needs, not a worst case.
     const raster::FrameStats& st = r.stats();

@@ -1,5 +1,7 @@
 #include "spectral/fixed/fixed_plan.h"
 
+#include <cmath>
+
 #include "spectral/fixed/interpolate.h"
 
 namespace spectrast::spectral::fixed {
@@ -65,6 +67,15 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
   if (mode_ == Mode::kReference || (tier != FixedTier::kExact && mode_ != Mode::kBaked))
     return false;
   count_ = plan.material_count();
+  double peak = 0;
+  if (mode_ == Mode::kSampled) {
+    peak = sampled_lights_peak(plan.prepared_lights(), plan.prepared_samples(), m, exposure);
+  } else {
+    for (uint32_t i = 0; i < count_; ++i)
+      peak = std::fmax(peak, baked_peak(plan.baked(i), m, exposure));
+  }
+  range_shift_ = range_shift_for(peak);
+  exposure = std::ldexp(exposure, -range_shift_);
   prepare_lights(plan.prepared_lights(), &lights_);
   if (mode_ == Mode::kSampled) {
     prepare_sampled_lights(plan.prepared_lights(), plan.prepared_samples(), m, exposure, &weights_);
@@ -95,6 +106,10 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
 }
 
 Rgb24 FixedPlan::shade(uint32_t m, const ShadingInput& in) const {
+  return restore_range(shade_scaled(m, in), range_shift_);
+}
+
+Rgb24 FixedPlan::shade_scaled(uint32_t m, const ShadingInput& in) const {
   if (mode_ != Mode::kBaked) return sampled_fn_[m](in, sampled_[m], weights_, lights_);
   switch (tier_) {
     case FixedTier::kFast:

@@ -22,15 +22,19 @@ class FixedPlan {
              FixedTier tier = FixedTier::kExact);
   Rgb24 shade(uint32_t m, const ShadingInput& in) const;
   FixedTier tier() const { return tier_; }
+  // The coefficients are prepared at 2^-range_shift() of their value and shade() restores its
+  // output (prepare.h): 0 for every scene whose coefficients fit Q8.24.
+  int range_shift() const { return range_shift_; }
   // The attributes at Q2.30 weights w, interpolated the way this tier's firmware does.
   Vec3 interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, const Vec3& c) const;
 
-  // The tables, for baking a scene into firmware.
+  // The tables, for baking a scene into firmware (at 2^-range_shift() of their value).
   const Lights& lights() const { return lights_; }
   const BakedMaterial& baked(uint32_t m) const { return baked_[m]; }
   const PowerTable& power(uint32_t m) const { return power_[m]; }  // fast and mcu tiers
 
  private:
+  Rgb24 shade_scaled(uint32_t m, const ShadingInput& in) const;  // at 2^-range_shift_
   using BakedFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const Lights&);
   using FastFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const PowerTable&,
                            const Lights&);
@@ -39,6 +43,7 @@ class FixedPlan {
                               const Lights&);
   Mode mode_ = Mode::kBaked;
   FixedTier tier_ = FixedTier::kExact;
+  int range_shift_ = 0;
   uint32_t count_ = 0;
   Lights lights_{};
   SampledLights weights_{};

@@ -1,5 +1,7 @@
 #include "spectral/fixed/prepare.h"
 
+#include <cmath>
+
 namespace spectrast::spectral::fixed {
 namespace {
 
@@ -8,6 +10,17 @@ Vec3 to_q30(V3<float> v) {
 }
 Vec3 to_q16(V3<float> v) {
   return {to_fixed(v.x, 16), to_fixed(v.y, 16), to_fixed(v.z, 16)};
+}
+
+double rgb_peak(const Mat3& m, double exposure, const float xyz[3]) {
+  const Xyz rgb = m * Xyz{xyz[0], xyz[1], xyz[2]};
+  return std::fmax(std::fabs(rgb.x), std::fmax(std::fabs(rgb.y), std::fabs(rgb.z))) * exposure;
+}
+
+float light_weight(const PreparedLights<double>& lights, const PreparedSamples<double>& s,
+                   uint32_t l, uint32_t i, int axis) {
+  const double e = lights.light[l].power[i];
+  return float(e * (axis == 0 ? s.wx[i] : (axis == 1 ? s.wy[i] : s.wz[i])));
 }
 
 void rgb_q24(const Mat3& m, double exposure, const float xyz[3], int32_t out[3]) {
@@ -82,14 +95,54 @@ void prepare_sampled(const PreparedMaterial<double>& m, SampledMaterial* out, ui
   }
 }
 
+double baked_peak(const spectral::BakedMaterial& b, const Mat3& m, double exposure) {
+  double peak = 0;
+  for (uint32_t l = 0; l < b.light_count; ++l) {
+    peak = std::fmax(
+        peak, std::fmax(rgb_peak(m, exposure, b.pair[l].kd), rgb_peak(m, exposure, b.pair[l].ks)));
+    for (int j = 0; j < kBakedTableSize; ++j)
+      peak = std::fmax(peak, rgb_peak(m, exposure, b.pair[l].table[j]));
+  }
+  return peak;
+}
+
+double sampled_lights_peak(const PreparedLights<double>& lights, const PreparedSamples<double>& s,
+                           const Mat3& m, double exposure) {
+  double peak = 0;
+  for (uint32_t l = 0; l < lights.count; ++l) {
+    for (uint32_t i = 0; i < s.count; ++i) {
+      const float xyz[3] = {light_weight(lights, s, l, i, 0), light_weight(lights, s, l, i, 1),
+                            light_weight(lights, s, l, i, 2)};
+      peak = std::fmax(peak, rgb_peak(m, exposure, xyz));
+    }
+  }
+  return peak;
+}
+
+int range_shift_for(double peak) {
+  if (!(peak < 1e300)) return kMaxRangeShift;  // also NaN
+  int s = 0;
+  while (s < kMaxRangeShift && std::ldexp(peak, 24 - s) >= 2147483647.0) ++s;
+  return s;
+}
+
+Rgb24 restore_range(const Rgb24& c, int shift) {
+  if (shift == 0) return c;
+  const auto up = [shift](int32_t v) {
+    if (shift >= 31) return v > 0 ? INT32_MAX : (v < 0 ? INT32_MIN : 0);
+    return saturate_i32(int64_t{v} * (int64_t{1} << shift));  // |v| 2^shift < 2^62
+  };
+  return {up(c.r), up(c.g), up(c.b)};
+}
+
 void prepare_sampled_lights(const PreparedLights<double>& lights, const PreparedSamples<double>& s,
                             const Mat3& m, double exposure, SampledLights* out) {
   out->count = lights.count;
   out->samples = s.count;
   for (uint32_t l = 0; l < lights.count; ++l) {
     for (uint32_t i = 0; i < s.count; ++i) {
-      const double e = lights.light[l].power[i];
-      const float xyz[3] = {float(e * s.wx[i]), float(e * s.wy[i]), float(e * s.wz[i])};
+      const float xyz[3] = {light_weight(lights, s, l, i, 0), light_weight(lights, s, l, i, 1),
+                            light_weight(lights, s, l, i, 2)};
       rgb_q24(m, exposure, xyz, out->weight[l][i]);
     }
   }

@@ -234,6 +234,15 @@ TEST(Runtime, TheAnimationIsTheScenes) {
 // A mesh three times the sequence's (the 67,080-triangle sphere that once locked the MPS2 image
 // up) packs, opens and draws complete frames in the sequence's configuration, whose memory grows
 // only by the meshlet boxes (8 bytes a meshlet).
+// The runtime shades a pack's Q8.24 coefficients as they are, so a scene too bright for them is
+// refused when packed rather than packed clipped (spectral/fixed/prepare.h's range shift).
+TEST(AssetPack, ASceneBeyondTheQ824RangeIsRefusedByThePacker) {
+  const auto lib = apps::load_library();
+  auto scene = scene::load_scene(SPECTRAST_SOURCE "/scenes/mcu-sequence.json", *lib);
+  scene->lights[0].irradiance *= 1e4;
+  EXPECT_THROW(tools::build_pack(*scene), scene::SceneError);
+}
+
 TEST(Runtime, ALargeMeshDrawsInTheSameMemory) {
   const auto lib = apps::load_library();
   auto scene = scene::load_scene(SPECTRAST_SOURCE "/scenes/bench/mcu-20k.json", *lib);

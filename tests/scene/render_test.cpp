@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -181,6 +182,50 @@ TEST(Renderer, FixedAndFloatAgreeOnAScene) {
       worst = std::max(worst, double(std::fabs(fa.rgb[i] - fb.rgb[i])));
     EXPECT_LT(worst, 2e-3) << mode;
   }
+}
+
+// The defect of issue 17: at irradiance 1e9 the sampled fixed kernel's band weights of either
+// sign each clipped, and G and B came out -128 on every lit pixel. Each channel must saturate
+// towards the float frame's sign, and the saturated samples be counted.
+TEST(Renderer, FixedPointSaturatesTowardsTheSignAndCountsIt) {
+  std::string text = kSphereScene;
+  const std::string dim = "\"irradiance\": 2";
+  text.replace(text.find(dim), dim.size(), "\"irradiance\": 1e9");
+  auto bright = parse(text);
+  for (const char* mode : {"baked", "sampled:16"}) {
+    scene::RenderOptions fl, fx;
+    fl.mode = fx.mode = apps::parse_mode(mode);
+    fx.numeric = scene::Numeric::kFixed;
+    scene::Renderer a(*bright, fl), b(*bright, fx);
+    scene::Frame fa, fb;
+    a.render(fa);
+    b.render(fb);
+    EXPECT_GT(b.fixed_plan()->range_shift(), 0) << mode;
+    uint64_t at_limit = 0, wrong_way = 0;
+    for (size_t i = 0; i < fa.rgb.size() / 3; ++i) {
+      bool limit = false;
+      for (int c = 0; c < 3; ++c) {
+        const float want = std::clamp(fa.rgb[3 * i + c], -128.0f, 128.0f);
+        if (std::fabs(fb.rgb[3 * i + c] - want) > 1e-3f * std::max(1.0f, std::fabs(want)))
+          ++wrong_way;
+        const int32_t q = fb.rgb24[3 * i + c];
+        limit = limit || q == INT32_MAX || q == INT32_MIN;
+      }
+      at_limit += limit ? 1 : 0;
+    }
+    EXPECT_EQ(wrong_way, 0u) << mode;
+    EXPECT_GT(at_limit, 500u) << mode;  // one sample a pixel: each saturated sample is a pixel
+    EXPECT_EQ(fb.saturated_samples, at_limit) << mode;
+  }
+  auto s = parse(kSphereScene);  // irradiance 2: nothing saturates, nothing is scaled
+  scene::RenderOptions fx;
+  fx.mode = apps::parse_mode("sampled:8");
+  fx.numeric = scene::Numeric::kFixed;
+  scene::Renderer r(*s, fx);
+  scene::Frame f;
+  r.render(f);
+  EXPECT_EQ(r.fixed_plan()->range_shift(), 0);
+  EXPECT_EQ(f.saturated_samples, 0u);
 }
 
 TEST(Renderer, RefusesCombinationsItCannotRender) {
