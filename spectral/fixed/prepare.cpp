@@ -1,7 +1,5 @@
 #include "spectral/fixed/prepare.h"
 
-#include <cmath>
-
 namespace spectrast::spectral::fixed {
 namespace {
 
@@ -12,9 +10,14 @@ Vec3 to_q16(V3<float> v) {
   return {to_fixed(v.x, 16), to_fixed(v.y, 16), to_fixed(v.z, 16)};
 }
 
+double larger(double a, double b) {
+  return a > b ? a : b;
+}
+
 double rgb_peak(const Mat3& m, double exposure, const float xyz[3]) {
   const Xyz rgb = m * Xyz{xyz[0], xyz[1], xyz[2]};
-  return std::fmax(std::fabs(rgb.x), std::fmax(std::fabs(rgb.y), std::fabs(rgb.z))) * exposure;
+  return larger(__builtin_fabs(rgb.x), larger(__builtin_fabs(rgb.y), __builtin_fabs(rgb.z))) *
+         exposure;
 }
 
 float light_weight(const PreparedLights<double>& lights, const PreparedSamples<double>& s,
@@ -98,10 +101,10 @@ void prepare_sampled(const PreparedMaterial<double>& m, SampledMaterial* out, ui
 double baked_peak(const spectral::BakedMaterial& b, const Mat3& m, double exposure) {
   double peak = 0;
   for (uint32_t l = 0; l < b.light_count; ++l) {
-    peak = std::fmax(
-        peak, std::fmax(rgb_peak(m, exposure, b.pair[l].kd), rgb_peak(m, exposure, b.pair[l].ks)));
+    peak = larger(peak,
+                  larger(rgb_peak(m, exposure, b.pair[l].kd), rgb_peak(m, exposure, b.pair[l].ks)));
     for (int j = 0; j < kBakedTableSize; ++j)
-      peak = std::fmax(peak, rgb_peak(m, exposure, b.pair[l].table[j]));
+      peak = larger(peak, rgb_peak(m, exposure, b.pair[l].table[j]));
   }
   return peak;
 }
@@ -113,7 +116,7 @@ double sampled_lights_peak(const PreparedLights<double>& lights, const PreparedS
     for (uint32_t i = 0; i < s.count; ++i) {
       const float xyz[3] = {light_weight(lights, s, l, i, 0), light_weight(lights, s, l, i, 1),
                             light_weight(lights, s, l, i, 2)};
-      peak = std::fmax(peak, rgb_peak(m, exposure, xyz));
+      peak = larger(peak, rgb_peak(m, exposure, xyz));
     }
   }
   return peak;
@@ -122,7 +125,8 @@ double sampled_lights_peak(const PreparedLights<double>& lights, const PreparedS
 int range_shift_for(double peak) {
   if (!(peak < 1e300)) return kMaxRangeShift;  // also NaN
   int s = 0;
-  while (s < kMaxRangeShift && std::ldexp(peak, 24 - s) >= 2147483647.0) ++s;
+  double scaled = peak * 16777216.0;  // Q8.24; halving is exact
+  for (; s < kMaxRangeShift && scaled >= 2147483647.0; ++s) scaled *= 0.5;
   return s;
 }
 
