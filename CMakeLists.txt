@@ -6,10 +6,16 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+include(GNUInstallDirs)
+
+# As a subproject (add_subdirectory, FetchContent: PROJECT_IS_TOP_LEVEL is false) spectrast builds
+# its libraries and programs only: no tests, benchmarks or board images, and no -Werror, which a
+# consumer's newer compiler could turn against it.
 option(SPECTRAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(SPECTRAST_BUILD_TESTS "Build the tests" ON)
-option(SPECTRAST_BUILD_BENCH "Build the benchmarks" ON)
-option(SPECTRAST_WERROR "Treat warnings as errors in our code" ON)
+option(SPECTRAST_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(SPECTRAST_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(SPECTRAST_BUILD_BOARDS "Bare metal: build the MPS2 images" ${PROJECT_IS_TOP_LEVEL})
+option(SPECTRAST_WERROR "Treat warnings as errors in our code" ${PROJECT_IS_TOP_LEVEL})
 option(SPECTRAST_FUZZ "Build the libFuzzer targets (clang)" OFF)
 set(SPECTRAST_TILE_SIZE 32 CACHE STRING "Tile edge in pixels (16, 32 or 64)")
 
@@ -32,10 +38,14 @@ endif()
 set(SPECTRAST_HOST_BUILD ${PROJECT_SOURCE_DIR}/build CACHE PATH
     "The host build whose generated sources a cross build compiles")
 if(SPECTRAST_HOST_TOOLS)
-  set(SPECTRAST_GENERATED ${CMAKE_BINARY_DIR}/generated)
+  set(SPECTRAST_GENERATED ${PROJECT_BINARY_DIR}/generated)
 else()
   set(SPECTRAST_GENERATED ${SPECTRAST_HOST_BUILD}/generated)
-  foreach(f builtin_tables.cpp firmware_scene.cpp firmware_budget.cpp mcu_sequence_pack.cpp)
+  set(needed builtin_tables.cpp firmware_scene.cpp firmware_budget.cpp mcu_sequence_pack.cpp)
+  if(SPECTRAST_BARE_METAL AND NOT SPECTRAST_BUILD_BOARDS)
+    set(needed "")  # the freestanding libraries alone
+  endif()
+  foreach(f ${needed})
     if(NOT EXISTS ${SPECTRAST_GENERATED}/${f})
       message(FATAL_ERROR "${SPECTRAST_GENERATED}/${f} is missing: build the host first "
                           "(cmake --preset default && cmake --build build), or set "
@@ -52,9 +62,9 @@ execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty
 if(NOT SPECTRAST_REVISION)
   set(SPECTRAST_REVISION "unknown")
 endif()
-configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/version/spectrast_version.h @ONLY)
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/version/spectrast_version.h @ONLY)
 add_library(spectrast_version INTERFACE)
-target_include_directories(spectrast_version INTERFACE ${CMAKE_BINARY_DIR}/version)
+target_include_directories(spectrast_version INTERFACE ${PROJECT_BINARY_DIR}/version)
 
 # Float results must not depend on whether the compiler fuses a*b+c: the same source gives the
 # same bits on x86-64, aarch64 and armhf.
@@ -91,12 +101,15 @@ endif()
 
 add_subdirectory(raster)
 add_subdirectory(runtime)
+add_subdirectory(spectral)
 if(SPECTRAST_BARE_METAL)
-  add_subdirectory(boards/firmware)
-  add_subdirectory(boards/mps2)
+  if(SPECTRAST_BUILD_BOARDS)
+    add_subdirectory(boards/firmware)
+    add_subdirectory(boards/mps2)
+  endif()
+  include(cmake/install.cmake)
   return()
 endif()
-add_subdirectory(spectral)
 add_subdirectory(platform)
 add_subdirectory(geometry)
 add_subdirectory(scene)
@@ -111,6 +124,7 @@ add_subdirectory(boards)
 if(SPECTRAST_HOST_TOOLS)
   add_subdirectory(apps)
 endif()
+include(cmake/install.cmake)
 
 if(SPECTRAST_BUILD_TESTS)
   add_subdirectory(tests)

@@ -10,7 +10,6 @@ target_link_libraries(spectrast_cli PUBLIC spectrast_scene PRIVATE spectrast_war
 
 add_executable(spectrast spectrast.cpp)
 target_link_libraries(spectrast PRIVATE spectrast_cli CLI11::CLI11 spectrast_version spectrast_warnings)
-target_compile_definitions(spectrast PRIVATE SPECTRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(spectrast-sim spectrast_sim.cpp)
 target_link_libraries(spectrast-sim PRIVATE spectrast_cli spectrast_boards spectrast_runtime_display

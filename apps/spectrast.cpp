@@ -18,6 +18,7 @@
 #include "platform/atomic_file.h"
 #include "platform/child_process.h"
 #include "platform/exr_file.h"
+#include "platform/install_paths.h"
 #include "platform/plan_report.h"
 #include "platform/png_writer.h"
 #include "scene/accuracy_report.h"
@@ -138,7 +139,7 @@ struct ReportArgs {
 int report_command(const ReportArgs& a) {
   const auto lib = apps::load_library();
   scene::ReportConfig cfg;
-  const std::string dir = std::string(SPECTRAST_SOURCE_DIR) + "/scenes/accuracy/";
+  const std::string dir = platform::data_dir() + "/scenes/accuracy/";
   for (const char* s : {"tcs-d65", "tcs-a", "tcs-f2", "tcs-f11", "metals", "lasers",
                         "blackbody-1000", "blackbody-2700", "blackbody-6500", "blackbody-20000",
                         "phong-shininess", "blinn-shininess"}) {
@@ -172,8 +173,7 @@ int report_command(const ReportArgs& a) {
   }
   // The plot script by its argument vector: no shell reads the output folder's name.
   const std::string e = platform::run_program(
-      {"/usr/bin/python3", std::string(SPECTRAST_SOURCE_DIR) + "/scripts/plot_report.py", a.out},
-      600);
+      {"/usr/bin/python3", platform::data_dir() + "/scripts/plot_report.py", a.out}, 600);
   if (!e.empty()) throw scene::SceneError("plotting " + a.out + ": " + e);
   std::printf(
       "report: %zu configurations of %zu scenes -> %s/report.md, report.csv and one plot per "

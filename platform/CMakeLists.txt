@@ -19,7 +19,7 @@ target_link_libraries(spectrast_platform_core PUBLIC Threads::Threads spectrast_
 # Spectral data files (CGATS through lcms2) and CIEDE2000: the tests need them on every target.
 find_path(LCMS2_INCLUDE_DIR lcms2.h REQUIRED)
 find_library(LCMS2_LIBRARY NAMES lcms2 REQUIRED)
-add_library(spectrast_spectral_data STATIC spectral_data.cpp color_difference.cpp)
+add_library(spectrast_spectral_data STATIC spectral_data.cpp color_difference.cpp install_paths.cpp)
 target_compile_definitions(spectrast_spectral_data PRIVATE
                            SPECTRAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(spectrast_spectral_data PUBLIC ${PROJECT_SOURCE_DIR} ${LCMS2_INCLUDE_DIR})

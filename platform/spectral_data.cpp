@@ -6,6 +6,8 @@
 
 #include <lcms2.h>
 
+#include "platform/install_paths.h"
+
 namespace spectrast::platform {
 namespace {
 
@@ -72,7 +74,8 @@ std::string read_cgats(cmsHANDLE it8, const std::string& path,
   int first_spec = -1, id_col = -1;
   for (int f = 0; f < field_count && fields != nullptr; ++f) {
     // A DATA_FORMAT shorter than NUMBER_OF_FIELDS leaves null names (found by fuzzing).
-    if (fields[f] == nullptr) return path + ": field " + std::to_string(f + 1) + " of the data format has no name";
+    if (fields[f] == nullptr)
+      return path + ": field " + std::to_string(f + 1) + " of the data format has no name";
     const std::string name = fields[f];
     if (name == "SAMPLE_ID" || name == "SAMPLE_NAME") id_col = f;
     if (first_spec < 0 && name.rfind("SPEC_", 0) == 0) first_spec = f;
@@ -210,7 +213,7 @@ std::vector<std::string> SpectralLibrary::names() const {
 }
 
 std::string default_metals_dir() {
-  return SPECTRAST_SOURCE_DIR "/data/metals";
+  return data_dir() + "/data/metals";
 }
 
 }  // namespace spectrast::platform

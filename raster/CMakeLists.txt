@@ -4,10 +4,13 @@ function(spectrast_add_raster name tile_size)
   set(dir ${PROJECT_SOURCE_DIR}/raster)
   add_library(${name} STATIC ${dir}/clip.cpp ${dir}/cluster_cull.cpp ${dir}/rasterizer.cpp
               ${dir}/rasterizer_memory.cpp ${dir}/setup.cpp)
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/spectrast>)
+  # Part of the target, installed too: a consumer compiles the headers with the library's size.
   target_compile_definitions(${name} PUBLIC SPECTRAST_TILE_SIZE=${tile_size})
-  target_link_libraries(${name} PRIVATE spectrast_warnings spectrast_freestanding)
-  if(SPECTRAST_BARE_METAL)
+  target_link_libraries(${name} PRIVATE $<BUILD_INTERFACE:spectrast_warnings>
+                        $<BUILD_INTERFACE:spectrast_freestanding>)
+  if(SPECTRAST_BARE_METAL AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # Measured on the Cortex-M7 budget frame with the firmware's flags (boards/firmware): loops
     # unrolled and without GCC 12's tree PRE, 20.99 M -> 20.92 M instructions.
     target_compile_options(${name} PRIVATE -funroll-loops -fno-tree-pre)
@@ -15,6 +18,7 @@ function(spectrast_add_raster name tile_size)
 endfunction()
 
 spectrast_add_raster(spectrast_raster ${SPECTRAST_TILE_SIZE})
+add_library(spectrast::raster ALIAS spectrast_raster)
 
 # The same sources compiled as a freestanding C++ implementation would: the build fails if
 # raster/ reaches for a hosted header, and the symbol check (tests/) fails if it calls the OS,

@@ -55,6 +55,13 @@ inline constexpr int64_t kBlockSpanSub = int64_t{kBlockPx} * kSubpixelOne + 2 * 
 #define SPECTRAST_TILE_SIZE 32
 #endif
 inline constexpr int kTilePx = SPECTRAST_TILE_SIZE;
+// The namespace the Rasterizer lives in, named for the tile size (tile32): the library's size is
+// fixed when it is built (its CMake target carries the definition), and code compiled with
+// another size would read its structures at other offsets. With the size in the symbols' names,
+// such code fails to link instead.
+#define SPECTRAST_TILE_NAMESPACE_OF(size) SPECTRAST_TILE_NAMESPACE_PASTE(tile, size)
+#define SPECTRAST_TILE_NAMESPACE_PASTE(a, b) a##b
+#define SPECTRAST_TILE_NAMESPACE SPECTRAST_TILE_NAMESPACE_OF(SPECTRAST_TILE_SIZE)
 
 static_assert(kTilePx >= 16 && kTilePx <= 64 && (kTilePx & (kTilePx - 1)) == 0,
               "tile size must be a power of two from 16 to 64");

@@ -34,6 +34,8 @@ struct TileWindow {
   uint32_t x0, y0, columns, rows;
 };
 
+inline namespace SPECTRAST_TILE_NAMESPACE {  // limits.h: the tile size in the link names
+
 class Rasterizer {
  public:
   // Bytes of arena that init() needs for `config` (0 when the config is invalid).
@@ -160,4 +162,5 @@ class Rasterizer {
   FrameStats stats_{};
 };
 
+}  // namespace SPECTRAST_TILE_NAMESPACE
 }  // namespace spectrast::raster

@@ -31,9 +31,12 @@ if(NOT raster_sources STREQUAL raster_target_sources)
                       "but ${runtime_raster} builds ${raster_target_sources}")
 endif()
 add_library(spectrast_runtime STATIC ${runtime_sources})
-target_include_directories(spectrast_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(spectrast_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/spectrast>)
 target_link_libraries(spectrast_runtime PUBLIC ${runtime_raster}
-                      PRIVATE spectrast_warnings spectrast_freestanding)
+                      PRIVATE $<BUILD_INTERFACE:spectrast_warnings>
+                      $<BUILD_INTERFACE:spectrast_freestanding>)
+add_library(spectrast::runtime ALIAS spectrast_runtime)
 if(SPECTRAST_BARE_METAL)
   target_compile_options(spectrast_runtime PRIVATE -ffunction-sections -fdata-sections)
 endif()

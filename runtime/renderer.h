@@ -123,6 +123,10 @@ struct FrameResult {
   uint64_t changed_bands = 0;    // bit i: strip i changed (strips past 63 share bit 63)
 };
 
+// In the tile size's namespace like raster::Rasterizer, which it holds (raster/limits.h): a
+// program compiled with another tile size than the library's fails to link.
+inline namespace SPECTRAST_TILE_NAMESPACE {
+
 class Renderer {
  public:
   // Exact bytes init() needs for `config` with `pack`; 0 when either is unusable.
@@ -178,4 +182,5 @@ class Renderer {
   bool have_previous_ = false;
 };
 
+}  // namespace SPECTRAST_TILE_NAMESPACE
 }  // namespace spectrast::runtime

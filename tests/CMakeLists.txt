@@ -3,7 +3,7 @@ if(SPECTRAST_HOST_TOOLS)
 else()
   # Cross builds compile Debian's GoogleTest sources (package googletest) for the target.
   # (Its CMake project defines the GTest:: names itself.)
-  add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  add_subdirectory(/usr/src/googletest ${PROJECT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
 endif()
 include(GoogleTest)
 
@@ -41,12 +41,25 @@ if(SPECTRAST_HOST_TOOLS)
   add_test(NAME programs_exit_with_the_documented_codes
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes.sh $<TARGET_FILE:spectrast>
                    $<TARGET_FILE:spectrast-sim> $<TARGET_FILE:spectrast-board>
-                   $<TARGET_FILE:pack_assets> ${CMAKE_BINARY_DIR}/exit_codes)
+                   $<TARGET_FILE:pack_assets> ${PROJECT_BINARY_DIR}/exit_codes)
   set_tests_properties(programs_exit_with_the_documented_codes PROPERTIES LABELS "unit")
   # The embedding guide's example (docs/embedding.md), built with the compilers alone.
   add_test(NAME embed_example_builds_with_the_compilers_alone_and_draws_the_same_frames
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/embed/embed_example.sh ${PROJECT_SOURCE_DIR}
-                   $<TARGET_FILE:pack_assets> ${CMAKE_BINARY_DIR}/embed_example)
+                   $<TARGET_FILE:pack_assets> ${PROJECT_BINARY_DIR}/embed_example)
   set_tests_properties(embed_example_builds_with_the_compilers_alone_and_draws_the_same_frames
                        PROPERTIES LABELS "firmware" TIMEOUT 600)
+  # Installed, moved, and used from the prefix alone; consumers by find_package, pkg-config and
+  # add_subdirectory (tests/install/install_test.sh).
+  add_test(NAME installed_prefix_renders_reports_simulates_and_builds_consumers
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/install_test)
+  set_tests_properties(installed_prefix_renders_reports_simulates_and_builds_consumers
+                       PROPERTIES LABELS "install" TIMEOUT 600)
+  # The freestanding libraries as a subproject of a clang-built Cortex-M7 project.
+  add_test(NAME subproject_builds_the_freestanding_libraries_with_clang_for_cortex_m7
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/subproject/clang_cortex_m7.sh
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/subproject_clang_m7)
+  set_tests_properties(subproject_builds_the_freestanding_libraries_with_clang_for_cortex_m7
+                       PROPERTIES LABELS "install" TIMEOUT 600)
 endif()

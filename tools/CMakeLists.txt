@@ -11,21 +11,24 @@ set(SPECTRAST_BUILTIN_SPECTRA
     CACHE STRING "Spectra generated into spectral/builtin_tables")
 set(SPECTRAST_COLORD_DIR /usr/share/colord CACHE PATH "Where colord-data's CGATS files are")
 
-set(generated ${CMAKE_BINARY_DIR}/generated/builtin_tables.cpp)
+set(generated ${PROJECT_BINARY_DIR}/generated/builtin_tables.cpp)
 file(GLOB colord_inputs ${SPECTRAST_COLORD_DIR}/cmf/*.cmf ${SPECTRAST_COLORD_DIR}/illuminant/*.sp
      ${SPECTRAST_COLORD_DIR}/ref/*.sp)
 file(GLOB metal_inputs ${PROJECT_SOURCE_DIR}/data/metals/*.csv)
 add_custom_command(
   OUTPUT ${generated}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/generated
   COMMAND gen_builtin_tables ${SPECTRAST_COLORD_DIR} ${PROJECT_SOURCE_DIR}/data/metals ${generated}
           ${SPECTRAST_BUILTIN_SPECTRA}
   DEPENDS gen_builtin_tables ${colord_inputs} ${metal_inputs}
   COMMENT "Generating builtin spectral tables from colord-data and data/metals"
   VERBATIM)
 add_library(spectrast_builtin_tables STATIC ${generated})
-target_include_directories(spectrast_builtin_tables PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(spectrast_builtin_tables PRIVATE spectrast_freestanding)
+target_include_directories(spectrast_builtin_tables PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/spectrast>)
+target_link_libraries(spectrast_builtin_tables PUBLIC spectrast_spectral
+                      PRIVATE $<BUILD_INTERFACE:spectrast_freestanding>)
+add_library(spectrast::builtin_tables ALIAS spectrast_builtin_tables)
 
 # The firmware component's asset packs (runtime/asset_format.h).
 find_package(meshoptimizer REQUIRED)

@@ -32,7 +32,7 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
   endif()
   target_compile_definitions(${target} PRIVATE SPECTRAST_FIRMWARE_SAMPLES=${samples})
   target_link_libraries(${target} PUBLIC spectrast_raster PRIVATE spectrast_freestanding)
-  if(SPECTRAST_BARE_METAL)
+  if(SPECTRAST_BARE_METAL AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # GCC-only flags
     # GCC 12's partial redundancy elimination and per-loop register allocation regions hoist the
     # vertex loads and the pixel loop's constants out of shade_at and the tile job, and spill them
     # back, and its value-range pass turns shade_at's sign tests into branches: without them the

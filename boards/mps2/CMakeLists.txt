@@ -82,7 +82,7 @@ if(SPECTRAST_BUILD_TESTS)
   foreach(region flash ram)
     string(TOUPPER ${region} upper)
     add_test(NAME an_image_past_${region}_does_not_link_and_says_by_how_much
-             COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target
+             COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target
                      memory_${region}_overflow_mps2)
     set_tests_properties(an_image_past_${region}_does_not_link_and_says_by_how_much PROPERTIES
                          LABELS "firmware" TIMEOUT 300
