@@ -1,5 +1,7 @@
 #include "apps/cli_common.h"
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -156,6 +158,35 @@ std::string write_outputs(const scene::Scene& scene, const scene::Frame& f, cons
 }  // namespace spectrast::apps
 
 namespace spectrast::apps {
+
+namespace {
+
+// MemAvailable of /proc/meminfo in MiB, or -1.
+long available_mib() {
+  FILE* f = std::fopen("/proc/meminfo", "r");
+  if (f == nullptr) return -1;
+  char line[256];
+  long kib = -1;
+  while (std::fgets(line, sizeof line, f) != nullptr) {
+    if (std::sscanf(line, "MemAvailable: %ld kB", &kib) == 1) break;
+  }
+  std::fclose(f);
+  return kib < 0 ? -1 : kib / 1024;
+}
+
+}  // namespace
+
+std::string out_of_memory(const std::string& scene_path) {
+  std::string limit = "no address-space limit";
+  rlimit r{};
+  if (getrlimit(RLIMIT_AS, &r) == 0 && r.rlim_cur != RLIM_INFINITY)
+    limit = "an address-space limit of " + std::to_string(r.rlim_cur >> 20) + " MiB (ulimit -v)";
+  const long available = available_mib();
+  return scene_path + ": out of memory while rendering (" + limit + "; the machine has " +
+         (available < 0 ? std::string("an unknown amount") : std::to_string(available) + " MiB") +
+         " available): render fewer pixels or samples, or a simpler mesh (docs/performance.md "
+         "states what large frames take); nothing was written";
+}
 
 std::vector<std::string> fixed_range_notes(const scene::Renderer& renderer,
                                            const scene::Frame& frame) {

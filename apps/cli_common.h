@@ -50,6 +50,10 @@ std::string write_outputs(const scene::Scene& scene, const scene::Frame& frame,
 std::vector<std::string> fixed_range_notes(const scene::Renderer& renderer,
                                            const scene::Frame& frame);
 
+// The error for a frame that did not get the memory it needed (std::bad_alloc while rendering
+// `scene_path`): what this process may use and what the machine has, and what to do.
+std::string out_of_memory(const std::string& scene_path);
+
 // 8-bit sRGB of a frame's linear display RGB (converted to sRGB primaries when they differ).
 std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& frame);
 

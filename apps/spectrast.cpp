@@ -249,7 +249,13 @@ int main(int argc, char** argv) {
       std::printf("%zu of %zu cases hold\n", held, cases.size());
       return held == cases.size() ? 0 : 1;
     }
-    if (render->parsed()) return render_command(r);
+    if (render->parsed()) {
+      try {
+        return render_command(r);
+      } catch (const std::bad_alloc&) {
+        throw scene::SceneError(apps::out_of_memory(r.scene));
+      }
+    }
     if (report->parsed()) return report_command(rep);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "spectrast: %s\n", e.what());

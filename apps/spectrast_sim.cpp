@@ -196,24 +196,27 @@ int simulate(const SimArgs& a) {
     dev.display = platform::open_mapped_display(fb, board.display, true, &error);
     if (!dev.display) throw scene::SceneError(error);
   }
-  platform::VcdRecorder vcd;
+  platform::VcdRecorder vcd(!a.vcd.empty());
   if (std::string e = boards::open_board_lines(board, vcd, &dev); !e.empty())
     throw scene::SceneError(e);
   const boards::BoardIo io = dev.io(board.te_timeout_ms);
   platform::Display* display = dev.display.get();
 
-  std::vector<double> totals, renders;
-  int te_timeouts = 0;
-  for (int i = 0; i < a.frames; ++i) {
+  // Sized (and touched) before the first frame, so a long run's memory stays flat.
+  std::vector<double> totals(size_t(a.frames)), renders(size_t(a.frames));
+  int te_timeouts = 0, frames = 0;
+  for (; frames < a.frames; ++frames) {
     boards::FrameTiming t;
-    if (std::string e = boards::run_frame(source->work(i, *display), io, &t); !e.empty()) {
+    if (std::string e = boards::run_frame(source->work(frames, *display), io, &t); !e.empty()) {
       if (e == "window closed") break;
       throw scene::SceneError(e);
     }
-    totals.push_back(t.total_ms);
-    renders.push_back(t.render_ms);
+    totals[size_t(frames)] = t.total_ms;
+    renders[size_t(frames)] = t.render_ms;
     te_timeouts += t.te_timed_out;
   }
+  totals.resize(size_t(frames));
+  renders.resize(size_t(frames));
   if (!a.vcd.empty()) {
     if (std::string e = vcd.write(a.vcd); !e.empty()) throw scene::SceneError(e);
   }

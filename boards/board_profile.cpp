@@ -106,8 +106,12 @@ BoardProfile load_board(const std::string& path) {
     r.fail("/gpio/tearing_effect",
            "an input cannot be a line the profile drives as an output (frame_start, frame_done)");
   }
-  if (g.contains("te_period_us"))
-    b.te_period_us = int(r.integer_in(g["te_period_us"], "/gpio/te_period_us", 100, 1000000));
+  if (g.contains("te_period_us")) {
+    // 0: the simulated panel never raises it (a line not connected: every wait times out).
+    b.te_period_us = int(r.integer_in(g["te_period_us"], "/gpio/te_period_us", 0, 1000000));
+    if (b.te_period_us > 0 && b.te_period_us < 100)
+      r.fail("/gpio/te_period_us", "0 (never) or 100 to 1000000 microseconds");
+  }
   if (g.contains("te_timeout_ms"))
     b.te_timeout_ms = int(r.integer_in(g["te_timeout_ms"], "/gpio/te_timeout_ms", 1, 10000));
   if (j.contains("fps")) b.fps = r.number_in(j["fps"], "/fps", 0.1, 1000);

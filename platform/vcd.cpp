@@ -43,6 +43,10 @@ class SimTearingEffect : public GpioInput {
         wire_(vcd.add_wire(name_)),
         period_ns_(uint64_t(period.count()) * 1000) {}
   WaitResult wait_rising(std::chrono::milliseconds timeout, std::string*) override {
+    if (period_ns_ == 0) {  // never pulses
+      std::this_thread::sleep_for(timeout);
+      return WaitResult::kTimeout;
+    }
     const uint64_t now = vcd_.now_ns();
     const uint64_t next = (now / period_ns_ + 1) * period_ns_;
     if (next - now > uint64_t(timeout.count()) * 1000000) {
@@ -65,7 +69,8 @@ class SimTearingEffect : public GpioInput {
 
 }  // namespace
 
-VcdRecorder::VcdRecorder() : start_(std::chrono::steady_clock::now()) {}
+VcdRecorder::VcdRecorder(bool keep_changes)
+    : start_(std::chrono::steady_clock::now()), keep_changes_(keep_changes) {}
 
 int VcdRecorder::add_wire(const std::string& name) {
   wires_.push_back(name);
@@ -79,7 +84,8 @@ uint64_t VcdRecorder::now_ns() const {
 }
 
 void VcdRecorder::change(int wire, bool high) {
-  changes_.push_back({now_ns(), wire, high});
+  ++count_;
+  if (keep_changes_) changes_.push_back({now_ns(), wire, high});
 }
 
 std::string VcdRecorder::write(const std::string& path) const {

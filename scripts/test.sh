@@ -29,7 +29,7 @@ echo "== preset asan: ctest"
 # The virtual board runs the aarch64 build's firmware, not sanitized code, and the llvmpipe
 # comparison runs Mesa (not ours, and not leak-free): once is enough. The install tests build
 # consumers against the installed libraries, whose packaging does not depend on sanitizers.
-ctest --preset asan -j "${jobs}" -LE "board|bench|install"
+ctest --preset asan -j "${jobs}" -LE "board|bench|install|soak"
 echo "== fuzzing: every target, a fixed number of runs from a fixed seed (scripts/fuzz.sh)"
 scripts/fuzz.sh --runs 4000
 echo "test: every preset passed, and the fuzz targets found nothing"

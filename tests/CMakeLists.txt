@@ -33,6 +33,7 @@ if(SPECTRAST_HOST_TOOLS)
   add_subdirectory(stability)
   add_subdirectory(fuzz)
   add_subdirectory(vboard)
+  add_subdirectory(soak)
   add_test(NAME programs_print_their_version
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_check.sh ${PROJECT_VERSION}
                    $<TARGET_FILE:spectrast> $<TARGET_FILE:spectrast-sim>

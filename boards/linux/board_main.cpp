@@ -139,7 +139,7 @@ int run(const Args& a) {
                  board.path.c_str(), board.display.width, board.display.height, s.width, s.height);
     return 1;
   }
-  platform::VcdRecorder vcd;
+  platform::VcdRecorder vcd(!a.vcd.empty());
   boards::BoardDevices dev;
   if (std::string e = boards::open_board_devices(board, vcd, "out/" + board.name + ".fb", &dev);
       !e.empty()) {
@@ -175,6 +175,7 @@ int run(const Args& a) {
   if (a.check_gpio_errors) status = check_gpio_errors(board, dev.frame_done.get());
 
   const boards::BoardIo io = dev.io(board.te_timeout_ms);
+  int te_timeouts = 0;
   for (int i = 0; i < a.frames; ++i) {
     // The firmware packs into the display as it goes: nothing to pack after.
     const boards::FrameWork work{frames->render(i), [](platform::Display&) {}};
@@ -187,8 +188,15 @@ int run(const Args& a) {
                 static_cast<unsigned long long>(frames->hash()), t.render_ms, t.total_ms,
                 frames->ok() ? "" : " INCOMPLETE", t.te_timed_out ? " te-timeout" : "");
     if (!frames->ok()) status = 1;
+    te_timeouts += t.te_timed_out ? 1 : 0;
   }
   std::printf("spectrast-board: after %d frames: %s\n", a.frames, dev.display->describe().c_str());
+  if (dev.tearing_effect != nullptr) {
+    std::printf(
+        "spectrast-board: the tearing-effect input timed out on %d of %d frames (each presented "
+        "after its %d ms timeout)\n",
+        te_timeouts, a.frames, board.te_timeout_ms);
+  }
   if (!a.vcd.empty()) {
     if (std::string e = vcd.write(a.vcd); !e.empty()) {
       std::fprintf(stderr, "spectrast-board: %s\n", e.c_str());
