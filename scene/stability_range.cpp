@@ -14,7 +14,8 @@ void white_ramp(const platform::SpectralLibrary& lib, std::vector<StabilityCase>
   Material white;
   white.kd = spectral::Spectrum::constant(1);
   double worst_float = 0, wraps = 0, previous = -1;
-  for (double e = 1e-6; e <= 1e9 * 1.001; e *= 10) {
+  for (int decade = -6; decade <= 9; ++decade) {
+    const double e = std::pow(10.0, decade);
     const Plans p = plans(lib, white, light_of(lib, "CIE-D65", {0, 0, -1}, e));
     const auto in = input({0, 0, 1}, {0, 0, 5});
     worst_float = std::max(worst_float, std::fabs(p.baked->shade(0, in).y / e - 1));
