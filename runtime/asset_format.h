@@ -1,5 +1,5 @@
 // The asset pack: what the firmware draws, prepared on the host (tools/pack_assets.cpp) and read
-// in place, from flash or from any byte buffer (open_pack, asset_pack.h). Layout version 2,
+// in place, from flash or from any byte buffer (open_pack, asset_pack.h). Layout version 3,
 // documented in docs/firmware.md:
 //
 //   offset             | record                        | count
@@ -18,8 +18,9 @@
 // Every field is a little-endian 32-bit word or smaller, every record starts at a multiple of 4
 // bytes from the pack's start, and every offset counts from there; `checksum` is FNV-1a (32-bit)
 // of every byte after the header. Numbers are in the fixed-point tier's formats
-// (spectral/fixed/): positions Q16.16 object units within +-16384 (mcu_input's range), normals
-// Q2.30, colour coefficients Q8.24 in the display's primaries with the exposure folded in.
+// (spectral/fixed/): colour coefficients Q8.24 in the display's primaries with the exposure folded
+// in; a vertex is 12 bytes (PackedVertex): its position on the mesh's grid and its normal in 16
+// bits a component.
 #pragma once
 
 #include <cstdint>
@@ -31,7 +32,7 @@
 namespace spectrast::runtime {
 
 inline constexpr uint32_t kPackMagic = 0x4b415053u;  // "SPAK" read as a little-endian word
-inline constexpr uint32_t kPackVersion = 2;          // 2: the scene's animation
+inline constexpr uint32_t kPackVersion = 3;  // 2: the scene's animation; 3: 12-byte vertices
 
 // Meshlet limits: a meshlet's vertices are transformed into a scratch array of kMeshletVertices
 // clip-space vertices, and a triangle's prim number keeps its meshlet-local index in 7 bits.
@@ -39,6 +40,8 @@ inline constexpr uint32_t kMeshletVertices = 64;
 inline constexpr uint32_t kMeshletTriangles = 124;
 inline constexpr uint32_t kMaxPackLights = 8;            // spectral::kMaxLights
 inline constexpr int32_t kMaxPositionQ16 = 16384 << 16;  // |coordinate| in Q16.16
+// A mesh's grid step is 2^-position_exponent object units, within these (MeshRecord).
+inline constexpr int32_t kMinPositionExponent = -16, kMaxPositionExponent = 60;
 inline constexpr uint32_t kNoPower = 0xffffffffu;
 
 struct PackHeader {
@@ -71,12 +74,25 @@ struct MeshRecord {
   uint32_t material;        // the scene's material for it (a frame may choose another)
   // Its spin in the animation: turns about a unit axis (world) through `center`.
   float spin_axis[3], spin_turns;
+  // The vertices' grid: object position = origin + q 2^-position_exponent (q a PackedVertex's
+  // position), the exponent the largest that keeps every |q| <= 32767 (a step within twice the
+  // finest 16 bits allow: 3.05e-5 units for a mesh 1.6 units across).
+  float origin[3];
+  int32_t position_exponent;  // kMinPositionExponent .. kMaxPositionExponent
 };
 
+// A vertex in 12 bytes. The runtime transforms and shades in the mesh's grid space, where q read
+// as Q16.16 is the point (origin + 2^(16 - position_exponent) x, a uniform scale the instance's
+// model matrix takes up: instance_state.h), so a position needs no decoding on the device, and
+// the normal none either: it is interpolated as it is and normalised per pixel (normalize_mcu
+// takes any scale), its 16 bits within 3e-5 of the unit direction (against the cos^n table's
+// 3.3e-5, power_table.h). Octahedral normals in 4 bytes would save 2 more a vertex at about 20
+// instructions a vertex of every fragment's triangle to decode.
 struct PackedVertex {
-  int32_t position[3];  // Q16.16
-  int32_t normal[3];    // Q2.30, unit
+  int16_t position[3];  // q, on the mesh's grid
+  int16_t normal[3];    // the unit normal times 32767, rounded
 };
+static_assert(sizeof(PackedVertex) == 12);
 
 struct MeshletRecord {
   raster::ClusterBounds bounds;  // object space (cluster_cull.h: cone, sphere, minima)
@@ -117,6 +133,19 @@ struct DisplayTables {
   uint16_t srgb[4097], quant5[4097], quant6[4097];
   uint16_t pad;
 };
+
+// 2^k, exactly, for -126 <= k <= 127 (a normal float's exponent field).
+inline float exp2_int(int32_t k) {
+  const uint32_t bits = uint32_t(k + 127) << 23;
+  float f;
+  __builtin_memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
+// Coordinate `axis` of a packed position in object units: origin + q 2^-position_exponent.
+inline float object_coordinate(const MeshRecord& m, int axis, int16_t q) {
+  return m.origin[axis] + float(q) * exp2_int(-m.position_exponent);
+}
 
 inline uint32_t material_record_bytes(uint32_t light_count) {
   return uint32_t(sizeof(MaterialRecord) + light_count * sizeof(BakedPairRecord));

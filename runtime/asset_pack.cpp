@@ -12,10 +12,6 @@ bool section_ok(uint32_t offset, uint64_t count, uint64_t size, uint32_t total) 
   return uint64_t{offset} + count * size <= total;
 }
 
-bool q30_unit_range(int32_t v) {
-  return v >= -(1 << 30) && v <= (1 << 30);
-}
-
 }  // namespace
 
 const char* to_string(PackError error) {
@@ -55,14 +51,15 @@ PackError AssetPack::check_mesh(const MeshRecord& m) const {
   // A prim number keeps the meshlet in 17 bits (renderer.cpp).
   if (m.vertex_count == 0 || m.meshlet_count == 0 || m.meshlet_count >= (1u << 17))
     return PackError::kValueRange;
-  const PackedVertex* v = at<PackedVertex>(m.vertices);
-  for (uint32_t i = 0; i < m.vertex_count; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      const int32_t p = v[i].position[k];
-      if (p < -kMaxPositionQ16 || p > kMaxPositionQ16 || !q30_unit_range(v[i].normal[k]))
-        return PackError::kValueRange;
-    }
+  // Any 16-bit position and normal is one (a zero normal shades black); the grid must be one a
+  // float holds, inside the range the vertex stage's matrices take.
+  if (m.position_exponent < kMinPositionExponent || m.position_exponent > kMaxPositionExponent)
+    return PackError::kValueRange;
+  for (int k = 0; k < 3; ++k) {
+    const float o = m.origin[k] < 0 ? -m.origin[k] : m.origin[k];
+    if (!(o <= 16384.0f)) return PackError::kValueRange;  // also NaN
   }
+  const PackedVertex* v = at<PackedVertex>(m.vertices);
   const uint32_t* mv = at<uint32_t>(m.meshlet_vertices);
   for (uint32_t i = 0; i < m.meshlet_vertex_count; ++i)
     if (mv[i] >= m.vertex_count) return PackError::kIndexRange;
@@ -84,7 +81,7 @@ PackError AssetPack::check_mesh(const MeshRecord& m) const {
     // be left out of a strip (NaN fails every comparison).
     for (uint32_t k = 0; k < r.vertex_count; ++k) {
       for (int c = 0; c < 3; ++c) {
-        const float p = float(v[mv[r.first_vertex + k]].position[c]) * 0x1p-16f;
+        const float p = object_coordinate(m, c, v[mv[r.first_vertex + k]].position[c]);
         if (!(p >= r.box_min[c] && p <= r.box_max[c])) return PackError::kValueRange;
       }
     }

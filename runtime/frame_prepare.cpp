@@ -97,8 +97,17 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
     if (!inst.visible) continue;
     if (meshlets + s.mesh.record->meshlet_count > config_.max_meshlets)
       return FrameStatus::kBadInput;
+    // The model matrix in the mesh's grid space, where the vertex stage and shading work:
+    // model x (2^(16 - e) I, origin) (asset_format.h's PackedVertex), the scale exact.
+    const MeshRecord& mr = *s.mesh.record;
+    const float grid = exp2_int(16 - mr.position_exponent);
+    float a[3][4];
+    for (int r = 0; r < 3; ++r) {
+      const auto& m = inst.model[r];
+      for (int c = 0; c < 3; ++c) a[r][c] = m[c] * grid;
+      a[r][3] = ((m[0] * mr.origin[0] + m[1] * mr.origin[1]) + m[2] * mr.origin[2]) + m[3];
+    }
     // A = s R: its columns orthogonal with one length s, and no mirror (culling keeps winding).
-    const auto& a = inst.model;
     float gram[3][3];
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
@@ -116,6 +125,14 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
                         {a[2][0], a[2][1], a[2][2], a[2][3]},
                         {0, 0, 0, 1}};
     multiply(view_projection, model, s.clip_from_object);
+    // The meshlets' cones and boxes are in object units.
+    const auto& o = inst.model;
+    const Mat4 object_model = {{o[0][0], o[0][1], o[0][2], o[0][3]},
+                               {o[1][0], o[1][1], o[1][2], o[1][3]},
+                               {o[2][0], o[2][1], o[2][2], o[2][3]},
+                               {0, 0, 0, 1}};
+    Mat4 clip_from_object_units;
+    multiply(view_projection, object_model, clip_from_object_units);
     if (config_.vertex_stage == VertexStage::kFixed)
       s.window_from_object =
           fixed_window_transform(s.clip_from_object, config_.width, config_.height);
@@ -180,12 +197,12 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
     s.power = m.power == kNoPower ? &pack.power(0) : &pack.power(m.power);
     // The meshlets: skipped whole when their cone culls them (cluster_cull.h: exactly the frame
     // the rasterizer would draw), else the rows they can reach.
-    const raster::ClusterView view = raster::cluster_view(s.clip_from_object, raster_.config());
+    const raster::ClusterView view = raster::cluster_view(clip_from_object_units, raster_.config());
     for (uint32_t k = 0; k < s.mesh.record->meshlet_count; ++k) {
       int16_t* box = meshlet_boxes_[meshlets + k];
       const MeshletRecord& ml = s.mesh.meshlets[k];
       if (raster::cluster_never_drawn(ml.bounds, view) ||
-          !meshlet_box(ml, s.clip_from_object, config_.width, config_.height, box)) {
+          !meshlet_box(ml, clip_from_object_units, config_.width, config_.height, box)) {
         box[0] = 1, box[1] = 0;
         ++result.meshlets_culled;
       }

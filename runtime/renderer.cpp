@@ -224,8 +224,9 @@ void Renderer::for_each_meshlet(const raster::TileWindow& window, Visit&& visit)
 bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml) {
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   for (uint32_t v = 0; v < ml.vertex_count; ++v) {
-    if (!fixed_snap(s.window_from_object, s.mesh.vertices[to_mesh[v]].position, &snapped_[v]))
-      return false;
+    const int16_t* q = s.mesh.vertices[to_mesh[v]].position;
+    const int32_t p[3] = {q[0], q[1], q[2]};  // Q16.16 in the grid space (asset_format.h)
+    if (!fixed_snap(s.window_from_object, p, &snapped_[v])) return false;
   }
   return true;
 }
@@ -243,8 +244,8 @@ void Renderer::submit_meshlet(uint32_t i, uint32_t k) {
   const float(*m)[4] = s.clip_from_object;
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   for (uint32_t v = 0; v < ml.vertex_count; ++v) {
-    const int32_t* q = s.mesh.vertices[to_mesh[v]].position;
-    // Q16.16 to float: exact below 2^24, correctly rounded above (the same on every target).
+    const int16_t* q = s.mesh.vertices[to_mesh[v]].position;
+    // The grid position read as Q16.16 (asset_format.h), to float: exact.
     const float p[3] = {float(q[0]) * 0x1p-16f, float(q[1]) * 0x1p-16f, float(q[2]) * 0x1p-16f};
     float out[4];
     for (int r = 0; r < 4; ++r)

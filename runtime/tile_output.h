@@ -30,7 +30,9 @@ struct RuntimeShader {
     const PackedVertex& c = s.mesh.vertices[to_mesh[t[2]]];
     int32_t w[3];
     fx::bary_q30_inside(f.bary, w);
-    const auto vec = [](const int32_t* v) { return fx::Vec3i{v[0], v[1], v[2]}; };
+    // Positions as Q16.16 of the grid space and normals at their 16-bit scale, as they are
+    // (asset_format.h's PackedVertex).
+    const auto vec = [](const int16_t* v) { return fx::Vec3i{v[0], v[1], v[2]}; };
     const fx::McuInput in =
         fx::mcu_input(fx::interpolate_mcu(w, vec(a.position), vec(b.position), vec(c.position)),
                       fx::interpolate_mcu(w, vec(a.normal), vec(b.normal), vec(c.normal)), s.eye);

@@ -2,6 +2,7 @@
 
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -40,10 +41,32 @@ class PackWriter {
   std::vector<uint8_t> bytes_;
 };
 
-int32_t narrow_checked(int64_t v, const scene::Scene& s) {
-  if (v < -runtime::kMaxPositionQ16 || v > runtime::kMaxPositionQ16)
-    throw scene::SceneError(s.path + ": a vertex lies beyond +-16384 units (the Q16.16 range)");
-  return int32_t(v);
+// The mesh's grid (MeshRecord::origin, position_exponent): centred on its box, the finest step
+// 2^-e that keeps every |q| <= 32767.
+struct Grid {
+  float origin[3];
+  int32_t exponent;
+};
+Grid grid_of(const scene::Scene& s, const geometry::Mesh& mesh) {
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const glm::vec3& p : mesh.positions) {
+    for (int k = 0; k < 3; ++k)
+      lo[k] = std::min(lo[k], double(p[k])), hi[k] = std::max(hi[k], double(p[k]));
+  }
+  Grid g{};
+  double reach = 0;
+  for (int k = 0; k < 3; ++k) {
+    g.origin[k] = float(0.5 * (lo[k] + hi[k]));
+    if (!(std::fabs(g.origin[k]) <= 16384.0))
+      throw scene::SceneError(s.path + ": a mesh lies beyond +-16384 units");
+    reach = std::max({reach, std::fabs(hi[k] - g.origin[k]), std::fabs(lo[k] - g.origin[k])});
+  }
+  g.exponent = runtime::kMaxPositionExponent;
+  while (g.exponent > runtime::kMinPositionExponent && std::ldexp(reach, g.exponent) > 32767.0)
+    --g.exponent;
+  if (std::ldexp(reach, g.exponent) > 32767.0)
+    throw scene::SceneError(s.path + ": a mesh is too large for a 16-bit grid");
+  return g;
 }
 
 runtime::MeshRecord pack_mesh(const scene::Scene& s, const scene::Object& o, PackWriter& w) {
@@ -51,17 +74,22 @@ runtime::MeshRecord pack_mesh(const scene::Scene& s, const scene::Object& o, Pac
   std::vector<uint32_t> indices(mesh.indices);
   meshopt_optimizeVertexCache(indices.data(), indices.data(), indices.size(),
                               mesh.positions.size());
+  const Grid grid = grid_of(s, mesh);
+  runtime::MeshRecord rec{};
+  for (int k = 0; k < 3; ++k) rec.origin[k] = grid.origin[k];
+  rec.position_exponent = grid.exponent;
   std::vector<runtime::PackedVertex> vertices(mesh.positions.size());
-  // What the runtime transforms: the Q16.16 positions read back as float (its vertex stage).
+  // What the runtime transforms: the grid's positions back in object units (object_coordinate).
   std::vector<float> decoded(3 * mesh.positions.size());
   for (size_t i = 0; i < vertices.size(); ++i) {
-    const fx::Vec3 p = scene::fixed_position(mesh.positions[i]);
-    const fx::Vec3 n = scene::fixed_normal(mesh.normals[i]);
-    const int64_t pv[3] = {p.x, p.y, p.z}, nv[3] = {n.x, n.y, n.z};
+    const float length = glm::length(mesh.normals[i]);
+    const glm::vec3 n = length > 0 ? mesh.normals[i] / length : glm::vec3(0);
     for (int k = 0; k < 3; ++k) {
-      vertices[i].position[k] = narrow_checked(pv[k], s);
-      vertices[i].normal[k] = int32_t(nv[k]);
-      decoded[3 * i + k] = float(vertices[i].position[k]) * 0x1p-16f;
+      const double q =
+          std::nearbyint(std::ldexp(double(mesh.positions[i][k]) - grid.origin[k], grid.exponent));
+      vertices[i].position[k] = int16_t(std::clamp(q, -32767.0, 32767.0));
+      vertices[i].normal[k] = int16_t(std::lround(std::clamp(double(n[k]), -1.0, 1.0) * 32767.0));
+      decoded[3 * i + k] = runtime::object_coordinate(rec, k, vertices[i].position[k]);
     }
   }
   const size_t max_meshlets =
@@ -104,7 +132,6 @@ runtime::MeshRecord pack_mesh(const scene::Scene& s, const scene::Object& o, Pac
                          &meshlet_triangles[m.triangle_offset] + 3 * m.triangle_count);
     records.push_back(r);
   }
-  runtime::MeshRecord rec{};
   rec.vertex_count = uint32_t(vertices.size());
   rec.vertices = w.append(vertices);
   rec.meshlet_count = uint32_t(records.size());

@@ -461,8 +461,11 @@ TEST_P(EveryVertexStage, AgreesWithTheHostRenderersFloatFrame) {
         inside = ref.primid[size_t(y + dy) * w + size_t(x + dx)] != scene::kNoPrimitive;
     if (inside) worst_inside = std::max(worst_inside, d);
   }
-  // Measured, both stages: 25,830 pixels lit, none more than 2 levels apart, at most 1 away from
-  // silhouettes, mean 0.078.
+  std::printf("%zu pixels lit, %zu more than 2 levels apart, at most %d away from silhouettes, "
+              "mean %.3f\n",
+              lit, far, worst_inside, sum / (w * h));
+  // Measured, both stages, with the 12-byte vertices: 25,830 pixels lit, none more than 2 levels
+  // apart, at most 1 away from silhouettes, mean 0.078.
   EXPECT_GT(lit, size_t(w * h / 5));
   EXPECT_LE(far, lit / 200) << "pixels more than 2 levels from the reference";
   EXPECT_LE(worst_inside, 2) << "away from silhouettes";
