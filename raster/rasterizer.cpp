@@ -38,6 +38,10 @@ int32_t max3(int32_t a, int32_t b, int32_t c) {
   const int32_t m = a > b ? a : b;
   return m > c ? m : c;
 }
+int32_t min3(int32_t a, int32_t b, int32_t c) {
+  const int32_t m = a < b ? a : b;
+  return m < c ? m : c;
+}
 bool finite(const WindowVertex& v) {
   return is_finite(v.x) && is_finite(v.y) && is_finite(v.z);
 }
@@ -221,6 +225,10 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
     } else if ((all & kRejectBits) != 0) {
       ++stats_.outside;
     } else if ((any & kClipBits) == 0) {
+      if (outside_window(s[0]->snapped, s[1]->snapped, s[2]->snapped)) {
+        ++stats_.outside;  // before its area: a strip's window leaves out most of a meshlet
+        continue;
+      }
       // Culled and degenerate triangles (half of a closed mesh) are counted here, before their
       // copy and setup, which would decide the same; with the setups full, add() counts them
       // dropped as before.
@@ -254,6 +262,10 @@ void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_c
       continue;
     }
     const SnappedVertex v[3] = {vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]};
+    if (outside_window(v[0], v[1], v[2])) {  // as submit_triangles
+      ++stats_.outside;
+      continue;
+    }
     const int64_t area2 = signed_area2(v[0], v[1], v[2]);
     const SetupResult early = orientation_result(area2, setup_state_);  // as submit_triangles
     if (early != SetupResult::kOk && setup_count_ < config_.max_triangles) {
@@ -262,6 +274,15 @@ void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_c
     }
     count(add(v, area2, prim_base + t, -1, kWholeTriangle));
   }
+}
+
+// True when no sample of the window can be inside the triangle, from its vertices' extent: what
+// setup_triangle and add() would decide (their box of samples misses the window), before the
+// area, the copy and the setup (begin_frame sets the reach).
+inline bool Rasterizer::outside_window(const SnappedVertex& a, const SnappedVertex& b,
+                                       const SnappedVertex& c) const {
+  return max3(a.y, b.y, c.y) < reach_y_lo_ || min3(a.y, b.y, c.y) > reach_y_hi_ ||
+         max3(a.x, b.x, c.x) < reach_x_lo_ || min3(a.x, b.x, c.x) > reach_x_hi_;
 }
 
 void Rasterizer::count(SetupResult result) {

@@ -138,6 +138,8 @@ class Rasterizer {
                     const Viewport& viewport);
   SetupResult add(const SnappedVertex v[3], int64_t area2, uint32_t prim, int32_t clip_poly,
                   const uint8_t fan[3]);
+  [[gnu::always_inline]] bool outside_window(const SnappedVertex& a, const SnappedVertex& b,
+                                             const SnappedVertex& c) const;
   bool bin(uint32_t setup_index);
   void append(uint32_t tile, uint32_t setup_index);  // to the tile's bin, counted
   void count(SetupResult result);
@@ -148,6 +150,9 @@ class Rasterizer {
   uint32_t frame_tiles_x_ = 0, frame_tiles_y_ = 0;  // the frame's
   uint32_t window_x0_ = 0, window_y0_ = 0;          // the window's first tile column and row
   bool offset_window_ = false;                      // either is not 0
+  // The window's reach in subpixels: a triangle whose vertices all lie below lo or all above hi
+  // on an axis has no sample inside it (outside_window), what add() and setup would decide.
+  int32_t reach_x_lo_ = 0, reach_x_hi_ = 0, reach_y_lo_ = 0, reach_y_hi_ = 0;
 
   VertexState* vertex_states_ = nullptr;
   TriangleSetup* setups_ = nullptr;

@@ -86,6 +86,13 @@ bool Rasterizer::begin_frame(const TileWindow& w) {
   const int32_t y1 = static_cast<int32_t>(w.y0 + w.rows) * kTilePx;
   setup_state_.width = x1 < config_.width ? x1 : config_.width;
   setup_state_.height = y1 < config_.height ? y1 : config_.height;
+  // Pixel i's samples lie in [i 256 + 128 - r, i 256 + 128 + r] (setup.cpp's box): the first
+  // pixel's lowest and the last pixel's highest.
+  const int32_t r = setup_state_.sample_reach;
+  reach_x_lo_ = origin_x() * kSubpixelOne + kSubpixelHalf - r;
+  reach_y_lo_ = origin_y() * kSubpixelOne + kSubpixelHalf - r;
+  reach_x_hi_ = (setup_state_.width - 1) * kSubpixelOne + kSubpixelHalf + r;
+  reach_y_hi_ = (setup_state_.height - 1) * kSubpixelOne + kSubpixelHalf + r;
   bins_.clear();
   setup_count_ = 0;
   polygon_count_ = 0;

@@ -57,9 +57,12 @@ int main(int argc, char** argv) {
         firmware::render_sequence_frame(r, pack, i, framebuffer.data(), &hash);
     std::printf("frame %u hash %016llx %s\n", unsigned(i), (unsigned long long)hash,
                 runtime::to_string(f.status));
-    std::fprintf(stderr, "frame %u: %u passes, %u meshlets drawn, %u culled, %u triangles drawn\n",
+    std::fprintf(stderr,
+                 "frame %u: %u passes, %u meshlets drawn, %u culled; triangles %u submitted, %u "
+                 "drawn, %u culled, %u degenerate, %u outside the strip\n",
                  unsigned(i), unsigned(f.passes), unsigned(f.meshlets_drawn),
-                 unsigned(f.meshlets_culled), unsigned(f.stats.drawn));
+                 unsigned(f.meshlets_culled), unsigned(f.stats.submitted), unsigned(f.stats.drawn),
+                 unsigned(f.stats.culled), unsigned(f.stats.degenerate), unsigned(f.stats.outside));
     if (f.status != runtime::FrameStatus::kOk) status = 1;
   }
   return status;
