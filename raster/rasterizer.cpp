@@ -127,6 +127,10 @@ void Rasterizer::submit_clip(const ClipVertex* vertices, uint32_t vertex_count,
                              const uint32_t* indices, uint32_t triangle_count, uint32_t prim_base) {
   submit(vertices, vertex_count, indices, triangle_count, prim_base, clip_viewport());
 }
+void Rasterizer::submit_clip(const ClipVertex* vertices, uint32_t vertex_count,
+                             const uint8_t* indices, uint32_t triangle_count, uint32_t prim_base) {
+  submit(vertices, vertex_count, indices, triangle_count, prim_base, clip_viewport());
+}
 
 void Rasterizer::submit_window(const WindowVertex* vertices, uint32_t vertex_count,
                                const uint32_t* indices, uint32_t triangle_count,
@@ -158,14 +162,14 @@ inline void Rasterizer::vertex_state(const Vertex& vertex, VertexState& state,
   if ((state.outcode & kClipBits) == 0) state.snapped = snap(p, viewport);
 }
 
-template <class Vertex>
-void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+template <class Vertex, class Index>
+void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const Index* indices,
                         uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport) {
   if (!begin_submit(vertex_count, triangle_count, viewport)) return;
   for (uint32_t i = 0; i < vertex_count; ++i)
     vertex_state(vertices[i], vertex_states_[i], viewport);
-  submit_triangles<Vertex, false>(vertices, vertex_count, indices, 0, triangle_count, prim_base,
-                                  viewport);
+  submit_triangles<Vertex, false, Index>(vertices, vertex_count, indices, 0, triangle_count,
+                                         prim_base, viewport);
 }
 
 void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t vertex_count,
@@ -184,8 +188,8 @@ void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t verte
     const uint32_t left = triangle_count - first;
     const uint32_t n = left < cluster_triangles ? left : cluster_triangles;
     if (!cluster_never_drawn(clusters[c], view)) {
-      submit_triangles<ClipVertex, true>(vertices, vertex_count, indices, first, first + n, 0,
-                                         viewport);
+      submit_triangles<ClipVertex, true, uint32_t>(vertices, vertex_count, indices, first,
+                                                   first + n, 0, viewport);
     } else if (setup_count_ < config_.max_triangles) {
       stats_.culled += n;  // as each would have been (cluster_cull.h)
     } else {
@@ -194,16 +198,16 @@ void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t verte
   }
 }
 
-template <class Vertex, bool kLazy>
+template <class Vertex, bool kLazy, class Index>
 void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
-                                  const uint32_t* indices, uint32_t first, uint32_t end,
+                                  const Index* indices, uint32_t first, uint32_t end,
                                   uint32_t prim_base, const Viewport& viewport) {
   constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
   for (uint32_t t = first; t < end; ++t) {
-    const uint32_t* tri = indices + 3 * t;
+    const Index* tri = indices + 3 * t;
     const uint32_t prim = prim_base + t;
     const uint32_t top = tri[0] > tri[1] ? tri[0] : tri[1];
-    if ((top > tri[2] ? top : tri[2]) >= vertex_count) {
+    if ((top > tri[2] ? top : uint32_t{tri[2]}) >= vertex_count) {
       ++stats_.non_finite;
       continue;
     }
@@ -252,12 +256,24 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
 void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count,
                                 const uint32_t* indices, uint32_t triangle_count,
                                 uint32_t prim_base) {
+  submit_snapped_triangles(vertices, vertex_count, indices, triangle_count, prim_base);
+}
+void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count,
+                                const uint8_t* indices, uint32_t triangle_count,
+                                uint32_t prim_base) {
+  submit_snapped_triangles(vertices, vertex_count, indices, triangle_count, prim_base);
+}
+
+template <class Index>
+void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
+                                          const Index* indices, uint32_t triangle_count,
+                                          uint32_t prim_base) {
   constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
   stats_.submitted += triangle_count;
   for (uint32_t t = 0; t < triangle_count; ++t) {
-    const uint32_t* tri = indices + 3 * t;
+    const Index* tri = indices + 3 * t;
     const uint32_t top = tri[0] > tri[1] ? tri[0] : tri[1];
-    if ((top > tri[2] ? top : tri[2]) >= vertex_count) {
+    if ((top > tri[2] ? top : uint32_t{tri[2]}) >= vertex_count) {
       ++stats_.non_finite;
       continue;
     }

@@ -64,6 +64,10 @@ class Rasterizer {
   bool begin_frame(const TileWindow& window);
   void submit_clip(const ClipVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                    uint32_t triangle_count, uint32_t prim_base);
+  // The same with byte indices (a meshlet's, at most 256 vertices: the firmware component's
+  // packed triangles, read in place).
+  void submit_clip(const ClipVertex* vertices, uint32_t vertex_count, const uint8_t* indices,
+                   uint32_t triangle_count, uint32_t prim_base);
   void submit_window(const WindowVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                      uint32_t triangle_count, uint32_t prim_base);
   // Triangles whose vertices a caller's own vertex stage has already put in window space and
@@ -72,6 +76,8 @@ class Rasterizer {
   // degenerate and outside triangles are dropped and the rest set up and binned as submit_clip
   // does with such vertices.
   void submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+                      uint32_t triangle_count, uint32_t prim_base);
+  void submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count, const uint8_t* indices,
                       uint32_t triangle_count, uint32_t prim_base);
   // submit_clip (prim_base 0) for a mesh in clusters of `cluster_triangles` consecutive triangles
   // (the last may be shorter), clusters[c] the bounds of cluster c: a cluster the rasterizer would
@@ -111,14 +117,17 @@ class Rasterizer {
     double scale_x, offset_x, scale_y, offset_y;
   };
 
-  template <class Vertex>
-  void submit(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+  template <class Vertex, class Index>
+  void submit(const Vertex* vertices, uint32_t vertex_count, const Index* indices,
               uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport);
   // Triangles [first, end): cull, clip, set up, bin. kLazy: vertex states are computed
   // on first use (submit_clip_clusters), else the caller computed them all.
-  template <class Vertex, bool kLazy>
-  void submit_triangles(const Vertex* vertices, uint32_t vertex_count, const uint32_t* indices,
+  template <class Vertex, bool kLazy, class Index>
+  void submit_triangles(const Vertex* vertices, uint32_t vertex_count, const Index* indices,
                         uint32_t first, uint32_t end, uint32_t prim_base, const Viewport& viewport);
+  template <class Index>
+  void submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
+                                const Index* indices, uint32_t triangle_count, uint32_t prim_base);
   template <class Vertex>
   [[gnu::always_inline]] void vertex_state(const Vertex& vertex, VertexState& state,
                                            const Viewport& viewport) const;

@@ -17,7 +17,6 @@ struct Renderer::Layout {
   uint32_t* meshlet_first;
   raster::ClipVertex* clip;
   raster::SnappedVertex* snapped;
-  uint32_t* indices;
   uint8_t* strips[2];
   uint32_t* strip_hashes;
 };
@@ -132,7 +131,6 @@ size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t*
   out->meshlet_first = arena.take<uint32_t>(c.max_instances);
   out->clip = arena.take<raster::ClipVertex>(kMeshletVertices);
   out->snapped = arena.take<raster::SnappedVertex>(kMeshletVertices);
-  out->indices = arena.take<uint32_t>(3 * kMeshletTriangles);
   const size_t strip_bytes = size_t(c.width) * bytes_per_pixel(c.format) * strip_rows_px(c);
   for (uint8_t*& s : out->strips)
     s = c.output == OutputMode::kStrips ? arena.take<uint8_t>(strip_bytes) : nullptr;
@@ -172,7 +170,6 @@ InitError Renderer::init(const RuntimeConfig& config, const AssetPack& pack, voi
   meshlet_first_ = l.meshlet_first;
   clip_ = l.clip;
   snapped_ = l.snapped;
-  indices_ = l.indices;
   strips_[0] = l.strips[0];
   strips_[1] = l.strips[1];
   strip_hashes_ = l.strip_hashes;
@@ -235,10 +232,9 @@ bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml) {
 void Renderer::submit_meshlet(uint32_t i, uint32_t k) {
   const InstanceState& s = instances_[i];
   const MeshletRecord& ml = s.mesh.meshlets[k];
-  const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;
-  for (uint32_t j = 0; j < 3 * ml.triangle_count; ++j) indices_[j] = tri[j];
+  const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;  // read in place
   if (config_.vertex_stage == VertexStage::kFixed && snap_fixed(s, ml)) {
-    raster_.submit_snapped(snapped_, ml.vertex_count, indices_, ml.triangle_count, prim_base(i, k));
+    raster_.submit_snapped(snapped_, ml.vertex_count, tri, ml.triangle_count, prim_base(i, k));
     return;
   }
   const float(*m)[4] = s.clip_from_object;
@@ -252,7 +248,7 @@ void Renderer::submit_meshlet(uint32_t i, uint32_t k) {
       out[r] = ((m[r][0] * p[0] + m[r][1] * p[1]) + m[r][2] * p[2]) + m[r][3];
     clip_[v] = {out[0], out[1], out[2], out[3]};
   }
-  raster_.submit_clip(clip_, ml.vertex_count, indices_, ml.triangle_count, prim_base(i, k));
+  raster_.submit_clip(clip_, ml.vertex_count, tri, ml.triangle_count, prim_base(i, k));
 }
 
 // One strip: the meshlets that can reach it, in order, each set up once. When one does not fit

@@ -174,7 +174,6 @@ class Renderer {
   uint32_t* meshlet_first_ = nullptr;         // per instance: its first entry in meshlet_boxes_
   raster::ClipVertex* clip_ = nullptr;        // kMeshletVertices
   raster::SnappedVertex* snapped_ = nullptr;  // kMeshletVertices
-  uint32_t* indices_ = nullptr;               // 3 * kMeshletTriangles
   uint8_t* strips_[2] = {nullptr, nullptr};
   uint32_t* strip_hashes_ = nullptr;  // per strip, the previous frame's
   uint32_t strip_count_ = 0;
