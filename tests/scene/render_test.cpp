@@ -167,16 +167,23 @@ TEST(ScreenCamera, MatchesTheWindowSpaceEntry) {
   EXPECT_GT(both, 500u);
 }
 
+// The scene in `mode` in float and in fixed point; the fixed plan's range shift.
+int render_float_and_fixed(const scene::Scene& s, const char* mode, scene::Frame* fl,
+                           scene::Frame* fx) {
+  scene::RenderOptions a, b;
+  a.mode = b.mode = apps::parse_mode(mode);
+  b.numeric = scene::Numeric::kFixed;
+  scene::Renderer ra(s, a), rb(s, b);
+  ra.render(*fl);
+  rb.render(*fx);
+  return rb.fixed_plan()->range_shift();
+}
+
 TEST(Renderer, FixedAndFloatAgreeOnAScene) {
   auto s = parse(kSphereScene);
   for (const char* mode : {"baked", "sampled:8"}) {
-    scene::RenderOptions fl, fx;
-    fl.mode = fx.mode = apps::parse_mode(mode);
-    fx.numeric = scene::Numeric::kFixed;
-    scene::Renderer a(*s, fl), b(*s, fx);
     scene::Frame fa, fb;
-    a.render(fa);
-    b.render(fb);
+    render_float_and_fixed(*s, mode, &fa, &fb);
     double worst = 0;
     for (size_t i = 0; i < fa.rgb.size(); ++i)
       worst = std::max(worst, double(std::fabs(fa.rgb[i] - fb.rgb[i])));
@@ -193,14 +200,8 @@ TEST(Renderer, FixedPointSaturatesTowardsTheSignAndCountsIt) {
   text.replace(text.find(dim), dim.size(), "\"irradiance\": 1e9");
   auto bright = parse(text);
   for (const char* mode : {"baked", "sampled:16"}) {
-    scene::RenderOptions fl, fx;
-    fl.mode = fx.mode = apps::parse_mode(mode);
-    fx.numeric = scene::Numeric::kFixed;
-    scene::Renderer a(*bright, fl), b(*bright, fx);
     scene::Frame fa, fb;
-    a.render(fa);
-    b.render(fb);
-    EXPECT_GT(b.fixed_plan()->range_shift(), 0) << mode;
+    EXPECT_GT(render_float_and_fixed(*bright, mode, &fa, &fb), 0) << mode;
     uint64_t at_limit = 0, wrong_way = 0;
     for (size_t i = 0; i < fa.rgb.size() / 3; ++i) {
       bool limit = false;
@@ -218,14 +219,9 @@ TEST(Renderer, FixedPointSaturatesTowardsTheSignAndCountsIt) {
     EXPECT_EQ(fb.saturated_samples, at_limit) << mode;
   }
   auto s = parse(kSphereScene);  // irradiance 2: nothing saturates, nothing is scaled
-  scene::RenderOptions fx;
-  fx.mode = apps::parse_mode("sampled:8");
-  fx.numeric = scene::Numeric::kFixed;
-  scene::Renderer r(*s, fx);
-  scene::Frame f;
-  r.render(f);
-  EXPECT_EQ(r.fixed_plan()->range_shift(), 0);
-  EXPECT_EQ(f.saturated_samples, 0u);
+  scene::Frame fa, fb;
+  EXPECT_EQ(render_float_and_fixed(*s, "sampled:8", &fa, &fb), 0);
+  EXPECT_EQ(fb.saturated_samples, 0u);
 }
 
 TEST(Renderer, RefusesCombinationsItCannotRender) {
