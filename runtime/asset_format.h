@@ -40,8 +40,9 @@ inline constexpr uint32_t kMeshletVertices = 64;
 inline constexpr uint32_t kMeshletTriangles = 124;
 inline constexpr uint32_t kMaxPackLights = 8;            // spectral::kMaxLights
 inline constexpr int32_t kMaxPositionQ16 = 16384 << 16;  // |coordinate| in Q16.16
-// A mesh's grid step is 2^-position_exponent object units, within these (MeshRecord).
-inline constexpr int32_t kMinPositionExponent = -16, kMaxPositionExponent = 60;
+// A mesh's grid step is 2^-position_exponent object units, within these (MeshRecord): meshes
+// from about 3e-5 to 2e9 units across.
+inline constexpr int32_t kMinPositionExponent = -16, kMaxPositionExponent = 30;
 inline constexpr uint32_t kNoPower = 0xffffffffu;
 
 struct PackHeader {
@@ -81,13 +82,17 @@ struct MeshRecord {
   int32_t position_exponent;  // kMinPositionExponent .. kMaxPositionExponent
 };
 
-// A vertex in 12 bytes. The runtime transforms and shades in the mesh's grid space, where q read
-// as Q16.16 is the point (origin + 2^(16 - position_exponent) x, a uniform scale the instance's
-// model matrix takes up: instance_state.h), so a position needs no decoding on the device, and
-// the normal none either: it is interpolated as it is and normalised per pixel (normalize_mcu
-// takes any scale), its 16 bits within 3e-5 of the unit direction (against the cos^n table's
-// 3.3e-5, power_table.h). Octahedral normals in 4 bytes would save 2 more a vertex at about 20
-// instructions a vertex of every fragment's triangle to decode.
+// A vertex in 12 bytes, neither half decoded on the device:
+// - the position: the runtime transforms and shades in the mesh's grid space, where q read as
+//   Q16.16 is the point (object = origin + 2^(16 - position_exponent) x, a uniform scale the
+//   instance's model matrix takes up: instance_state.h). The eye and point lights must then lie
+//   within that space's Q16.16 range, +-16384 of its units: about 32,768 times the mesh's
+//   half-extent from its centre (26 km for the sequence's spheres of radius 0.8, 33 m for a 2 mm
+//   part; a frame beyond is kBadInput);
+// - the normal: interpolated as it is and normalised per pixel (normalize_mcu takes any scale),
+//   its 16 bits within 3e-5 of the unit direction (the cos^n table's own error is 3.3e-5,
+//   power_table.h). Octahedral normals in 4 bytes would save 2 more bytes a vertex at about 20
+//   instructions a vertex of every fragment's triangle to decode.
 struct PackedVertex {
   int16_t position[3];  // q, on the mesh's grid
   int16_t normal[3];    // the unit normal times 32767, rounded
