@@ -144,9 +144,19 @@ TEST(AssetPack, OutOfRangeIndicesAndValuesAreRefusedWithAValidChecksum) {
               *word_of(w, g, &g.mesh(0).record->vertex_count) = 0x7fffffffu;
             }),
             PackError::kLayout);
-  // A position beyond the Q16.16 range, a material's model and its power table.
+  // A mesh grid no float holds or with a NaN origin, a vertex moved off its meshlet's box, a
+  // material's model and its power table.
   EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
-              *word_of(w, g, &g.mesh(0).vertices[3].position[1]) = 0x7fffffffu;
+              *word_of(w, g, &g.mesh(0).record->position_exponent) = 31;
+            }),
+            PackError::kValueRange);
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              *word_of(w, g, &g.mesh(1).record->origin[2]) = 0x7fc00000u;
+            }),
+            PackError::kValueRange);
+  EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+              auto* v = reinterpret_cast<runtime::PackedVertex*>(word_of(w, g, g.mesh(0).vertices));
+              v[3].position[1] = v[3].position[1] > 0 ? -32767 : 32767;  // across the mesh
             }),
             PackError::kValueRange);
   EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
@@ -461,9 +471,10 @@ TEST_P(EveryVertexStage, AgreesWithTheHostRenderersFloatFrame) {
         inside = ref.primid[size_t(y + dy) * w + size_t(x + dx)] != scene::kNoPrimitive;
     if (inside) worst_inside = std::max(worst_inside, d);
   }
-  std::printf("%zu pixels lit, %zu more than 2 levels apart, at most %d away from silhouettes, "
-              "mean %.3f\n",
-              lit, far, worst_inside, sum / (w * h));
+  std::printf(
+      "%zu pixels lit, %zu more than 2 levels apart, at most %d away from silhouettes, "
+      "mean %.3f\n",
+      lit, far, worst_inside, sum / (w * h));
   // Measured, both stages, with the 12-byte vertices: 25,830 pixels lit, none more than 2 levels
   // apart, at most 1 away from silhouettes, mean 0.078.
   EXPECT_GT(lit, size_t(w * h / 5));
