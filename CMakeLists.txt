@@ -117,8 +117,11 @@ if(SPECTRAST_HOST_TOOLS)
   add_subdirectory(tools)
 else()
   add_library(spectrast_builtin_tables STATIC ${SPECTRAST_GENERATED}/builtin_tables.cpp)
-  target_include_directories(spectrast_builtin_tables PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(spectrast_builtin_tables PRIVATE spectrast_freestanding)
+  target_include_directories(spectrast_builtin_tables PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/spectrast>)
+  target_link_libraries(spectrast_builtin_tables PUBLIC spectrast_spectral
+                        PRIVATE $<BUILD_INTERFACE:spectrast_freestanding>)
+  add_library(spectrast::builtin_tables ALIAS spectrast_builtin_tables)
 endif()
 add_subdirectory(boards)
 if(SPECTRAST_HOST_TOOLS)
