@@ -26,10 +26,12 @@ echo "== preset default: ctest"
 ctest --preset default -j "${jobs}"
 build asan
 echo "== preset asan: ctest"
-# The virtual board runs the aarch64 build's firmware, not sanitized code, and the llvmpipe
-# comparison runs Mesa (not ours, and not leak-free): once is enough. The install tests build
-# consumers against the installed libraries, whose packaging does not depend on sanitizers.
-ctest --preset asan -j "${jobs}" -LE "board|bench|install|soak"
+# The asan test preset leaves out the labels board (the virtual board runs the aarch64 build's
+# firmware, not sanitized code), bench (the llvmpipe comparison runs Mesa, not ours and not
+# leak-free: once is enough), install (consumers built against the installed libraries, whose
+# packaging does not depend on sanitizers) and soak (not in the default run). A preset's label
+# filter is not replaced by -LE on the command line, so it is stated there only.
+ctest --preset asan -j "${jobs}"
 echo "== fuzzing: every target, a fixed number of runs from a fixed seed (scripts/fuzz.sh)"
 scripts/fuzz.sh --runs 4000
 echo "test: every preset passed, and the fuzz targets found nothing"
