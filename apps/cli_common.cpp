@@ -155,10 +155,6 @@ std::string write_outputs(const scene::Scene& scene, const scene::Frame& f, cons
   return error;
 }
 
-}  // namespace spectrast::apps
-
-namespace spectrast::apps {
-
 namespace {
 
 // MemAvailable of /proc/meminfo in MiB, or -1.
