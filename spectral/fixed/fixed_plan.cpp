@@ -1,5 +1,7 @@
 #include "spectral/fixed/fixed_plan.h"
 
+#include <algorithm>
+
 #include "spectral/fixed/interpolate.h"
 
 namespace spectrast::spectral::fixed {
@@ -20,10 +22,6 @@ struct McuBaked {
   template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
   static constexpr auto kernel = &shade_baked_mcu<kModel, kSpec, kDiffuse>;
 };
-
-double larger(double a, double b) {
-  return a > b ? a : b;
-}
 
 template <class Family, Model kModel, BakedSpecular kSpec>
 auto baked_for(bool diffuse) {
@@ -74,7 +72,7 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
     peak = sampled_lights_peak(plan.prepared_lights(), plan.prepared_samples(), m, exposure);
   } else {
     for (uint32_t i = 0; i < count_; ++i)
-      peak = larger(peak, baked_peak(plan.baked(i), m, exposure));
+      peak = std::max(peak, baked_peak(plan.baked(i), m, exposure));
   }
   range_shift_ = range_shift_for(peak);
   for (int s = 0; s < range_shift_; ++s) exposure *= 0.5;  // exact

@@ -1,5 +1,7 @@
 #include "spectral/fixed/prepare.h"
 
+#include <algorithm>
+
 namespace spectrast::spectral::fixed {
 namespace {
 
@@ -10,13 +12,9 @@ Vec3 to_q16(V3<float> v) {
   return {to_fixed(v.x, 16), to_fixed(v.y, 16), to_fixed(v.z, 16)};
 }
 
-double larger(double a, double b) {
-  return a > b ? a : b;
-}
-
 double rgb_peak(const Mat3& m, double exposure, const float xyz[3]) {
   const Xyz rgb = m * Xyz{xyz[0], xyz[1], xyz[2]};
-  return larger(__builtin_fabs(rgb.x), larger(__builtin_fabs(rgb.y), __builtin_fabs(rgb.z))) *
+  return std::max(__builtin_fabs(rgb.x), std::max(__builtin_fabs(rgb.y), __builtin_fabs(rgb.z))) *
          exposure;
 }
 
@@ -101,10 +99,10 @@ void prepare_sampled(const PreparedMaterial<double>& m, SampledMaterial* out, ui
 double baked_peak(const spectral::BakedMaterial& b, const Mat3& m, double exposure) {
   double peak = 0;
   for (uint32_t l = 0; l < b.light_count; ++l) {
-    peak = larger(peak,
-                  larger(rgb_peak(m, exposure, b.pair[l].kd), rgb_peak(m, exposure, b.pair[l].ks)));
+    peak = std::max(
+        peak, std::max(rgb_peak(m, exposure, b.pair[l].kd), rgb_peak(m, exposure, b.pair[l].ks)));
     for (int j = 0; j < kBakedTableSize; ++j)
-      peak = larger(peak, rgb_peak(m, exposure, b.pair[l].table[j]));
+      peak = std::max(peak, rgb_peak(m, exposure, b.pair[l].table[j]));
   }
   return peak;
 }
@@ -116,7 +114,7 @@ double sampled_lights_peak(const PreparedLights<double>& lights, const PreparedS
     for (uint32_t i = 0; i < s.count; ++i) {
       const float xyz[3] = {light_weight(lights, s, l, i, 0), light_weight(lights, s, l, i, 1),
                             light_weight(lights, s, l, i, 2)};
-      peak = larger(peak, rgb_peak(m, exposure, xyz));
+      peak = std::max(peak, rgb_peak(m, exposure, xyz));
     }
   }
   return peak;
