@@ -81,13 +81,13 @@ struct CopySink {
 
 std::string RuntimeDisplay::init(const runtime::AssetPack& pack,
                                  const platform::DisplayGeometry& display,
-                                 uint32_t strip_tile_rows) {
+                                 int32_t strip_rows) {
   if (const char* why = platform::layout_problem(display.layout))
     return std::string("the display's pixel layout: ") + why;
   display_ = display;
   pack_ = &pack;
   runtime::RuntimeConfig c =
-      firmware::sequence_config(pack, runtime::OutputMode::kStrips, strip_tile_rows);
+      firmware::sequence_config(pack, runtime::OutputMode::kStrips, strip_rows);
   c.width = display.width;
   c.height = display.height;
   repack_ = !runtime_format_for(display.layout, &c.format);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "boards/firmware/sequence_config.h"
 #include "platform/display.h"
 #include "runtime/animation.h"
 #include "runtime/renderer.h"
@@ -20,7 +21,7 @@ class RuntimeDisplay {
   // "" or why the pack cannot be drawn on this display (its size, its layout, the runtime's
   // configuration). The pack must outlive this object.
   std::string init(const runtime::AssetPack& pack, const platform::DisplayGeometry& display,
-                   uint32_t strip_tile_rows = 1);
+                   int32_t strip_rows = firmware::kSequenceStripRows);
 
   // `input`'s frame into `pixels` (the display's buffer, its geometry's stride). `hash`, when not
   // null, gets the FNV-1a of the runtime's rows as it wrote them (boards/firmware/frame_hash.h),

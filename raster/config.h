@@ -33,6 +33,10 @@ struct RasterConfig {
   uint32_t max_triangles = 1u << 16;  // after clipping (a clipped triangle makes up to 7)
   uint32_t max_clipped = 1u << 12;    // triangles that needed geometric clipping
   uint32_t bin_chunks = 1u << 14;     // chunks of kBinChunkEntries triangle references
+  // Triangles go to a TriangleSink as they are set up (Rasterizer::begin_immediate), which draws
+  // them at once: no setups or bins are kept, so max_triangles and bin_chunks may be 0, and
+  // max_clipped is the clip polygons of one triangle at a time (1 is enough).
+  bool immediate = false;
 };
 
 // The window orientation the rasterizer keeps (the sign of a triangle's doubled area, y down):

@@ -190,7 +190,7 @@ void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t verte
     if (!cluster_never_drawn(clusters[c], view)) {
       submit_triangles<ClipVertex, true, uint32_t>(vertices, vertex_count, indices, first,
                                                    first + n, 0, viewport);
-    } else if (setup_count_ < config_.max_triangles) {
+    } else if (has_room()) {
       stats_.culled += n;  // as each would have been (cluster_cull.h)
     } else {
       stats_.dropped_capacity += n;  // the early cull test is skipped when setups are full
@@ -238,7 +238,7 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
       // dropped as before.
       const int64_t area2 = signed_area2(s[0]->snapped, s[1]->snapped, s[2]->snapped);
       const SetupResult early = orientation_result(area2, setup_state_);
-      if (early != SetupResult::kOk && setup_count_ < config_.max_triangles) {
+      if (early != SetupResult::kOk && has_room()) {
         count(early);
         continue;
       }
@@ -284,7 +284,7 @@ void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_
     }
     const int64_t area2 = signed_area2(v[0], v[1], v[2]);
     const SetupResult early = orientation_result(area2, setup_state_);  // as submit_triangles
-    if (early != SetupResult::kOk && setup_count_ < config_.max_triangles) {
+    if (early != SetupResult::kOk && has_room()) {
       count(early);
       continue;
     }
@@ -359,12 +359,12 @@ void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint3
     }
   }
   count(outcome);
+  if (config_.immediate) --polygon_count_;  // drawn: its room is the next one's
 }
 
 SetupResult Rasterizer::add(const SnappedVertex v[3], int64_t area2, uint32_t prim,
                             int32_t clip_poly, const uint8_t fan[3]) {
-  if (setup_count_ == config_.max_triangles) return SetupResult::kDropped;
-  TriangleSetup& t = setups_[setup_count_];
+  if (!has_room()) return SetupResult::kDropped;
   // A tile window's left and top end are applied here rather than in setup, which whole frames
   // (origin 0) then run as before (the test in its loop cost the baked M7 budget frame 88 k
   // instructions). Its snapped coordinates stay the frame's, so edge values, and every covered
@@ -376,6 +376,13 @@ SetupResult Rasterizer::add(const SnappedVertex v[3], int64_t area2, uint32_t pr
                          max3(v[0].x, v[1].x, v[2].x) < origin_x() * kSubpixelOne - reach)) {
     return SetupResult::kOutside;
   }
+  if (config_.immediate) {
+    const SetupResult drawn = sink_.draw(sink_.user, v, area2, prim,
+                                         clip_poly < 0 ? nullptr : &polygons_[clip_poly], fan);
+    if (drawn == SetupResult::kOk) ++stats_.setups;
+    return drawn;
+  }
+  TriangleSetup& t = setups_[setup_count_];
   const SetupResult result = setup_triangle(v, area2, setup_state_, &t);
   if (result != SetupResult::kOk) return result;
   if (offset_window_) {

@@ -4,6 +4,8 @@
 //   begin_frame()        per frame: empties the bins, zeroes the counters
 //   begin_frame(window)  the same for a window of whole tiles: only its pixels are set up and
 //                        binned (strips, and a frame whose geometry needs several passes)
+//   begin_immediate()    instead, with RasterConfig::immediate: a window of pixels whose
+//                        triangles go to a TriangleSink as they come, nothing kept
 //   submit_clip()        per draw: clip-space triangles (cull, clip, snap, set up, bin)
 //   submit_window()      per draw: window-space triangles, same path without the projection
 //   render_tile()        per tile, from any thread (tile_renderer.h); tiles are independent
@@ -34,6 +36,23 @@ struct TileWindow {
   uint32_t x0, y0, columns, rows;
 };
 
+// Pixels [x0, x1) x [y0, y1) of the frame.
+struct PixelWindow {
+  int32_t x0, y0, x1, y1;
+};
+
+// Where an immediate rasterizer's triangles go (RasterConfig::immediate): each one that passes
+// the cull, clip and window tests, in submission order, its vertices snapped and area2 their
+// signed_area2 (not 0). A piece of a clipped triangle comes with its polygon and the three of its
+// points it spans (their barycentrics in the submitted triangle), else poly is null. draw()
+// returns kOk when it drew the triangle (raster/immediate_triangle.h draws one), kOutside when no
+// pixel centre of the window lies in its box.
+struct TriangleSink {
+  void* user = nullptr;
+  SetupResult (*draw)(void* user, const SnappedVertex v[3], int64_t area2, uint32_t prim,
+                      const ClipPolygon* poly, const uint8_t fan[3]) = nullptr;
+};
+
 inline namespace SPECTRAST_TILE_NAMESPACE {  // limits.h: the tile size in the link names
 
 class Rasterizer {
@@ -62,6 +81,11 @@ class Rasterizer {
   // viewport transform and snapping stay the frame's, so a window's pixels are bit for bit the
   // ones the whole frame gives them.
   bool begin_frame(const TileWindow& window);
+  // Starts an immediate window (RasterConfig::immediate): the submits that follow hand their
+  // triangles to `sink` and keep nothing, with the frame's clip planes, viewport and snapping as
+  // begin_frame's. False (nothing changed) when not immediate, the sink has no draw, or the window
+  // is empty or reaches past the frame.
+  bool begin_immediate(const PixelWindow& window, const TriangleSink& sink);
   void submit_clip(const ClipVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                    uint32_t triangle_count, uint32_t prim_base);
   // The same with byte indices (a meshlet's, at most 256 vertices: the firmware component's
@@ -98,8 +122,8 @@ class Rasterizer {
   uint32_t bin_index(uint32_t tile) const {
     return (window_y0_ + tile / tiles_x_) * frame_tiles_x_ + window_x0_ + tile % tiles_x_;
   }
-  int32_t origin_x() const { return static_cast<int32_t>(window_x0_) * kTilePx; }
-  int32_t origin_y() const { return static_cast<int32_t>(window_y0_) * kTilePx; }
+  int32_t origin_x() const { return origin_x_; }  // the window's first pixel column
+  int32_t origin_y() const { return origin_y_; }
   uint32_t frame_tiles_x() const { return frame_tiles_x_; }
   uint32_t frame_tiles_y() const { return frame_tiles_y_; }
 
@@ -137,6 +161,10 @@ class Rasterizer {
   // else the clip planes are built for `viewport`.
   bool begin_submit(uint32_t vertex_count, uint32_t triangle_count, const Viewport& viewport);
   void build_planes(const Viewport& viewport);
+  // The window's pixels [x0, x1) x [y0, y1): reach, origin and setup bounds; counters zeroed.
+  void set_window(int32_t x0, int32_t y0, int32_t x1, int32_t y1);
+  // Setups left, or the sink's unbounded room (immediate).
+  bool has_room() const { return config_.immediate || setup_count_ < config_.max_triangles; }
   // outcode and snap run once per vertex: inlined into the vertex pass (measured,
   // docs/performance.md).
   [[gnu::always_inline]] uint32_t outcode(const double pos[4]) const;
@@ -158,7 +186,9 @@ class Rasterizer {
   uint32_t tiles_x_ = 0, tiles_y_ = 0;              // the current window's
   uint32_t frame_tiles_x_ = 0, frame_tiles_y_ = 0;  // the frame's
   uint32_t window_x0_ = 0, window_y0_ = 0;          // the window's first tile column and row
+  int32_t origin_x_ = 0, origin_y_ = 0;             // its first pixel column and row
   bool offset_window_ = false;                      // either is not 0
+  TriangleSink sink_{};                             // immediate's
   // The window's reach in subpixels: a triangle whose vertices all lie below lo or all above hi
   // on an axis has no sample inside it (outside_window), what add() and setup would decide.
   int32_t reach_x_lo_ = 0, reach_x_hi_ = 0, reach_y_lo_ = 0, reach_y_hi_ = 0;

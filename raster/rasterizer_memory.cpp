@@ -27,8 +27,8 @@ ConfigError Rasterizer::validate(const RasterConfig& c) {
     return ConfigError::kViewportSize;
   }
   if (c.samples != 1 && c.samples != 4) return ConfigError::kSampleCount;
-  if (c.max_vertices_per_submit == 0 || c.max_triangles == 0 || c.max_clipped == 0 ||
-      c.bin_chunks == 0) {
+  if (c.max_vertices_per_submit == 0 || c.max_clipped == 0 ||
+      (!c.immediate && (c.max_triangles == 0 || c.bin_chunks == 0))) {
     return ConfigError::kZeroCapacity;
   }
   return ConfigError::kOk;
@@ -56,15 +56,18 @@ ConfigError Rasterizer::init(const RasterConfig& config, void* arena_base, size_
 
   Arena arena(arena_base, arena_size);
   vertex_states_ = arena.take<VertexState>(config.max_vertices_per_submit);
-  setups_ = arena.take<TriangleSetup>(config.max_triangles);
+  const bool binned = !config.immediate;
+  setups_ = binned ? arena.take<TriangleSetup>(config.max_triangles) : nullptr;
   polygons_ = arena.take<ClipPolygon>(config.max_clipped);
-  TileBin* bins = arena.take<TileBin>(tile_count());
-  BinChunk* chunks = arena.take<BinChunk>(config.bin_chunks);
+  TileBin* bins = binned ? arena.take<TileBin>(tile_count()) : nullptr;
+  BinChunk* chunks = binned ? arena.take<BinChunk>(config.bin_chunks) : nullptr;
   arena_used_ = arena.used();
   if (arena_base == nullptr) return ConfigError::kOk;
   if (arena.failed()) return ConfigError::kArenaTooSmall;
-  bins_.attach(bins, tile_count(), chunks, config.bin_chunks);
-  begin_frame();
+  if (binned) {
+    bins_.attach(bins, tile_count(), chunks, config.bin_chunks);
+    begin_frame();
+  }
   return ConfigError::kOk;
 }
 
@@ -73,31 +76,49 @@ void Rasterizer::begin_frame() {
 }
 
 bool Rasterizer::begin_frame(const TileWindow& w) {
-  if (w.columns == 0 || w.rows == 0 || w.x0 >= frame_tiles_x_ || w.y0 >= frame_tiles_y_ ||
-      w.columns > frame_tiles_x_ - w.x0 || w.rows > frame_tiles_y_ - w.y0) {
+  if (config_.immediate || w.columns == 0 || w.rows == 0 || w.x0 >= frame_tiles_x_ ||
+      w.y0 >= frame_tiles_y_ || w.columns > frame_tiles_x_ - w.x0 ||
+      w.rows > frame_tiles_y_ - w.y0) {
     return false;
   }
   tiles_x_ = w.columns;
   tiles_y_ = w.rows;
   window_x0_ = w.x0;
   window_y0_ = w.y0;
-  offset_window_ = w.x0 != 0 || w.y0 != 0;
   const int32_t x1 = static_cast<int32_t>(w.x0 + w.columns) * kTilePx;
   const int32_t y1 = static_cast<int32_t>(w.y0 + w.rows) * kTilePx;
-  setup_state_.width = x1 < config_.width ? x1 : config_.width;
-  setup_state_.height = y1 < config_.height ? y1 : config_.height;
+  set_window(static_cast<int32_t>(w.x0) * kTilePx, static_cast<int32_t>(w.y0) * kTilePx,
+             x1 < config_.width ? x1 : config_.width, y1 < config_.height ? y1 : config_.height);
+  bins_.clear();
+  setup_count_ = 0;
+  return true;
+}
+
+bool Rasterizer::begin_immediate(const PixelWindow& w, const TriangleSink& sink) {
+  if (!config_.immediate || sink.draw == nullptr || w.x0 < 0 || w.y0 < 0 || w.x0 >= w.x1 ||
+      w.y0 >= w.y1 || w.x1 > config_.width || w.y1 > config_.height) {
+    return false;
+  }
+  sink_ = sink;
+  set_window(w.x0, w.y0, w.x1, w.y1);
+  return true;
+}
+
+void Rasterizer::set_window(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
+  origin_x_ = x0;
+  origin_y_ = y0;
+  offset_window_ = x0 != 0 || y0 != 0;
+  setup_state_.width = x1;
+  setup_state_.height = y1;
   // Pixel i's samples lie in [i 256 + 128 - r, i 256 + 128 + r] (setup.cpp's box): the first
   // pixel's lowest and the last pixel's highest.
   const int32_t r = setup_state_.sample_reach;
-  reach_x_lo_ = origin_x() * kSubpixelOne + kSubpixelHalf - r;
-  reach_y_lo_ = origin_y() * kSubpixelOne + kSubpixelHalf - r;
-  reach_x_hi_ = (setup_state_.width - 1) * kSubpixelOne + kSubpixelHalf + r;
-  reach_y_hi_ = (setup_state_.height - 1) * kSubpixelOne + kSubpixelHalf + r;
-  bins_.clear();
-  setup_count_ = 0;
+  reach_x_lo_ = x0 * kSubpixelOne + kSubpixelHalf - r;
+  reach_y_lo_ = y0 * kSubpixelOne + kSubpixelHalf - r;
+  reach_x_hi_ = (x1 - 1) * kSubpixelOne + kSubpixelHalf + r;
+  reach_y_hi_ = (y1 - 1) * kSubpixelOne + kSubpixelHalf + r;
   polygon_count_ = 0;
   stats_ = FrameStats{};
-  return true;
 }
 
 void Rasterizer::rewind(const Mark& m) {

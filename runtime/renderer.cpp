@@ -1,16 +1,15 @@
 #include "runtime/renderer.h"
 
 #include "raster/arena.h"
-#include "raster/tile_renderer.h"
 #include "runtime/instance_state.h"
-#include "runtime/tile_output.h"
+#include "runtime/strip_draw.h"
 
 namespace spectrast::runtime {
 
 struct Renderer::Layout {
   void* raster_arena;
   size_t raster_bytes;
-  void* tile_depth;  // a strip's tiles' depth buffers
+  float* depth;  // a strip's
   InstanceState* instances;
   fx::BakedPair* pairs;  // light_count per instance
   int16_t (*meshlet_boxes)[4];
@@ -36,27 +35,22 @@ raster::RasterConfig raster_config(const RuntimeConfig& c) {
   r.samples = 1;
   r.cull = raster::CullMode::kBack;
   r.max_vertices_per_submit = kMeshletVertices;
-  r.max_triangles = c.setup_capacity;
-  r.max_clipped = c.max_clipped;
-  r.bin_chunks = c.bin_chunks;
+  r.immediate = true;  // each triangle drawn into the strip as it comes (strip_draw.h)
+  r.max_triangles = 0;
+  r.bin_chunks = 0;
+  r.max_clipped = 1;  // one clipped triangle's polygon at a time
   return r;
 }
 
 uint32_t strip_rows_px(const RuntimeConfig& c) {
-  return c.strip_tile_rows * uint32_t(raster::kTilePx);
-}
-
-// Tiles of a strip (whole tiles across the frame, strip_tile_rows down).
-size_t strip_tiles(const RuntimeConfig& c) {
-  return size_t((c.width + raster::kTilePx - 1) / raster::kTilePx) * c.strip_tile_rows;
+  return uint32_t(c.strip_rows);
 }
 
 bool config_ok(const RuntimeConfig& c) {
   return c.width >= 1 && c.height >= 1 && c.width <= raster::kMaxViewportPx &&
-         c.height <= raster::kMaxViewportPx && c.strip_tile_rows >= 1 &&
-         c.strip_tile_rows <= 4096 / raster::kTilePx && c.max_instances >= 1 &&
-         c.max_instances <= 256 && c.max_meshlets >= 1 && c.setup_capacity >= kMeshletTriangles &&
-         c.bin_chunks >= 1 && c.max_clipped >= 1 &&
+         c.height <= raster::kMaxViewportPx && c.strip_rows >= 1 &&
+         c.strip_rows <= raster::kMaxViewportPx && c.max_instances >= 1 && c.max_instances <= 256 &&
+         c.max_meshlets >= 1 &&
          (c.vertex_stage == VertexStage::kFloat || c.vertex_stage == VertexStage::kFixed);
 }
 
@@ -100,7 +94,7 @@ const char* to_string(FrameStatus s) {
     case FrameStatus::kOk:
       return "ok";
     case FrameStatus::kIncomplete:
-      return "incomplete: a tile's triangles did not fit setup_capacity";
+      return "incomplete: triangles were dropped (stats.dropped_capacity)";
     case FrameStatus::kBadInput:
       return "bad frame input (mesh, material, light count, matrix or range)";
     case FrameStatus::kDisplayTimeout:
@@ -124,7 +118,7 @@ size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t*
   raster::Arena arena(base, size);
   out->raster_bytes = raster_bytes;
   out->raster_arena = arena.take<uint64_t>((raster_bytes + 7) / 8);
-  out->tile_depth = arena.take<uint64_t>(strip_tiles(c) * raster::tile_depth_bytes(rc) / 8);
+  out->depth = arena.take<float>(size_t(c.width) * strip_rows_px(c));
   out->instances = arena.take<InstanceState>(c.max_instances);
   out->pairs = arena.take<fx::BakedPair>(size_t{c.max_instances} * pack.light_count());
   out->meshlet_boxes = reinterpret_cast<int16_t(*)[4]>(arena.take<uint64_t>(c.max_meshlets));
@@ -162,7 +156,7 @@ InitError Renderer::init(const RuntimeConfig& config, const AssetPack& pack, voi
     return InitError::kRaster;
   }
   config_ = config;
-  tile_depth_ = static_cast<uint8_t*>(l.tile_depth);
+  depth_ = l.depth;
   instances_ = l.instances;
   for (uint32_t i = 0; i < config.max_instances; ++i)
     instances_[i].material.pair = l.pairs + size_t{i} * pack.light_count();
@@ -187,10 +181,6 @@ uint32_t Renderer::strip_count(const RuntimeConfig& c) {
 int32_t Renderer::strip_top(uint32_t strip) const {
   return int32_t(strip * strip_rows_px(config_));
 }
-raster::TileWindow Renderer::strip_window(uint32_t strip) const {
-  const uint32_t rows = (uint32_t(strip_height(strip)) + raster::kTilePx - 1) / raster::kTilePx;
-  return {0, strip * config_.strip_tile_rows, raster_.frame_tiles_x(), rows};
-}
 int32_t Renderer::strip_height(uint32_t strip) const {
   const int32_t left = config_.height - strip_top(strip), rows = int32_t(strip_rows_px(config_));
   return left < rows ? left : rows;
@@ -199,11 +189,8 @@ int32_t Renderer::strip_height(uint32_t strip) const {
 // Calls visit(instance, meshlet of its mesh) for the frame's meshlets that can reach the window's
 // pixels, instance by instance, each in its mesh's order (the order of a single pass).
 template <class Visit>
-void Renderer::for_each_meshlet(const raster::TileWindow& window, Visit&& visit) const {
-  const int32_t x0 = int32_t(window.x0) * raster::kTilePx;
-  const int32_t x1 = int32_t(window.x0 + window.columns) * raster::kTilePx;
-  const int32_t y0 = int32_t(window.y0) * raster::kTilePx;
-  const int32_t y1 = int32_t(window.y0 + window.rows) * raster::kTilePx;
+void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visit&& visit) const {
+  const int32_t x0 = window.x0, x1 = window.x1, y0 = window.y0, y1 = window.y1;
   for (uint32_t i = 0; i < instance_count_; ++i) {
     const InstanceState& s = instances_[i];
     if (s.mesh.record == nullptr) continue;  // not visible
@@ -228,11 +215,14 @@ bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml) {
   return true;
 }
 
-// Meshlet k of instance i, transformed and submitted.
-void Renderer::submit_meshlet(uint32_t i, uint32_t k) {
+// Meshlet k of instance i, transformed and submitted: its triangles drawn into the canvas.
+void Renderer::submit_meshlet(StripCanvas& canvas, uint32_t i, uint32_t k) {
   const InstanceState& s = instances_[i];
   const MeshletRecord& ml = s.mesh.meshlets[k];
   const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;  // read in place
+  canvas.instance = &s;
+  canvas.triangles = tri;
+  canvas.to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   if (config_.vertex_stage == VertexStage::kFixed && snap_fixed(s, ml)) {
     raster_.submit_snapped(snapped_, ml.vertex_count, tri, ml.triangle_count, prim_base(i, k));
     return;
@@ -251,65 +241,44 @@ void Renderer::submit_meshlet(uint32_t i, uint32_t k) {
   raster_.submit_clip(clip_, ml.vertex_count, tri, ml.triangle_count, prim_base(i, k));
 }
 
-// One strip: the meshlets that can reach it, in order, each set up once. When one does not fit
-// what the pass has left, the pass is rewound to before it and drawn (each tile keeping its
-// depth in tile_depth_: raster::TilePass), and the meshlet taken again by a new pass: the strip is
-// the one a single pass with room for everything would give. Only a meshlet that does not fit an
-// empty pass (setup_capacity below its triangles after clipping) is drawn in part, and the frame
-// says so.
-void Renderer::draw_strip(const raster::TileWindow& strip, Output& out, FrameResult& result) {
-  using raster::TilePass;
-  bool drawn_before = false;  // an earlier pass of this strip has been drawn
-  const auto draw = [&](bool last) {
-    render_window(
-        out, drawn_before ? TilePass::kMore : (last ? TilePass::kWhole : TilePass::kFirst), result);
-    drawn_before = true;
-    ++result.passes;
-    raster_.begin_frame(strip);
-  };
-  raster_.begin_frame(strip);
-  for_each_meshlet(strip, [&](uint32_t i, uint32_t k) {
-    const raster::Rasterizer::Mark before = raster_.mark();
-    submit_meshlet(i, k);
-    ++result.meshlets_drawn;
-    if (raster_.stats().complete()) return;
-    if (before.setups > 0) {  // room made by drawing what the pass holds
-      raster_.rewind(before);
-      draw(false);
-      submit_meshlet(i, k);
-      ++result.meshlets_drawn;
-    }
-    if (!raster_.stats().complete()) draw(false);  // in part, counted as dropped
-  });
-  draw(true);
-}
-
+// One strip: cleared, then the meshlets that can reach it, in order, each triangle drawn into
+// the strip's pixels and depth as the rasterizer hands it over (strip_draw.h).
 template <PixelFormat kFormat>
-void Renderer::render_tiles(Output& out, raster::TilePass pass) {
-  const RuntimeShader shader{instances_};
-  StripTarget<kFormat> target{pack_->display(), out.pixels, out.stride, out.y0};
-  const size_t depth_bytes = raster::tile_depth_bytes(raster_.config());
-  for (uint32_t t = 0; t < raster_.tile_count(); ++t)
-    raster::render_tile_direct(raster_, t, tile_depth_ + t * depth_bytes, shader, target, pass);
-}
-
-void Renderer::render_window(Output& out, raster::TilePass pass, FrameResult& result) {
-  switch (config_.format) {
-    case PixelFormat::kRgb565:
-      render_tiles<PixelFormat::kRgb565>(out, pass);
-      break;
-    case PixelFormat::kRgb565Swapped:
-      render_tiles<PixelFormat::kRgb565Swapped>(out, pass);
-      break;
-    case PixelFormat::kRgb888:
-      render_tiles<PixelFormat::kRgb888>(out, pass);
-      break;
-    case PixelFormat::kXrgb8888:
-      render_tiles<PixelFormat::kXrgb8888>(out, pass);
-      break;
-  }
+void Renderer::draw_strip_in(uint32_t strip, const Output& out, FrameResult& result) {
+  const int32_t y0 = strip_top(strip), y1 = y0 + strip_height(strip);
+  StripCanvas canvas{&pack_->display(),
+                     out.pixels,
+                     out.stride,
+                     out.y0,
+                     raster::DepthWindow{depth_, 0, y0, config_.width, y1, config_.width},
+                     nullptr,
+                     nullptr,
+                     nullptr};
+  fill_rows<kFormat>(canvas, config_.width, y0, y1, fx::Rgb24{0, 0, 0});
+  for (size_t i = 0, n = size_t(config_.width) * size_t(y1 - y0); i < n; ++i) depth_[i] = 1.0f;
+  const raster::PixelWindow window{0, y0, config_.width, y1};
+  raster_.begin_immediate(window, raster::TriangleSink{&canvas, &draw_to_canvas<kFormat>});
+  for_each_meshlet(window, [&](uint32_t i, uint32_t k) {
+    submit_meshlet(canvas, i, k);
+    ++result.meshlets_drawn;
+  });
+  ++result.passes;
   result.stats += raster_.stats();
   if (!raster_.stats().complete()) result.status = FrameStatus::kIncomplete;
+}
+
+// The pixel format chosen once a strip, not per pixel.
+void Renderer::draw_strip(uint32_t strip, const Output& out, FrameResult& result) {
+  switch (config_.format) {
+    case PixelFormat::kRgb565:
+      return draw_strip_in<PixelFormat::kRgb565>(strip, out, result);
+    case PixelFormat::kRgb565Swapped:
+      return draw_strip_in<PixelFormat::kRgb565Swapped>(strip, out, result);
+    case PixelFormat::kRgb888:
+      return draw_strip_in<PixelFormat::kRgb888>(strip, out, result);
+    case PixelFormat::kXrgb8888:
+      return draw_strip_in<PixelFormat::kXrgb8888>(strip, out, result);
+  }
 }
 
 // A strip's change against the previous frame, recorded for the next.
@@ -349,7 +318,7 @@ FrameResult Renderer::render(const FrameInput& input, const BandSink& sink) {
     sent_[slot] = false;
     const int32_t y0 = strip_top(b), rows = strip_height(b);
     Output out{strips_[slot], stride, y0};
-    draw_strip(strip_window(b), out, result);
+    draw_strip(b, out, result);
     const bool changed = strip_changed(b, strips_[slot], stride, rows);
     note_change(result, b, changed);
     const Band band{b, slot, 0, y0, config_.width, rows, strips_[slot], stride, changed};
@@ -364,8 +333,8 @@ FrameResult Renderer::render(const FrameInput& input, uint8_t* framebuffer, int3
   FrameResult result = begin(input, OutputMode::kFrame);
   if (result.status != FrameStatus::kOk) return result;
   Output out{framebuffer, stride, 0};
-  for (uint32_t b = 0; b < strip_count_; ++b) {  // strips too: a strip's tiles keep depth
-    draw_strip(strip_window(b), out, result);
+  for (uint32_t b = 0; b < strip_count_; ++b) {  // strips too: the depth is a strip's
+    draw_strip(b, out, result);
     note_change(result, b,
                 strip_changed(b, framebuffer + strip_top(b) * stride, stride, strip_height(b)));
   }

@@ -11,14 +11,12 @@
 //
 // Both outputs are drawn strip by strip. For a strip, each visible meshlet (at most 64 vertices)
 // whose back-face cone does not cull it and whose screen box reaches the strip is transformed
-// (VertexStage: float, or integers without an FPU), set up and binned once; the strip's tiles
-// are shaded in the fixed-point microcontroller tier (spectral/fixed/mcu_kernels.h) in object
-// space, each fragment straight into the strip's pixels. When a meshlet does not fit what
-// `setup_capacity` has left, the pass is drawn with what it holds and a new one takes the meshlet,
-// each tile keeping its depth between them (raster::TilePass): the same pixels as one pass with
-// room for all, the passes counted in FrameResult::passes. Only a meshlet that alone does not fit
-// (more triangles after clipping than setup_capacity) is drawn in part, and the frame says so
-// (FrameStatus::kIncomplete): never a wrong picture presented as right.
+// (VertexStage: float, or integers without an FPU) and each of its triangles that reaches the
+// strip is drawn at once (raster::Rasterizer::begin_immediate), every covered pixel depth-tested
+// against the strip's own depth buffer and shaded in the fixed-point microcontroller tier
+// (spectral/fixed/mcu_kernels.h) in object space straight into the strip's pixels. Nothing is
+// kept between triangles, so a strip holds any number of them in the same memory: one geometry
+// pass a strip, never a triangle dropped for room.
 #pragma once
 
 #include <cstddef>
@@ -28,10 +26,6 @@
 #include "runtime/asset_pack.h"
 #include "runtime/frame_input.h"
 #include "spectral/fixed/mcu_kernels.h"
-
-namespace spectrast::raster {
-enum class TilePass : uint8_t;  // raster/tile_renderer.h
-}  // namespace spectrast::raster
 
 namespace spectrast::runtime {
 
@@ -62,15 +56,10 @@ struct RuntimeConfig {
   int32_t width = 320, height = 240;
   PixelFormat format = PixelFormat::kRgb565;
   OutputMode output = OutputMode::kStrips;
-  uint32_t strip_tile_rows = 1;  // rows of tiles a strip (and a change-report band) holds
+  int32_t strip_rows = 32;  // pixel rows a strip (and a change-report band) holds, 1 .. 4096
   VertexStage vertex_stage = kNativeVertexStage;
   uint32_t max_instances = 4;    // instances one frame draws
   uint32_t max_meshlets = 1024;  // meshlets of one frame's instances, summed
-  // Triangles one pass sets up (120 bytes each), at least a meshlet's 124: clipping can make one
-  // triangle up to 8, so 992 or more guarantee that any meshlet fits an empty pass.
-  uint32_t setup_capacity = 1024;
-  uint32_t bin_chunks = 256;  // of raster::kBinChunkEntries references
-  uint32_t max_clipped = 64;  // triangles one pass clips geometrically
 };
 
 // A finished strip: rows [y, y + height) of the frame, all `width` pixels, `stride` bytes apart.
@@ -105,7 +94,8 @@ const char* to_string(InitError error);
 
 enum class FrameStatus : uint8_t {
   kOk,
-  kIncomplete,      // some tile's triangles did not fit even alone: stats.dropped_capacity
+  kIncomplete,      // a triangle was dropped (stats.dropped_capacity): not by this design's
+                    // sizes, which draw every triangle at once, but checked all the same
   kBadInput,        // an instance's mesh or material, a light count, a matrix out of range
   kDisplayTimeout,  // BandSink::wait gave up
   kNotInitialised,
@@ -115,13 +105,14 @@ const char* to_string(FrameStatus status);
 
 struct FrameResult {
   FrameStatus status = FrameStatus::kNotInitialised;
-  uint32_t passes = 0;           // passes drawn (one per strip when each fits one)
-  uint32_t meshlets_drawn = 0;   // meshlet submissions (once per strip it reaches, twice when it
-                                 // opened a new pass)
+  uint32_t passes = 0;           // geometry passes: one a strip
+  uint32_t meshlets_drawn = 0;   // meshlet submissions (once per strip it reaches)
   uint32_t meshlets_culled = 0;  // skipped whole by their back-face cone, once per frame
   raster::FrameStats stats;      // summed over the passes
   uint64_t changed_bands = 0;    // bit i: strip i changed (strips past 63 share bit 63)
 };
+
+struct StripCanvas;  // strip_draw.h
 
 // In the tile size's namespace like raster::Rasterizer, which it holds (raster/limits.h): a
 // program compiled with another tile size than the library's fails to link.
@@ -150,14 +141,12 @@ class Renderer {
   FrameResult begin(const FrameInput& input, OutputMode mode);
   FrameStatus prepare(const FrameInput& input, FrameResult& result);
   template <class Visit>
-  void for_each_meshlet(const raster::TileWindow& window, Visit&& visit) const;
-  void submit_meshlet(uint32_t instance, uint32_t meshlet);
+  void for_each_meshlet(const raster::PixelWindow& window, Visit&& visit) const;
+  void submit_meshlet(StripCanvas& canvas, uint32_t instance, uint32_t meshlet);
   bool snap_fixed(const InstanceState& s, const MeshletRecord& ml);
-  void draw_strip(const raster::TileWindow& strip, Output& out, FrameResult& result);
-  void render_window(Output& out, raster::TilePass pass, FrameResult& result);
+  void draw_strip(uint32_t strip, const Output& out, FrameResult& result);
   template <PixelFormat kFormat>
-  void render_tiles(Output& out, raster::TilePass pass);
-  raster::TileWindow strip_window(uint32_t strip) const;
+  void draw_strip_in(uint32_t strip, const Output& out, FrameResult& result);
   int32_t strip_top(uint32_t strip) const;     // first frame row
   int32_t strip_height(uint32_t strip) const;  // rows (the last strip may be shorter)
   bool strip_changed(uint32_t strip, const uint8_t* pixels, int32_t stride, int32_t rows);
@@ -166,7 +155,7 @@ class Renderer {
   RuntimeConfig config_{};
   const AssetPack* pack_ = nullptr;
   raster::Rasterizer raster_;
-  uint8_t* tile_depth_ = nullptr;       // each tile of a strip its depth (raster::tile_depth_bytes)
+  float* depth_ = nullptr;              // a strip's: width x strip_rows
   InstanceState* instances_ = nullptr;  // config_.max_instances
   uint32_t instance_count_ = 0;
   // config_.max_meshlets: the pixels a meshlet can reach (x0, x1, y0, y1), or x0 > x1

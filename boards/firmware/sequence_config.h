@@ -6,24 +6,23 @@
 
 namespace spectrast::firmware {
 
+// The strip height the sequence is measured with (docs/firmware.md's table: RAM against
+// instructions); the frames are the same at every height (tested).
+inline constexpr int32_t kSequenceStripRows = 32;
+
 inline runtime::RuntimeConfig sequence_config(const runtime::AssetPack& pack,
                                               runtime::OutputMode output,
-                                              uint32_t strip_tile_rows = 1) {
+                                              int32_t strip_rows = kSequenceStripRows) {
   runtime::RuntimeConfig c;
   c.width = int32_t(pack.header().width);
   c.height = int32_t(pack.header().height);
   c.format = runtime::PixelFormat::kRgb565;
   c.output = output;
-  c.strip_tile_rows = strip_tile_rows;
+  c.strip_rows = strip_rows;
   c.max_instances = pack.mesh_count();  // one instance a mesh
   c.max_meshlets = 0;
   for (uint32_t m = 0; m < pack.mesh_count(); ++m)
     c.max_meshlets += pack.mesh(m).record->meshlet_count;
-  // Room for any meshlet, clipped or not (renderer.h); a pass that runs out of setups or bin
-  // chunks is drawn and the next takes over, the frame the same whatever the two (tested).
-  c.setup_capacity = 992;
-  c.bin_chunks = 96;
-  c.max_clipped = 64;
   return c;
 }
 

@@ -1,6 +1,7 @@
 // The sequence (sequence.h) rendered by the firmware component on this machine from a pack
 // file, one line per frame: what the MPS2 images print, for run_mps2.sh to compare.
-//   runtime_sequence PACK.spak [frame | strips [TILE_ROWS]]
+//   runtime_sequence PACK.spak [frame | strips [ROWS [float | fixed]]]  (ROWS: strip height in
+//   pixels)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,8 +15,7 @@
 int main(int argc, char** argv) {
   using namespace spectrast;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s PACK.spak [frame | strips [TILE_ROWS [float | fixed]]]\n",
-                 argv[0]);
+    std::fprintf(stderr, "usage: %s PACK.spak [frame | strips [ROWS [float | fixed]]]\n", argv[0]);
     return 2;
   }
   std::ifstream in(argv[1], std::ios::binary);
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const bool frame = argc > 2 && std::strcmp(argv[2], "frame") == 0;
-  const uint32_t rows = argc > 3 ? uint32_t(std::atoi(argv[3])) : 1;
+  const int32_t rows = argc > 3 ? std::atoi(argv[3]) : firmware::kSequenceStripRows;
   runtime::RuntimeConfig c = firmware::sequence_config(
       pack, frame ? runtime::OutputMode::kFrame : runtime::OutputMode::kStrips, rows);
   if (argc > 4) {

@@ -21,7 +21,8 @@ target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 # The firmware component's image: the animated sequence from the pack linked into flash, with
 # the core's own vertex stage (float with an FPU, fixed point without); on a core with an FPU,
 # runtime_mps2_fixed runs the fixed-point stage too.
-set(SPECTRAST_RUNTIME_STRIP_ROWS 1 CACHE STRING "Strip height (tile rows) of the runtime image")
+set(SPECTRAST_RUNTIME_STRIP_ROWS "" CACHE STRING
+    "Strip height (pixel rows) of the runtime image; empty: the sequence's (sequence_config.h)")
 set(runtime_images runtime_mps2)
 if(SPECTRAST_MCU_FLAGS MATCHES "mfpu")
   list(APPEND runtime_images runtime_mps2_fixed)
@@ -29,8 +30,10 @@ endif()
 foreach(image ${runtime_images})
   spectrast_mps2_image(${image} runtime_main.cpp)
   target_link_libraries(${image} PRIVATE spectrast_sequence)
-  target_compile_definitions(${image} PRIVATE
-                             SPECTRAST_RUNTIME_STRIP_ROWS=${SPECTRAST_RUNTIME_STRIP_ROWS})
+  if(SPECTRAST_RUNTIME_STRIP_ROWS)
+    target_compile_definitions(${image} PRIVATE
+                               SPECTRAST_RUNTIME_STRIP_ROWS=${SPECTRAST_RUNTIME_STRIP_ROWS})
+  endif()
 endforeach()
 if(TARGET runtime_mps2_fixed)
   target_compile_definitions(runtime_mps2_fixed PRIVATE SPECTRAST_RUNTIME_FIXED_VERTEX)
@@ -106,7 +109,7 @@ if(SPECTRAST_BUILD_TESTS)
     add_test(NAME ${image}_sequence_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_mps2.sh ${QEMU_SYSTEM_ARM} ${SPECTRAST_MPS2_BOARD}
                      $<TARGET_FILE:${image}> ${SPECTRAST_HOST_BUILD}/boards/runtime_sequence
-                     ${SPECTRAST_GENERATED}/mcu_sequence.spak strips 1 ${stage})
+                     ${SPECTRAST_GENERATED}/mcu_sequence.spak strips 32 ${stage})
     set_tests_properties(${image}_sequence_on_${SPECTRAST_MPS2_BOARD}_hashes_like_the_host
                          PROPERTIES LABELS "board;firmware" TIMEOUT 1200)
   endforeach()

@@ -22,12 +22,12 @@ using namespace spectrast;
 // The stack's bound, stated (docs/firmware.md) and checked: the deepest frame measured plus room.
 constexpr uint32_t kStackBound = 8 * 1024;
 constexpr uint32_t kPaint = 0x5a5aa5a5u;
-// Strip height in tile rows (-DSPECTRAST_RUNTIME_STRIP_ROWS=N at configure time measures others;
+// Strip height in pixel rows (-DSPECTRAST_RUNTIME_STRIP_ROWS=N at configure time measures others;
 // the frames are the same at every height).
 #ifndef SPECTRAST_RUNTIME_STRIP_ROWS
-#define SPECTRAST_RUNTIME_STRIP_ROWS 1
+#define SPECTRAST_RUNTIME_STRIP_ROWS firmware::kSequenceStripRows
 #endif
-constexpr uint32_t kStripTileRows = SPECTRAST_RUNTIME_STRIP_ROWS;
+constexpr int32_t kStripRows = SPECTRAST_RUNTIME_STRIP_ROWS;
 // The vertex stage: the core's own (fixed point without an FPU) unless the build names one
 // (-DSPECTRAST_RUNTIME_FIXED_VERTEX: the fixed-point stage on a core with an FPU too).
 #ifdef SPECTRAST_RUNTIME_FIXED_VERTEX
@@ -114,7 +114,7 @@ int main() {
   for (const runtime::OutputMode mode :
        {runtime::OutputMode::kStrips, runtime::OutputMode::kFrame}) {
     const bool strips = mode == runtime::OutputMode::kStrips;
-    runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripTileRows);
+    runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripRows);
     c.vertex_stage = kVertexStage;
     const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
     uint8_t* framebuffer = ram + ((bytes + 7) & ~size_t{7});
@@ -169,8 +169,8 @@ int main() {
       unsigned(data_bss), unsigned(used[0]), unsigned(used[1]), unsigned(stack),
       unsigned(kStackBound), unsigned(data_bss + used[0] + stack),
       unsigned(data_bss + used[1] + stack));
-  std::printf("pack in flash: %u bytes; strips of %u tile rows of %d pixels; %s vertex stage\n",
-              unsigned(kSequencePack_bytes), unsigned(kStripTileRows), int(raster::kTilePx),
+  std::printf("pack in flash: %u bytes; strips of %d rows; %s vertex stage\n",
+              unsigned(kSequencePack_bytes), int(kStripRows),
               kVertexStage == runtime::VertexStage::kFixed ? "fixed-point" : "float");
   if (stack > kStackBound) {
     std::printf("runtime: the stack reached %u bytes, past its bound of %u\n", unsigned(stack),

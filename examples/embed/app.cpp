@@ -70,12 +70,7 @@ int run_app(const uint8_t* pack_bytes_ptr, uint32_t pack_bytes, uint32_t frames,
     print("\n");
     return 1;
   }
-  runtime::RuntimeConfig config;  // 320x240 RGB565 in strips of one tile row
-  // Room for any meshlet after clipping (8 pieces for each of its 124 triangles): a pass that
-  // fills up is drawn and the next one takes over, so these trade RAM against passes, never
-  // against the picture.
-  config.setup_capacity = 992;
-  config.bin_chunks = 96;
+  runtime::RuntimeConfig config;  // 320x240 RGB565 in strips of 32 rows
   config.max_instances = pack.mesh_count();
   config.max_meshlets = 0;
   for (uint32_t m = 0; m < pack.mesh_count(); ++m)

@@ -12,7 +12,7 @@ if(NOT SPECTRAST_HOST_TOOLS)
   set_tests_properties(firmware_hash_equals_the_hosts PROPERTIES LABELS "cross;firmware" TIMEOUT 600)
   # The firmware component's sequence, both vertex stages, against the host's frames.
   foreach(stage float fixed)
-    set(args ${SPECTRAST_GENERATED}/mcu_sequence.spak strips 1 ${stage})
+    set(args ${SPECTRAST_GENERATED}/mcu_sequence.spak strips 32 ${stage})
     add_test(NAME runtime_sequence_${stage}_equals_the_hosts
              COMMAND ${PROJECT_SOURCE_DIR}/tests/determinism/same_output.sh
                      ${SPECTRAST_HOST_BUILD}/boards/runtime_sequence ${args} --

@@ -302,7 +302,7 @@ INSTANTIATE_TEST_SUITE_P(Runtime, EveryVertexStage,
                            return info.param == runtime::VertexStage::kFixed ? "Fixed" : "Float";
                          });
 
-TEST_P(EveryVertexStage, StripsEqualWholeFramesAtEveryHeightCapacityAndFormat) {
+TEST_P(EveryVertexStage, StripsEqualWholeFramesAtEveryHeightAndFormat) {
   AssetPack p;
   ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
   for (const auto format : {runtime::PixelFormat::kRgb565, runtime::PixelFormat::kRgb565Swapped,
@@ -310,18 +310,17 @@ TEST_P(EveryVertexStage, StripsEqualWholeFramesAtEveryHeightCapacityAndFormat) {
     runtime::RuntimeConfig whole = firmware::sequence_config(p, runtime::OutputMode::kFrame);
     whole.vertex_stage = GetParam();
     whole.format = format;
-    whole.setup_capacity = 16384;  // one pass: the reference
-    whole.bin_chunks = 4096;
+    whole.strip_rows = whole.height;  // one strip, one geometry pass: the reference
     auto ref = renderer(p, whole);
     for (const uint32_t i : {0u, 7u, 20u}) {
       const uint64_t want = frame(ref->r, p, i);
-      for (const auto& [rows, capacity] : {std::pair{1u, 1024u}, {2u, 300u}, {3u, 128u}}) {
+      // A row a strip, odd heights whose strips end anywhere, the sequence's, a last strip short.
+      for (const int32_t rows : {1, 7, 32, 64, 100}) {
         runtime::RuntimeConfig c = firmware::sequence_config(p, runtime::OutputMode::kStrips, rows);
         c.vertex_stage = GetParam();
         c.format = format;
-        c.setup_capacity = capacity;
         auto strips = renderer(p, c);
-        EXPECT_EQ(frame(strips->r, p, i), want) << int(format) << " " << rows << " " << capacity;
+        EXPECT_EQ(frame(strips->r, p, i), want) << int(format) << " " << rows;
       }
     }
   }

@@ -1,0 +1,152 @@
+// One triangle drawn at once into a window of pixels that has its own depth buffer: no setup
+// record, no bins, no tiles. The firmware component's strips (runtime/strip_draw.h) draw each
+// triangle this way as the vertex pass hands it over, so a strip needs only its pixels and their
+// depth, whatever its triangle count.
+//
+// The same pixels and values as setup_triangle and the tile job's one-sample path (setup.cpp,
+// tile_renderer.h) give a triangle: the top-left fill rule from the same integer edge functions,
+// E_k = a_k (s.x - from.x) + b_k (s.y - from.y) - bias_k at pixel centres, the same screen-linear
+// depth z0 + E1 dz/dE1 + E2 dz/dE2 and the same perspective weights, so the depth test (kLess,
+// writing) keeps the same fragment of two triangles in submission order.
+//
+//   budget (limits.h's bounds)                                          | type
+//   --------------------------------------------------------------------+-------
+//   snapped coordinates, 1/256 px: |x|, |y| <= 2^21 + 2^9                | int32
+//   a_k, b_k (coordinate differences): |a|, |b| <= 2^22 + 2^10           | int32
+//   pixel centres walked: inside the vertices' box (the box is rounded  |
+//   inwards to centres), and the steps go one pixel past it (a run's     |
+//   end, the next row), so |s - from| <= D + 256, D the box's extent     |
+//   |E| <= (|a| + |b|) (D + 256) + 1                                     | int32 when
+//                                                                        | (|a|+|b|)(D+512) <
+//                                                                        2^31-2, | else int64
+// Micro-triangles (a pixel or two, the firmware's meshes) take the int32 walk: D < 2^11 and
+// |a| + |b| < 2^12 give |E| < 2^24.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/block_lanes.h"
+#include "raster/limits.h"
+#include "raster/setup.h"
+#include "raster/tile_fragment.h"
+
+namespace spectrast::raster {
+
+// Pixels [x0, x1) x [y0, y1) of the frame and their depth, row by row, `stride` floats apart
+// (the window's first pixel at depth[0]).
+struct DepthWindow {
+  float* depth;
+  int32_t x0, y0, x1, y1, stride;
+};
+
+namespace detail {
+
+// What a covered pixel's depth and weights need (depth_at and perspective_weights read these
+// names, as they read PixelConstants').
+struct ImmediateConstants {
+  float z0, dz_de1, dz_de2;
+  float inv_w[3];
+};
+
+inline int32_t abs_i32(int32_t v) {
+  return v < 0 ? -v : v;
+}
+
+// The rows of [px0, px1) x [py0, py1): each row of a triangle is one run of pixels, found by
+// stepping to it; every covered pixel's depth tested, and shade(x, y, w) called with its
+// perspective-correct barycentrics when it passes (its depth already written).
+template <class Int, class Shade>
+void walk_rows(const Int origin[3], const Int step_x[3], const Int step_y[3], const int32_t bias[3],
+               int32_t px0, int32_t py0, int32_t px1, int32_t py1, const ImmediateConstants& k,
+               const DepthWindow& d, Shade& shade) {
+  Int row[3] = {origin[0], origin[1], origin[2]};
+  float* depth_row = d.depth + (py0 - d.y0) * d.stride - d.x0;
+  for (int32_t y = py0; y < py1; ++y, depth_row += d.stride) {
+    Int e[3] = {row[0], row[1], row[2]};
+    for (int i = 0; i < 3; ++i) row[i] += step_y[i];
+    int32_t x = px0;
+    for (; x < px1 && (e[0] | e[1] | e[2]) < 0; ++x)
+      for (int i = 0; i < 3; ++i) e[i] += step_x[i];
+    for (; x < px1 && (e[0] | e[1] | e[2]) >= 0; ++x) {
+      float ef[3];
+      for (int i = 0; i < 3; ++i) ef[i] = edge_to_float(e[i] + static_cast<Int>(bias[i]));
+      for (int i = 0; i < 3; ++i) e[i] += step_x[i];
+      const float z = depth_at(k, ef[1], ef[2]);
+      if (!(z < depth_row[x])) continue;
+      depth_row[x] = z;
+      float w[3];
+      perspective_weights(k, ef, w);
+      shade(x, y, w);
+    }
+  }
+}
+
+}  // namespace detail
+
+// Draws triangle v (area2 = signed_area2(v), not 0; its orientation already chosen by the cull
+// test) into window d: kOk when its box holds a pixel centre of the window (whether or not one is
+// covered), else kOutside.
+template <class Shade>
+SetupResult draw_immediate(const SnappedVertex v[3], int64_t area2, const DepthWindow& d,
+                           Shade&& shade) {
+  const int32_t orientation = area2 > 0 ? 1 : -1;
+  const int64_t area = area2 * orientation;
+  int32_t xmin = v[0].x, xmax = v[0].x, ymin = v[0].y, ymax = v[0].y;
+  for (int i = 1; i < 3; ++i) {
+    xmin = v[i].x < xmin ? v[i].x : xmin;
+    xmax = v[i].x > xmax ? v[i].x : xmax;
+    ymin = v[i].y < ymin ? v[i].y : ymin;
+    ymax = v[i].y > ymax ? v[i].y : ymax;
+  }
+  // Pixel i's centre is i 256 + 128: the first at or right of xmin, the last at or left of xmax
+  // (>> floors for either sign), then the window's.
+  int32_t px0 = -((-(xmin - kSubpixelHalf)) >> kSubpixelBits);
+  int32_t py0 = -((-(ymin - kSubpixelHalf)) >> kSubpixelBits);
+  int32_t px1 = ((xmax - kSubpixelHalf) >> kSubpixelBits) + 1;
+  int32_t py1 = ((ymax - kSubpixelHalf) >> kSubpixelBits) + 1;
+  px0 = px0 < d.x0 ? d.x0 : px0;
+  py0 = py0 < d.y0 ? d.y0 : py0;
+  px1 = px1 > d.x1 ? d.x1 : px1;
+  py1 = py1 > d.y1 ? d.y1 : py1;
+  if (px0 >= px1 || py0 >= py1) return SetupResult::kOutside;
+
+  int32_t a[3], b[3], bias[3], widest = 0;
+  int64_t origin[3];
+  const int32_t sx = px0 * kSubpixelOne + kSubpixelHalf, sy = py0 * kSubpixelOne + kSubpixelHalf;
+  for (int k = 0; k < 3; ++k) {
+    const SnappedVertex& from = v[(k + 1) % 3];
+    const SnappedVertex& to = v[(k + 2) % 3];
+    a[k] = -(to.y - from.y) * orientation;
+    b[k] = (to.x - from.x) * orientation;
+    const int32_t lead = a[k] != 0 ? a[k] : b[k];  // top or left edge: lead > 0 (setup.cpp)
+    bias[k] = static_cast<int32_t>(static_cast<uint32_t>(lead - 1) >> 31);
+    origin[k] = int64_t{a[k]} * (sx - from.x) + int64_t{b[k]} * (sy - from.y) - bias[k];
+    const int32_t extent = detail::abs_i32(a[k]) + detail::abs_i32(b[k]);
+    widest = extent > widest ? extent : widest;
+  }
+  const int32_t span = (xmax - xmin > ymax - ymin ? xmax - xmin : ymax - ymin) + 2 * kSubpixelOne;
+
+  // setup.cpp's depth and weights: the area as float from int32 where it fits.
+  const float area_f =
+      area <= INT32_MAX ? static_cast<float>(static_cast<int32_t>(area)) : static_cast<float>(area);
+  const float inv_area = 1.0f / area_f;
+  const detail::ImmediateConstants k{v[0].z,
+                                     (v[1].z - v[0].z) * inv_area,
+                                     (v[2].z - v[0].z) * inv_area,
+                                     {v[0].inv_w, v[1].inv_w, v[2].inv_w}};
+  if (int64_t{widest} * span < (int64_t{1} << 31) - 2) {
+    const int32_t o[3] = {int32_t(origin[0]), int32_t(origin[1]), int32_t(origin[2])};
+    const int32_t stx[3] = {a[0] * kSubpixelOne, a[1] * kSubpixelOne, a[2] * kSubpixelOne};
+    const int32_t sty[3] = {b[0] * kSubpixelOne, b[1] * kSubpixelOne, b[2] * kSubpixelOne};
+    detail::walk_rows<int32_t>(o, stx, sty, bias, px0, py0, px1, py1, k, d, shade);
+  } else {
+    const int64_t stx[3] = {int64_t{a[0]} * kSubpixelOne, int64_t{a[1]} * kSubpixelOne,
+                            int64_t{a[2]} * kSubpixelOne};
+    const int64_t sty[3] = {int64_t{b[0]} * kSubpixelOne, int64_t{b[1]} * kSubpixelOne,
+                            int64_t{b[2]} * kSubpixelOne};
+    detail::walk_rows<int64_t>(origin, stx, sty, bias, px0, py0, px1, py1, k, d, shade);
+  }
+  return SetupResult::kOk;
+}
+
+}  // namespace spectrast::raster

@@ -1,0 +1,89 @@
+// A strip as the rasterizer draws into it (raster::Rasterizer::begin_immediate): its pixels (a
+// strip buffer, or the framebuffer's rows), their depth, and the meshlet whose triangles are being
+// handed over. Each triangle is drawn at once (raster/immediate_triangle.h) and each covered pixel
+// that passes the depth test is shaded in the microcontroller tier, in its instance's object
+// space, and stored in the strip's format.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/immediate_triangle.h"
+#include "raster/rasterizer.h"
+#include "runtime/display_pack.h"
+#include "runtime/instance_state.h"
+#include "spectral/fixed/interpolate.h"
+
+namespace spectrast::runtime {
+
+struct StripCanvas {
+  const DisplayTables* tables;
+  uint8_t* pixels;  // frame row y0, column 0
+  int32_t stride, y0;
+  raster::DepthWindow depth;  // the strip's rows, all columns
+  // The meshlet being submitted (Renderer::submit_meshlet sets them before each submit).
+  const Renderer::InstanceState* instance;
+  const uint8_t* triangles;  // its byte indices
+  const uint32_t* to_mesh;   // its vertices' indices in the mesh
+};
+
+template <PixelFormat kFormat>
+constexpr int32_t kPixelBytes = kFormat == PixelFormat::kXrgb8888 ? 4
+                                : kFormat == PixelFormat::kRgb888 ? 3
+                                                                  : 2;
+
+// Rows [y0, y1) of the canvas, every column, in colour c: the dither repeats every four pixels
+// across and down, so the 4 x 4 pattern is packed once and copied.
+template <PixelFormat kFormat>
+void fill_rows(const StripCanvas& canvas, int32_t width, int32_t y0, int32_t y1,
+               const spectral::fixed::Rgb24& c) {
+  constexpr int32_t kBytes = kPixelBytes<kFormat>;
+  uint8_t pattern[4][4][kBytes];
+  for (int32_t j = 0; j < 4; ++j)
+    for (int32_t i = 0; i < 4; ++i) store_pixel(*canvas.tables, kFormat, c, i, j, pattern[j][i]);
+  for (int32_t y = y0; y < y1; ++y) {
+    uint8_t* out = canvas.pixels + (y - canvas.y0) * canvas.stride;
+    for (int32_t x = 0; x < width; ++x, out += kBytes)
+      for (int32_t k = 0; k < kBytes; ++k) out[k] = pattern[y & 3][x & 3][k];
+  }
+}
+
+// raster::TriangleSink::draw for a canvas (user): triangle prim & 127 of the canvas's meshlet,
+// its packed vertices read once, interpolated per pixel in the microcontroller tier
+// (interpolate_mcu) and shaded by the instance's kernel.
+template <PixelFormat kFormat>
+raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3], int64_t area2,
+                                   uint32_t prim, const raster::ClipPolygon* poly,
+                                   const uint8_t fan[3]) {
+  namespace fx = spectral::fixed;
+  const StripCanvas& canvas = *static_cast<const StripCanvas*>(user);
+  const Renderer::InstanceState& s = *canvas.instance;
+  const uint8_t* t = canvas.triangles + 3 * (prim & 127u);
+  const PackedVertex* corner[3] = {&s.mesh.vertices[canvas.to_mesh[t[0]]],
+                                   &s.mesh.vertices[canvas.to_mesh[t[1]]],
+                                   &s.mesh.vertices[canvas.to_mesh[t[2]]]};
+  // Positions as Q16.16 of the grid space and normals at their 16-bit scale, as they are
+  // (asset_format.h's PackedVertex).
+  fx::Vec3i p[3], n[3];
+  for (int k = 0; k < 3; ++k) {
+    p[k] = {corner[k]->position[0], corner[k]->position[1], corner[k]->position[2]};
+    n[k] = {corner[k]->normal[0], corner[k]->normal[1], corner[k]->normal[2]};
+  }
+  return raster::draw_immediate(v, area2, canvas.depth, [&](int32_t x, int32_t y, float w[3]) {
+    if (poly != nullptr) {  // a piece of a clipped triangle: its weights in the whole triangle
+      float whole[3];
+      for (int i = 0; i < 3; ++i) {
+        whole[i] = w[0] * poly->bary[fan[0]][i] + w[1] * poly->bary[fan[1]][i] +
+                   w[2] * poly->bary[fan[2]][i];
+      }
+      for (int i = 0; i < 3; ++i) w[i] = whole[i];
+    }
+    int32_t q[3];
+    fx::bary_q30_inside(w, q);
+    const fx::McuInput in = fx::mcu_input(fx::interpolate_mcu(q, p[0], p[1], p[2]),
+                                          fx::interpolate_mcu(q, n[0], n[1], n[2]), s.eye);
+    uint8_t* out = canvas.pixels + (y - canvas.y0) * canvas.stride + x * kPixelBytes<kFormat>;
+    store_pixel(*canvas.tables, kFormat, s.kernel(in, s.material, *s.power, s.lights), x, y, out);
+  });
+}
+
+}  // namespace spectrast::runtime
