@@ -48,10 +48,6 @@ struct ImmediateConstants {
   float inv_w[3];
 };
 
-inline int32_t abs_i32(int32_t v) {
-  return v < 0 ? -v : v;
-}
-
 // The rows of [px0, px1) x [py0, py1): each row of a triangle is one run of pixels, found by
 // stepping to it; every covered pixel's depth tested, and shade(x, y, w) called with its
 // perspective-correct barycentrics when it passes (its depth already written).
@@ -81,7 +77,40 @@ void walk_rows(const Int origin[3], const Int step_x[3], const Int step_y[3], co
   }
 }
 
+struct WalkBox {
+  int32_t px0, py0, px1, py1;
+};
+
+// The triangle's edge functions in Int at the box's first pixel centre, and its rows walked.
+template <class Int, class Shade>
+void walk_triangle(const SnappedVertex v[3], int32_t orientation, const WalkBox& box,
+                   const ImmediateConstants& k, const DepthWindow& d, Shade& shade) {
+  Int origin[3], step_x[3], step_y[3];
+  int32_t bias[3];
+  const int32_t sx = box.px0 * kSubpixelOne + kSubpixelHalf;
+  const int32_t sy = box.py0 * kSubpixelOne + kSubpixelHalf;
+  for (int e = 0; e < 3; ++e) {
+    const SnappedVertex& from = v[(e + 1) % 3];
+    const SnappedVertex& to = v[(e + 2) % 3];
+    const int32_t a = -(to.y - from.y) * orientation;
+    const int32_t b = (to.x - from.x) * orientation;
+    const int32_t lead = a != 0 ? a : b;  // top or left edge: lead > 0 (setup.cpp)
+    bias[e] = static_cast<int32_t>(static_cast<uint32_t>(lead - 1) >> 31);
+    origin[e] = Int{a} * (sx - from.x) + Int{b} * (sy - from.y) - bias[e];
+    step_x[e] = Int{a} * kSubpixelOne;
+    step_y[e] = Int{b} * kSubpixelOne;
+  }
+  walk_rows<Int>(origin, step_x, step_y, bias, box.px0, box.py0, box.px1, box.py1, k, d, shade);
+}
+
 }  // namespace detail
+
+// Vertex boxes less than this wide and high (in subpixels, D) walk in int32: the budget above
+// with |a| + |b| <= 2D, 2 D (D + 512) + 1 < 2^31 - 2.
+inline constexpr int32_t kImmediateInt32Extent = 32000;
+static_assert(2 * int64_t{kImmediateInt32Extent} * (kImmediateInt32Extent + 2 * kSubpixelOne) + 1 <
+                  (int64_t{1} << 31) - 2,
+              "the int32 walk's edge values fit");
 
 // Draws triangle v (area2 = signed_area2(v), not 0; its orientation already chosen by the cull
 // test) into window d: kOk when its box holds a pixel centre of the window (whether or not one is
@@ -110,41 +139,20 @@ SetupResult draw_immediate(const SnappedVertex v[3], int64_t area2, const DepthW
   py1 = py1 > d.y1 ? d.y1 : py1;
   if (px0 >= px1 || py0 >= py1) return SetupResult::kOutside;
 
-  int32_t a[3], b[3], bias[3], widest = 0;
-  int64_t origin[3];
-  const int32_t sx = px0 * kSubpixelOne + kSubpixelHalf, sy = py0 * kSubpixelOne + kSubpixelHalf;
-  for (int k = 0; k < 3; ++k) {
-    const SnappedVertex& from = v[(k + 1) % 3];
-    const SnappedVertex& to = v[(k + 2) % 3];
-    a[k] = -(to.y - from.y) * orientation;
-    b[k] = (to.x - from.x) * orientation;
-    const int32_t lead = a[k] != 0 ? a[k] : b[k];  // top or left edge: lead > 0 (setup.cpp)
-    bias[k] = static_cast<int32_t>(static_cast<uint32_t>(lead - 1) >> 31);
-    origin[k] = int64_t{a[k]} * (sx - from.x) + int64_t{b[k]} * (sy - from.y) - bias[k];
-    const int32_t extent = detail::abs_i32(a[k]) + detail::abs_i32(b[k]);
-    widest = extent > widest ? extent : widest;
-  }
-  const int32_t span = (xmax - xmin > ymax - ymin ? xmax - xmin : ymax - ymin) + 2 * kSubpixelOne;
-
   // setup.cpp's depth and weights: the area as float from int32 where it fits.
-  const float area_f =
-      area <= INT32_MAX ? static_cast<float>(static_cast<int32_t>(area)) : static_cast<float>(area);
+  const float area_f = area <= INT32_MAX ? static_cast<float>(static_cast<int32_t>(area))
+                                         : static_cast<float>(area);
   const float inv_area = 1.0f / area_f;
   const detail::ImmediateConstants k{v[0].z,
                                      (v[1].z - v[0].z) * inv_area,
                                      (v[2].z - v[0].z) * inv_area,
                                      {v[0].inv_w, v[1].inv_w, v[2].inv_w}};
-  if (int64_t{widest} * span < (int64_t{1} << 31) - 2) {
-    const int32_t o[3] = {int32_t(origin[0]), int32_t(origin[1]), int32_t(origin[2])};
-    const int32_t stx[3] = {a[0] * kSubpixelOne, a[1] * kSubpixelOne, a[2] * kSubpixelOne};
-    const int32_t sty[3] = {b[0] * kSubpixelOne, b[1] * kSubpixelOne, b[2] * kSubpixelOne};
-    detail::walk_rows<int32_t>(o, stx, sty, bias, px0, py0, px1, py1, k, d, shade);
+  const detail::WalkBox box{px0, py0, px1, py1};
+  const int32_t extent = xmax - xmin > ymax - ymin ? xmax - xmin : ymax - ymin;
+  if (extent < kImmediateInt32Extent) {
+    detail::walk_triangle<int32_t>(v, orientation, box, k, d, shade);
   } else {
-    const int64_t stx[3] = {int64_t{a[0]} * kSubpixelOne, int64_t{a[1]} * kSubpixelOne,
-                            int64_t{a[2]} * kSubpixelOne};
-    const int64_t sty[3] = {int64_t{b[0]} * kSubpixelOne, int64_t{b[1]} * kSubpixelOne,
-                            int64_t{b[2]} * kSubpixelOne};
-    detail::walk_rows<int64_t>(origin, stx, sty, bias, px0, py0, px1, py1, k, d, shade);
+    detail::walk_triangle<int64_t>(v, orientation, box, k, d, shade);
   }
   return SetupResult::kOk;
 }

@@ -23,6 +23,8 @@ target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 # runtime_mps2_fixed runs the fixed-point stage too.
 set(SPECTRAST_RUNTIME_STRIP_ROWS "" CACHE STRING
     "Strip height (pixel rows) of the runtime image; empty: the sequence's (sequence_config.h)")
+set(SPECTRAST_RUNTIME_PROFILE_FRAMES "" CACHE STRING
+    "Empty: the whole sequence; N: only its first N frames in strips (bench/mps2_profile.py)")
 set(runtime_images runtime_mps2)
 if(SPECTRAST_MCU_FLAGS MATCHES "mfpu")
   list(APPEND runtime_images runtime_mps2_fixed)
@@ -33,6 +35,10 @@ foreach(image ${runtime_images})
   if(SPECTRAST_RUNTIME_STRIP_ROWS)
     target_compile_definitions(${image} PRIVATE
                                SPECTRAST_RUNTIME_STRIP_ROWS=${SPECTRAST_RUNTIME_STRIP_ROWS})
+  endif()
+  if(SPECTRAST_RUNTIME_PROFILE_FRAMES)
+    target_compile_definitions(${image} PRIVATE
+                               SPECTRAST_RUNTIME_PROFILE_FRAMES=${SPECTRAST_RUNTIME_PROFILE_FRAMES})
   endif()
 endforeach()
 if(TARGET runtime_mps2_fixed)

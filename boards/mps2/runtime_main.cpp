@@ -36,6 +36,16 @@ constexpr runtime::VertexStage kVertexStage = runtime::VertexStage::kFixed;
 constexpr runtime::VertexStage kVertexStage = runtime::kNativeVertexStage;
 #endif
 constexpr uint32_t kStackBytes = 64 * 1024;  // mps2.ld STACK_BYTES
+// Frames drawn: the whole sequence, or only its first N in strips for a profile
+// (-DSPECTRAST_RUNTIME_PROFILE_FRAMES=N, for bench/mps2_profile.py: its log of every block
+// executed is too large for all 72 frames).
+#ifdef SPECTRAST_RUNTIME_PROFILE_FRAMES
+constexpr uint32_t kFrames = SPECTRAST_RUNTIME_PROFILE_FRAMES;
+constexpr bool kProfile = true;
+#else
+constexpr uint32_t kFrames = firmware::kSequenceFrames;
+constexpr bool kProfile = false;
+#endif
 
 // The renderer's memory and, for whole frames, the framebuffer after it: the caller-owned buffer
 // of renderer.h, larger than either configuration needs (the RAM figure counts what they use).
@@ -58,16 +68,16 @@ uint32_t stack_high_water() {
 }
 
 struct Counts {
-  uint64_t v[firmware::kSequenceFrames];
+  uint64_t v[kFrames];
   void report(const char* what) {
-    for (uint32_t i = 1; i < firmware::kSequenceFrames; ++i)  // insertion sort: 36 values
+    for (uint32_t i = 1; i < kFrames; ++i)  // insertion sort: 36 values
       for (uint32_t j = i; j > 0 && v[j - 1] > v[j]; --j) {
         const uint64_t t = v[j];
         v[j] = v[j - 1], v[j - 1] = t;
       }
     std::printf("instructions per frame (%s): min %llu median %llu max %llu\n", what,
-                (unsigned long long)v[0], (unsigned long long)v[firmware::kSequenceFrames / 2],
-                (unsigned long long)v[firmware::kSequenceFrames - 1]);
+                (unsigned long long)v[0], (unsigned long long)v[kFrames / 2],
+                (unsigned long long)v[kFrames - 1]);
   }
 };
 
@@ -133,7 +143,8 @@ int main() {
     }
     Counts counts;
     DisplayStub display;
-    for (uint32_t i = 0; i < firmware::kSequenceFrames; ++i) {
+    if (kProfile && !strips) break;
+    for (uint32_t i = 0; i < kFrames; ++i) {
       runtime::AnimationFrame f;
       runtime::animation_frame(pack, c.width, c.height, i, &f);
       const uint32_t before = timer.ticks();
