@@ -56,7 +56,7 @@ struct RuntimeConfig {
   int32_t width = 320, height = 240;
   PixelFormat format = PixelFormat::kRgb565;
   OutputMode output = OutputMode::kStrips;
-  int32_t strip_rows = 32;  // pixel rows a strip (and a change-report band) holds, 1 .. 4096
+  int32_t strip_rows = 64;  // pixel rows a strip (and a change-report band) holds, 1 .. 4096
   VertexStage vertex_stage = kNativeVertexStage;
   uint32_t max_instances = 4;    // instances one frame draws
   uint32_t max_meshlets = 1024;  // meshlets of one frame's instances, summed

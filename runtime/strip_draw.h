@@ -42,7 +42,13 @@ void fill_rows(const StripCanvas& canvas, int32_t width, int32_t y0, int32_t y1,
     for (int32_t i = 0; i < 4; ++i) store_pixel(*canvas.tables, kFormat, c, i, j, pattern[j][i]);
   for (int32_t y = y0; y < y1; ++y) {
     uint8_t* out = canvas.pixels + (y - canvas.y0) * canvas.stride;
-    for (int32_t x = 0; x < width; ++x, out += kBytes)
+    int32_t x = 0;
+    if constexpr (kBytes != 3) {  // four pixels, 8 or 16 bytes, as 32-bit words
+      uint32_t words[kBytes];
+      __builtin_memcpy(words, pattern[y & 3], sizeof words);
+      for (; x + 4 <= width; x += 4, out += 4 * kBytes) __builtin_memcpy(out, words, sizeof words);
+    }
+    for (; x < width; ++x, out += kBytes)
       for (int32_t k = 0; k < kBytes; ++k) out[k] = pattern[y & 3][x & 3][k];
   }
 }

@@ -8,7 +8,7 @@ namespace spectrast::firmware {
 
 // The strip height the sequence is measured with (docs/firmware.md's table: RAM against
 // instructions); the frames are the same at every height (tested).
-inline constexpr int32_t kSequenceStripRows = 32;
+inline constexpr int32_t kSequenceStripRows = 64;
 
 inline runtime::RuntimeConfig sequence_config(const runtime::AssetPack& pack,
                                               runtime::OutputMode output,

@@ -70,7 +70,7 @@ int run_app(const uint8_t* pack_bytes_ptr, uint32_t pack_bytes, uint32_t frames,
     print("\n");
     return 1;
   }
-  runtime::RuntimeConfig config;  // 320x240 RGB565 in strips of 32 rows
+  runtime::RuntimeConfig config;  // 320x240 RGB565 in strips of 64 rows
   config.max_instances = pack.mesh_count();
   config.max_meshlets = 0;
   for (uint32_t m = 0; m < pack.mesh_count(); ++m)

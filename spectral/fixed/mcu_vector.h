@@ -60,7 +60,8 @@ inline uint32_t rsqrt_mcu(uint32_t s) {
 }
 
 // v / |v| in Q2.30; false for the zero vector (scale_to_top first, as normalize_fast).
-inline bool normalize_mcu(Vec3i& v) {
+// Inlined: three calls a pixel, each passing its vector through memory otherwise.
+[[gnu::always_inline]] inline bool normalize_mcu(Vec3i& v) {
   int32_t c[3];
   if (!scale_to_top(v, c)) return false;
   const uint64_t len2 = square_sum(c);

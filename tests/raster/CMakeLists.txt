@@ -18,6 +18,7 @@ set(RASTER_TEST_SOURCES
   depth_msaa_test.cpp
   direct_target_test.cpp
   tile_window_test.cpp
+  immediate_test.cpp
 )
 
 # One suite per rasterizer build: the configured tile size, and the other allowed sizes, so the

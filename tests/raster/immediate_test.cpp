@@ -1,0 +1,185 @@
+// Immediate windows (RasterConfig::immediate, Rasterizer::begin_immediate with
+// raster::draw_immediate) give the tile renderer's pixels bit for bit: the same covered pixels,
+// depth-test winners, depths and barycentrics, for strips of any height, with micro-triangles,
+// triangles too large for the int32 walk, pieces clipped at the near plane and the guard band,
+// and depth ties decided by submission order.
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "raster/immediate_triangle.h"
+#include "raster/tile_renderer.h"
+
+namespace spectrast::test {
+namespace {
+
+constexpr int32_t kWidth = 150, kHeight = 100;
+
+uint64_t name(uint32_t prim, const float bary[3], float depth) {
+  uint64_t h = prim * 0x9e3779b97f4a7c15ull;
+  for (const float b : {bary[0], bary[1], bary[2], depth}) {
+    uint32_t bits;
+    std::memcpy(&bits, &b, sizeof bits);
+    h = (h ^ bits) * 0xbf58476d1ce4e5b9ull;
+  }
+  return h;
+}
+
+struct NameShader {
+  using Color = uint64_t;
+  Color clear_color() const { return 0x5eed; }
+  Color shade(const raster::Fragment& f) const { return name(f.prim, f.bary, f.depth); }
+  Color resolve(const Color* s, int) const { return s[0]; }
+};
+
+struct Frame {
+  std::vector<uint64_t> px = std::vector<uint64_t>(size_t(kWidth) * kHeight, 0x5eed);
+  void store(int32_t x, int32_t y, const uint64_t& c) { px[size_t(y) * kWidth + x] = c; }
+};
+
+// Triangles of every size in clip space: micro ones, screen-filling ones, ones through the near
+// plane and ones reaching past the guard band; every seventh at one depth, nearest.
+struct Scene {
+  std::vector<raster::ClipVertex> v;
+  std::vector<uint32_t> idx;
+  Scene() {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.2f, 1.2f), z(0.05f, 0.95f), w(0.5f, 2.0f);
+    std::uniform_real_distribution<float> tiny(-0.02f, 0.02f);
+    for (uint32_t t = 0; t < 600; ++t) {
+      const float cx = u(rng), cy = u(rng), wc = w(rng);
+      for (int k = 0; k < 3; ++k) {
+        raster::ClipVertex c{};
+        switch (t % 4) {
+          case 0:  // micro: a pixel or two
+            c = {(cx + tiny(rng)) * wc, (cy + tiny(rng)) * wc, z(rng) * wc, wc};
+            break;
+          case 1:  // anywhere, mostly large
+            c = {u(rng) * wc, u(rng) * wc, z(rng) * wc, wc};
+            break;
+          case 2: {  // through the near plane: one vertex behind the eye
+            const float wk = k == 0 ? -0.4f : wc;
+            c = {u(rng) * 0.5f, u(rng) * 0.5f, k == 0 ? -0.6f : z(rng) * wk, wk};
+            break;
+          }
+          default:  // far past the guard band on one side
+            c = {(k == 1 ? 400.0f : u(rng)) * wc, u(rng) * wc, z(rng) * wc, wc};
+        }
+        if (t % 7 == 0) c.z = 0.03125f * c.w;  // in front of the rest: the ties show
+        idx.push_back(uint32_t(v.size()));
+        v.push_back(c);
+      }
+    }
+  }
+  uint32_t triangles() const { return uint32_t(idx.size() / 3); }
+};
+
+raster::RasterConfig config(bool immediate) {
+  raster::RasterConfig c;
+  c.width = kWidth;
+  c.height = kHeight;
+  c.cull = raster::CullMode::kNone;
+  c.max_vertices_per_submit = 4096;
+  c.immediate = immediate;
+  c.max_triangles = immediate ? 0 : 8192;
+  c.bin_chunks = immediate ? 0 : 8192;
+  c.max_clipped = immediate ? 1 : 1024;
+  return c;
+}
+
+// The sink: the strip's pixels and depth, each covered pixel named as NameShader names it.
+struct Strip {
+  Frame* frame;
+  raster::DepthWindow depth;
+  static raster::SetupResult draw(void* user, const raster::SnappedVertex v[3], int64_t area2,
+                                  uint32_t prim, const raster::ClipPolygon* poly,
+                                  const uint8_t fan[3]) {
+    Strip& s = *static_cast<Strip*>(user);
+    return raster::draw_immediate(v, area2, s.depth, [&](int32_t x, int32_t y, const float w[3]) {
+      float bary[3] = {w[0], w[1], w[2]};
+      if (poly != nullptr) {
+        for (int i = 0; i < 3; ++i) {
+          bary[i] = w[0] * poly->bary[fan[0]][i] + w[1] * poly->bary[fan[1]][i] +
+                    w[2] * poly->bary[fan[2]][i];
+        }
+      }
+      const float z = s.depth.depth[(y - s.depth.y0) * s.depth.stride + (x - s.depth.x0)];
+      s.frame->store(x, y, name(prim, bary, z));
+    });
+  }
+};
+
+std::vector<uint64_t> tiled(const Scene& scene, raster::FrameStats* stats) {
+  const raster::RasterConfig c = config(false);
+  std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
+  std::vector<unsigned char> workspace(raster::tile_workspace_bytes<uint64_t>(c));
+  raster::Rasterizer r;
+  EXPECT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
+  r.begin_frame();
+  r.submit_clip(scene.v.data(), uint32_t(scene.v.size()), scene.idx.data(), scene.triangles(), 0);
+  Frame to;
+  for (uint32_t t = 0; t < r.tile_count(); ++t)
+    raster::render_tile(r, t, workspace.data(), NameShader{}, to);
+  *stats = r.stats();
+  return to.px;
+}
+
+TEST(Immediate, StripsOfAnyHeightGiveTheTiledFrame) {
+  const Scene scene;
+  raster::FrameStats tiled_stats;
+  const std::vector<uint64_t> want = tiled(scene, &tiled_stats);
+  EXPECT_GT(tiled_stats.clipped, 100u);
+  EXPECT_GT(tiled_stats.wide_setups, 0u) << "no triangle took the 64-bit steps";
+
+  const raster::RasterConfig c = config(true);
+  std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
+  raster::Rasterizer r;
+  ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
+  for (const int32_t rows : {1, 7, 32, kHeight}) {
+    Frame to;
+    std::vector<float> depth(size_t(kWidth) * rows);
+    raster::FrameStats sum;
+    for (int32_t y0 = 0; y0 < kHeight; y0 += rows) {
+      const int32_t y1 = y0 + rows < kHeight ? y0 + rows : kHeight;
+      std::fill(depth.begin(), depth.end(), 1.0f);
+      Strip strip{&to, {depth.data(), 0, y0, kWidth, y1, kWidth}};
+      ASSERT_TRUE(r.begin_immediate({0, y0, kWidth, y1}, {&strip, &Strip::draw}));
+      r.submit_clip(scene.v.data(), uint32_t(scene.v.size()), scene.idx.data(), scene.triangles(),
+                    0);
+      EXPECT_EQ(r.stats().submitted, r.stats().accounted());
+      sum += r.stats();
+    }
+    EXPECT_EQ(to.px, want) << rows << " rows a strip";
+    EXPECT_TRUE(sum.complete());
+    if (rows == kHeight) {
+      EXPECT_EQ(sum.drawn, tiled_stats.drawn);
+      EXPECT_EQ(sum.clipped, tiled_stats.clipped);
+    }
+  }
+}
+
+TEST(Immediate, RefusesWhatItCannotDraw) {
+  const raster::RasterConfig c = config(true);
+  std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
+  raster::Rasterizer r;
+  ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
+  Frame to;
+  std::vector<float> depth(size_t(kWidth) * kHeight, 1.0f);
+  Strip strip{&to, {depth.data(), 0, 0, kWidth, kHeight, kWidth}};
+  EXPECT_FALSE(r.begin_immediate({0, 0, kWidth, kHeight}, {&strip, nullptr}));   // no sink
+  EXPECT_FALSE(r.begin_immediate({0, 10, kWidth, 10}, {&strip, &Strip::draw}));  // empty
+  EXPECT_FALSE(r.begin_immediate({0, 0, kWidth, kHeight + 1}, {&strip, &Strip::draw}));
+  EXPECT_FALSE(r.begin_frame(raster::TileWindow{0, 0, 1, 1}));  // no bins for a tiled window
+
+  raster::Rasterizer tiled_r;
+  const raster::RasterConfig t = config(false);
+  std::vector<unsigned char> tiled_arena(raster::Rasterizer::arena_bytes(t));
+  ASSERT_EQ(tiled_r.init(t, tiled_arena.data(), tiled_arena.size()), raster::ConfigError::kOk);
+  EXPECT_FALSE(tiled_r.begin_immediate({0, 0, kWidth, kHeight}, {&strip, &Strip::draw}));
+  EXPECT_LT(raster::Rasterizer::arena_bytes(c), raster::Rasterizer::arena_bytes(t) / 10);
+}
+
+}  // namespace
+}  // namespace spectrast::test
