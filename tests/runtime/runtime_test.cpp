@@ -363,7 +363,8 @@ TEST(Runtime, TwoRenderersInOneProgramGiveEachOthersFrames) {
 TEST(Runtime, ReportsChangedStripsAndStopsOnADisplayTimeout) {
   AssetPack p;
   ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
-  auto s = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips));
+  // Strips of 32 rows: the top one is background only.
+  auto s = renderer(p, firmware::sequence_config(p, runtime::OutputMode::kStrips, 32));
   runtime::AnimationFrame f;
   runtime::animation_frame(p, 320, 240, 3, &f);
   const uint64_t all = (uint64_t{1} << s->r.strip_count()) - 1;
