@@ -120,13 +120,8 @@ SetupResult draw_immediate(const SnappedVertex v[3], int64_t area2, const DepthW
                            Shade&& shade) {
   const int32_t orientation = area2 > 0 ? 1 : -1;
   const int64_t area = area2 * orientation;
-  int32_t xmin = v[0].x, xmax = v[0].x, ymin = v[0].y, ymax = v[0].y;
-  for (int i = 1; i < 3; ++i) {
-    xmin = v[i].x < xmin ? v[i].x : xmin;
-    xmax = v[i].x > xmax ? v[i].x : xmax;
-    ymin = v[i].y < ymin ? v[i].y : ymin;
-    ymax = v[i].y > ymax ? v[i].y : ymax;
-  }
+  const SubpixelBox vb = vertex_box(v);
+  const int32_t xmin = vb.xmin, xmax = vb.xmax, ymin = vb.ymin, ymax = vb.ymax;
   // Pixel i's centre is i 256 + 128: the first at or right of xmin, the last at or left of xmax
   // (>> floors for either sign), then the window's.
   int32_t px0 = -((-(xmin - kSubpixelHalf)) >> kSubpixelBits);
@@ -140,8 +135,8 @@ SetupResult draw_immediate(const SnappedVertex v[3], int64_t area2, const DepthW
   if (px0 >= px1 || py0 >= py1) return SetupResult::kOutside;
 
   // setup.cpp's depth and weights: the area as float from int32 where it fits.
-  const float area_f = area <= INT32_MAX ? static_cast<float>(static_cast<int32_t>(area))
-                                         : static_cast<float>(area);
+  const float area_f =
+      area <= INT32_MAX ? static_cast<float>(static_cast<int32_t>(area)) : static_cast<float>(area);
   const float inv_area = 1.0f / area_f;
   const detail::ImmediateConstants k{v[0].z,
                                      (v[1].z - v[0].z) * inv_area,

@@ -26,13 +26,8 @@ SetupResult setup_triangle(const SnappedVertex v[3], int64_t area2, const SetupS
   area2 *= orientation;
 
   // Bounding box of the samples the triangle can cover, clipped to the viewport.
-  int32_t xmin = v[0].x, xmax = v[0].x, ymin = v[0].y, ymax = v[0].y;
-  for (int i = 1; i < 3; ++i) {
-    xmin = v[i].x < xmin ? v[i].x : xmin;
-    xmax = v[i].x > xmax ? v[i].x : xmax;
-    ymin = v[i].y < ymin ? v[i].y : ymin;
-    ymax = v[i].y > ymax ? v[i].y : ymax;
-  }
+  const SubpixelBox vb = vertex_box(v);
+  const int32_t xmin = vb.xmin, xmax = vb.xmax, ymin = vb.ymin, ymax = vb.ymax;
   // Pixel i has samples in [i*256 + 128 - reach, i*256 + 128 + reach]. Coordinates are at most
   // 2^21 + 2^9 in magnitude (limits.h): these sums stay far inside int32.
   const int32_t reach = state.sample_reach;

@@ -72,6 +72,21 @@ struct SetupState {
   int8_t keep_orientation;  // +1 keep only clockwise-on-screen, -1 only counter-clockwise, 0 both
 };
 
+// The extent of three snapped vertices, in subpixels.
+struct SubpixelBox {
+  int32_t xmin, xmax, ymin, ymax;
+};
+inline SubpixelBox vertex_box(const SnappedVertex v[3]) {
+  SubpixelBox b{v[0].x, v[0].x, v[0].y, v[0].y};
+  for (int i = 1; i < 3; ++i) {
+    b.xmin = v[i].x < b.xmin ? v[i].x : b.xmin;
+    b.xmax = v[i].x > b.xmax ? v[i].x : b.xmax;
+    b.ymin = v[i].y < b.ymin ? v[i].y : b.ymin;
+    b.ymax = v[i].y > b.ymax ? v[i].y : b.ymax;
+  }
+  return b;
+}
+
 // Twice the signed area of a snapped triangle: > 0 when it runs clockwise on the y-down screen.
 // The differences of two guard-band coordinates fit int32 (|d| <= 2^22 + 2^10, limits.h), their
 // products int64: 32 x 32 -> 64-bit multiplies, as a 32-bit core has them.
