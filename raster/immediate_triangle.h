@@ -83,7 +83,7 @@ struct WalkBox {
 
 // The triangle's edge functions in Int at the box's first pixel centre, and its rows walked.
 template <class Int, class Shade>
-void walk_triangle(const SnappedVertex v[3], int32_t orientation, const WalkBox& box,
+[[gnu::always_inline]] inline void walk_triangle(const SnappedVertex v[3], int32_t orientation, const WalkBox& box,
                    const ImmediateConstants& k, const DepthWindow& d, Shade& shade) {
   Int origin[3], step_x[3], step_y[3];
   int32_t bias[3];
@@ -116,7 +116,7 @@ static_assert(2 * int64_t{kImmediateInt32Extent} * (kImmediateInt32Extent + 2 * 
 // test) into window d: kOk when its box holds a pixel centre of the window (whether or not one is
 // covered), else kOutside.
 template <class Shade>
-SetupResult draw_immediate(const SnappedVertex v[3], int64_t area2, const DepthWindow& d,
+[[gnu::always_inline]] inline SetupResult draw_immediate(const SnappedVertex v[3], int64_t area2, const DepthWindow& d,
                            Shade&& shade) {
   const int32_t orientation = area2 > 0 ? 1 : -1;
   const int64_t area = area2 * orientation;

@@ -243,7 +243,7 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
         continue;
       }
       const SnappedVertex v[3] = {s[0]->snapped, s[1]->snapped, s[2]->snapped};
-      count(add(v, area2, prim, -1, kWholeTriangle));
+      count(config_.immediate ? draw_whole(v, area2, prim) : add(v, area2, prim, -1, kWholeTriangle));
     } else {
       double p[3][4];
       for (int k = 0; k < 3; ++k) to_homogeneous(vertices[tri[k]], p[k]);
@@ -288,7 +288,8 @@ void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_
       count(early);
       continue;
     }
-    count(add(v, area2, prim_base + t, -1, kWholeTriangle));
+    count(config_.immediate ? draw_whole(v, area2, prim_base + t)
+                            : add(v, area2, prim_base + t, -1, kWholeTriangle));
   }
 }
 
@@ -299,6 +300,15 @@ inline bool Rasterizer::outside_window(const SnappedVertex& a, const SnappedVert
                                        const SnappedVertex& c) const {
   return max3(a.y, b.y, c.y) < reach_y_lo_ || min3(a.y, b.y, c.y) > reach_y_hi_ ||
          max3(a.x, b.x, c.x) < reach_x_lo_ || min3(a.x, b.x, c.x) > reach_x_hi_;
+}
+
+// An unclipped triangle to the sink (immediate): what add() would do with it, without add()'s
+// test of the window's left and top end, which outside_window has made already (more tightly).
+inline SetupResult Rasterizer::draw_whole(const SnappedVertex v[3], int64_t area2, uint32_t prim) {
+  constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
+  const SetupResult drawn = sink_.draw(sink_.user, v, area2, prim, nullptr, kWholeTriangle);
+  if (drawn == SetupResult::kOk) ++stats_.setups;
+  return drawn;
 }
 
 void Rasterizer::count(SetupResult result) {

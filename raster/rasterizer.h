@@ -175,6 +175,7 @@ class Rasterizer {
                     const Viewport& viewport);
   SetupResult add(const SnappedVertex v[3], int64_t area2, uint32_t prim, int32_t clip_poly,
                   const uint8_t fan[3]);
+  SetupResult draw_whole(const SnappedVertex v[3], int64_t area2, uint32_t prim);
   [[gnu::always_inline]] bool outside_window(const SnappedVertex& a, const SnappedVertex& b,
                                              const SnappedVertex& c) const;
   bool bin(uint32_t setup_index);

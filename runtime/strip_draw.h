@@ -63,18 +63,21 @@ raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3],
   namespace fx = spectral::fixed;
   const StripCanvas& canvas = *static_cast<const StripCanvas*>(user);
   const Renderer::InstanceState& s = *canvas.instance;
-  const uint8_t* t = canvas.triangles + 3 * (prim & 127u);
-  const PackedVertex* corner[3] = {&s.mesh.vertices[canvas.to_mesh[t[0]]],
-                                   &s.mesh.vertices[canvas.to_mesh[t[1]]],
-                                   &s.mesh.vertices[canvas.to_mesh[t[2]]]};
   // Positions as Q16.16 of the grid space and normals at their 16-bit scale, as they are
-  // (asset_format.h's PackedVertex).
+  // (asset_format.h's PackedVertex), read at the first pixel shaded: most micro-triangles cover
+  // no pixel centre, or lose every depth test.
   fx::Vec3i p[3], n[3];
-  for (int k = 0; k < 3; ++k) {
-    p[k] = {corner[k]->position[0], corner[k]->position[1], corner[k]->position[2]};
-    n[k] = {corner[k]->normal[0], corner[k]->normal[1], corner[k]->normal[2]};
-  }
+  bool fetched = false;
   return raster::draw_immediate(v, area2, canvas.depth, [&](int32_t x, int32_t y, float w[3]) {
+    if (!fetched) {
+      const uint8_t* t = canvas.triangles + 3 * (prim & 127u);
+      for (int k = 0; k < 3; ++k) {
+        const PackedVertex& c = s.mesh.vertices[canvas.to_mesh[t[k]]];
+        p[k] = {c.position[0], c.position[1], c.position[2]};
+        n[k] = {c.normal[0], c.normal[1], c.normal[2]};
+      }
+      fetched = true;
+    }
     if (poly != nullptr) {  // a piece of a clipped triangle: its weights in the whole triangle
       float whole[3];
       for (int i = 0; i < 3; ++i) {

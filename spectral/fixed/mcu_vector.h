@@ -49,7 +49,7 @@ struct McuRsqrtNodes {
 inline constexpr McuRsqrtNodes kMcuRsqrtNodes{};
 
 // 1/sqrt(x) for x = s / 2^32, s in [2^30, 2^32): y in Q2.30, in (1, 2].
-inline uint32_t rsqrt_mcu(uint32_t s) {
+[[gnu::always_inline]] inline uint32_t rsqrt_mcu(uint32_t s) {
   const uint32_t i = (s >> 24) - 64;  // the node at or below x
   const uint32_t y0 = kMcuRsqrtNodes.y[i], y1 = kMcuRsqrtNodes.y[i + 1];
   uint32_t y = y0 - mul_hi_u(y0 - y1, s << 8);  // s << 8: x's place between the nodes, Q0.32
