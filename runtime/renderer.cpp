@@ -227,7 +227,9 @@ void Renderer::submit_meshlet(StripCanvas& canvas, uint32_t i, uint32_t k) {
     raster_.submit_snapped(snapped_, ml.vertex_count, tri, ml.triangle_count, prim_base(i, k));
     return;
   }
-  const float(*m)[4] = s.clip_from_object;
+  // A copy the stores to clip_ cannot alias (both are float), so it stays in registers.
+  float m[4][4];
+  __builtin_memcpy(m, s.clip_from_object, sizeof m);
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   for (uint32_t v = 0; v < ml.vertex_count; ++v) {
     const int16_t* q = s.mesh.vertices[to_mesh[v]].position;
