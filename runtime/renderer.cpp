@@ -207,10 +207,11 @@ void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visit&& visit
 // needs the float stage's clipping.
 bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml) {
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
+  const FixedWindowTransform f = s.window_from_object;  // a copy the stores cannot alias
   for (uint32_t v = 0; v < ml.vertex_count; ++v) {
     const int16_t* q = s.mesh.vertices[to_mesh[v]].position;
     const int32_t p[3] = {q[0], q[1], q[2]};  // Q16.16 in the grid space (asset_format.h)
-    if (!fixed_snap(s.window_from_object, p, &snapped_[v])) return false;
+    if (!fixed_snap(f, p, &snapped_[v])) return false;
   }
   return true;
 }
