@@ -134,8 +134,9 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
     Mat4 clip_from_object_units;
     multiply(view_projection, object_model, clip_from_object_units);
     if (config_.vertex_stage == VertexStage::kFixed)
-      s.window_from_object =
-          fixed_window_transform(s.clip_from_object, config_.width, config_.height);
+      s.fixed_window = fixed_window_transform(s.clip_from_object, config_.width, config_.height);
+    else
+      s.float_window = float_window_transform(s.clip_from_object, config_.width, config_.height);
     // World point p to object: A^T (p - t) / s^2.
     const auto to_object = [&](const float p[3], float out[3]) {
       const float d[3] = {p[0] - a[0][3], p[1] - a[1][3], p[2] - a[2][3]};

@@ -12,6 +12,7 @@
 #include "raster/cluster_cull.h"
 #include "runtime/asset_pack.h"
 #include "runtime/fixed_vertex.h"
+#include "runtime/float_vertex.h"
 #include "runtime/renderer.h"
 #include "spectral/fixed/mcu_kernels.h"
 
@@ -36,7 +37,8 @@ using Kernel = fx::Rgb24 (*)(const fx::McuInput&, const DimmedMaterial&, const f
 struct Renderer::InstanceState {
   MeshView mesh;
   float clip_from_object[4][4];
-  FixedWindowTransform window_from_object;  // VertexStage::kFixed's
+  FixedWindowTransform fixed_window;  // VertexStage::kFixed's window from grid
+  FloatWindowTransform float_window;  // VertexStage::kFloat's
   fx::Lights lights;                        // object space: unit Q2.30 directions, Q16.16 positions
   fx::Vec3 eye;                             // object space, Q16.16
   Kernel kernel;

@@ -207,11 +207,21 @@ void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visit&& visit
 // needs the float stage's clipping.
 bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml) {
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
-  const FixedWindowTransform f = s.window_from_object;  // a copy the stores cannot alias
+  const FixedWindowTransform f = s.fixed_window;  // a copy the stores cannot alias
   for (uint32_t v = 0; v < ml.vertex_count; ++v) {
     const int16_t* q = s.mesh.vertices[to_mesh[v]].position;
     const int32_t p[3] = {q[0], q[1], q[2]};  // Q16.16 in the grid space (asset_format.h)
     if (!fixed_snap(f, p, &snapped_[v])) return false;
+  }
+  return true;
+}
+
+// The same by the single-precision stage (float_vertex.h).
+bool Renderer::snap_float(const InstanceState& s, const MeshletRecord& ml) {
+  const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
+  const FloatWindowTransform f = s.float_window;  // a copy the stores cannot alias
+  for (uint32_t v = 0; v < ml.vertex_count; ++v) {
+    if (!float_snap(f, s.mesh.vertices[to_mesh[v]].position, &snapped_[v])) return false;
   }
   return true;
 }
@@ -224,7 +234,7 @@ void Renderer::submit_meshlet(StripCanvas& canvas, uint32_t i, uint32_t k) {
   canvas.instance = &s;
   canvas.triangles = tri;
   canvas.to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
-  if (config_.vertex_stage == VertexStage::kFixed && snap_fixed(s, ml)) {
+  if (config_.vertex_stage == VertexStage::kFixed ? snap_fixed(s, ml) : snap_float(s, ml)) {
     raster_.submit_snapped(snapped_, ml.vertex_count, tri, ml.triangle_count, prim_base(i, k));
     return;
   }

@@ -144,6 +144,7 @@ class Renderer {
   void for_each_meshlet(const raster::PixelWindow& window, Visit&& visit) const;
   void submit_meshlet(StripCanvas& canvas, uint32_t instance, uint32_t meshlet);
   bool snap_fixed(const InstanceState& s, const MeshletRecord& ml);
+  bool snap_float(const InstanceState& s, const MeshletRecord& ml);
   void draw_strip(uint32_t strip, const Output& out, FrameResult& result);
   template <PixelFormat kFormat>
   void draw_strip_in(uint32_t strip, const Output& out, FrameResult& result);
