@@ -168,8 +168,13 @@ void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const Ind
   if (!begin_submit(vertex_count, triangle_count, viewport)) return;
   for (uint32_t i = 0; i < vertex_count; ++i)
     vertex_state(vertices[i], vertex_states_[i], viewport);
-  submit_triangles<Vertex, false, Index>(vertices, vertex_count, indices, 0, triangle_count,
-                                         prim_base, viewport);
+  if (config_.immediate) {
+    submit_triangles<Vertex, false, Index, true>(vertices, vertex_count, indices, 0, triangle_count,
+                                                 prim_base, viewport);
+  } else {
+    submit_triangles<Vertex, false, Index, false>(vertices, vertex_count, indices, 0,
+                                                  triangle_count, prim_base, viewport);
+  }
 }
 
 void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t vertex_count,
@@ -188,9 +193,14 @@ void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t verte
     const uint32_t left = triangle_count - first;
     const uint32_t n = left < cluster_triangles ? left : cluster_triangles;
     if (!cluster_never_drawn(clusters[c], view)) {
-      submit_triangles<ClipVertex, true, uint32_t>(vertices, vertex_count, indices, first,
-                                                   first + n, 0, viewport);
-    } else if (has_room()) {
+      if (config_.immediate) {
+        submit_triangles<ClipVertex, true, uint32_t, true>(vertices, vertex_count, indices, first,
+                                                           first + n, 0, viewport);
+      } else {
+        submit_triangles<ClipVertex, true, uint32_t, false>(vertices, vertex_count, indices, first,
+                                                            first + n, 0, viewport);
+      }
+    } else if (config_.immediate || setup_count_ < config_.max_triangles) {
       stats_.culled += n;  // as each would have been (cluster_cull.h)
     } else {
       stats_.dropped_capacity += n;  // the early cull test is skipped when setups are full
@@ -198,7 +208,7 @@ void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t verte
   }
 }
 
-template <class Vertex, bool kLazy, class Index>
+template <class Vertex, bool kLazy, class Index, bool kImmediate>
 void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
                                   const Index* indices, uint32_t first, uint32_t end,
                                   uint32_t prim_base, const Viewport& viewport) {
@@ -238,12 +248,12 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
       // dropped as before.
       const int64_t area2 = signed_area2(s[0]->snapped, s[1]->snapped, s[2]->snapped);
       const SetupResult early = orientation_result(area2, setup_state_);
-      if (early != SetupResult::kOk && has_room()) {
+      if (early != SetupResult::kOk && (kImmediate || setup_count_ < config_.max_triangles)) {
         count(early);
         continue;
       }
       const SnappedVertex v[3] = {s[0]->snapped, s[1]->snapped, s[2]->snapped};
-      count(config_.immediate ? draw_whole(v, area2, prim) : add(v, area2, prim, -1, kWholeTriangle));
+      count(kImmediate ? draw_whole(v, area2, prim) : add(v, area2, prim, -1, kWholeTriangle));
     } else {
       double p[3][4];
       for (int k = 0; k < 3; ++k) to_homogeneous(vertices[tri[k]], p[k]);
@@ -256,15 +266,27 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
 void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count,
                                 const uint32_t* indices, uint32_t triangle_count,
                                 uint32_t prim_base) {
-  submit_snapped_triangles(vertices, vertex_count, indices, triangle_count, prim_base);
+  if (config_.immediate) {
+    submit_snapped_triangles<uint32_t, true>(vertices, vertex_count, indices, triangle_count,
+                                             prim_base);
+  } else {
+    submit_snapped_triangles<uint32_t, false>(vertices, vertex_count, indices, triangle_count,
+                                              prim_base);
+  }
 }
 void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count,
                                 const uint8_t* indices, uint32_t triangle_count,
                                 uint32_t prim_base) {
-  submit_snapped_triangles(vertices, vertex_count, indices, triangle_count, prim_base);
+  if (config_.immediate) {
+    submit_snapped_triangles<uint8_t, true>(vertices, vertex_count, indices, triangle_count,
+                                            prim_base);
+  } else {
+    submit_snapped_triangles<uint8_t, false>(vertices, vertex_count, indices, triangle_count,
+                                             prim_base);
+  }
 }
 
-template <class Index>
+template <class Index, bool kImmediate>
 void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
                                           const Index* indices, uint32_t triangle_count,
                                           uint32_t prim_base) {
@@ -284,12 +306,12 @@ void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_
     }
     const int64_t area2 = signed_area2(v[0], v[1], v[2]);
     const SetupResult early = orientation_result(area2, setup_state_);  // as submit_triangles
-    if (early != SetupResult::kOk && has_room()) {
+    if (early != SetupResult::kOk && (kImmediate || setup_count_ < config_.max_triangles)) {
       count(early);
       continue;
     }
-    count(config_.immediate ? draw_whole(v, area2, prim_base + t)
-                            : add(v, area2, prim_base + t, -1, kWholeTriangle));
+    count(kImmediate ? draw_whole(v, area2, prim_base + t)
+                     : add(v, area2, prim_base + t, -1, kWholeTriangle));
   }
 }
 
@@ -307,6 +329,24 @@ inline bool Rasterizer::outside_window(const SnappedVertex& a, const SnappedVert
 inline SetupResult Rasterizer::draw_whole(const SnappedVertex v[3], int64_t area2, uint32_t prim) {
   constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
   const SetupResult drawn = sink_.draw(sink_.user, v, area2, prim, nullptr, kWholeTriangle);
+  if (drawn == SetupResult::kOk) ++stats_.setups;
+  return drawn;
+}
+
+// True when every sample the triangle could cover lies above or left of a window that does not
+// start at the frame's corner (its samples lie within sample_reach of pixel centres, which lie
+// half a pixel inside): it is not set up at all.
+inline bool Rasterizer::above_or_left(const SnappedVertex v[3]) const {
+  const int32_t reach = setup_state_.sample_reach + kSubpixelHalf;
+  return offset_window_ && (max3(v[0].y, v[1].y, v[2].y) < origin_y() * kSubpixelOne - reach ||
+                            max3(v[0].x, v[1].x, v[2].x) < origin_x() * kSubpixelOne - reach);
+}
+
+// A piece of a clipped triangle to the sink (immediate), as add() would take it.
+SetupResult Rasterizer::draw_piece(const SnappedVertex v[3], int64_t area2, uint32_t prim,
+                                   int32_t clip_poly, const uint8_t fan[3]) {
+  if (above_or_left(v)) return SetupResult::kOutside;
+  const SetupResult drawn = sink_.draw(sink_.user, v, area2, prim, &polygons_[clip_poly], fan);
   if (drawn == SetupResult::kOk) ++stats_.setups;
   return drawn;
 }
@@ -361,7 +401,9 @@ void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint3
   for (int i = 1; i + 1 < n; ++i) {
     const uint8_t fan[3] = {0, static_cast<uint8_t>(i), static_cast<uint8_t>(i + 1)};
     const SnappedVertex v[3] = {snapped[0], snapped[i], snapped[i + 1]};
-    const SetupResult result = add(v, signed_area2(v[0], v[1], v[2]), prim, poly_index, fan);
+    const int64_t area2 = signed_area2(v[0], v[1], v[2]);
+    const SetupResult result = config_.immediate ? draw_piece(v, area2, prim, poly_index, fan)
+                                                 : add(v, area2, prim, poly_index, fan);
     if (result == SetupResult::kDropped ||
         (result == SetupResult::kOk && outcome != SetupResult::kDropped) ||
         outcome == SetupResult::kDegenerate) {
@@ -374,24 +416,11 @@ void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint3
 
 SetupResult Rasterizer::add(const SnappedVertex v[3], int64_t area2, uint32_t prim,
                             int32_t clip_poly, const uint8_t fan[3]) {
-  if (!has_room()) return SetupResult::kDropped;
+  if (setup_count_ == config_.max_triangles) return SetupResult::kDropped;
   // A tile window's left and top end are applied here rather than in setup, which whole frames
-  // (origin 0) then run as before (the test in its loop cost the baked M7 budget frame 88 k
-  // instructions). Its snapped coordinates stay the frame's, so edge values, and every covered
-  // sample and its barycentrics, are the same whichever window sets a triangle up. A triangle
-  // whose samples all lie above or left of the window is not set up at all.
-  // (Its samples lie within sample_reach of pixel centres, which lie half a pixel inside.)
-  const int32_t reach = setup_state_.sample_reach + kSubpixelHalf;
-  if (offset_window_ && (max3(v[0].y, v[1].y, v[2].y) < origin_y() * kSubpixelOne - reach ||
-                         max3(v[0].x, v[1].x, v[2].x) < origin_x() * kSubpixelOne - reach)) {
-    return SetupResult::kOutside;
-  }
-  if (config_.immediate) {
-    const SetupResult drawn = sink_.draw(sink_.user, v, area2, prim,
-                                         clip_poly < 0 ? nullptr : &polygons_[clip_poly], fan);
-    if (drawn == SetupResult::kOk) ++stats_.setups;
-    return drawn;
-  }
+  // (origin 0) then run as before. Its snapped coordinates stay the frame's, so edge values, and
+  // every covered sample and its barycentrics, are the same whichever window sets a triangle up.
+  if (above_or_left(v)) return SetupResult::kOutside;
   TriangleSetup& t = setups_[setup_count_];
   const SetupResult result = setup_triangle(v, area2, setup_state_, &t);
   if (result != SetupResult::kOk) return result;

@@ -146,10 +146,11 @@ class Rasterizer {
               uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport);
   // Triangles [first, end): cull, clip, set up, bin. kLazy: vertex states are computed
   // on first use (submit_clip_clusters), else the caller computed them all.
-  template <class Vertex, bool kLazy, class Index>
+  // kImmediate: config_.immediate, decided once a submit, so the binned path pays nothing for it.
+  template <class Vertex, bool kLazy, class Index, bool kImmediate>
   void submit_triangles(const Vertex* vertices, uint32_t vertex_count, const Index* indices,
                         uint32_t first, uint32_t end, uint32_t prim_base, const Viewport& viewport);
-  template <class Index>
+  template <class Index, bool kImmediate>
   void submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
                                 const Index* indices, uint32_t triangle_count, uint32_t prim_base);
   template <class Vertex>
@@ -163,8 +164,6 @@ class Rasterizer {
   void build_planes(const Viewport& viewport);
   // The window's pixels [x0, x1) x [y0, y1): reach, origin and setup bounds; counters zeroed.
   void set_window(int32_t x0, int32_t y0, int32_t x1, int32_t y1);
-  // Setups left, or the sink's unbounded room (immediate).
-  bool has_room() const { return config_.immediate || setup_count_ < config_.max_triangles; }
   // outcode and snap run once per vertex: inlined into the vertex pass (measured,
   // docs/performance.md).
   [[gnu::always_inline]] uint32_t outcode(const double pos[4]) const;
@@ -176,6 +175,9 @@ class Rasterizer {
   SetupResult add(const SnappedVertex v[3], int64_t area2, uint32_t prim, int32_t clip_poly,
                   const uint8_t fan[3]);
   SetupResult draw_whole(const SnappedVertex v[3], int64_t area2, uint32_t prim);
+  SetupResult draw_piece(const SnappedVertex v[3], int64_t area2, uint32_t prim, int32_t clip_poly,
+                         const uint8_t fan[3]);
+  bool above_or_left(const SnappedVertex v[3]) const;
   [[gnu::always_inline]] bool outside_window(const SnappedVertex& a, const SnappedVertex& b,
                                              const SnappedVertex& c) const;
   bool bin(uint32_t setup_index);
