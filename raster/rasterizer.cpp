@@ -168,13 +168,10 @@ void Rasterizer::submit(const Vertex* vertices, uint32_t vertex_count, const Ind
   if (!begin_submit(vertex_count, triangle_count, viewport)) return;
   for (uint32_t i = 0; i < vertex_count; ++i)
     vertex_state(vertices[i], vertex_states_[i], viewport);
-  if (config_.immediate) {
-    submit_triangles<Vertex, false, Index, true>(vertices, vertex_count, indices, 0, triangle_count,
-                                                 prim_base, viewport);
-  } else {
-    submit_triangles<Vertex, false, Index, false>(vertices, vertex_count, indices, 0,
-                                                  triangle_count, prim_base, viewport);
-  }
+  with_pass([&](auto pass) {
+    submit_triangles<Vertex, false, Index, decltype(pass)::value>(
+        vertices, vertex_count, indices, 0, triangle_count, prim_base, viewport);
+  });
 }
 
 void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t vertex_count,
@@ -193,13 +190,10 @@ void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t verte
     const uint32_t left = triangle_count - first;
     const uint32_t n = left < cluster_triangles ? left : cluster_triangles;
     if (!cluster_never_drawn(clusters[c], view)) {
-      if (config_.immediate) {
-        submit_triangles<ClipVertex, true, uint32_t, true>(vertices, vertex_count, indices, first,
-                                                           first + n, 0, viewport);
-      } else {
-        submit_triangles<ClipVertex, true, uint32_t, false>(vertices, vertex_count, indices, first,
-                                                            first + n, 0, viewport);
-      }
+      with_pass([&](auto pass) {
+        submit_triangles<ClipVertex, true, uint32_t, decltype(pass)::value>(
+            vertices, vertex_count, indices, first, first + n, 0, viewport);
+      });
     } else if (config_.immediate || setup_count_ < config_.max_triangles) {
       stats_.culled += n;  // as each would have been (cluster_cull.h)
     } else {
@@ -208,7 +202,7 @@ void Rasterizer::submit_clip_clusters(const ClipVertex* vertices, uint32_t verte
   }
 }
 
-template <class Vertex, bool kLazy, class Index, bool kImmediate>
+template <class Vertex, bool kLazy, class Index, Rasterizer::Pass kPass>
 void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
                                   const Index* indices, uint32_t first, uint32_t end,
                                   uint32_t prim_base, const Viewport& viewport) {
@@ -239,7 +233,7 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
     } else if ((all & kRejectBits) != 0) {
       ++stats_.outside;
     } else if ((any & kClipBits) == 0) {
-      if (outside_window(s[0]->snapped, s[1]->snapped, s[2]->snapped)) {
+      if (kPass != Pass::kFrame && outside_window(s[0]->snapped, s[1]->snapped, s[2]->snapped)) {
         ++stats_.outside;  // before its area: a strip's window leaves out most of a meshlet
         continue;
       }
@@ -248,12 +242,14 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
       // dropped as before.
       const int64_t area2 = signed_area2(s[0]->snapped, s[1]->snapped, s[2]->snapped);
       const SetupResult early = orientation_result(area2, setup_state_);
-      if (early != SetupResult::kOk && (kImmediate || setup_count_ < config_.max_triangles)) {
+      if (early != SetupResult::kOk &&
+          (kPass == Pass::kImmediate || setup_count_ < config_.max_triangles)) {
         count(early);
         continue;
       }
       const SnappedVertex v[3] = {s[0]->snapped, s[1]->snapped, s[2]->snapped};
-      count(kImmediate ? draw_whole(v, area2, prim) : add(v, area2, prim, -1, kWholeTriangle));
+      count(kPass == Pass::kImmediate ? draw_whole(v, area2, prim)
+                                      : add<kPass>(v, area2, prim, -1, kWholeTriangle));
     } else {
       double p[3][4];
       for (int k = 0; k < 3; ++k) to_homogeneous(vertices[tri[k]], p[k]);
@@ -266,27 +262,21 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
 void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count,
                                 const uint32_t* indices, uint32_t triangle_count,
                                 uint32_t prim_base) {
-  if (config_.immediate) {
-    submit_snapped_triangles<uint32_t, true>(vertices, vertex_count, indices, triangle_count,
-                                             prim_base);
-  } else {
-    submit_snapped_triangles<uint32_t, false>(vertices, vertex_count, indices, triangle_count,
-                                              prim_base);
-  }
+  with_pass([&](auto pass) {
+    submit_snapped_triangles<uint32_t, decltype(pass)::value>(vertices, vertex_count, indices,
+                                                              triangle_count, prim_base);
+  });
 }
 void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count,
                                 const uint8_t* indices, uint32_t triangle_count,
                                 uint32_t prim_base) {
-  if (config_.immediate) {
-    submit_snapped_triangles<uint8_t, true>(vertices, vertex_count, indices, triangle_count,
-                                            prim_base);
-  } else {
-    submit_snapped_triangles<uint8_t, false>(vertices, vertex_count, indices, triangle_count,
-                                             prim_base);
-  }
+  with_pass([&](auto pass) {
+    submit_snapped_triangles<uint8_t, decltype(pass)::value>(vertices, vertex_count, indices,
+                                                             triangle_count, prim_base);
+  });
 }
 
-template <class Index, bool kImmediate>
+template <class Index, Rasterizer::Pass kPass>
 void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
                                           const Index* indices, uint32_t triangle_count,
                                           uint32_t prim_base) {
@@ -300,18 +290,19 @@ void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_
       continue;
     }
     const SnappedVertex v[3] = {vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]};
-    if (outside_window(v[0], v[1], v[2])) {  // as submit_triangles
+    if (kPass != Pass::kFrame && outside_window(v[0], v[1], v[2])) {  // as submit_triangles
       ++stats_.outside;
       continue;
     }
     const int64_t area2 = signed_area2(v[0], v[1], v[2]);
     const SetupResult early = orientation_result(area2, setup_state_);  // as submit_triangles
-    if (early != SetupResult::kOk && (kImmediate || setup_count_ < config_.max_triangles)) {
+    if (early != SetupResult::kOk &&
+        (kPass == Pass::kImmediate || setup_count_ < config_.max_triangles)) {
       count(early);
       continue;
     }
-    count(kImmediate ? draw_whole(v, area2, prim_base + t)
-                     : add(v, area2, prim_base + t, -1, kWholeTriangle));
+    count(kPass == Pass::kImmediate ? draw_whole(v, area2, prim_base + t)
+                                    : add<kPass>(v, area2, prim_base + t, -1, kWholeTriangle));
   }
 }
 
@@ -402,8 +393,9 @@ void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint3
     const uint8_t fan[3] = {0, static_cast<uint8_t>(i), static_cast<uint8_t>(i + 1)};
     const SnappedVertex v[3] = {snapped[0], snapped[i], snapped[i + 1]};
     const int64_t area2 = signed_area2(v[0], v[1], v[2]);
-    const SetupResult result = config_.immediate ? draw_piece(v, area2, prim, poly_index, fan)
-                                                 : add(v, area2, prim, poly_index, fan);
+    const SetupResult result = config_.immediate
+                                   ? draw_piece(v, area2, prim, poly_index, fan)
+                                   : add<Pass::kWindow>(v, area2, prim, poly_index, fan);
     if (result == SetupResult::kDropped ||
         (result == SetupResult::kOk && outcome != SetupResult::kDropped) ||
         outcome == SetupResult::kDegenerate) {
@@ -414,17 +406,18 @@ void Rasterizer::clip_and_add(const double pos[3][4], uint32_t plane_mask, uint3
   if (config_.immediate) --polygon_count_;  // drawn: its room is the next one's
 }
 
+template <Rasterizer::Pass kPass>
 SetupResult Rasterizer::add(const SnappedVertex v[3], int64_t area2, uint32_t prim,
                             int32_t clip_poly, const uint8_t fan[3]) {
   if (setup_count_ == config_.max_triangles) return SetupResult::kDropped;
   // A tile window's left and top end are applied here rather than in setup, which whole frames
-  // (origin 0) then run as before. Its snapped coordinates stay the frame's, so edge values, and
-  // every covered sample and its barycentrics, are the same whichever window sets a triangle up.
-  if (above_or_left(v)) return SetupResult::kOutside;
+  // (kFrame) skip. Its snapped coordinates stay the frame's, so edge values, and every covered
+  // sample and its barycentrics, are the same whichever window sets a triangle up.
+  if (kPass != Pass::kFrame && above_or_left(v)) return SetupResult::kOutside;
   TriangleSetup& t = setups_[setup_count_];
   const SetupResult result = setup_triangle(v, area2, setup_state_, &t);
   if (result != SetupResult::kOk) return result;
-  if (offset_window_) {
+  if (kPass != Pass::kFrame && offset_window_) {
     const int32_t x0 = origin_x(), y0 = origin_y();
     t.px0 = t.px0 < x0 ? x0 : t.px0;
     t.py0 = t.py0 < y0 ? y0 : t.py0;

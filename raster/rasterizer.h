@@ -146,11 +146,30 @@ class Rasterizer {
               uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport);
   // Triangles [first, end): cull, clip, set up, bin. kLazy: vertex states are computed
   // on first use (submit_clip_clusters), else the caller computed them all.
-  // kImmediate: config_.immediate, decided once a submit, so the binned path pays nothing for it.
-  template <class Vertex, bool kLazy, class Index, bool kImmediate>
+  // What the triangle loops do with a triangle, decided once a submit so that no path pays for
+  // another's tests: bin it for the whole frame (no window test: the outcodes' viewport sides
+  // reject what lies wholly outside), bin it for a window (the early window test first), or hand
+  // it to the sink (RasterConfig::immediate).
+  enum class Pass : uint8_t { kFrame, kWindow, kImmediate };
+  template <Pass kPass>
+  struct PassTag {
+    static constexpr Pass value = kPass;
+  };
+  // f(PassTag<P>{}) for this submit's pass P.
+  template <class F>
+  void with_pass(F&& f) {
+    if (config_.immediate) {
+      f(PassTag<Pass::kImmediate>{});
+    } else if (windowed_) {
+      f(PassTag<Pass::kWindow>{});
+    } else {
+      f(PassTag<Pass::kFrame>{});
+    }
+  }
+  template <class Vertex, bool kLazy, class Index, Pass kPass>
   void submit_triangles(const Vertex* vertices, uint32_t vertex_count, const Index* indices,
                         uint32_t first, uint32_t end, uint32_t prim_base, const Viewport& viewport);
-  template <class Index, bool kImmediate>
+  template <class Index, Pass kPass>
   void submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
                                 const Index* indices, uint32_t triangle_count, uint32_t prim_base);
   template <class Vertex>
@@ -172,6 +191,8 @@ class Rasterizer {
   [[gnu::always_inline]] SnappedVertex snap(const double pos[4], const Viewport& viewport) const;
   void clip_and_add(const double pos[3][4], uint32_t plane_mask, uint32_t prim,
                     const Viewport& viewport);
+  // kWindow's tests hold for every window, the whole frame too (clipped pieces take it).
+  template <Pass kPass>
   SetupResult add(const SnappedVertex v[3], int64_t area2, uint32_t prim, int32_t clip_poly,
                   const uint8_t fan[3]);
   SetupResult draw_whole(const SnappedVertex v[3], int64_t area2, uint32_t prim);
@@ -191,7 +212,8 @@ class Rasterizer {
   uint32_t window_x0_ = 0, window_y0_ = 0;          // the window's first tile column and row
   int32_t origin_x_ = 0, origin_y_ = 0;             // its first pixel column and row
   bool offset_window_ = false;                      // either is not 0
-  TriangleSink sink_{};                             // immediate's
+  bool windowed_ = false;  // the window is not the whole frame (outside_window can refuse)
+  TriangleSink sink_{};    // immediate's
   // The window's reach in subpixels: a triangle whose vertices all lie below lo or all above hi
   // on an axis has no sample inside it (outside_window), what add() and setup would decide.
   int32_t reach_x_lo_ = 0, reach_x_hi_ = 0, reach_y_lo_ = 0, reach_y_hi_ = 0;

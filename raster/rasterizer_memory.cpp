@@ -108,6 +108,7 @@ void Rasterizer::set_window(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
   origin_x_ = x0;
   origin_y_ = y0;
   offset_window_ = x0 != 0 || y0 != 0;
+  windowed_ = offset_window_ || x1 < config_.width || y1 < config_.height;
   setup_state_.width = x1;
   setup_state_.height = y1;
   // Pixel i's samples lie in [i 256 + 128 - r, i 256 + 128 + r] (setup.cpp's box): the first

@@ -6,12 +6,22 @@ namespace {
 using spectral::BakedSpecular;
 using spectral::Model;
 
+// A kernel with everything it calls inlined (its vectors' normalisations, the lobe, the light
+// loop): the firmware component's own copies, so other users of the microcontroller tier keep
+// their code as it is. Measured on the sequence (docs/firmware.md): its costliest frame 28.75 M
+// -> 27.75 M instructions on the Cortex-M7.
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse, fx::LightSet kLights>
+[[gnu::flatten]] fx::Rgb24 flat_kernel(const fx::McuInput& in, const DimmedMaterial& m,
+                                       const fx::PowerTable& power, const fx::Lights& lights) {
+  return fx::shade_baked_mcu<kModel, kSpec, kDiffuse, kLights, DimmedMaterial>(in, m, power,
+                                                                               lights);
+}
+
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
 Kernel pick_lights(bool all_directional) {
   using fx::LightSet;
-  return all_directional
-             ? &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, LightSet::kDirectional, DimmedMaterial>
-             : &fx::shade_baked_mcu<kModel, kSpec, kDiffuse, LightSet::kAny, DimmedMaterial>;
+  return all_directional ? &flat_kernel<kModel, kSpec, kDiffuse, LightSet::kDirectional>
+                         : &flat_kernel<kModel, kSpec, kDiffuse, LightSet::kAny>;
 }
 
 template <Model kModel, BakedSpecular kSpec>

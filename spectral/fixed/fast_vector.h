@@ -70,7 +70,7 @@ inline uint32_t abs32(int32_t v) {
 // v scaled by a power of two so its largest component lies in [2^30, 2^31) (halved, for a
 // component of -2^31), into c; false for the zero vector. Then the square sum is in
 // [2^60, 3 2^62) and a unit vector keeps 30 bits however small the input was.
-[[gnu::always_inline]] inline bool scale_to_top(const Vec3i& v, int32_t c[3]) {
+inline bool scale_to_top(const Vec3i& v, int32_t c[3]) {
   const uint32_t m = abs32(v.x) | abs32(v.y) | abs32(v.z);
   if (m == 0) return false;
   const int up = __builtin_clz(m) - 1;  // -1 only for a component of -2^31

@@ -81,7 +81,7 @@ inline bool blinn_lobe_is_dark(const Vec3i& n, const Vec3i& h, const PowerTable&
 }
 
 template <Model kModel>
-[[gnu::always_inline]] inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
+inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
                             const PowerTable& power) {
   const int32_t c = dot_mcu(n, l);
   if (c <= 0) return {0, 0};

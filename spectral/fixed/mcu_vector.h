@@ -49,7 +49,7 @@ struct McuRsqrtNodes {
 inline constexpr McuRsqrtNodes kMcuRsqrtNodes{};
 
 // 1/sqrt(x) for x = s / 2^32, s in [2^30, 2^32): y in Q2.30, in (1, 2].
-[[gnu::always_inline]] inline uint32_t rsqrt_mcu(uint32_t s) {
+inline uint32_t rsqrt_mcu(uint32_t s) {
   const uint32_t i = (s >> 24) - 64;  // the node at or below x
   const uint32_t y0 = kMcuRsqrtNodes.y[i], y1 = kMcuRsqrtNodes.y[i + 1];
   uint32_t y = y0 - mul_hi_u(y0 - y1, s << 8);  // s << 8: x's place between the nodes, Q0.32
@@ -60,8 +60,7 @@ inline constexpr McuRsqrtNodes kMcuRsqrtNodes{};
 }
 
 // v / |v| in Q2.30; false for the zero vector (scale_to_top first, as normalize_fast).
-// Inlined: three calls a pixel, each passing its vector through memory otherwise.
-[[gnu::always_inline]] inline bool normalize_mcu(Vec3i& v) {
+inline bool normalize_mcu(Vec3i& v) {
   int32_t c[3];
   if (!scale_to_top(v, c)) return false;
   const uint64_t len2 = square_sum(c);
