@@ -2,7 +2,7 @@
 // a packed Q16.16 position straight to a snapped window vertex (raster::SnappedVertex) with
 // 32 x 32 -> 64-bit multiplies, one 64 / 32-bit division and shifts, the same bits on every
 // target. A vertex it cannot place (behind the eye, past near or far, outside the guard band)
-// sends its meshlet to the float stage, which clips.
+// sends its meshlet to the rasterizer's clipping path.
 //
 // Per frame, each row of window-from-object (rows x, y, z, w of clip space with the viewport
 // folded in) becomes integers with an exponent e of its own:
@@ -27,9 +27,10 @@
 //           |                   | to 24 bits (float of an int32 is correctly rounded)
 //   1/w     | float             | float(R) 2^(e_w + 16 - 62 - k), the power of two applied exactly
 //
-// The snapped x and y are within about 2^-9 pixel of the float stage's for the same matrix (the
-// matrix's rows are kept to 31 bits, better than float's 24), so the two stages draw the same
-// picture but for samples exactly on an edge; each is the same bits everywhere.
+// The snapped x and y are within about 2^-9 pixel of the clipping path's for the same matrix (the
+// matrix's rows are kept to 31 bits, better than float's 24), and within about a subpixel of the
+// float stage's (float_vertex.h), so the stages draw the same picture but for samples on an edge;
+// each is the same bits everywhere.
 #pragma once
 
 #include <cstdint>
@@ -94,7 +95,7 @@ inline bool ratio(int64_t d, uint32_t r, int k, int shift_base, int32_t* out) {
 
 }  // namespace detail
 
-// The snapped vertex of packed position q; false when the float stage has to take it.
+// The snapped vertex of packed position q; false when the clipping path has to take it.
 inline bool fixed_snap(const FixedWindowTransform& f, const int32_t q[3],
                        raster::SnappedVertex* v) {
   int64_t d[4];

@@ -204,7 +204,7 @@ void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visit&& visit
 }
 
 // The meshlet's vertices snapped by the fixed-point stage into snapped_; false when one of them
-// needs the float stage's clipping.
+// needs the rasterizer's clipping path.
 bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml) {
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   const FixedWindowTransform f = s.fixed_window;  // a copy the stores cannot alias

@@ -42,9 +42,10 @@ inline int32_t bytes_per_pixel(PixelFormat f) {
 enum class OutputMode : uint8_t { kFrame, kStrips };
 
 // Positions to snapped window vertices: float where the core has an FPU, integers where it has
-// none (runtime/fixed_vertex.h; a meshlet that needs clipping still takes the float stage).
+// none (runtime/float_vertex.h, runtime/fixed_vertex.h; a meshlet that needs clipping takes the
+// rasterizer's clipping path, in double).
 // Each stage gives the same bits on every target; the two differ from each other only in
-// samples that lie exactly on an edge.
+// samples within about a subpixel of an edge.
 enum class VertexStage : uint8_t { kFloat, kFixed };
 #if defined(__arm__) && !defined(__ARM_FP)
 inline constexpr VertexStage kNativeVertexStage = VertexStage::kFixed;

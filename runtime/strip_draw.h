@@ -54,8 +54,8 @@ void fill_rows(const StripCanvas& canvas, int32_t width, int32_t y0, int32_t y1,
 }
 
 // raster::TriangleSink::draw for a canvas (user): triangle prim & 127 of the canvas's meshlet,
-// its packed vertices read once, interpolated per pixel in the microcontroller tier
-// (interpolate_mcu) and shaded by the instance's kernel.
+// its packed vertices read at its first shaded pixel, interpolated per pixel in the microcontroller
+// tier (interpolate_mcu) and shaded by the instance's kernel.
 template <PixelFormat kFormat>
 raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3], int64_t area2,
                                    uint32_t prim, const raster::ClipPolygon* poly,
