@@ -63,20 +63,14 @@ raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3],
   namespace fx = spectral::fixed;
   const StripCanvas& canvas = *static_cast<const StripCanvas*>(user);
   const Renderer::InstanceState& s = *canvas.instance;
-  // Positions as Q16.16 of the grid space and normals at their 16-bit scale, as they are
-  // (asset_format.h's PackedVertex), read at the first pixel shaded: most micro-triangles cover
-  // no pixel centre, or lose every depth test.
-  fx::Vec3i p[3], n[3];
-  bool fetched = false;
+  // The triangle's packed vertices (positions as Q16.16 of the grid space, normals at their
+  // 16-bit scale: asset_format.h's PackedVertex), found at the first pixel shaded (most
+  // micro-triangles cover no pixel centre, or lose every depth test) and read in place.
+  const PackedVertex* corner[3] = {nullptr, nullptr, nullptr};
   return raster::draw_immediate(v, area2, canvas.depth, [&](int32_t x, int32_t y, float w[3]) {
-    if (!fetched) {
+    if (corner[0] == nullptr) {
       const uint8_t* t = canvas.triangles + 3 * (prim & 127u);
-      for (int k = 0; k < 3; ++k) {
-        const PackedVertex& c = s.mesh.vertices[canvas.to_mesh[t[k]]];
-        p[k] = {c.position[0], c.position[1], c.position[2]};
-        n[k] = {c.normal[0], c.normal[1], c.normal[2]};
-      }
-      fetched = true;
+      for (int k = 0; k < 3; ++k) corner[k] = &s.mesh.vertices[canvas.to_mesh[t[k]]];
     }
     if (poly != nullptr) {  // a piece of a clipped triangle: its weights in the whole triangle
       float whole[3];
@@ -88,8 +82,15 @@ raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3],
     }
     int32_t q[3];
     fx::bary_q30_inside(w, q);
-    const fx::McuInput in = fx::mcu_input(fx::interpolate_mcu(q, p[0], p[1], p[2]),
-                                          fx::interpolate_mcu(q, n[0], n[1], n[2]), s.eye);
+    const auto position = [&](int k) {
+      return fx::Vec3i{corner[k]->position[0], corner[k]->position[1], corner[k]->position[2]};
+    };
+    const auto normal = [&](int k) {
+      return fx::Vec3i{corner[k]->normal[0], corner[k]->normal[1], corner[k]->normal[2]};
+    };
+    const fx::McuInput in =
+        fx::mcu_input(fx::interpolate_mcu(q, position(0), position(1), position(2)),
+                      fx::interpolate_mcu(q, normal(0), normal(1), normal(2)), s.eye);
     uint8_t* out = canvas.pixels + (y - canvas.y0) * canvas.stride + x * kPixelBytes<kFormat>;
     store_pixel(*canvas.tables, kFormat, s.kernel(in, s.material, *s.power, s.lights), x, y, out);
   });
