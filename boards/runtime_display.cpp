@@ -80,8 +80,7 @@ struct CopySink {
 }  // namespace
 
 std::string RuntimeDisplay::init(const runtime::AssetPack& pack,
-                                 const platform::DisplayGeometry& display,
-                                 int32_t strip_rows) {
+                                 const platform::DisplayGeometry& display, int32_t strip_rows) {
   if (const char* why = platform::layout_problem(display.layout))
     return std::string("the display's pixel layout: ") + why;
   display_ = display;

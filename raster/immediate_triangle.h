@@ -9,16 +9,18 @@
 // depth z0 + E1 dz/dE1 + E2 dz/dE2 and the same perspective weights, so the depth test (kLess,
 // writing) keeps the same fragment of two triangles in submission order.
 //
-//   budget (limits.h's bounds)                                          | type
-//   --------------------------------------------------------------------+-------
-//   snapped coordinates, 1/256 px: |x|, |y| <= 2^21 + 2^9                | int32
-//   a_k, b_k (coordinate differences): |a|, |b| <= 2^22 + 2^10           | int32
-//   pixel centres walked: inside the vertices' box (the box is rounded  |
-//   inwards to centres), and the steps go one pixel past it (a run's     |
-//   end, the next row), so |s - from| <= D + 256, D the box's extent     |
-//   |E| <= (|a| + |b|) (D + 256) + 1                                     | int32 when
-//                                                                        | (|a|+|b|)(D+512) <
-//                                                                        2^31-2, | else int64
+//   value                                              | bound (limits.h's)           | type
+//   ---------------------------------------------------+------------------------------+------
+//   snapped coordinates, 1/256 px                      | |x|, |y| <= 2^21 + 2^9       | int32
+//   a_k, b_k (coordinate differences)                  | |a|, |b| <= D, the box's     | int32
+//                                                      | extent, and <= 2^22 + 2^10   |
+//   s - from at the pixel centres walked (inside the   | |s - from| <= D + 256        | int32
+//   box, rounded inwards; the steps go one pixel past  |                              |
+//   it: a run's end, the next row)                     |                              |
+//   E_k                                                | <= (|a| + |b|) (D + 256) + 1 | below
+//                                                      | <= 2 D (D + 512) + 1         |
+//
+// so the walk is int32 for D < 32000 subpixels (kImmediateInt32Extent, 125 px), else int64.
 // Micro-triangles (a pixel or two, the firmware's meshes) take the int32 walk: D < 2^11 and
 // |a| + |b| < 2^12 give |E| < 2^24.
 #pragma once
@@ -83,8 +85,9 @@ struct WalkBox {
 
 // The triangle's edge functions in Int at the box's first pixel centre, and its rows walked.
 template <class Int, class Shade>
-[[gnu::always_inline]] inline void walk_triangle(const SnappedVertex v[3], int32_t orientation, const WalkBox& box,
-                   const ImmediateConstants& k, const DepthWindow& d, Shade& shade) {
+[[gnu::always_inline]] inline void walk_triangle(const SnappedVertex v[3], int32_t orientation,
+                                                 const WalkBox& box, const ImmediateConstants& k,
+                                                 const DepthWindow& d, Shade& shade) {
   Int origin[3], step_x[3], step_y[3];
   int32_t bias[3];
   const int32_t sx = box.px0 * kSubpixelOne + kSubpixelHalf;
@@ -116,8 +119,8 @@ static_assert(2 * int64_t{kImmediateInt32Extent} * (kImmediateInt32Extent + 2 * 
 // test) into window d: kOk when its box holds a pixel centre of the window (whether or not one is
 // covered), else kOutside.
 template <class Shade>
-[[gnu::always_inline]] inline SetupResult draw_immediate(const SnappedVertex v[3], int64_t area2, const DepthWindow& d,
-                           Shade&& shade) {
+[[gnu::always_inline]] inline SetupResult draw_immediate(const SnappedVertex v[3], int64_t area2,
+                                                         const DepthWindow& d, Shade&& shade) {
   const int32_t orientation = area2 > 0 ? 1 : -1;
   const int64_t area = area2 * orientation;
   const SubpixelBox vb = vertex_box(v);

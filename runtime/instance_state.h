@@ -39,8 +39,8 @@ struct Renderer::InstanceState {
   float clip_from_object[4][4];
   FixedWindowTransform fixed_window;  // VertexStage::kFixed's window from grid
   FloatWindowTransform float_window;  // VertexStage::kFloat's
-  fx::Lights lights;                        // object space: unit Q2.30 directions, Q16.16 positions
-  fx::Vec3 eye;                             // object space, Q16.16
+  fx::Lights lights;                  // object space: unit Q2.30 directions, Q16.16 positions
+  fx::Vec3 eye;                       // object space, Q16.16
   Kernel kernel;
   const fx::PowerTable* power;
   DimmedMaterial material;
