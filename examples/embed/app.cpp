@@ -61,7 +61,7 @@ void append_number(char*& out, uint32_t v, uint32_t base, int digits) {
 }  // namespace
 
 int run_app(const uint8_t* pack_bytes_ptr, uint32_t pack_bytes, uint32_t frames,
-            void (*print)(const char*)) {
+            void (*print)(const char*), runtime::VertexStage stage) {
   runtime::AssetPack pack;
   const runtime::PackError pe = pack.open(pack_bytes_ptr, pack_bytes);
   if (pe != runtime::PackError::kOk) {
@@ -71,6 +71,7 @@ int run_app(const uint8_t* pack_bytes_ptr, uint32_t pack_bytes, uint32_t frames,
     return 1;
   }
   runtime::RuntimeConfig config;  // 320x240 RGB565 in strips of 64 rows
+  config.vertex_stage = stage;
   config.max_instances = pack.mesh_count();
   config.max_meshlets = 0;
   for (uint32_t m = 0; m < pack.mesh_count(); ++m)
