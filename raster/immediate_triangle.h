@@ -94,14 +94,11 @@ template <class Int, class Shade>
   const int32_t sy = box.py0 * kSubpixelOne + kSubpixelHalf;
   for (int e = 0; e < 3; ++e) {
     const SnappedVertex& from = v[(e + 1) % 3];
-    const SnappedVertex& to = v[(e + 2) % 3];
-    const int32_t a = -(to.y - from.y) * orientation;
-    const int32_t b = (to.x - from.x) * orientation;
-    const int32_t lead = a != 0 ? a : b;  // top or left edge: lead > 0 (setup.cpp)
-    bias[e] = static_cast<int32_t>(static_cast<uint32_t>(lead - 1) >> 31);
-    origin[e] = Int{a} * (sx - from.x) + Int{b} * (sy - from.y) - bias[e];
-    step_x[e] = Int{a} * kSubpixelOne;
-    step_y[e] = Int{b} * kSubpixelOne;
+    const EdgeCoefficients c = edge_coefficients(from, v[(e + 2) % 3], orientation);
+    bias[e] = c.bias;
+    origin[e] = Int{c.a} * (sx - from.x) + Int{c.b} * (sy - from.y) - c.bias;
+    step_x[e] = Int{c.a} * kSubpixelOne;
+    step_y[e] = Int{c.b} * kSubpixelOne;
   }
   walk_rows<Int>(origin, step_x, step_y, bias, box.px0, box.py0, box.px1, box.py1, k, d, shade);
 }
@@ -124,13 +121,7 @@ template <class Shade>
   const int32_t orientation = area2 > 0 ? 1 : -1;
   const int64_t area = area2 * orientation;
   const SubpixelBox vb = vertex_box(v);
-  const int32_t xmin = vb.xmin, xmax = vb.xmax, ymin = vb.ymin, ymax = vb.ymax;
-  // Pixel i's centre is i 256 + 128: the first at or right of xmin, the last at or left of xmax
-  // (>> floors for either sign), then the window's.
-  int32_t px0 = -((-(xmin - kSubpixelHalf)) >> kSubpixelBits);
-  int32_t py0 = -((-(ymin - kSubpixelHalf)) >> kSubpixelBits);
-  int32_t px1 = ((xmax - kSubpixelHalf) >> kSubpixelBits) + 1;
-  int32_t py1 = ((ymax - kSubpixelHalf) >> kSubpixelBits) + 1;
+  auto [px0, py0, px1, py1] = pixel_box(vb, 0);  // pixel centres, then the window's
   px0 = px0 < d.x0 ? d.x0 : px0;
   py0 = py0 < d.y0 ? d.y0 : py0;
   px1 = px1 > d.x1 ? d.x1 : px1;
@@ -146,7 +137,7 @@ template <class Shade>
                                      (v[2].z - v[0].z) * inv_area,
                                      {v[0].inv_w, v[1].inv_w, v[2].inv_w}};
   const detail::WalkBox box{px0, py0, px1, py1};
-  const int32_t extent = xmax - xmin > ymax - ymin ? xmax - xmin : ymax - ymin;
+  const int32_t extent = vb.extent();
   if (extent < kImmediateInt32Extent) {
     detail::walk_triangle<int32_t>(v, orientation, box, k, d, shade);
   } else {

@@ -248,7 +248,7 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
         continue;
       }
       const SnappedVertex v[3] = {s[0]->snapped, s[1]->snapped, s[2]->snapped};
-      count(kPass == Pass::kImmediate ? draw_whole(v, area2, prim)
+      count(kPass == Pass::kImmediate ? to_sink(v, area2, prim, nullptr, kWholeTriangle)
                                       : add<kPass>(v, area2, prim, -1, kWholeTriangle));
     } else {
       double p[3][4];
@@ -301,7 +301,7 @@ void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_
       count(early);
       continue;
     }
-    count(kPass == Pass::kImmediate ? draw_whole(v, area2, prim_base + t)
+    count(kPass == Pass::kImmediate ? to_sink(v, area2, prim_base + t, nullptr, kWholeTriangle)
                                     : add<kPass>(v, area2, prim_base + t, -1, kWholeTriangle));
   }
 }
@@ -315,11 +315,12 @@ inline bool Rasterizer::outside_window(const SnappedVertex& a, const SnappedVert
          max3(a.x, b.x, c.x) < reach_x_lo_ || min3(a.x, b.x, c.x) > reach_x_hi_;
 }
 
-// An unclipped triangle to the sink (immediate): what add() would do with it, without add()'s
-// test of the window's left and top end, which outside_window has made already (more tightly).
-inline SetupResult Rasterizer::draw_whole(const SnappedVertex v[3], int64_t area2, uint32_t prim) {
-  constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
-  const SetupResult drawn = sink_.draw(sink_.user, v, area2, prim, nullptr, kWholeTriangle);
+// A triangle to the sink (immediate), counted as a setup when drawn: an unclipped one (poly null)
+// without add()'s test of the window's left and top end, which outside_window has made already
+// (more tightly).
+inline SetupResult Rasterizer::to_sink(const SnappedVertex v[3], int64_t area2, uint32_t prim,
+                                       const ClipPolygon* poly, const uint8_t fan[3]) {
+  const SetupResult drawn = sink_.draw(sink_.user, v, area2, prim, poly, fan);
   if (drawn == SetupResult::kOk) ++stats_.setups;
   return drawn;
 }
@@ -336,10 +337,8 @@ inline bool Rasterizer::above_or_left(const SnappedVertex v[3]) const {
 // A piece of a clipped triangle to the sink (immediate), as add() would take it.
 SetupResult Rasterizer::draw_piece(const SnappedVertex v[3], int64_t area2, uint32_t prim,
                                    int32_t clip_poly, const uint8_t fan[3]) {
-  if (above_or_left(v)) return SetupResult::kOutside;
-  const SetupResult drawn = sink_.draw(sink_.user, v, area2, prim, &polygons_[clip_poly], fan);
-  if (drawn == SetupResult::kOk) ++stats_.setups;
-  return drawn;
+  return above_or_left(v) ? SetupResult::kOutside
+                          : to_sink(v, area2, prim, &polygons_[clip_poly], fan);
 }
 
 void Rasterizer::count(SetupResult result) {

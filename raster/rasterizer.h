@@ -144,8 +144,6 @@ class Rasterizer {
   template <class Vertex, class Index>
   void submit(const Vertex* vertices, uint32_t vertex_count, const Index* indices,
               uint32_t triangle_count, uint32_t prim_base, const Viewport& viewport);
-  // Triangles [first, end): cull, clip, set up, bin. kLazy: vertex states are computed
-  // on first use (submit_clip_clusters), else the caller computed them all.
   // What the triangle loops do with a triangle, decided once a submit so that no path pays for
   // another's tests: bin it for the whole frame (no window test: the outcodes' viewport sides
   // reject what lies wholly outside), bin it for a window (the early window test first), or hand
@@ -166,6 +164,8 @@ class Rasterizer {
       f(PassTag<Pass::kFrame>{});
     }
   }
+  // Triangles [first, end): cull, clip, set up, bin. kLazy: vertex states are computed
+  // on first use (submit_clip_clusters), else the caller computed them all.
   template <class Vertex, bool kLazy, class Index, Pass kPass>
   void submit_triangles(const Vertex* vertices, uint32_t vertex_count, const Index* indices,
                         uint32_t first, uint32_t end, uint32_t prim_base, const Viewport& viewport);
@@ -195,7 +195,8 @@ class Rasterizer {
   template <Pass kPass>
   SetupResult add(const SnappedVertex v[3], int64_t area2, uint32_t prim, int32_t clip_poly,
                   const uint8_t fan[3]);
-  SetupResult draw_whole(const SnappedVertex v[3], int64_t area2, uint32_t prim);
+  SetupResult to_sink(const SnappedVertex v[3], int64_t area2, uint32_t prim,
+                      const ClipPolygon* poly, const uint8_t fan[3]);
   SetupResult draw_piece(const SnappedVertex v[3], int64_t area2, uint32_t prim, int32_t clip_poly,
                          const uint8_t fan[3]);
   bool above_or_left(const SnappedVertex v[3]) const;

@@ -75,6 +75,9 @@ struct SetupState {
 // The extent of three snapped vertices, in subpixels.
 struct SubpixelBox {
   int32_t xmin, xmax, ymin, ymax;
+  int32_t extent() const {  // the larger side
+    return xmax - xmin > ymax - ymin ? xmax - xmin : ymax - ymin;
+  }
 };
 inline SubpixelBox vertex_box(const SnappedVertex v[3]) {
   SubpixelBox b{v[0].x, v[0].x, v[0].y, v[0].y};
@@ -85,6 +88,36 @@ inline SubpixelBox vertex_box(const SnappedVertex v[3]) {
     b.ymax = v[i].y > b.ymax ? v[i].y : b.ymax;
   }
   return b;
+}
+
+// The pixels [px0, px1) x [py0, py1) whose samples (pixel i's in [i 256 + 128 - reach,
+// i 256 + 128 + reach]) a box can hold, not yet clipped to any viewport: the first at or right of
+// its low end, the last at or left of its high end (>> floors for either sign; coordinates are at
+// most 2^21 + 2^9 in magnitude, limits.h, so these sums stay far inside int32).
+struct PixelBox {
+  int32_t px0, py0, px1, py1;
+};
+inline PixelBox pixel_box(const SubpixelBox& b, int32_t reach) {
+  return {-((-(b.xmin - kSubpixelHalf - reach)) >> kSubpixelBits),
+          -((-(b.ymin - kSubpixelHalf - reach)) >> kSubpixelBits),
+          ((b.xmax - kSubpixelHalf + reach) >> kSubpixelBits) + 1,
+          ((b.ymax - kSubpixelHalf + reach) >> kSubpixelBits) + 1};
+}
+
+// Edge k of a triangle, opposite vertex k, from = v[k + 1] to to = v[k + 2], oriented (times the
+// sign of the area) so that the inside is where a (s.x - from.x) + b (s.y - from.y) - bias >= 0.
+// bias is 1 unless the edge is top or left: y down, a left edge runs upwards (dy < 0), a top edge
+// is horizontal and runs right, so top or left when the first nonzero of (a, b) is positive
+// (|a|, |b| < 2^23: no overflow).
+struct EdgeCoefficients {
+  int32_t a, b, bias;
+};
+inline EdgeCoefficients edge_coefficients(const SnappedVertex& from, const SnappedVertex& to,
+                                          int32_t orientation) {
+  const int32_t a = -(to.y - from.y) * orientation;
+  const int32_t b = (to.x - from.x) * orientation;
+  const int32_t lead = a != 0 ? a : b;
+  return {a, b, static_cast<int32_t>(static_cast<uint32_t>(lead - 1) >> 31)};
 }
 
 // Twice the signed area of a snapped triangle: > 0 when it runs clockwise on the y-down screen.

@@ -1,5 +1,7 @@
 #include "runtime/fixed_vertex.h"
 
+#include "runtime/window_rows.h"
+
 namespace spectrast::runtime {
 namespace {
 
@@ -33,15 +35,8 @@ FixedRow fixed_row(const double c[4]) {
 }  // namespace
 
 FixedWindowTransform fixed_window_transform(const float m[4][4], int32_t width, int32_t height) {
-  const double sx = double(width) * 0.5 * raster::kSubpixelOne;
-  const double sy = double(height) * 0.5 * raster::kSubpixelOne;
   double rows[4][4];
-  for (int j = 0; j < 4; ++j) {
-    rows[0][j] = sx * (double(m[0][j]) + double(m[3][j]));
-    rows[1][j] = sy * (double(m[3][j]) - double(m[1][j]));
-    rows[2][j] = double(m[2][j]);
-    rows[3][j] = double(m[3][j]);
-  }
+  window_rows(m, width, height, rows);
   FixedWindowTransform f;
   for (int r = 0; r < 4; ++r) f.row[r] = fixed_row(rows[r]);
   return f;

@@ -4,11 +4,8 @@
 // target. A vertex it cannot place (behind the eye, past near or far, outside the guard band)
 // sends its meshlet to the rasterizer's clipping path.
 //
-// Per frame, each row of window-from-object (rows x, y, z, w of clip space with the viewport
-// folded in) becomes integers with an exponent e of its own:
-//   row x: (W/2 * 256) (clip_x + clip_w)   so  row x / row w = x in 1/256 pixel
-//   row y: (H/2 * 256) (clip_w - clip_y)   so  row y / row w = y in 1/256 pixel (y down)
-//   row z: clip_z, row w: clip_w           so  row z / row w = window depth in [0, 1]
+// Per frame, each row of window-from-object (window_rows.h) becomes integers with an exponent e
+// of its own:
 //   D_r = a_r . q + t_r = row_r(p) 2^(e_r + 16)   for q = p in Q16.16
 //
 //   value   | format            | range and why it fits

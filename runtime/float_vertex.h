@@ -5,11 +5,8 @@
 // the eye, past near or far, outside the guard band, not finite) sends its meshlet to the
 // rasterizer's clipping path, which works in double.
 //
-// Per frame, each row of window-from-grid (rows x, y, z, w of clip space with the viewport and the
-// grid's 2^-16 folded in, rounded once to float):
-//   row x: (W/2 * 256) (clip_x + clip_w) 2^-16   so  row x / row w = x in 1/256 pixel
-//   row y: (H/2 * 256) (clip_w - clip_y) 2^-16   so  row y / row w = y in 1/256 pixel (y down)
-//   row z: clip_z 2^-16, row w: clip_w 2^-16     so  row z / row w = window depth in [0, 1]
+// Per frame, the rows of window_rows.h with the grid's 2^-16 folded into the position columns,
+// each rounded once to float.
 //
 //   value    | range and error
 //   ---------+-------------------------------------------------------------------------------
@@ -29,6 +26,7 @@
 #include "raster/limits.h"
 #include "raster/outcode.h"
 #include "raster/setup.h"
+#include "runtime/window_rows.h"
 
 namespace spectrast::runtime {
 
@@ -40,16 +38,12 @@ struct FloatWindowTransform {
 // width x height viewport. Per frame, in double, each row rounded once.
 inline FloatWindowTransform float_window_transform(const float m[4][4], int32_t width,
                                                    int32_t height) {
-  const double sx = double(width) * 0.5 * raster::kSubpixelOne;
-  const double sy = double(height) * 0.5 * raster::kSubpixelOne;
+  double rows[4][4];
+  window_rows(m, width, height, rows);
   FloatWindowTransform f;
-  for (int j = 0; j < 4; ++j) {
-    const double to_grid = j < 3 ? 0x1p-16 : 1.0;  // q_j is the position in Q16.16
-    f.row[0][j] = float(sx * (double(m[0][j]) + double(m[3][j])) * to_grid);
-    f.row[1][j] = float(sy * (double(m[3][j]) - double(m[1][j])) * to_grid);
-    f.row[2][j] = float(double(m[2][j]) * to_grid);
-    f.row[3][j] = float(double(m[3][j]) * to_grid);
-  }
+  for (int r = 0; r < 4; ++r)
+    for (int j = 0; j < 4; ++j)
+      f.row[r][j] = float(rows[r][j] * (j < 3 ? 0x1p-16 : 1.0));  // q_j is the position in Q16.16
   return f;
 }
 

@@ -35,7 +35,7 @@ enum class PixelFormat : uint8_t {
   kRgb888,         // R, G, B bytes
   kXrgb8888,       // little-endian 32-bit words 0x00RRGGBB
 };
-inline int32_t bytes_per_pixel(PixelFormat f) {
+constexpr int32_t bytes_per_pixel(PixelFormat f) {
   return f == PixelFormat::kXrgb8888 ? 4 : (f == PixelFormat::kRgb888 ? 3 : 2);
 }
 

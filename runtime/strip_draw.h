@@ -26,17 +26,12 @@ struct StripCanvas {
   const uint32_t* to_mesh;   // its vertices' indices in the mesh
 };
 
-template <PixelFormat kFormat>
-constexpr int32_t kPixelBytes = kFormat == PixelFormat::kXrgb8888 ? 4
-                                : kFormat == PixelFormat::kRgb888 ? 3
-                                                                  : 2;
-
 // Rows [y0, y1) of the canvas, every column, in colour c: the dither repeats every four pixels
 // across and down, so the 4 x 4 pattern is packed once and copied.
 template <PixelFormat kFormat>
 void fill_rows(const StripCanvas& canvas, int32_t width, int32_t y0, int32_t y1,
                const spectral::fixed::Rgb24& c) {
-  constexpr int32_t kBytes = kPixelBytes<kFormat>;
+  constexpr int32_t kBytes = bytes_per_pixel(kFormat);
   uint8_t pattern[4][4][kBytes];
   for (int32_t j = 0; j < 4; ++j)
     for (int32_t i = 0; i < 4; ++i) store_pixel(*canvas.tables, kFormat, c, i, j, pattern[j][i]);
@@ -91,7 +86,7 @@ raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3],
     const fx::McuInput in =
         fx::mcu_input(fx::interpolate_mcu(q, position(0), position(1), position(2)),
                       fx::interpolate_mcu(q, normal(0), normal(1), normal(2)), s.eye);
-    uint8_t* out = canvas.pixels + (y - canvas.y0) * canvas.stride + x * kPixelBytes<kFormat>;
+    uint8_t* out = canvas.pixels + (y - canvas.y0) * canvas.stride + x * bytes_per_pixel(kFormat);
     store_pixel(*canvas.tables, kFormat, s.kernel(in, s.material, *s.power, s.lights), x, y, out);
   });
 }

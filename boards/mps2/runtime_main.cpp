@@ -70,7 +70,7 @@ uint32_t stack_high_water() {
 struct Counts {
   uint64_t v[kFrames];
   void report(const char* what) {
-    for (uint32_t i = 1; i < kFrames; ++i)  // insertion sort: 36 values
+    for (uint32_t i = 1; i < kFrames; ++i)  // insertion sort: at most 36 values
       for (uint32_t j = i; j > 0 && v[j - 1] > v[j]; --j) {
         const uint64_t t = v[j];
         v[j] = v[j - 1], v[j - 1] = t;
@@ -124,6 +124,7 @@ int main() {
   for (const runtime::OutputMode mode :
        {runtime::OutputMode::kStrips, runtime::OutputMode::kFrame}) {
     const bool strips = mode == runtime::OutputMode::kStrips;
+    if (kProfile && !strips) break;
     runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripRows);
     c.vertex_stage = kVertexStage;
     const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
@@ -143,7 +144,6 @@ int main() {
     }
     Counts counts;
     DisplayStub display;
-    if (kProfile && !strips) break;
     for (uint32_t i = 0; i < kFrames; ++i) {
       runtime::AnimationFrame f;
       runtime::animation_frame(pack, c.width, c.height, i, &f);
