@@ -9,6 +9,7 @@
 
 #include "platform/exr_file.h"
 #include "platform/png_writer.h"
+#include "spectral/srgb8.h"
 
 namespace spectrast::apps {
 
@@ -88,18 +89,28 @@ void ProgressBar::finish() {
   if (shown_) std::fprintf(stderr, "\r%60s\r", "");
 }
 
-std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& f) {
+void srgb8_into(const scene::Scene& scene, const scene::Frame& f, uint8_t* out) {
+  static const spectral::Srgb8Encoder encode;
+  const size_t pixels = size_t(f.width) * f.height;
+  if (scene.image.color_space == &spectral::kSrgb) {
+    for (size_t i = 0; i < 3 * pixels; ++i) out[i] = encode(f.rgb[i]);
+    return;
+  }
   // Display RGB -> XYZ (undoing exposure too) -> sRGB, times exposure again.
   const spectral::Mat3 to_srgb = spectral::rgb_from_xyz(spectral::kSrgb) *
                                  spectral::rgb_from_xyz(*scene.image.color_space).inverse();
-  const bool identity = scene.image.color_space == &spectral::kSrgb;
-  std::vector<uint8_t> out(size_t(f.width) * f.height * 3);
-  for (size_t i = 0; i < size_t(f.width) * f.height; ++i) {
-    spectral::Xyz c{f.rgb[3 * i], f.rgb[3 * i + 1], f.rgb[3 * i + 2]};
-    if (!identity) c = to_srgb * c;
-    const double v[3] = {c.x, c.y, c.z};
-    for (int k = 0; k < 3; ++k) out[3 * i + k] = uint8_t(spectral::srgb_encode(v[k]) * 255.0 + 0.5);
+  for (size_t i = 0; i < pixels; ++i) {
+    const spectral::Xyz c =
+        to_srgb * spectral::Xyz{f.rgb[3 * i], f.rgb[3 * i + 1], f.rgb[3 * i + 2]};
+    out[3 * i] = encode(float(c.x));
+    out[3 * i + 1] = encode(float(c.y));
+    out[3 * i + 2] = encode(float(c.z));
   }
+}
+
+std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& f) {
+  std::vector<uint8_t> out(size_t(f.width) * f.height * 3);
+  srgb8_into(scene, f, out.data());
   return out;
 }
 

@@ -38,6 +38,7 @@ struct RenderArgs {
   bool xyz = false, spectral_channels = false, explain = false, quiet = false, full_float = false;
   bool no_specialize = false;
   bool error_vs_reference = false;
+  bool repeat_srgb8 = false;
 };
 
 int render_command(const RenderArgs& a) {
@@ -66,9 +67,11 @@ int render_command(const RenderArgs& a) {
   renderer.render(frame, [&](uint32_t done, uint32_t total) { bar.update(done, total); });
   bar.finish();
   std::vector<double> repeats;
+  std::vector<uint8_t> display(a.repeat_srgb8 ? size_t(frame.width) * frame.height * 3 : 0);
   for (int i = 0; i < a.repeat; ++i) {
     const auto r0 = std::chrono::steady_clock::now();
     renderer.render(frame);
+    if (a.repeat_srgb8) apps::srgb8_into(*scene, frame, display.data());
     repeats.push_back(apps::ms_since(r0));
   }
 
@@ -123,8 +126,9 @@ int render_command(const RenderArgs& a) {
   }
   if (!repeats.empty()) {
     std::sort(repeats.begin(), repeats.end());
-    std::printf("frame median: %.3f ms (min %.3f, max %.3f, %zu frames)\n",
-                repeats[repeats.size() / 2], repeats.front(), repeats.back(), repeats.size());
+    std::printf("frame median: %.3f ms (min %.3f, max %.3f, %zu frames%s)\n",
+                repeats[repeats.size() / 2], repeats.front(), repeats.back(), repeats.size(),
+                a.repeat_srgb8 ? ", each encoded to sRGB8" : "");
   }
   return 0;
 }
@@ -219,6 +223,8 @@ int main(int argc, char** argv) {
       ->add_option("--repeat", r.repeat,
                    "Render N more times after the first and print the frame median")
       ->check(CLI::Range(0, 100000));
+  render->add_flag("--repeat-srgb8", r.repeat_srgb8,
+                   "Time each repeated frame with its encode to 8-bit sRGB, as a display takes it");
   render->add_flag("--error-vs-reference", r.error_vs_reference,
                    "Also render the reference and print the CIEDE2000 against it");
   render->add_flag("--quiet", r.quiet, "Print nothing but errors");

@@ -10,6 +10,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "spectral/srgb8.h"
+
 namespace spectrast::bench {
 namespace {
 
@@ -28,26 +30,24 @@ void main() {
 }
 )";
 
-// spectrast's baked Blinn (spectral/bake.h) with constant k_s, then the sRGB transfer.
-constexpr const char* kFragmentShader = R"(#version 330 core
+// spectrast's baked Blinn (spectral/bake.h) with constant k_s, linear: the target encodes. The
+// light count is a constant of the program (one program per count, as spectrast's frame plan
+// specialises its kernel for the scene's lights), so the compiler unrolls the loop.
+std::string fragment_shader(int lights) {
+  return "#version 330 core\nconst int kLights = " + std::to_string(lights) + ";\n" + R"(
 in vec3 v_position;
 in vec3 v_normal;
 out vec4 o_color;
 uniform vec3 u_eye;
 uniform float u_shininess;
-uniform int u_light_count;
-uniform vec3 u_to_light[4];
-uniform vec3 u_kd[4];
-uniform vec3 u_ks[4];
-vec3 srgb_encode(vec3 c) {
-  c = clamp(c, 0.0, 1.0);
-  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
-}
+uniform vec3 u_to_light[kLights];
+uniform vec3 u_kd[kLights];
+uniform vec3 u_ks[kLights];
 void main() {
   vec3 n = normalize(v_normal);
   vec3 v = normalize(u_eye - v_position);
   vec3 rgb = vec3(0.0);
-  for (int i = 0; i < u_light_count; ++i) {
+  for (int i = 0; i < kLights; ++i) {
     float cos_in = dot(n, u_to_light[i]);
     if (cos_in <= 0.0) continue;
     vec3 h = normalize(u_to_light[i] + v);
@@ -55,11 +55,13 @@ void main() {
     float specular = cos_h > 0.0 ? pow(cos_h, u_shininess) : 0.0;
     rgb += cos_in * u_kd[i] + specular * u_ks[i];
   }
-  o_color = vec4(srgb_encode(rgb), 1.0);
+  o_color = vec4(rgb, 1.0);
 }
 )";
+}
 
-GLuint compile(GLenum kind, const char* source) {
+GLuint compile(GLenum kind, const std::string& text) {
+  const char* source = text.c_str();
   const GLuint shader = glCreateShader(kind);
   glShaderSource(shader, 1, &source, nullptr);
   glCompileShader(shader);
@@ -73,13 +75,31 @@ GLuint compile(GLenum kind, const char* source) {
   return shader;
 }
 
+GLuint link(int lights) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_shader(lights));
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("llvmpipe peer: GLSL link failed");
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  return program;
+}
+
 }  // namespace
 
 struct LlvmpipePeer::State {
   OSMesaContext context = nullptr;
-  std::vector<uint8_t> rgba;  // OSMesa's colour buffer, bottom row first
+  std::vector<uint8_t> rgba;  // OSMesa's own colour buffer (16 x 16, unused but to make current)
   int32_t width = 0, height = 0;
-  GLuint program = 0, vao = 0, buffers[3] = {0, 0, 0};
+  PeerTarget target = PeerTarget::kSrgb8;
+  GLuint framebuffer = 0, renderbuffers[2] = {0, 0};  // colour, depth
+  GLuint programs[kMaxPeerLights + 1] = {};           // by light count, made when first needed
+  GLuint vao = 0, buffers[3] = {0, 0, 0};
   GLsizei index_count = 0;
   std::string mesh_key;
 };
@@ -111,19 +131,11 @@ LlvmpipePeer::LlvmpipePeer() : s_(std::make_unique<State>()) {
   if (!OSMesaMakeCurrent(s_->context, s_->rgba.data(), GL_UNSIGNED_BYTE, 16, 16)) {
     throw std::runtime_error("llvmpipe peer: OSMesaMakeCurrent failed");
   }
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  s_->program = glCreateProgram();
-  glAttachShader(s_->program, vs);
-  glAttachShader(s_->program, fs);
-  glLinkProgram(s_->program);
-  GLint ok = 0;
-  glGetProgramiv(s_->program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("llvmpipe peer: GLSL link failed");
-  glDeleteShader(vs);
-  glDeleteShader(fs);
   glGenVertexArrays(1, &s_->vao);
   glGenBuffers(3, s_->buffers);
+  glGenFramebuffers(1, &s_->framebuffer);
+  glGenRenderbuffers(2, s_->renderbuffers);
+  s_->width = s_->height = 0;  // the framebuffer object is sized by the first set_frame
 }
 
 LlvmpipePeer::~LlvmpipePeer() {
@@ -152,25 +164,42 @@ void LlvmpipePeer::set_mesh(const std::string& key, const std::vector<glm::vec3>
 }
 
 void LlvmpipePeer::set_frame(const PeerFrame& f) {
-  if (f.lights.size() > size_t(kMaxPeerLights)) {
-    throw std::runtime_error("llvmpipe peer: at most 4 lights");
+  if (f.lights.empty() || f.lights.size() > size_t(kMaxPeerLights)) {
+    throw std::runtime_error("llvmpipe peer: 1 to 4 lights");
   }
-  if (f.width != s_->width || f.height != s_->height) {
+  if (f.width != s_->width || f.height != s_->height || f.target != s_->target) {
     s_->width = f.width;
     s_->height = f.height;
-    s_->rgba.assign(size_t(4) * f.width * f.height, 0);
-    if (!OSMesaMakeCurrent(s_->context, s_->rgba.data(), GL_UNSIGNED_BYTE, f.width, f.height)) {
-      throw std::runtime_error("llvmpipe peer: OSMesaMakeCurrent failed at the frame size");
+    s_->target = f.target;
+    const GLenum colour = f.target == PeerTarget::kLinearHalf ? GL_RGBA16F : GL_SRGB8_ALPHA8;
+    glBindRenderbuffer(GL_RENDERBUFFER, s_->renderbuffers[0]);
+    glRenderbufferStorage(GL_RENDERBUFFER, colour, f.width, f.height);
+    glBindRenderbuffer(GL_RENDERBUFFER, s_->renderbuffers[1]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, f.width, f.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, s_->framebuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              s_->renderbuffers[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                              s_->renderbuffers[1]);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("llvmpipe peer: the framebuffer object is incomplete");
     }
   }
+  glBindFramebuffer(GL_FRAMEBUFFER, s_->framebuffer);
+  if (f.target == PeerTarget::kSrgb8) {
+    glEnable(GL_FRAMEBUFFER_SRGB);
+  } else {
+    glDisable(GL_FRAMEBUFFER_SRGB);
+  }
   glViewport(0, 0, f.width, f.height);
-  glUseProgram(s_->program);
-  const GLuint p = s_->program;
+  const int count = int(f.lights.size());
+  GLuint& p = s_->programs[count];
+  if (p == 0) p = link(count);
+  glUseProgram(p);
   glUniformMatrix4fv(glGetUniformLocation(p, "u_view_projection"), 1, GL_FALSE,
                      glm::value_ptr(f.view_projection));
   glUniform3fv(glGetUniformLocation(p, "u_eye"), 1, glm::value_ptr(f.eye));
   glUniform1f(glGetUniformLocation(p, "u_shininess"), f.shininess);
-  glUniform1i(glGetUniformLocation(p, "u_light_count"), GLint(f.lights.size()));
   auto element = [p](const char* array, size_t i) {
     char name[64];
     std::snprintf(name, sizeof name, "%s[%zu]", array, i);
@@ -199,9 +228,20 @@ void LlvmpipePeer::render() {
 
 std::vector<uint8_t> LlvmpipePeer::read_srgb8() const {
   const int32_t w = s_->width, h = s_->height;
-  std::vector<uint8_t> out(size_t(3) * w * h);
+  const size_t pixels = size_t(w) * h;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, s_->framebuffer);
+  std::vector<uint8_t> encoded(4 * pixels);
+  if (s_->target == PeerTarget::kSrgb8) {
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, encoded.data());
+  } else {
+    std::vector<float> linear(4 * pixels);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, linear.data());
+    const spectral::Srgb8Encoder encode;
+    for (size_t i = 0; i < linear.size(); ++i) encoded[i] = encode(linear[i]);
+  }
+  std::vector<uint8_t> out(3 * pixels);
   for (int32_t y = 0; y < h; ++y) {
-    const uint8_t* row = &s_->rgba[size_t(4) * w * (h - 1 - y)];  // GL's rows run bottom-up
+    const uint8_t* row = &encoded[size_t(4) * w * (h - 1 - y)];  // GL's rows run bottom-up
     for (int32_t x = 0; x < w; ++x) {
       for (int c = 0; c < 3; ++c) out[(size_t(y) * w + x) * 3 + c] = row[4 * x + c];
     }

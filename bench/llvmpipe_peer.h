@@ -2,7 +2,12 @@
 // the same mesh with a GLSL Blinn-Phong fragment shader whose colours are spectrast's baked
 // per-light coefficients in display RGB, so both renderers do equal work for an equal image:
 //   rgb = sum_l  (N.L) K_d,l  +  (N.H)^n K_s,l        (spectral/bake.h, constant k_s)
-//   output = sRGB-encoded rgb, 8 bits per channel (IEC 61966-2-1)
+// into a framebuffer object of the target's format, as spectrast's frame is taken:
+//   kLinearHalf  RGBA16F, linear (spectrast's frame before the EXR writer packs it)
+//   kSrgb8       SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB: GL encodes to sRGB as it stores
+//                (spectrast's frame encoded for a display, `spectrast render --repeat-srgb8`)
+// Drawing into the framebuffer object spares the copy OSMesa makes of its own buffer into the
+// caller's memory at every glFinish, which spectrast's frame does not do.
 // llvmpipe's thread count is read once, from LP_NUM_THREADS, when the first context is made
 // (0: rasterise on the calling thread); set it before constructing the peer.
 #pragma once
@@ -22,12 +27,15 @@ struct PeerLight {
   glm::vec3 ks_rgb;    // K_s,l likewise
 };
 
+enum class PeerTarget { kLinearHalf, kSrgb8 };
+
 struct PeerFrame {
   int32_t width = 0, height = 0;
+  PeerTarget target = PeerTarget::kSrgb8;
   glm::mat4 view_projection{1};
   glm::vec3 eye{0};
   float shininess = 1;
-  std::vector<PeerLight> lights;  // at most 4
+  std::vector<PeerLight> lights;  // 1 to 4
 };
 
 class LlvmpipePeer {
@@ -46,7 +54,8 @@ class LlvmpipePeer {
   void set_frame(const PeerFrame& frame);
   // Clears, draws with depth test and back-face culling, and waits for the GPU thread(s).
   void render();
-  // The last frame as sRGB8, three bytes per pixel, top row first (spectrast's order).
+  // The last frame as sRGB8, three bytes per pixel, top row first (spectrast's order): the
+  // target's bytes, or the half-float target's values encoded (spectral/srgb8.h).
   std::vector<uint8_t> read_srgb8() const;
   // "llvmpipe (LLVM 15.0.6, 256 bits)" and the like, from GL_RENDERER.
   std::string renderer_name() const;

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_common.h"
 #include "platform/color_difference.h"
 #include "spectral/color_space.h"
 #include "spectral/frame_plan.h"
@@ -29,18 +30,6 @@ double ms_of(Clock::time_point t0) {
 // after a new mesh fall from 83 to 33 ms over about ten frames (100k sphere at 1280x720,
 // LP_NUM_THREADS=0).
 constexpr int kMinWarmUpFrames = 10, kMaxWarmUpFrames = 80;
-
-void warm_up(LlvmpipePeer& peer) {
-  double previous = 0;
-  int steady = 0;
-  for (int i = 0; i < kMaxWarmUpFrames && (i < kMinWarmUpFrames || steady < 3); ++i) {
-    const auto t0 = Clock::now();
-    peer.render();
-    const double ms = ms_of(t0);
-    steady = std::abs(ms - previous) <= 0.03 * previous ? steady + 1 : 0;
-    previous = ms;
-  }
-}
 
 const PeerMesh kSphere2k = sphere_mesh(46, "sphere-2k");
 const PeerMesh kSphere100k = sphere_mesh(318, "sphere-100k");
@@ -65,13 +54,6 @@ struct Size {
   int32_t w, h;
 };
 
-std::vector<uint8_t> srgb8_of(const scene::Frame& f) {
-  std::vector<uint8_t> out(f.rgb.size());
-  for (size_t i = 0; i < f.rgb.size(); ++i)
-    out[i] = uint8_t(std::lround(spectral::srgb_encode(f.rgb[i]) * 255.0));
-  return out;
-}
-
 double srgb_decode(double encoded) {
   return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
 }
@@ -95,9 +77,9 @@ void compare(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b, PeerR
   r->delta_e_max = worst;
 }
 
-// The peer's colours: spectrast's baked coefficients of the scene's one material, per light,
-// in display RGB (what the baked kernel sums; bake.h).
-PeerFrame peer_frame(const scene::Scene& s, int32_t w, int32_t h) {
+}  // namespace
+
+PeerFrame peer_frame(const scene::Scene& s, int32_t w, int32_t h, PeerTarget target) {
   spectral::FramePlan plan;
   const spectral::PlanError e =
       plan.build(*s.observer, s.materials.data(), uint32_t(s.materials.size()), s.lights.data(),
@@ -112,6 +94,7 @@ PeerFrame peer_frame(const scene::Scene& s, int32_t w, int32_t h) {
   PeerFrame f;
   f.width = w;
   f.height = h;
+  f.target = target;
   const scene::Camera& c = s.camera;
   f.view_projection =
       glm::perspective(glm::radians(c.fov_y_deg), float(w) / float(h), c.near_plane, c.far_plane) *
@@ -135,7 +118,17 @@ PeerFrame peer_frame(const scene::Scene& s, int32_t w, int32_t h) {
   return f;
 }
 
-}  // namespace
+void warm_up(LlvmpipePeer& peer) {
+  double previous = 0;
+  int steady = 0;
+  for (int i = 0; i < kMaxWarmUpFrames && (i < kMinWarmUpFrames || steady < 3); ++i) {
+    const auto t0 = Clock::now();
+    peer.render();
+    const double ms = ms_of(t0);
+    steady = std::abs(ms - previous) <= 0.03 * previous ? steady + 1 : 0;
+    previous = ms;
+  }
+}
 
 PeerMesh sphere_mesh(uint32_t segments, const std::string& name) {
   const uint32_t triangles = 2 * segments * (segments / 2 - 1);
@@ -197,33 +190,45 @@ std::string scene_json(const PeerCase& c) {
 }
 
 PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, LlvmpipePeer& peer,
-                   unsigned threads, int rounds) {
+                   unsigned threads, int rounds, PeerTarget target, Order order) {
   const CaseRenderer ours_of = make_renderer(c, lib, threads);
-  const geometry::Mesh& mesh = ours_of.scene->objects.at(0).mesh;
+  const scene::Scene& scene = *ours_of.scene;
+  const geometry::Mesh& mesh = scene.objects.at(0).mesh;
   peer.set_mesh(c.mesh.name, mesh.positions, mesh.normals, mesh.indices);
-  peer.set_frame(peer_frame(*ours_of.scene, c.width, c.height));
+  peer.set_frame(peer_frame(scene, c.width, c.height, target));
   scene::Renderer& renderer = *ours_of.renderer;
   scene::Frame frame;
-  // Warm-up: spectrast's first frame touches its buffers; llvmpipe's first frames after a new
-  // mesh or size run up to twice as slow as its later ones, for longer than a few frames, so it
-  // draws until its frame time settles (kWarmUp).
-  renderer.render(frame);
+  std::vector<uint8_t> display;
+  const auto ours_once = [&] {
+    renderer.render(frame);
+    if (target == PeerTarget::kSrgb8) {
+      display.resize(size_t(3) * frame.width * frame.height);
+      apps::srgb8_into(scene, frame, display.data());
+    }
+  };
+  const auto timed = [](auto&& draw) {
+    const auto t0 = Clock::now();
+    draw();
+    return ms_of(t0);
+  };
+  // Warm-up: spectrast's first frame touches its buffers; the peer draws until it settles.
+  ours_once();
   warm_up(peer);
   std::vector<double> ours, theirs;
   for (int i = 0; i < rounds; ++i) {
-    auto t0 = Clock::now();
-    renderer.render(frame);
-    ours.push_back(ms_of(t0));
-    t0 = Clock::now();
-    peer.render();
-    theirs.push_back(ms_of(t0));
+    ours.push_back(timed(ours_once));
+    if (order == Order::kAlternate) theirs.push_back(timed([&] { peer.render(); }));
+  }
+  if (order == Order::kBlocks) {
+    warm_up(peer);
+    for (int i = 0; i < rounds; ++i) theirs.push_back(timed([&] { peer.render(); }));
   }
   PeerResult r;
   r.what = c;
   r.triangles = uint32_t(mesh.triangle_count());
   r.spectrast_ms = median(ours);
   r.peer_ms = median(theirs);
-  compare(srgb8_of(frame), peer.read_srgb8(), &r);
+  compare(apps::srgb8(scene, frame), peer.read_srgb8(), &r);
   return r;
 }
 

@@ -60,10 +60,25 @@ struct CaseRenderer {
 CaseRenderer make_renderer(const PeerCase& c, const platform::SpectralLibrary& lib,
                            unsigned threads);
 
+// The peer's frame of a scene: its camera, and its one material's baked coefficients per light
+// in display RGB (what the baked kernel sums; bake.h). Throws for what the peer cannot draw.
+PeerFrame peer_frame(const scene::Scene& s, int32_t width, int32_t height, PeerTarget target);
+
+// Draws until the peer's frame time settles (llvmpipe's first frames after a new mesh or size
+// run up to twice as slow as its later ones).
+void warm_up(LlvmpipePeer& peer);
+
+// How the two renderers' timed frames are ordered in the one process: kAlternate, frame by frame;
+// kBlocks, every spectrast frame, then every peer frame (each renderer then runs back to back, as
+// in its own process, and no frame finds its caches filled by the other renderer's).
+enum class Order { kAlternate, kBlocks };
+
 // Renders the case with spectrast (`threads`: 1, or 0 for every core) and with the peer: a
-// warm-up (the peer's until its frame time settles), then `rounds` frames alternating.
+// warm-up (the peer's until its frame time settles), then `rounds` frames of each, ordered so.
+// With the kSrgb8 target spectrast's timed frame includes its encode to sRGB8
+// (apps::srgb8_into), as the peer's includes GL's.
 PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, LlvmpipePeer& peer,
-                   unsigned threads, int rounds);
+                   unsigned threads, int rounds, PeerTarget target, Order order);
 
 // Where the goals stand, from the rows of the 100k sphere at 1280x720.
 void print_goals(const std::vector<PeerResult>& results);
