@@ -8,9 +8,10 @@
 //           Color resolve(const Color* samples, int count) const;  // MSAA average
 //           optional: void shade_to(const Fragment&, Color* out) const;
 //             shade() writing straight into the tile's sample: used instead of it when present
-//           optional: void shade_block(const Fragment* f, int n, Color* out) const;
-//             n <= kFragmentBlock fragments of one triangle at once (SIMD shading); when the
-//             shader has it, fragments shaded once per pixel are queued and shaded in blocks
+//           optional: void shade_block(const FragmentBlock& b, Color* out) const;
+//             b.count <= kFragmentBlock fragments of one triangle at once (SIMD shading,
+//             fragment_block.h); when the shader has it, fragments shaded once per pixel are
+//             queued and shaded in blocks
 //   Target: void store(int32_t x, int32_t y, const Color&);          // one call per pixel
 //           optional, without MSAA:
 //           void store_row(int32_t x, int32_t y, const Color* c, int32_t n);  // n pixels from x
@@ -31,6 +32,7 @@
 
 #include "raster/block_lanes.h"
 #include "raster/depth.h"
+#include "raster/fragment_block.h"
 #include "raster/rasterizer.h"
 #include "raster/sample_pattern.h"
 #include "raster/tile_fragment.h"
@@ -45,9 +47,6 @@ constexpr size_t tile_workspace_bytes(const RasterConfig& config) {
   const size_t depth = config.depth_format == DepthFormat::kUnorm16 ? 2 : 4;
   return samples * sizeof(Color) + alignof(Color) + samples * depth + 4;
 }
-
-// Fragments a block-shading shader receives per call, at most.
-inline constexpr int kFragmentBlock = 16;
 
 // How a render_tile call stands to the tile's other calls. A tile whose triangles do not fit one
 // setup may be drawn in passes with one workspace, nothing else rendered between them: kFirst
@@ -350,8 +349,8 @@ class TileJob {
   static constexpr bool kShadesInPlace = requires(const Shader& s, const Fragment& f, Color* c) {
     s.shade_to(f, c);
   };
-  static constexpr bool kBlocks = requires(const Shader& s, const Fragment* f, Color* c) {
-    s.shade_block(f, 0, c);
+  static constexpr bool kBlocks = requires(const Shader& s, const FragmentBlock& b, Color* c) {
+    s.shade_block(b, c);
   };
   static constexpr bool kDirectTarget =
       kFillsRects<Target, Color> && requires(Target & t, const Shader& s, const Fragment& f) {
@@ -367,22 +366,29 @@ class TileJob {
     }
   }
 
-  // Queues a fragment shaded once for the samples in `passed` at colour_[base ...].
+  // Queues a fragment shaded once for the samples in `passed` at colour_[base ...]. Every
+  // fragment of a block is of one triangle (run() flushes after each).
   void queue(const Fragment& f, size_t base, uint32_t passed) {
-    pending_[pending_count_] = f;
-    pending_at_[pending_count_] = {base, passed};
-    if (++pending_count_ == kFragmentBlock) flush();
+    const int i = pending_.count;
+    pending_.prim = f.prim;
+    for (int k = 0; k < 3; ++k) pending_.bary[k][i] = f.bary[k];
+    pending_at_[i] = {base, passed};
+    if (++pending_.count == kFragmentBlock) flush();
   }
   void flush() {
-    if (pending_count_ == 0) return;
+    if (pending_.count == 0) return;
     Color shaded[kFragmentBlock];
-    shader_.shade_block(pending_, pending_count_, shaded);
-    for (int i = 0; i < pending_count_; ++i) {
-      for (int s = 0; s < cfg_.samples; ++s) {
-        if ((pending_at_[i].passed & (1u << s)) != 0) color_[pending_at_[i].base + s] = shaded[i];
+    shader_.shade_block(pending_, shaded);
+    if (cfg_.samples == 1) {
+      for (int i = 0; i < pending_.count; ++i) color_[pending_at_[i].base] = shaded[i];
+    } else {
+      for (int i = 0; i < pending_.count; ++i) {
+        for (int s = 0; s < cfg_.samples; ++s) {
+          if ((pending_at_[i].passed & (1u << s)) != 0) color_[pending_at_[i].base + s] = shaded[i];
+        }
       }
     }
-    pending_count_ = 0;
+    pending_.count = 0;
   }
 
   // A pixel of a multisampled frame (one sample per pixel takes single_sample_block).
@@ -449,9 +455,8 @@ class TileJob {
     size_t base;
     uint32_t passed;
   };
-  Fragment pending_[kBlocks ? kFragmentBlock : 1];
+  FragmentBlock pending_;
   Slot pending_at_[kBlocks ? kFragmentBlock : 1];
-  int pending_count_ = 0;
 };
 
 }  // namespace detail
@@ -507,8 +512,8 @@ void render_tile_direct(const Rasterizer& r, uint32_t tile, void* depth, const S
       },
       "render_tile_direct needs a target that takes fragments straight from the tile job");
   static_assert(
-      !requires(const Shader& s, const Fragment* f, typename Shader::Color* o) {
-        s.shade_block(f, 0, o);
+      !requires(const Shader& s, const FragmentBlock& b, typename Shader::Color* o) {
+        s.shade_block(b, o);
       },
       "a block-shading shader keeps colours in the tile");
   if (c.samples != 1 || !target.shades_direct()) return;  // the tile would need its colour buffer

@@ -43,31 +43,35 @@ struct RgbShader {
 struct RgbBlockShader : RgbShader {
   float rgb_from_xyz[3][3];  // the output transform, in the block path's precision
 
-  void shade_block(const raster::Fragment* f, int n, Color* out) const {
+  void shade_block(const raster::FragmentBlock& f, Color* out) const {
     static_assert(raster::kFragmentBlock <= spectral::kShadingBlock);
     const ShadeContext& x = *full.ctx;
+    const int n = f.count;
     spectral::ShadingBlock in;
     in.count = n;
     in.ex = x.eye.x, in.ey = x.eye.y, in.ez = x.eye.z;
-    const uint32_t* v = &(*x.indices)[3 * size_t(f[0].prim)];  // one triangle per block
-    const glm::vec3* p = x.positions->data();
-    const glm::vec3* nv = x.normals->data();
+    const uint32_t* v = &(*x.indices)[3 * size_t(f.prim)];
+    const glm::vec3 p[3] = {(*x.positions)[v[0]], (*x.positions)[v[1]], (*x.positions)[v[2]]};
+    const glm::vec3 nv[3] = {(*x.normals)[v[0]], (*x.normals)[v[1]], (*x.normals)[v[2]]};
+    const float *b0 = f.bary[0], *b1 = f.bary[1], *b2 = f.bary[2];
     for (int i = 0; i < n; ++i) {
-      const float* b = f[i].bary;
-      in.px[i] = b[0] * p[v[0]].x + b[1] * p[v[1]].x + b[2] * p[v[2]].x;
-      in.py[i] = b[0] * p[v[0]].y + b[1] * p[v[1]].y + b[2] * p[v[2]].y;
-      in.pz[i] = b[0] * p[v[0]].z + b[1] * p[v[1]].z + b[2] * p[v[2]].z;
-      in.nx[i] = b[0] * nv[v[0]].x + b[1] * nv[v[1]].x + b[2] * nv[v[2]].x;
-      in.ny[i] = b[0] * nv[v[0]].y + b[1] * nv[v[1]].y + b[2] * nv[v[2]].y;
-      in.nz[i] = b[0] * nv[v[0]].z + b[1] * nv[v[1]].z + b[2] * nv[v[2]].z;
+      in.px[i] = b0[i] * p[0].x + b1[i] * p[1].x + b2[i] * p[2].x;
+      in.py[i] = b0[i] * p[0].y + b1[i] * p[1].y + b2[i] * p[2].y;
+      in.pz[i] = b0[i] * p[0].z + b1[i] * p[1].z + b2[i] * p[2].z;
+      in.nx[i] = b0[i] * nv[0].x + b1[i] * nv[1].x + b2[i] * nv[2].x;
+      in.ny[i] = b0[i] * nv[0].y + b1[i] * nv[1].y + b2[i] * nv[2].y;
+      in.nz[i] = b0[i] * nv[0].z + b1[i] * nv[1].z + b2[i] * nv[2].z;
     }
     spectral::XyzBlock xyz;
-    x.plan->shade_block((*x.material_of)[f[0].prim], in, &xyz);
+    x.plan->shade_block((*x.material_of)[f.prim], in, &xyz);
     const float(*m)[3] = rgb_from_xyz;
+    spectral::XyzBlock rgb;  // the output's channels, lane by lane, then interleaved
     for (int i = 0; i < n; ++i) {
-      for (int k = 0; k < 3; ++k)
-        out[i].rgb[k] = m[k][0] * xyz.x[i] + m[k][1] * xyz.y[i] + m[k][2] * xyz.z[i];
+      rgb.x[i] = m[0][0] * xyz.x[i] + m[0][1] * xyz.y[i] + m[0][2] * xyz.z[i];
+      rgb.y[i] = m[1][0] * xyz.x[i] + m[1][1] * xyz.y[i] + m[1][2] * xyz.z[i];
+      rgb.z[i] = m[2][0] * xyz.x[i] + m[2][1] * xyz.y[i] + m[2][2] * xyz.z[i];
     }
+    for (int i = 0; i < n; ++i) out[i] = {{rgb.x[i], rgb.y[i], rgb.z[i]}};
   }
 };
 
