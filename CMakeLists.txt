@@ -74,6 +74,11 @@ add_compile_options(-ffp-contract=off)
 # which stops loops from vectorising (spectral/bake_block.h). The results are the same IEEE
 # operations either way.
 add_compile_options(-fno-math-errno -fno-trapping-math)
+# The block kernels' 8-lane vectors (spectral/lanes.h) pass by value between inline functions
+# only, so GCC's note that such a call's ABI differs with AVX concerns no call that exists.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-psabi)
+endif()
 
 if(SPECTRAST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
