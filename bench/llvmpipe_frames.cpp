@@ -2,11 +2,12 @@
 // back to back in this process and nothing else, as `spectrast render --repeat` draws spectrast's.
 // bench/process_vs_process.py runs the two programs in turn on the same scene file.
 //
-//   llvmpipe_frames SCENE.json [--frames N] [--target srgb8|half] [--threads one|all]
+//   llvmpipe_frames SCENE.json [--frames N] [--target srgb8|half] [--threads one|all] [--png F]
 //     frames: timed frames after the warm-up (default 10)
 //     target: SRGB8_ALPHA8 (GL encodes to sRGB as it stores; the default), or RGBA16F linear
 //     threads: one, LP_NUM_THREADS=0 (llvmpipe draws on the calling thread; the default); all,
 //     llvmpipe's own thread count
+//     png: also writes the last frame as 8-bit sRGB (to compare with spectrast's --png)
 //
 // Prints "frame median: M ms (min A, max B, N frames)", as spectrast render does.
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "apps/cli_common.h"
 #include "bench/llvmpipe_peer.h"
 #include "bench/peer_scene.h"
+#include "platform/png_writer.h"
 #include "scene/scene.h"
 
 namespace {
@@ -33,12 +35,13 @@ struct Options {
   int frames = 10;
   bench::PeerTarget target = bench::PeerTarget::kSrgb8;
   bool one_thread = true;
+  std::string png;
 };
 
 [[noreturn]] void usage(const std::string& why) {
   throw std::runtime_error(why +
                            "\nusage: llvmpipe_frames SCENE.json [--frames N] [--target srgb8|half] "
-                           "[--threads one|all]");
+                           "[--threads one|all] [--png FILE]");
 }
 
 Options parse(int argc, char** argv) {
@@ -55,6 +58,9 @@ Options parse(int argc, char** argv) {
       ++i;
     } else if (a == "--threads" && (value == "one" || value == "all")) {
       o.one_thread = value == "one";
+      ++i;
+    } else if (a == "--png" && !value.empty()) {
+      o.png = value;
       ++i;
     } else if (a.rfind("--", 0) != 0 && o.scene.empty()) {
       o.scene = a;
@@ -95,6 +101,11 @@ int main(int argc, char** argv) {
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
     std::sort(ms.begin(), ms.end());
+    if (!o.png.empty()) {
+      const std::string error = platform::write_png_rgb8(o.png, scene->image.width,
+                                                         scene->image.height, peer.read_srgb8());
+      if (!error.empty()) throw std::runtime_error(error);
+    }
     std::printf("%s, %s, %s target: %dx%d, %u triangles\n", peer.renderer_name().c_str(),
                 o.one_thread ? "LP_NUM_THREADS=0" : "default threads",
                 o.target == bench::PeerTarget::kSrgb8 ? "SRGB8_ALPHA8" : "RGBA16F linear",

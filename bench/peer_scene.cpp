@@ -244,17 +244,17 @@ void print_goals(const std::vector<PeerResult>& results) {
     }
   }
   if (row[0] == nullptr) return;
-  for (int k : {0, 1, 4, 5}) {  // the baked variants
-    if (row[k] == nullptr) continue;
-    const double speedup = row[k]->peer_ms / row[k]->spectrast_ms;
-    std::printf("goal: %s %.2fx llvmpipe on the 100k sphere at 1280x720 (goal >= 1.5x): %s\n",
-                names[k]->name.c_str(), speedup, speedup >= 1.5 ? "met" : "NOT met");
+  // The goals are judged process against process (bench/process_vs_process.py); these are the
+  // same ratios inside one process.
+  const auto speedup = [&](int k) { return row[k]->peer_ms / row[k]->spectrast_ms; };
+  std::printf("in one process: baked float %.2fx llvmpipe (goal >= 2.5x process against process)\n",
+              speedup(0));
+  if (row[5] != nullptr) {
+    std::printf("in one process: baked fixed-mcu %.2fx llvmpipe (goal >= 1.5x)\n", speedup(5));
   }
-  for (int k = 0; k < 2; ++k) {
-    if (row[k] == nullptr || row[k + 2] == nullptr) continue;
-    const double cost = row[k + 2]->spectrast_ms / row[k]->spectrast_ms;
-    std::printf("goal: %s costs %.2fx %s (goal <= 3x): %s\n", names[k + 2]->name.c_str(), cost,
-                names[k]->name.c_str(), cost <= 3 ? "met" : "NOT met");
+  if (row[2] != nullptr) {
+    std::printf("in one process: sampled:16 float costs %.2fx baked float (goal <= 1.5x)\n",
+                row[2]->spectrast_ms / row[0]->spectrast_ms);
   }
 }
 

@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Runs the benchmarks and writes them as Markdown to out/bench/bench.md (and to stdout):
-# spectrast against Mesa's llvmpipe on one thread and on every core, the scaling sweeps, where a
-# frame's instructions go (callgrind), and the microcontroller budget on the Cortex-M7 image
-# under qemu-system-arm -icount. Timings are medians of frames alternated in one process; the
-# machine's load moves them, so compare the ratios, not the milliseconds, between runs.
+# spectrast against Mesa's llvmpipe as a user would compare them, each in its own process
+# (bench/process_vs_process.py), on one thread and on every core; the same in one process
+# (bench/vs_llvmpipe, what separates the two is in docs/performance.md); the scaling sweeps;
+# where a frame's instructions go (callgrind); and the microcontroller budget on the Cortex-M7
+# image under qemu-system-arm -icount. The machine's load moves timings, so compare the ratios
+# of one run, not the milliseconds of two.
 #   scripts/bench.sh [--full] [--rounds N]
 #     --full    every mesh (2k, 100k, 1M sphere, torus) at 320x240, 1280x720, 1920x1080; the
 #               default is the goal frame (100k sphere at 1280x720) in every variant
+# Both sets add a modelled mesh: Debian's 2CylinderEngine glTF sample (assimp-testmodels,
+# 121,496 triangles with vertex normals) exported to OBJ with assimp (scenes/bench/engine-121k.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 set_name=goal
@@ -26,6 +30,17 @@ cmake --build --preset default -j "${jobs}" >/dev/null
 cmake --preset cortex-m7 >/dev/null
 cmake --build --preset cortex-m7 -j "${jobs}" >/dev/null
 
+engine=scenes/bench/2CylinderEngine.obj
+if [ ! -f "${engine}" ]; then
+  work="$(mktemp -d)"
+  assimp export /usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb \
+    "${work}/2CylinderEngine.obj" >/dev/null
+  mv "${work}/2CylinderEngine.obj" "${engine}"
+  rm -rf "${work}"
+fi
+process_set="${set_name}"
+[ "${set_name}" = full ] || process_set=goal
+
 mkdir -p out/bench
 tmp="$(mktemp out/bench/.bench.md.XXXXXX)"
 trap 'rm -f "${tmp}"' EXIT
@@ -35,13 +50,16 @@ trap 'rm -f "${tmp}"' EXIT
   echo "$(date -u '+%Y-%m-%d %H:%M UTC'); $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p');"
   echo "command: \`scripts/bench.sh$([ "${set_name}" = full ] && echo ' --full') --rounds ${rounds}\`"
   echo
-  echo "## Against llvmpipe, one thread (LP_NUM_THREADS=0, spectrast --threads 1)"
+  for threads in one all; do
+    echo "## Against llvmpipe, each in its own process, $([ ${threads} = one ] && echo 'one thread' || echo 'every core')"
+    echo
+    bench/process_vs_process.py build --set "${process_set}" --scene scenes/bench/engine-121k.json \
+      --threads "${threads}" --rounds "$(( (rounds + 1) / 2 ))"
+    echo
+  done
+  echo "## Against llvmpipe in one process, one thread (frames alternating; docs/performance.md)"
   echo
-  ./build/bench/vs_llvmpipe --threads one --set "${set_name}" --rounds "${rounds}"
-  echo
-  echo "## Against llvmpipe, every core (llvmpipe's default threads, spectrast --threads 0)"
-  echo
-  ./build/bench/vs_llvmpipe --threads all --set "${set_name}" --rounds "${rounds}"
+  ./build/bench/vs_llvmpipe --threads one --set "${set_name}" --rounds "${rounds}" --target srgb8
   echo
   echo "## How frame time grows"
   echo

@@ -27,6 +27,7 @@ if [ "$all" = 1 ]; then
     libgpiod-dev:arm64 libgpiod-dev:armhf liblcms2-dev:arm64 liblcms2-dev:armhf
     libstdc++6:arm64 libstdc++6:armhf
     cpio kmod
+    valgrind assimp-utils assimp-testmodels
   )
 fi
 
