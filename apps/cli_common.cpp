@@ -9,7 +9,7 @@
 
 #include "platform/exr_file.h"
 #include "platform/png_writer.h"
-#include "spectral/srgb8.h"
+#include "scene/srgb8_frame.h"
 
 namespace spectrast::apps {
 
@@ -89,28 +89,10 @@ void ProgressBar::finish() {
   if (shown_) std::fprintf(stderr, "\r%60s\r", "");
 }
 
-void srgb8_into(const scene::Scene& scene, const scene::Frame& f, uint8_t* out) {
-  static const spectral::Srgb8Encoder encode;
-  const size_t pixels = size_t(f.width) * f.height;
-  if (scene.image.color_space == &spectral::kSrgb) {
-    for (size_t i = 0; i < 3 * pixels; ++i) out[i] = encode(f.rgb[i]);
-    return;
-  }
-  // Display RGB -> XYZ (undoing exposure too) -> sRGB, times exposure again.
-  const spectral::Mat3 to_srgb = spectral::rgb_from_xyz(spectral::kSrgb) *
-                                 spectral::rgb_from_xyz(*scene.image.color_space).inverse();
-  for (size_t i = 0; i < pixels; ++i) {
-    const spectral::Xyz c =
-        to_srgb * spectral::Xyz{f.rgb[3 * i], f.rgb[3 * i + 1], f.rgb[3 * i + 2]};
-    out[3 * i] = encode(float(c.x));
-    out[3 * i + 1] = encode(float(c.y));
-    out[3 * i + 2] = encode(float(c.z));
-  }
-}
-
 std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& f) {
+  if (!f.srgb8.empty()) return f.srgb8;
   std::vector<uint8_t> out(size_t(f.width) * f.height * 3);
-  srgb8_into(scene, f, out.data());
+  scene::encode_srgb8(scene, f, out.data());
   return out;
 }
 

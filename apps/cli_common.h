@@ -55,8 +55,7 @@ std::vector<std::string> fixed_range_notes(const scene::Renderer& renderer,
 std::string out_of_memory(const std::string& scene_path);
 
 // 8-bit sRGB of a frame's linear display RGB (converted to sRGB primaries when they differ).
+// (Frame::srgb8 itself when the renderer made it.)
 std::vector<uint8_t> srgb8(const scene::Scene& scene, const scene::Frame& frame);
-// The same into out, 3 bytes a pixel (a display's buffer, filled every frame).
-void srgb8_into(const scene::Scene& scene, const scene::Frame& frame, uint8_t* out);
 
 }  // namespace spectrast::apps

@@ -67,12 +67,22 @@ int render_command(const RenderArgs& a) {
   renderer.render(frame, [&](uint32_t done, uint32_t total) { bar.update(done, total); });
   bar.finish();
   std::vector<double> repeats;
-  std::vector<uint8_t> display(a.repeat_srgb8 ? size_t(frame.width) * frame.height * 3 : 0);
-  for (int i = 0; i < a.repeat; ++i) {
-    const auto r0 = std::chrono::steady_clock::now();
-    renderer.render(frame);
-    if (a.repeat_srgb8) apps::srgb8_into(*scene, frame, display.data());
-    repeats.push_back(apps::ms_since(r0));
+  {
+    // --repeat-srgb8: the repeated frames as a display takes them (RenderOptions::srgb8), from a
+    // renderer of their own; the first frame stays the float one the outputs are written from.
+    std::unique_ptr<scene::Renderer> display;
+    if (a.repeat_srgb8 && a.repeat > 0) {
+      scene::RenderOptions d = o;
+      d.srgb8 = true;
+      display = std::make_unique<scene::Renderer>(*scene, d);
+    }
+    scene::Renderer& repeated = display ? *display : renderer;
+    scene::Frame repeat_frame;
+    for (int i = 0; i < a.repeat; ++i) {
+      const auto r0 = std::chrono::steady_clock::now();
+      repeated.render(repeat_frame);
+      repeats.push_back(apps::ms_since(r0));
+    }
   }
 
   const auto w0 = std::chrono::steady_clock::now();
@@ -128,7 +138,7 @@ int render_command(const RenderArgs& a) {
     std::sort(repeats.begin(), repeats.end());
     std::printf("frame median: %.3f ms (min %.3f, max %.3f, %zu frames%s)\n",
                 repeats[repeats.size() / 2], repeats.front(), repeats.back(), repeats.size(),
-                a.repeat_srgb8 ? ", each encoded to sRGB8" : "");
+                a.repeat_srgb8 ? ", each as 8-bit sRGB" : "");
   }
   return 0;
 }
@@ -224,7 +234,7 @@ int main(int argc, char** argv) {
                    "Render N more times after the first and print the frame median")
       ->check(CLI::Range(0, 100000));
   render->add_flag("--repeat-srgb8", r.repeat_srgb8,
-                   "Time each repeated frame with its encode to 8-bit sRGB, as a display takes it");
+                   "Render the repeated frames as 8-bit sRGB, as a display takes them");
   render->add_flag("--error-vs-reference", r.error_vs_reference,
                    "Also render the reference and print the CIEDE2000 against it");
   render->add_flag("--quiet", r.quiet, "Print nothing but errors");

@@ -138,13 +138,14 @@ PeerMesh sphere_mesh(uint32_t segments, const std::string& name) {
 }
 
 CaseRenderer make_renderer(const PeerCase& c, const platform::SpectralLibrary& lib,
-                           unsigned threads) {
+                           unsigned threads, bool srgb8) {
   CaseRenderer r;
   r.scene = scene::parse_scene(scene_json(c), "<" + c.mesh.name + ">", lib);
   scene::RenderOptions o;
   o.mode = c.variant.mode;
   o.numeric = c.variant.numeric;
   o.threads = threads;
+  o.srgb8 = srgb8;
   r.renderer = std::make_unique<scene::Renderer>(*r.scene, o);
   return r;
 }
@@ -191,21 +192,14 @@ std::string scene_json(const PeerCase& c) {
 
 PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, LlvmpipePeer& peer,
                    unsigned threads, int rounds, PeerTarget target, Order order) {
-  const CaseRenderer ours_of = make_renderer(c, lib, threads);
+  const CaseRenderer ours_of = make_renderer(c, lib, threads, target == PeerTarget::kSrgb8);
   const scene::Scene& scene = *ours_of.scene;
   const geometry::Mesh& mesh = scene.objects.at(0).mesh;
   peer.set_mesh(c.mesh.name, mesh.positions, mesh.normals, mesh.indices);
   peer.set_frame(peer_frame(scene, c.width, c.height, target));
   scene::Renderer& renderer = *ours_of.renderer;
   scene::Frame frame;
-  std::vector<uint8_t> display;
-  const auto ours_once = [&] {
-    renderer.render(frame);
-    if (target == PeerTarget::kSrgb8) {
-      display.resize(size_t(3) * frame.width * frame.height);
-      apps::srgb8_into(scene, frame, display.data());
-    }
-  };
+  const auto ours_once = [&] { renderer.render(frame); };
   const auto timed = [](auto&& draw) {
     const auto t0 = Clock::now();
     draw();

@@ -52,13 +52,14 @@ std::vector<PeerCase> cases_of(const std::string& set);
 std::string scene_json(const PeerCase& c);
 
 // The case's scene, parsed, and a spectrast renderer for it in the case's variant (`threads`:
-// 1, or 0 for every core). The renderer reads the scene, so the scene is declared first.
+// 1, or 0 for every core; srgb8: RenderOptions::srgb8). The renderer reads the scene, so the
+// scene is declared first.
 struct CaseRenderer {
   std::unique_ptr<scene::Scene> scene;
   std::unique_ptr<scene::Renderer> renderer;
 };
 CaseRenderer make_renderer(const PeerCase& c, const platform::SpectralLibrary& lib,
-                           unsigned threads);
+                           unsigned threads, bool srgb8 = false);
 
 // The peer's frame of a scene: its camera, and its one material's baked coefficients per light
 // in display RGB (what the baked kernel sums; bake.h). Throws for what the peer cannot draw.
@@ -75,8 +76,8 @@ enum class Order { kAlternate, kBlocks };
 
 // Renders the case with spectrast (`threads`: 1, or 0 for every core) and with the peer: a
 // warm-up (the peer's until its frame time settles), then `rounds` frames of each, ordered so.
-// With the kSrgb8 target spectrast's timed frame includes its encode to sRGB8
-// (apps::srgb8_into), as the peer's includes GL's.
+// With the kSrgb8 target spectrast renders 8-bit sRGB (RenderOptions::srgb8), as the peer's
+// target encodes.
 PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, LlvmpipePeer& peer,
                    unsigned threads, int rounds, PeerTarget target, Order order);
 

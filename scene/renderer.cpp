@@ -10,6 +10,7 @@
 #include "raster/tile_renderer.h"
 #include "scene/rgb_shader.h"
 #include "scene/scene_shader.h"
+#include "scene/srgb8_frame.h"
 
 namespace spectrast::scene {
 namespace {
@@ -19,6 +20,12 @@ using namespace shading;
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// One table of sRGB decision levels for every renderer (spectral/srgb8.h), made when first used.
+const spectral::Srgb8Encoder& srgb8_encoder() {
+  static const spectral::Srgb8Encoder encoder;
+  return encoder;
 }
 
 raster::RasterConfig make_raster_config(const Scene& s, const RenderOptions& o, uint32_t vertices,
@@ -132,7 +139,14 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   frame.width = w;
   frame.height = h;
   // Every tile stores each of its pixels (tile_renderer.h), so no buffer needs clearing first.
-  frame.rgb.resize(3 * pixels);
+  const bool screen = scene_.camera.type == CameraType::kScreen;
+  const bool aovs = options_.xyz || options_.depth || options_.primid;
+  const bool block_shaded = !fixed_ && !options_.spectral_channels && !aovs &&
+                            mode_.mode == spectral::Mode::kBaked && !screen;
+  const bool tiles_encode =
+      options_.srgb8 && block_shaded && scene_.image.color_space == &spectral::kSrgb;
+  frame.rgb.resize(tiles_encode ? 0 : 3 * pixels);
+  frame.srgb8.resize(options_.srgb8 ? 3 * pixels : 0);
   frame.rgb24.resize(fixed_ ? 3 * pixels : 0);
   frame.xyz.resize(options_.xyz ? 3 * pixels : 0);
   frame.depth.resize(options_.depth ? pixels : 0);
@@ -143,7 +157,6 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   for (uint32_t i = 0; i < samples; ++i) frame.wavelengths.push_back(plan_->samples()[i].nm);
 
   auto t0 = Clock::now();
-  const bool screen = scene_.camera.type == CameraType::kScreen;
   if (screen) {
     window_.resize(positions_.size());
     for (size_t i = 0; i < positions_.size(); ++i)
@@ -186,22 +199,26 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
                    scene_.camera.far_plane,
                    samples,
                    &saturated};
-  const bool aovs = options_.xyz || options_.depth || options_.primid;
   if (fixed_) {
     run(SceneShader<false, true>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
   } else if (options_.spectral_channels) {
     run(SceneShader<true, false>{&ctx}, FrameTarget<SpectralPixel>{&frame, samples}, progress);
   } else if (aovs) {
     run(SceneShader<false, false>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
-  } else if (mode_.mode == spectral::Mode::kBaked && !screen) {
+  } else if (block_shaded) {
     RgbBlockShader shader{{{&ctx}}, {}};
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) shader.rgb_from_xyz[r][c] = float(output_.rgb_from_xyz.m[r][c]);
     }
-    run(shader, RgbTarget{&frame}, progress);
+    if (tiles_encode) {
+      run(shader, Srgb8Target{&frame, &srgb8_encoder()}, progress);
+    } else {
+      run(shader, RgbTarget{&frame}, progress);
+    }
   } else {
     run(RgbShader{{&ctx}}, RgbTarget{&frame}, progress);
   }
+  if (options_.srgb8 && !tiles_encode) encode_srgb8(scene_, frame, frame.srgb8.data());
   times_.raster_ms = ms_since(t0);
   frame.saturated_samples = saturated.load();
 }

@@ -59,6 +59,10 @@ struct RenderOptions {
   bool depth = false;
   bool primid = false;
   bool specialize = true;
+  // The frame for a display: Frame::srgb8 instead of Frame::rgb. Baked float through a
+  // perspective camera into an sRGB image encodes each tile's pixels as it resolves them; any
+  // other frame is encoded once it is drawn.
+  bool srgb8 = false;
 };
 
 inline constexpr uint32_t kNoPrimitive = 0xffffffffu;
@@ -66,6 +70,8 @@ inline constexpr uint32_t kNoPrimitive = 0xffffffffu;
 struct Frame {
   int32_t width = 0, height = 0;
   std::vector<float> rgb;           // linear display RGB, exposure applied, 3 per pixel
+  std::vector<uint8_t> srgb8;       // RenderOptions::srgb8: the same as 8-bit sRGB, 3 per pixel
+                                    // (rgb is then empty where the tiles encode as they resolve)
   std::vector<int32_t> rgb24;       // --numeric fixed: the same in Q8.24, as the kernels made it
   std::vector<float> xyz;           // absolute XYZ, never adapted, 3 per pixel (when asked)
   std::vector<float> spectral;      // per-pixel radiance per spectral sample (when asked)

@@ -7,6 +7,7 @@
 #include "raster/tile_renderer.h"
 #include "scene/scene_shader.h"
 #include "spectral/bake_block.h"
+#include "spectral/srgb8.h"
 
 namespace spectrast::scene::shading {
 
@@ -85,6 +86,20 @@ struct RgbTarget {
   void store_row(int32_t x, int32_t y, const RgbPixel* c, int32_t n) {
     static_assert(sizeof(RgbPixel) == 3 * sizeof(float));
     std::memcpy(&frame->rgb[3 * (size_t(y) * frame->width + x)], c, size_t(n) * sizeof(RgbPixel));
+  }
+};
+
+// The frame for a display: each resolved tile row encoded to 8-bit sRGB (the image's colour
+// space is sRGB; Renderer::render checks).
+struct Srgb8Target {
+  Frame* frame;
+  const spectral::Srgb8Encoder* encode;
+  void store(int32_t x, int32_t y, const RgbPixel& c) { store_row(x, y, &c, 1); }
+  void store_row(int32_t x, int32_t y, const RgbPixel* c, int32_t n) {
+    uint8_t* to = &frame->srgb8[3 * (size_t(y) * frame->width + x)];
+    for (int32_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) to[3 * i + k] = (*encode)(c[i].rgb[k]);
+    }
   }
 };
 

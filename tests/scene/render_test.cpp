@@ -238,3 +238,48 @@ TEST(Renderer, RefusesCombinationsItCannotRender) {
 
 }  // namespace
 }  // namespace spectrast::test
+
+namespace spectrast::test {
+namespace {
+
+// RenderOptions::srgb8 gives the bytes of the float frame encoded afterwards, whether the tiles
+// encode as they resolve (baked float, sRGB image) or the frame is encoded once drawn.
+void expect_srgb8_equals_the_encoded_frame(const std::string& scene_text, scene::RenderOptions o) {
+  auto s = parse(scene_text);
+  scene::Renderer linear(*s, o);
+  scene::Frame f;
+  linear.render(f);
+  o.srgb8 = true;
+  scene::Renderer display(*s, o);
+  scene::Frame d;
+  display.render(d);
+  const std::vector<uint8_t> want = apps::srgb8(*s, f);
+  ASSERT_EQ(d.srgb8.size(), want.size());
+  EXPECT_EQ(d.srgb8, want);
+  EXPECT_GT(std::count_if(want.begin(), want.end(), [](uint8_t v) { return v > 16; }), 500);
+}
+
+std::string baked(std::string text) {
+  const std::string sampled = R"("mode": "sampled", "bands": 8)";
+  return text.replace(text.find(sampled), sampled.size(), R"("mode": "baked")");
+}
+
+TEST(Srgb8Frame, TilesEncodingAsTheyResolveGiveTheEncodedFloatFrame) {
+  expect_srgb8_equals_the_encoded_frame(baked(kSphereScene), {});
+  scene::RenderOptions two;
+  two.threads = 2;
+  expect_srgb8_equals_the_encoded_frame(baked(kSphereScene), two);
+}
+
+TEST(Srgb8Frame, OtherFramesAreEncodedOnceDrawn) {
+  expect_srgb8_equals_the_encoded_frame(kSphereScene, {});  // sampled: no block shading
+  scene::RenderOptions fixed;
+  fixed.numeric = scene::Numeric::kFixed;
+  expect_srgb8_equals_the_encoded_frame(baked(kSphereScene), fixed);
+  std::string p3 = baked(kSphereScene);
+  p3.replace(p3.find(R"("height": 48})"), 13, R"("height": 48, "color_space": "display-p3"})");
+  expect_srgb8_equals_the_encoded_frame(p3, {});
+}
+
+}  // namespace
+}  // namespace spectrast::test
