@@ -33,7 +33,7 @@ VARIANTS = [  # (name, spectrast render options)
     ("sampled:16 float", ["--spectral", "sampled:16", "--numeric", "float"]),
 ]
 TARGETS = {"half": "RGBA16F linear / linear float frame",
-           "srgb8": "SRGB8_ALPHA8 / frame encoded to sRGB8"}
+           "srgb8": "SRGB8_ALPHA8 / 8-bit sRGB frame"}
 MEDIAN = re.compile(r"frame median: ([0-9.]+) ms")
 OVER = re.compile(r"\(([0-9.]+)%\) over")
 
@@ -62,7 +62,7 @@ def main():
     parser.add_argument("--set", default="goal", choices=["goal", "full", "quick"])
     parser.add_argument("--scene", action="append", default=[])
     parser.add_argument("--rounds", type=int, default=5)
-    parser.add_argument("--frames", type=int, default=10)
+    parser.add_argument("--frames", type=int, default=30)
     parser.add_argument("--threads", default="one", choices=["one", "all"])
     parser.add_argument("--target", default="both", choices=["half", "srgb8", "both"])
     a = parser.parse_args()
