@@ -77,12 +77,7 @@ Options parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     const Options o = parse(argc, argv);
-    // llvmpipe reads its thread count when the first context is created.
-    if (o.one_thread) {
-      setenv("LP_NUM_THREADS", "0", 1);
-    } else {
-      unsetenv("LP_NUM_THREADS");
-    }
+    bench::use_peer_threads(o.one_thread);
     const auto lib = apps::load_library();
     const auto scene = scene::load_scene(o.scene, *lib);
     if (scene->objects.size() != 1) {

@@ -6,6 +6,7 @@
 #include <GL/osmesa.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -91,6 +92,14 @@ GLuint link(int lights) {
 }
 
 }  // namespace
+
+void use_peer_threads(bool one_thread) {
+  if (one_thread) {
+    setenv("LP_NUM_THREADS", "0", 1);
+  } else {
+    unsetenv("LP_NUM_THREADS");
+  }
+}
 
 struct LlvmpipePeer::State {
   OSMesaContext context = nullptr;

@@ -8,8 +8,6 @@
 //                (spectrast's frame encoded for a display, `spectrast render --repeat-srgb8`)
 // Drawing into the framebuffer object spares the copy OSMesa makes of its own buffer into the
 // caller's memory at every glFinish, which spectrast's frame does not do.
-// llvmpipe's thread count is read once, from LP_NUM_THREADS, when the first context is made
-// (0: rasterise on the calling thread); set it before constructing the peer.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +35,10 @@ struct PeerFrame {
   float shininess = 1;
   std::vector<PeerLight> lights;  // 1 to 4
 };
+
+// llvmpipe on the calling thread alone (LP_NUM_THREADS=0), or with its own thread count: llvmpipe
+// reads it when the first context is made, so call this before constructing a peer.
+void use_peer_threads(bool one_thread);
 
 class LlvmpipePeer {
  public:

@@ -123,12 +123,7 @@ void write_scenes(const std::vector<bench::PeerCase>& cases, const std::string& 
 int main(int argc, char** argv) {
   try {
     const Options o = parse(argc, argv);
-    // llvmpipe reads its thread count when the first context is created.
-    if (o.one_thread) {
-      setenv("LP_NUM_THREADS", "0", 1);
-    } else {
-      unsetenv("LP_NUM_THREADS");
-    }
+    bench::use_peer_threads(o.one_thread);
     const std::vector<bench::PeerCase> cases = bench::cases_of(o.set);
     if (!o.scene_dir.empty()) {
       write_scenes(cases, o.scene_dir);

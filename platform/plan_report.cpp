@@ -52,7 +52,10 @@ std::string explain_plan(const spectral::FramePlan& plan, const std::vector<std:
   if (plan.samples_left_out() > 0) {
     out << "; left out " << plan.samples_left_out() << " where no light has power";
   }
-  if (m.mode == spectral::Mode::kBaked) out << "; no per-sample loop in the frame";
+  bool bands_baked = m.mode == spectral::Mode::kSampled && plan.material_count() > 0;
+  for (uint32_t i = 0; i < plan.material_count(); ++i)
+    bands_baked = bands_baked && plan.decision(i).band_sums_baked;
+  if (m.mode == spectral::Mode::kBaked || bands_baked) out << "; no per-sample loop in the frame";
   out << "\n";
   for (uint32_t i = 0; i < plan.material_count(); ++i) {
     const spectral::MaterialDecision& d = plan.decision(i);
@@ -64,13 +67,14 @@ std::string explain_plan(const spectral::FramePlan& plan, const std::vector<std:
     out << to_string(d.kernel_model);
     if (d.kernel_specular != spectral::SpecularKind::kNone) {
       out << " + " << to_string(d.kernel_specular) << " k_s";
-      if (m.mode == spectral::Mode::kBaked) {
+      if (m.mode == spectral::Mode::kBaked || d.band_sums_baked) {
         out << (d.kernel_specular == spectral::SpecularKind::kConstant
                     ? " (3 coefficients per light)"
                     : " (table of " + std::to_string(spectral::kBakedTableSize) +
                           " over cos(phi_in) per light)");
       }
     }
+    if (d.band_sums_baked) out << "; the bands' sums done before the frame (exact: no Fresnel)";
     std::vector<std::string> left_out;
     if (d.declared_model != spectral::Model::kLambert &&
         d.kernel_model == spectral::Model::kLambert) {

@@ -141,8 +141,10 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
   // Every tile stores each of its pixels (tile_renderer.h), so no buffer needs clearing first.
   const bool screen = scene_.camera.type == CameraType::kScreen;
   const bool aovs = options_.xyz || options_.depth || options_.primid;
+  // (Sampled materials whose bands' sums are not baked take the plan's one-point kernel inside
+  // the block shader.)
   const bool block_shaded = !fixed_ && !options_.spectral_channels && !aovs &&
-                            mode_.mode == spectral::Mode::kBaked && !screen;
+                            mode_.mode != spectral::Mode::kReference && !screen;
   const bool tiles_encode =
       options_.srgb8 && block_shaded && scene_.image.color_space == &spectral::kSrgb;
   frame.rgb.resize(tiles_encode ? 0 : 3 * pixels);

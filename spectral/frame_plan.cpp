@@ -173,12 +173,15 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
     d.kernel_model = md.specular == SpecularKind::kNone ? Model::kLambert : md.model;
     d.diffuse = md.has_diffuse;
     d.general = !specialize;
+    d.band_sums_baked = mode.mode == Mode::kSampled && specialize &&
+                        baked_specular_of(md.specular) != BakedSpecular::kTable;
     reference_kernels_[m] = specialize
                                 ? spectral_kernel<double>(md.model, md.specular, md.has_diffuse)
                                 : &shade_spectral_general<double>;
     sampled_kernels_[m] = specialize ? spectral_kernel<float>(md.model, md.specular, md.has_diffuse)
                                      : &shade_spectral_general<float>;
-    if (mode.mode == Mode::kBaked) {
+    baked_block_kernels_[m] = nullptr;
+    if (mode.mode == Mode::kBaked || d.band_sums_baked) {  // on the plan's samples
       bake_material(md, lights_d_, weights_d_, &baked_[m]);
       baked_kernels_[m] = specialize ? baked_kernel(md.model, baked_[m].specular, md.has_diffuse)
                                      : &shade_baked_general;
@@ -215,6 +218,7 @@ Xyz FramePlan::shade(uint32_t m, const ShadingInput<float>& in) const {
       return reference_kernels_[m](d, materials_d_[m], lights_d_, weights_d_);
     }
     case Mode::kSampled:
+      if (decisions_[m].band_sums_baked) return baked_kernels_[m](in, baked_[m], lights_f_);
       return sampled_kernels_[m](in, materials_f_[m], lights_f_, weights_f_);
     case Mode::kBaked:
       return baked_kernels_[m](in, baked_[m], lights_f_);
@@ -223,7 +227,7 @@ Xyz FramePlan::shade(uint32_t m, const ShadingInput<float>& in) const {
 }
 
 void FramePlan::shade_block(uint32_t m, const ShadingBlock& in, XyzBlock* out) const {
-  if (mode_.mode == Mode::kBaked && baked_block_kernels_[m] != nullptr) {
+  if (baked_block_kernels_[m] != nullptr) {  // baked, or sampled with the bands' sums baked
     baked_block_kernels_[m](in, baked_[m], lights_f_, out);
     return;
   }

@@ -40,6 +40,10 @@ struct MaterialDecision {
   SpecularKind kernel_specular;
   bool diffuse;  // false when k_d = 0
   bool general;  // specialize was off
+  // Sampled mode: the sums over the bands are done before the frame, as baked does on the native
+  // grid (no Fresnel term, so the shading is linear in every spectrum and the per-light sums are
+  // exact up to rounding): the frame runs baked's kernels on the bands' coefficients.
+  bool band_sums_baked;
 };
 
 enum class PlanError : uint8_t { kOk, kTooManyMaterials, kTooManyLights, kTooManyLines, kBadBands };
@@ -55,7 +59,8 @@ class FramePlan {
   // Shades one point with material m (the plan's kernel for it). Any mode takes float input.
   Xyz shade(uint32_t m, const ShadingInput<float>& in) const;
   // Shades every point of a block with material m: baked's block kernels (bake_block.h) when
-  // specialised, else shade() point by point.
+  // specialised and baked (in baked mode, or sampled with band_sums_baked), else shade() point
+  // by point.
   void shade_block(uint32_t m, const ShadingBlock& in, XyzBlock* out) const;
 
   const ModeSpec& mode() const { return mode_; }

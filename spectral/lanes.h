@@ -12,7 +12,9 @@ namespace spectrast::spectral::lanes {
 
 inline constexpr int kWidth = 4;
 using Floats = float __attribute__((vector_size(16)));
-using Ints = int32_t __attribute__((vector_size(16)));  // comparisons give 0 or -1 per lane
+// What comparing lanes gives, 0 or -1 per lane: a vector of int, which is not int32_t's type
+// where int32_t is long (arm-none-eabi).
+using Ints = decltype(Floats{} < Floats{});
 using Bits = uint32_t __attribute__((vector_size(16)));
 
 // The representation of each lane, and back.
