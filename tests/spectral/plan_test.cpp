@@ -93,6 +93,25 @@ TEST(FramePlan, ChoosesTheCheapestExactKernel) {
   EXPECT_NE(text.find("no per-sample loop"), std::string::npos) << text;
 }
 
+// Sampled mode bakes the bands' sums of the materials without a Fresnel term (and then agrees
+// with the per-band kernel: SpecialisedKernelsAgreeWithTheGeneralOne).
+TEST(FramePlan, SampledBakesTheBandsOfMaterialsWithoutFresnel) {
+  const Scene s = mixed_scene();
+  const auto plan = build(s, {Mode::kSampled, 16}, true);
+  const bool want[] = {true, true, false, true, false};  // gold: conductor; paint: Schlick
+  for (uint32_t m = 0; m < s.materials.size(); ++m) {
+    EXPECT_EQ(plan->decision(m).band_sums_baked, want[m]) << s.names[m];
+  }
+  EXPECT_FALSE(build(s, {Mode::kSampled, 16}, false)->decision(0).band_sums_baked);
+  EXPECT_FALSE(build(s, {Mode::kBaked, 0}, true)->decision(0).band_sums_baked);
+  const std::string text = platform::explain_plan(*plan, s.names);
+  EXPECT_NE(text.find("material plastic: phong + constant k_s (3 coefficients per light); the "
+                      "bands' sums done before the frame"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("no per-sample loop"), std::string::npos) << text;  // gold and paint
+}
+
 TEST(FramePlan, SpecialisedKernelsAgreeWithTheGeneralOne) {
   const Scene s = mixed_scene();
   std::mt19937 rng(4);
