@@ -1,5 +1,6 @@
 // The renderer's colour-only shaders, for frames that ask for no AOV: a 12-byte tile sample, and
-// for baked float a block of one triangle's fragments shaded at once (spectral/bake_block.h).
+// for baked and sampled float a block of one triangle's fragments shaded at once
+// (spectral/bake_block.h), into linear RGB or 8-bit sRGB.
 #pragma once
 
 #include <cstring>
@@ -39,8 +40,9 @@ struct RgbShader {
   }
 };
 
-// Baked float, perspective camera: a block of one triangle's fragments at once, through the
-// frame plan's block kernels (bake_block.h), which the compiler vectorises.
+// Baked or sampled float, perspective camera: a block of one triangle's fragments at once,
+// through the frame plan's block kernels (bake_block.h, four lanes at a time) where it has them
+// for the material, else its one-point kernel fragment by fragment.
 struct RgbBlockShader : RgbShader {
   float rgb_from_xyz[3][3];  // the output transform, in the block path's precision
 
