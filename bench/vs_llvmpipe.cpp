@@ -6,7 +6,7 @@
 //   vs_llvmpipe --write-scenes DIR [--set ...]
 //     one: llvmpipe with LP_NUM_THREADS=0 (draws on the calling thread), spectrast on 1 thread
 //     all: llvmpipe's default thread count, spectrast on every core
-//     srgb8: both frames end as 8-bit sRGB (spectrast's encoded after it renders), the default;
+//     srgb8: both frames end as 8-bit sRGB (spectrast renders RenderOptions::srgb8), the default;
 //     half: llvmpipe into a linear half-float target, spectrast's linear frame
 //     alternate: the two renderers' frames alternate (the default); blocks: all of one's, then
 //     all of the other's (bench/peer_scene.h)
@@ -137,8 +137,8 @@ int main(int argc, char** argv) {
         peer.renderer_name().c_str(), o.one_thread ? "LP_NUM_THREADS=0" : "default threads",
         o.target == bench::PeerTarget::kSrgb8 ? "SRGB8_ALPHA8" : "RGBA16F linear",
         o.one_thread ? "1 thread" : "every core",
-        o.target == bench::PeerTarget::kSrgb8 ? ", frame encoded to sRGB8" : ", linear frame",
-        o.rounds, o.order == bench::Order::kAlternate ? "alternating" : "back-to-back");
+        o.target == bench::PeerTarget::kSrgb8 ? ", 8-bit sRGB frame" : ", linear frame", o.rounds,
+        o.order == bench::Order::kAlternate ? "alternating" : "back-to-back");
     std::printf(
         "| mesh | triangles | size | spectrast | spectrast ms | llvmpipe ms | speedup | "
         "CIEDE2000 mean | max |\n|---|---|---|---|---|---|---|---|---|\n");
