@@ -11,7 +11,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "spectral/srgb8.h"
+#include "scene/srgb8_frame.h"
 
 namespace spectrast::bench {
 namespace {
@@ -245,7 +245,7 @@ std::vector<uint8_t> LlvmpipePeer::read_srgb8() const {
   } else {
     std::vector<float> linear(4 * pixels);
     glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, linear.data());
-    const spectral::Srgb8Encoder encode;
+    const spectral::Srgb8Encoder& encode = scene::srgb8_encoder();
     for (size_t i = 0; i < linear.size(); ++i) encoded[i] = encode(linear[i]);
   }
   std::vector<uint8_t> out(3 * pixels);

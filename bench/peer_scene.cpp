@@ -199,18 +199,17 @@ PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, Llvm
   peer.set_frame(peer_frame(scene, c.width, c.height, target));
   scene::Renderer& renderer = *ours_of.renderer;
   scene::Frame frame;
-  const auto ours_once = [&] { renderer.render(frame); };
   const auto timed = [](auto&& draw) {
     const auto t0 = Clock::now();
     draw();
     return ms_of(t0);
   };
   // Warm-up: spectrast's first frame touches its buffers; the peer draws until it settles.
-  ours_once();
+  renderer.render(frame);
   warm_up(peer);
   std::vector<double> ours, theirs;
   for (int i = 0; i < rounds; ++i) {
-    ours.push_back(timed(ours_once));
+    ours.push_back(timed([&] { renderer.render(frame); }));
     if (order == Order::kAlternate) theirs.push_back(timed([&] { peer.render(); }));
   }
   if (order == Order::kBlocks) {

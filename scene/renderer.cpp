@@ -22,12 +22,6 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-// One table of sRGB decision levels for every renderer (spectral/srgb8.h), made when first used.
-const spectral::Srgb8Encoder& srgb8_encoder() {
-  static const spectral::Srgb8Encoder encoder;
-  return encoder;
-}
-
 raster::RasterConfig make_raster_config(const Scene& s, const RenderOptions& o, uint32_t vertices,
                                         uint32_t triangles) {
   raster::RasterConfig c;

@@ -1,12 +1,16 @@
 #include "scene/srgb8_frame.h"
 
 #include "spectral/color_space.h"
-#include "spectral/srgb8.h"
 
 namespace spectrast::scene {
 
+const spectral::Srgb8Encoder& srgb8_encoder() {
+  static const spectral::Srgb8Encoder encoder;
+  return encoder;
+}
+
 void encode_srgb8(const Scene& scene, const Frame& f, uint8_t* out) {
-  static const spectral::Srgb8Encoder encode;
+  const spectral::Srgb8Encoder& encode = srgb8_encoder();
   const size_t pixels = size_t(f.width) * f.height;
   if (scene.image.color_space == &spectral::kSrgb) {
     for (size_t i = 0; i < 3 * pixels; ++i) out[i] = encode(f.rgb[i]);

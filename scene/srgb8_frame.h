@@ -5,8 +5,12 @@
 
 #include "scene/renderer.h"
 #include "scene/scene.h"
+#include "spectral/srgb8.h"
 
 namespace spectrast::scene {
+
+// The process's one table of sRGB decision levels (spectral/srgb8.h), made when first used.
+const spectral::Srgb8Encoder& srgb8_encoder();
 
 // The frame's linear display RGB (Frame::rgb) into out, converted to sRGB primaries first when
 // the scene's colour space has others; exact (spectral/srgb8.h).

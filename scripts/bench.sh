@@ -38,8 +38,6 @@ if [ ! -f "${engine}" ]; then
   mv "${work}/2CylinderEngine.obj" "${engine}"
   rm -rf "${work}"
 fi
-process_set="${set_name}"
-[ "${set_name}" = full ] || process_set=goal
 
 mkdir -p out/bench
 tmp="$(mktemp out/bench/.bench.md.XXXXXX)"
@@ -53,7 +51,7 @@ trap 'rm -f "${tmp}"' EXIT
   for threads in one all; do
     echo "## Against llvmpipe, each in its own process, $([ ${threads} = one ] && echo 'one thread' || echo 'every core')"
     echo
-    bench/process_vs_process.py build --set "${process_set}" --scene scenes/bench/engine-121k.json \
+    bench/process_vs_process.py build --set "${set_name}" --scene scenes/bench/engine-121k.json \
       --threads "${threads}" --rounds "$(( (rounds + 1) / 2 ))"
     echo
   done
