@@ -1,5 +1,5 @@
 // The asset pack: what the firmware draws, prepared on the host (tools/pack_assets.cpp) and read
-// in place, from flash or from any byte buffer (open_pack, asset_pack.h). Layout version 3,
+// in place, from flash or from any byte buffer (open_pack, asset_pack.h). Layout version 4,
 // documented in docs/firmware.md:
 //
 //   offset             | record                        | count
@@ -14,6 +14,11 @@
 //   mesh.meshlets      | MeshletRecord                 | mesh.meshlet_count
 //   mesh.meshlet_vertices  | uint32 (mesh vertex index)  | mesh.meshlet_vertex_count
 //   mesh.meshlet_triangles | uint8 x 3 (meshlet-local)   | mesh.meshlet_triangle_bytes / 3
+//   header.spectra     | SpectraRecord (optional: 0)   | 1
+//   spectra.samples    | SpectralSampleRecord          | spectra.sample_count
+//   spectra.irradiance | float (a light's luminance)   | header.light_count
+//   spectra.materials  | MaterialSpectraRecord         | header.material_count
+//   (material spectra) | float                         | sample_count, or 128 x sample_count
 //
 // Every field is a little-endian 32-bit word or smaller, every record starts at a multiple of 4
 // bytes from the pack's start, and every offset counts from there; `checksum` is FNV-1a (32-bit)
@@ -32,7 +37,8 @@
 namespace spectrast::runtime {
 
 inline constexpr uint32_t kPackMagic = 0x4b415053u;  // "SPAK" read as a little-endian word
-inline constexpr uint32_t kPackVersion = 3;  // 2: the scene's animation; 3: 12-byte vertices
+// 2: the scene's animation; 3: 12-byte vertices; 4: the optional spectra (spectrum_bake.h)
+inline constexpr uint32_t kPackVersion = 4;
 
 // Meshlet limits: a meshlet's vertices are transformed into a scratch array of kMeshletVertices
 // clip-space vertices, and a triangle's prim number keeps its meshlet-local index in 7 bits.
@@ -64,6 +70,7 @@ struct PackHeader {
   // vertical through the target over them.
   uint32_t animation_frames;  // 1 .. 100000
   float orbit_turns;          // |turns| <= 1000
+  uint32_t spectra;  // SpectraRecord, or 0: the pack cannot re-bake (pack_assets --spectra)
 };
 
 struct MeshRecord {
@@ -127,6 +134,33 @@ struct BakedPairRecord {
 struct LightRecord {
   uint32_t type;    // spectral::LightType
   float vector[3];  // directional: towards the light (unit); point: position (world units)
+};
+
+// What the device needs to bake the pack's materials against a light spectrum of its own
+// (spectrum_bake.h), on the spectral samples the host baked them on (the observer's native grid
+// and any lines of the scene's lights). A light's spectrum E_i is scaled so that
+// sum_i E_i weight_y = its irradiance, and then, as spectral/bake.h sums them,
+//   K_d[c] = sum_i E_i kd_i to_display_i[c]
+//   K_s[c] = sum_i E_i ks_i to_display_i[c]
+//   K_s(cos_j)[c] = sum_i E_i fresnel[j][i] to_display_i[c]   (cos_j = j / 127, kTable)
+// where to_display_i is the sample's XYZ weight through the display's primaries with the
+// exposure folded in, as prepare.cpp takes the baked XYZ to Q8.24.
+struct SpectraRecord {
+  uint32_t sample_count;  // 1 .. spectral::kMaxSamples
+  uint32_t samples;       // SpectralSampleRecord x sample_count
+  uint32_t irradiance;    // float x light_count: Y of each light as the scene gave it
+  uint32_t materials;     // MaterialSpectraRecord x material_count
+};
+struct SpectralSampleRecord {
+  float nm;
+  uint32_t kind;        // spectral::SampleKind: kPoint (a value per nm) or kLine (a line's power)
+  float weight_y;       // the luminance weight: cmf_y times the step (point), cmf_y (line)
+  float to_display[3];  // display RGB per unit of E_i
+};
+// Offsets of float arrays: k_d_i and the constant k_s_i (sample_count each), and the specular
+// term at the table's cosines (kBakedTableSize rows of sample_count; 0 unless kTable).
+struct MaterialSpectraRecord {
+  uint32_t kd, ks, fresnel;
 };
 
 using PowerRecord = spectral::fixed::PowerTable;  // four-byte fields only: read in place

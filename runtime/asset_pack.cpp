@@ -123,6 +123,56 @@ PackError AssetPack::check_material(uint32_t index) const {
   return PackError::kOk;
 }
 
+// Every float of [offset, offset + 4 count) is finite (the section already checked).
+bool AssetPack::floats_finite(uint32_t offset, uint32_t count) const {
+  const float* f = at<float>(offset);
+  for (uint32_t i = 0; i < count; ++i)
+    if (!raster::is_finite(f[i])) return false;
+  return true;
+}
+
+// The optional spectra (asset_format.h's SpectraRecord): every array inside the pack, the sample
+// kinds a bake sums, every number finite, and a Fresnel table exactly for kTable materials.
+PackError AssetPack::check_spectra() const {
+  const PackHeader& h = *header_;
+  const uint32_t total = h.total_bytes;
+  if (!section_ok(h.spectra, 1, sizeof(SpectraRecord), total)) return PackError::kLayout;
+  const SpectraRecord& s = spectra();
+  const uint32_t n = s.sample_count;
+  if (n == 0 || n > spectral::kMaxSamples) return PackError::kValueRange;
+  if (!section_ok(s.samples, n, sizeof(SpectralSampleRecord), total) ||
+      !section_ok(s.irradiance, h.light_count, sizeof(float), total) ||
+      !section_ok(s.materials, h.material_count, sizeof(MaterialSpectraRecord), total)) {
+    return PackError::kLayout;
+  }
+  const auto finite = raster::is_finite;
+  for (uint32_t i = 0; i < n; ++i) {
+    const SpectralSampleRecord& r = spectral_samples()[i];
+    if ((r.kind != uint32_t(spectral::SampleKind::kPoint) &&
+         r.kind != uint32_t(spectral::SampleKind::kLine)) ||
+        !finite(r.nm) || !finite(r.weight_y) || !finite(r.to_display[0]) ||
+        !finite(r.to_display[1]) || !finite(r.to_display[2])) {
+      return PackError::kValueRange;
+    }
+  }
+  if (!floats_finite(s.irradiance, h.light_count)) return PackError::kValueRange;
+  const uint32_t rows = spectral::kBakedTableSize;
+  for (uint32_t m = 0; m < h.material_count; ++m) {
+    const MaterialSpectraRecord& r = material_spectra(m);
+    const bool table = material(m).specular == uint32_t(spectral::BakedSpecular::kTable);
+    if (!section_ok(r.kd, n, 4, total) || !section_ok(r.ks, n, 4, total) ||
+        (table && !section_ok(r.fresnel, uint64_t{rows} * n, 4, total)) ||
+        (!table && r.fresnel != 0)) {
+      return PackError::kLayout;
+    }
+    if (!floats_finite(r.kd, n) || !floats_finite(r.ks, n) ||
+        (table && !floats_finite(r.fresnel, rows * n))) {
+      return PackError::kValueRange;
+    }
+  }
+  return PackError::kOk;
+}
+
 PackError AssetPack::open(const void* bytes, size_t size) {
   base_ = nullptr;
   header_ = nullptr;
@@ -167,6 +217,7 @@ PackError AssetPack::open(const void* bytes, size_t size) {
     for (uint32_t k = 0; k <= spectral::fixed::kPowerIntervals && e == PackError::kOk; ++k)
       if (p.value[k] < 0 || p.value[k] > (1 << 30)) e = PackError::kValueRange;
   }
+  if (e == PackError::kOk && h->spectra != 0) e = check_spectra();
   if (e != PackError::kOk) {
     base_ = nullptr;
     header_ = nullptr;
@@ -199,6 +250,26 @@ const PowerRecord& AssetPack::power(uint32_t index) const {
 
 const DisplayTables& AssetPack::display() const {
   return *at<DisplayTables>(header_->display);
+}
+
+const SpectraRecord& AssetPack::spectra() const {
+  return *at<SpectraRecord>(header_->spectra);
+}
+
+const SpectralSampleRecord* AssetPack::spectral_samples() const {
+  return at<SpectralSampleRecord>(spectra().samples);
+}
+
+float AssetPack::light_irradiance(uint32_t light) const {
+  return at<float>(spectra().irradiance)[light];
+}
+
+const MaterialSpectraRecord& AssetPack::material_spectra(uint32_t material) const {
+  return at<MaterialSpectraRecord>(spectra().materials)[material];
+}
+
+const float* AssetPack::floats(uint32_t offset) const {
+  return at<float>(offset);
 }
 
 }  // namespace spectrast::runtime

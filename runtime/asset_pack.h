@@ -52,6 +52,14 @@ class AssetPack {
   const PowerRecord& power(uint32_t index) const;
   const DisplayTables& display() const;
 
+  // The spectra a device re-bake needs (asset_format.h's SpectraRecord), when packed.
+  bool has_spectra() const { return header_->spectra != 0; }
+  const SpectraRecord& spectra() const;  // has_spectra() only, as the rest of this group
+  const SpectralSampleRecord* spectral_samples() const;  // spectra().sample_count of them
+  float light_irradiance(uint32_t light) const;
+  const MaterialSpectraRecord& material_spectra(uint32_t material) const;
+  const float* floats(uint32_t offset) const;  // an array of the spectra's records
+
  private:
   template <class T>
   const T* at(uint32_t offset) const {
@@ -59,6 +67,8 @@ class AssetPack {
   }
   PackError check_mesh(const MeshRecord& m) const;
   PackError check_material(uint32_t index) const;
+  PackError check_spectra() const;
+  bool floats_finite(uint32_t offset, uint32_t count) const;
   static bool animation_ok(const PackHeader& h);
   static bool spin_ok(const MeshRecord& m);
 

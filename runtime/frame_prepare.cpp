@@ -151,7 +151,6 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
       return FrameStatus::kBadInput;
     }
     const MaterialRecord& m = pack.material(inst.material);
-    const BakedPairRecord* pairs = pack.pairs(inst.material);
     s.material.model = spectral::Model(m.model);
     s.material.specular = spectral::BakedSpecular(m.specular);
     s.material.has_diffuse = m.has_diffuse != 0;
@@ -185,13 +184,14 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
         return FrameStatus::kBadInput;
       }
       fx::BakedPair& pair = s.material.pair[l];
+      const BakedPairRecord& baked = light_pair(inst.material, l);
       for (int c = 0; c < 3; ++c) {
-        pair.kd[c] = dim(pairs[l].kd[c], dimmer_q16);
-        pair.ks[c] = dim(pairs[l].ks[c], dimmer_q16);
+        pair.kd[c] = dim(baked.kd[c], dimmer_q16);
+        pair.ks[c] = dim(baked.ks[c], dimmer_q16);
       }
       if (s.material.specular == spectral::BakedSpecular::kTable) {
         for (int j = 0; j < spectral::kBakedTableSize; ++j)
-          for (int c = 0; c < 3; ++c) pair.table[j][c] = dim(pairs[l].table[j][c], dimmer_q16);
+          for (int c = 0; c < 3; ++c) pair.table[j][c] = dim(baked.table[j][c], dimmer_q16);
       }
     }
     s.kernel = select_kernel(m, all_directional);

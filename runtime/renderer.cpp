@@ -18,6 +18,8 @@ struct Renderer::Layout {
   raster::SnappedVertex* snapped;
   uint8_t* strips[2];
   uint32_t* strip_hashes;
+  BakedPairRecord* rebaked;
+  uint8_t* spectrum_replaced;
 };
 
 // Where a frame's pixels go during a pass: a strip buffer or the framebuffer.
@@ -85,6 +87,8 @@ const char* to_string(InitError e) {
       return "the rasterizer refused its configuration";
     case InitError::kMemoryTooSmall:
       return "memory is smaller than Renderer::memory_bytes()";
+    case InitError::kNoSpectra:
+      return "light_spectra needs a pack with its spectra (pack_assets --spectra)";
   }
   return "unknown";
 }
@@ -129,6 +133,12 @@ size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t*
   for (uint8_t*& s : out->strips)
     s = c.output == OutputMode::kStrips ? arena.take<uint8_t>(strip_bytes) : nullptr;
   out->strip_hashes = arena.take<uint32_t>(strip_count(c));
+  out->rebaked = nullptr;
+  out->spectrum_replaced = nullptr;
+  if (c.light_spectra) {
+    out->rebaked = arena.take<BakedPairRecord>(size_t{pack.light_count()} * pack.material_count());
+    out->spectrum_replaced = arena.take<uint8_t>(pack.light_count());
+  }
   if (base != nullptr && arena.failed()) return 0;
   return arena.used();
 }
@@ -143,6 +153,7 @@ InitError Renderer::init(const RuntimeConfig& config, const AssetPack& pack, voi
   pack_ = nullptr;
   if (!pack.is_open()) return InitError::kPackNotOpen;
   if (!config_ok(config)) return InitError::kConfig;
+  if (config.light_spectra && !pack.has_spectra()) return InitError::kNoSpectra;
   const size_t needed = memory_bytes(config, pack);
   if (needed == 0) return InitError::kRaster;
   // Measured from address 0, so the base must be 8-aligned for the same layout.
@@ -167,6 +178,10 @@ InitError Renderer::init(const RuntimeConfig& config, const AssetPack& pack, voi
   strips_[0] = l.strips[0];
   strips_[1] = l.strips[1];
   strip_hashes_ = l.strip_hashes;
+  rebaked_ = l.rebaked;
+  spectrum_replaced_ = l.spectrum_replaced;
+  for (uint32_t i = 0; rebaked_ != nullptr && i < pack.light_count(); ++i)
+    spectrum_replaced_[i] = 0;
   strip_count_ = strip_count(config);
   sent_[0] = sent_[1] = false;
   have_previous_ = false;

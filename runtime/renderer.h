@@ -25,6 +25,7 @@
 #include "raster/rasterizer.h"
 #include "runtime/asset_pack.h"
 #include "runtime/frame_input.h"
+#include "runtime/spectrum_bake.h"
 #include "spectral/fixed/mcu_kernels.h"
 
 namespace spectrast::runtime {
@@ -61,6 +62,9 @@ struct RuntimeConfig {
   VertexStage vertex_stage = kNativeVertexStage;
   uint32_t max_instances = 4;    // instances one frame draws
   uint32_t max_meshlets = 1024;  // meshlets of one frame's instances, summed
+  // Memory for every material's baked pair of every light (1,560 bytes each), so that
+  // Renderer::set_light_spectrum can replace a light's spectrum; the pack must hold its spectra.
+  bool light_spectra = false;
 };
 
 // A finished strip: rows [y, y + height) of the frame, all `width` pixels, `stride` bytes apart.
@@ -90,6 +94,7 @@ enum class InitError : uint8_t {
   kConfig,  // a size or capacity of RuntimeConfig out of range (config_error says which)
   kRaster,  // the rasterizer refused its config
   kMemoryTooSmall,
+  kNoSpectra,  // light_spectra, and the pack holds no spectra (pack_assets --spectra)
 };
 const char* to_string(InitError error);
 
@@ -127,6 +132,15 @@ class Renderer {
 
   FrameResult render(const FrameInput& input, const BandSink& sink);
   FrameResult render(const FrameInput& input, uint8_t* framebuffer, int32_t stride);
+
+  // Replaces light `light`'s spectrum from the next frame on: every material baked again against
+  // `values` (bake_light_spectrum: one per pack.spectral_samples(), scaled to the light's packed
+  // luminance) into this renderer's memory. On an error the light takes the pack's own spectrum
+  // again, so no frame is drawn from a partial bake.
+  BakeError set_light_spectrum(uint32_t light, const float* values, uint32_t count);
+  void restore_light_spectrum(uint32_t light);  // the pack's spectrum again
+  // The coefficients frames take for (material, light): the re-baked ones or the pack's.
+  const BakedPairRecord& light_pair(uint32_t material, uint32_t light) const;
 
   const RuntimeConfig& config() const { return config_; }
   uint32_t strip_count() const { return strip_count_; }
@@ -167,6 +181,9 @@ class Renderer {
   raster::SnappedVertex* snapped_ = nullptr;  // kMeshletVertices
   uint8_t* strips_[2] = {nullptr, nullptr};
   uint32_t* strip_hashes_ = nullptr;  // per strip, the previous frame's
+  // light_spectra: per light, its material_count re-baked pairs and whether frames take them
+  BakedPairRecord* rebaked_ = nullptr;
+  uint8_t* spectrum_replaced_ = nullptr;
   uint32_t strip_count_ = 0;
   bool sent_[2] = {false, false};  // a strip buffer handed to the sink and not waited for
   bool have_previous_ = false;

@@ -32,7 +32,7 @@ add_library(spectrast::builtin_tables ALIAS spectrast_builtin_tables)
 
 # The firmware component's asset packs (runtime/asset_format.h).
 find_package(meshoptimizer REQUIRED)
-add_library(spectrast_packer STATIC asset_packer.cpp)
+add_library(spectrast_packer STATIC asset_packer.cpp pack_spectra.cpp)
 target_link_libraries(spectrast_packer PUBLIC spectrast_scene spectrast_runtime
                       PRIVATE meshoptimizer::meshoptimizer spectrast_warnings)
 add_executable(pack_assets pack_assets.cpp)

@@ -12,6 +12,8 @@
 #include "runtime/asset_format.h"
 #include "scene/renderer.h"
 #include "spectral/color_space.h"
+#include "tools/pack_spectra.h"
+#include "tools/pack_writer.h"
 
 namespace spectrast::tools {
 namespace {
@@ -19,27 +21,6 @@ namespace {
 namespace fx = spectral::fixed;
 using runtime::kMeshletTriangles;
 using runtime::kMeshletVertices;
-
-class PackWriter {
- public:
-  PackWriter() : bytes_(sizeof(runtime::PackHeader), 0) {}
-  // Appends `n` bytes at a 4-byte boundary; the offset they start at.
-  uint32_t append(const void* data, size_t n) {
-    while (bytes_.size() % 4) bytes_.push_back(0);
-    const auto at = uint32_t(bytes_.size());
-    const auto* p = static_cast<const uint8_t*>(data);
-    bytes_.insert(bytes_.end(), p, p + n);
-    return at;
-  }
-  template <class T>
-  uint32_t append(const std::vector<T>& v) {
-    return append(v.data(), v.size() * sizeof(T));
-  }
-  std::vector<uint8_t>& bytes() { return bytes_; }
-
- private:
-  std::vector<uint8_t> bytes_;
-};
 
 // The mesh's grid (MeshRecord::origin, position_exponent): centred on its box, the finest step
 // 2^-e that keeps every |q| <= 32767.
@@ -174,7 +155,7 @@ runtime::DisplayTables make_display_tables() {
   return t;
 }
 
-std::vector<uint8_t> build_pack(const scene::Scene& s) {
+std::vector<uint8_t> build_pack(const scene::Scene& s, const PackOptions& options) {
   if (s.camera.type == scene::CameraType::kScreen)
     throw scene::SceneError(s.path + ": an asset pack needs a perspective camera");
   if (s.lights.empty() || s.lights.size() > runtime::kMaxPackLights)
@@ -251,6 +232,7 @@ std::vector<uint8_t> build_pack(const scene::Scene& s) {
   h.height = uint32_t(s.image.height);
   h.animation_frames = s.animation.frames;
   h.orbit_turns = float(s.animation.orbit_turns);
+  h.spectra = options.spectra ? append_spectra(s, r, w) : 0;
   std::vector<uint8_t>& bytes = w.bytes();
   while (bytes.size() % 4) bytes.push_back(0);
   h.magic = runtime::kPackMagic;

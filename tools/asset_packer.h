@@ -13,9 +13,16 @@
 
 namespace spectrast::tools {
 
+struct PackOptions {
+  // The spectra a device needs to re-bake the materials against a light spectrum of its own
+  // (asset_format.h's SpectraRecord, runtime/spectrum_bake.h): 4 bytes a sample for each
+  // material's k_d and k_s, 128 times that for a Fresnel table.
+  bool spectra = false;
+};
+
 // Throws scene::SceneError (naming the scene file) for what a pack cannot hold: an object
 // beyond +-16384 units, more than 8 lights, a screen-space camera.
-std::vector<uint8_t> build_pack(const scene::Scene& scene);
+std::vector<uint8_t> build_pack(const scene::Scene& scene, const PackOptions& options = {});
 
 // The display packer's tables: the 16-bit sRGB code of linear i / 4096, and that code quantised
 // to 5 and 6 bits for RGB565 as q << 5 | k, q the undithered value and k how many of the 16

@@ -66,7 +66,7 @@ if(SPECTRAST_HOST_TOOLS)
   add_custom_command(
     OUTPUT ${sequence_pack} ${sequence_pack_cpp}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SPECTRAST_GENERATED}
-    COMMAND pack_assets ${SPECTRAST_SEQUENCE_SCENE} ${sequence_pack} --cpp ${sequence_pack_cpp}
+    COMMAND pack_assets ${SPECTRAST_SEQUENCE_SCENE} ${sequence_pack} --spectra --cpp ${sequence_pack_cpp}
             kSequencePack
     DEPENDS pack_assets ${SPECTRAST_SEQUENCE_SCENE}
     COMMENT "Packing ${SPECTRAST_SEQUENCE_SCENE} for the firmware component"

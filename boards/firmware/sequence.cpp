@@ -33,4 +33,22 @@ runtime::FrameResult render_sequence_frame(runtime::Renderer& r, const runtime::
   return result;
 }
 
+void rebake_spectrum(const runtime::AssetPack& pack, float* out) {
+  const runtime::SpectralSampleRecord* s = pack.spectral_samples();
+  for (uint32_t i = 0; i < pack.spectra().sample_count; ++i) {
+    const float v = 0.25f + 0.75f * (s[i].nm - 380.0f) / 400.0f;
+    out[i] = v < 0.05f ? 0.05f : v;
+  }
+}
+
+uint64_t light_pairs_hash(const runtime::Renderer& r, const runtime::AssetPack& pack,
+                          uint32_t light) {
+  uint64_t h = kFnvOffset;
+  for (uint32_t m = 0; m < pack.material_count(); ++m) {
+    const runtime::BakedPairRecord& p = r.light_pair(m, light);
+    h = fnv1a(h, reinterpret_cast<const uint8_t*>(&p), uint32_t(sizeof p));
+  }
+  return h;
+}
+
 }  // namespace spectrast::firmware

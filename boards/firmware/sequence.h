@@ -29,4 +29,14 @@ struct HashingSink {
 runtime::FrameResult render_sequence_frame(runtime::Renderer& r, const runtime::AssetPack& pack,
                                            uint32_t index, uint8_t* framebuffer, uint64_t* hash);
 
+// The spectrum the re-bake check gives light 0: a warm ramp rising from blue to red, as an
+// incandescent lamp's does, 0.25 + 0.75 (nm - 380) / 400 at each of the pack's samples (at least
+// 0.05), made with + - * / only so every target makes the same values. spectra().sample_count
+// values into out.
+void rebake_spectrum(const runtime::AssetPack& pack, float* out);
+
+// FNV-1a 64 of the bytes of every material's pair for `light` that r's frames take.
+uint64_t light_pairs_hash(const runtime::Renderer& r, const runtime::AssetPack& pack,
+                          uint32_t light);
+
 }  // namespace spectrast::firmware

@@ -65,5 +65,28 @@ int main(int argc, char** argv) {
                  unsigned(f.stats.culled), unsigned(f.stats.degenerate), unsigned(f.stats.outside));
     if (f.status != runtime::FrameStatus::kOk) status = 1;
   }
+  // Light 0 re-baked with the check's spectrum (sequence.h), then frame 0 again: as the MPS2
+  // images print it.
+  if (pack.has_spectra()) {
+    c.light_spectra = true;
+    std::vector<uint64_t> rebake_memory((runtime::Renderer::memory_bytes(c, pack) + 7) / 8);
+    runtime::Renderer rb;
+    if (rb.init(c, pack, rebake_memory.data(), rebake_memory.size() * 8) !=
+        runtime::InitError::kOk) {
+      std::fprintf(stderr, "runtime_sequence: init with light spectra failed\n");
+      return 1;
+    }
+    std::vector<float> spectrum(pack.spectra().sample_count);
+    firmware::rebake_spectrum(pack, spectrum.data());
+    const runtime::BakeError be =
+        rb.set_light_spectrum(0, spectrum.data(), uint32_t(spectrum.size()));
+    uint64_t hash = 0;
+    const runtime::FrameResult f =
+        firmware::render_sequence_frame(rb, pack, 0, framebuffer.data(), &hash);
+    std::printf("frame 0 rebaked: pairs %016llx, %s; pixels %016llx %s\n",
+                (unsigned long long)firmware::light_pairs_hash(rb, pack, 0), runtime::to_string(be),
+                (unsigned long long)hash, runtime::to_string(f.status));
+    if (be != runtime::BakeError::kOk || f.status != runtime::FrameStatus::kOk) status = 1;
+  }
   return status;
 }

@@ -172,6 +172,36 @@ int main() {
     }
     counts.report(strips ? "strips" : "whole frame");
   }
+  // Light 0's spectrum replaced on the device (spectrum_bake.h): what the bake costs, and frame 0
+  // drawn from it, as the host's runtime_sequence prints it.
+  if (pack.has_spectra() && !kProfile) {
+    runtime::RuntimeConfig c =
+        firmware::sequence_config(pack, runtime::OutputMode::kStrips, kStripRows);
+    c.vertex_stage = kVertexStage;
+    c.light_spectra = true;
+    const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
+    runtime::Renderer r;
+    if (bytes > sizeof g_memory || r.init(c, pack, ram, bytes) != runtime::InitError::kOk) {
+      std::printf("runtime: init with light spectra failed\n");
+      return 1;
+    }
+    float spectrum[spectral::kMaxSamples];
+    firmware::rebake_spectrum(pack, spectrum);
+    const uint32_t before = timer.ticks();
+    const runtime::BakeError be = r.set_light_spectrum(0, spectrum, pack.spectra().sample_count);
+    const unsigned long long bake = instructions(timer.ticks() - before);
+    uint64_t hash = 0;
+    const runtime::FrameResult f = firmware::render_sequence_frame(r, pack, 0, nullptr, &hash);
+    std::printf("frame 0 rebaked: pairs %016llx, %s; pixels %016llx %s\n",
+                (unsigned long long)firmware::light_pairs_hash(r, pack, 0), runtime::to_string(be),
+                (unsigned long long)hash, runtime::to_string(f.status));
+    std::printf(
+        "re-bake of light 0 (%u materials, %u samples): %llu instructions; renderer %u bytes with "
+        "light spectra\n",
+        unsigned(pack.material_count()), unsigned(pack.spectra().sample_count), bake,
+        unsigned(bytes));
+    if (be != runtime::BakeError::kOk || f.status != runtime::FrameStatus::kOk) status = 1;
+  }
   const uint32_t stack = stack_high_water();
   std::printf(
       "RAM: data+bss %u (without the memory buffer), renderer strips %u (whole frame %u with its "

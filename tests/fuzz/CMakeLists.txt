@@ -19,13 +19,15 @@ foreach(t ${fuzz_targets})
   endif()
 endforeach()
 
-# The asset pack target's seed is the packer's output for asset_pack_seed.json: regenerate it with
-# `pack_assets tests/fuzz/asset_pack_seed.json tests/fuzz/corpus/asset_pack/box-point-light.spak`
-# when the pack layout changes (this test fails until then, so the seed cannot go stale).
+# The asset pack target's seed is the packer's output for asset_pack_seed.json, with its spectra:
+# regenerate it with `pack_assets tests/fuzz/asset_pack_seed.json
+# tests/fuzz/corpus/asset_pack/box-point-light.spak --spectra` when the pack layout changes (this
+# test fails until then, so the seed cannot go stale). power-table-out-of-range.spak is the same
+# bytes with the first cos^n table's values 0 to 3 set past 2^30 and the checksum made right.
 add_test(NAME fuzz_asset_pack_seed_is_the_packers_output
          COMMAND ${CMAKE_COMMAND} -DPACKER=$<TARGET_FILE:pack_assets>
                  -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/asset_pack_seed.json
                  -DSEED=${CMAKE_CURRENT_SOURCE_DIR}/corpus/asset_pack/box-point-light.spak
-                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/asset_pack_seed.spak
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/asset_pack_seed.spak -DOPTIONS=--spectra
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_pack.cmake)
 set_tests_properties(fuzz_asset_pack_seed_is_the_packers_output PROPERTIES LABELS "fuzz")

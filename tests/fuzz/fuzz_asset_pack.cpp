@@ -1,6 +1,7 @@
 // libFuzzer target: AssetPack::open on arbitrary bytes, its checksum made to match so the
-// structure checks behind it are reached; a pack it accepts is then drawn, which must not crash
-// or read outside the buffer (AddressSanitizer).
+// structure checks behind it are reached; a pack it accepts is then drawn (with light 0's
+// spectrum re-baked from its spectra, when it holds them), which must not crash or read outside
+// the buffer (AddressSanitizer).
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -27,9 +28,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   c.width = 64, c.height = 48;
   c.max_instances = pack.mesh_count() < 8 ? pack.mesh_count() : 8;
   c.max_meshlets = 1u << 16;
+  c.light_spectra = pack.has_spectra();
   std::vector<uint64_t> memory((Renderer::memory_bytes(c, pack) + 7) / 8);
   Renderer r;
   if (r.init(c, pack, memory.data(), memory.size() * 8) != InitError::kOk) return 0;
+  if (pack.has_spectra()) {
+    std::vector<float> spectrum(pack.spectra().sample_count);
+    spectrast::firmware::rebake_spectrum(pack, spectrum.data());
+    (void)r.set_light_spectrum(0, spectrum.data(), uint32_t(spectrum.size()));
+  }
   spectrast::runtime::AnimationFrame f;
   spectrast::runtime::animation_frame(pack, c.width, c.height, 1, &f);
   (void)r.render(f.input, BandSink{});

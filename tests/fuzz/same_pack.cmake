@@ -1,5 +1,5 @@
-# Packs SCENE with PACKER into OUT and fails unless OUT equals SEED byte for byte.
-execute_process(COMMAND ${PACKER} ${SCENE} ${OUT} RESULT_VARIABLE status)
+# Packs SCENE with PACKER (and its OPTIONS) into OUT and fails unless OUT equals SEED byte for byte.
+execute_process(COMMAND ${PACKER} ${SCENE} ${OUT} ${OPTIONS} RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "${PACKER} ${SCENE} failed (${status})")
 endif()
