@@ -22,6 +22,13 @@ std::unique_ptr<platform::SpectralLibrary> load_library() {
   return lib;
 }
 
+std::unique_ptr<scene::Scene> load_scene(const std::string& path,
+                                         const platform::SpectralLibrary& lib) {
+  auto s = scene::load_scene(path, lib);
+  for (const std::string& n : s->notes) std::fprintf(stderr, "note: %s\n", n.c_str());
+  return s;
+}
+
 spectral::ModeSpec parse_mode(const std::string& t) {
   if (t == "reference") return {spectral::Mode::kReference, 0};
   if (t == "baked") return {spectral::Mode::kBaked, 0};

@@ -14,7 +14,11 @@
 namespace spectrast::apps {
 
 std::unique_ptr<platform::SpectralLibrary> load_library();  // throws SceneError
-spectral::ModeSpec parse_mode(const std::string& text);     // "reference", "baked", "sampled:N"
+// scene::load_scene, with the scene's notes (what its files hold and it does not draw) printed
+// to stderr, one "note:" line each.
+std::unique_ptr<scene::Scene> load_scene(const std::string& path,
+                                         const platform::SpectralLibrary& lib);
+spectral::ModeSpec parse_mode(const std::string& text);  // "reference", "baked", "sampled:N"
 scene::Numeric parse_numeric(const std::string& text);
 void parse_aov(const std::string& text, scene::RenderOptions* options);
 std::string mode_name(const spectral::ModeSpec& mode);

@@ -43,7 +43,7 @@ struct RenderArgs {
 
 int render_command(const RenderArgs& a) {
   const auto lib = apps::load_library();
-  auto scene = scene::load_scene(a.scene, *lib);
+  auto scene = apps::load_scene(a.scene, *lib);
   scene::RenderOptions o;
   if (!a.spectral.empty()) o.mode = apps::parse_mode(a.spectral);
   o.numeric = apps::parse_numeric(a.numeric);

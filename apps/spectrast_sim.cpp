@@ -89,7 +89,7 @@ class HostFrames : public FrameSource {
       throw scene::SceneError(a.scene +
                               ": an asset pack is drawn by the firmware component: add --firmware");
     const auto lib = apps::load_library();
-    scene_ = scene::load_scene(a.scene, *lib);
+    scene_ = apps::load_scene(a.scene, *lib);
     scene::RenderOptions o;
     o.width = board.display.width;
     o.height = board.display.height;
@@ -139,7 +139,7 @@ class FirmwareFrames : public FrameSource {
       e = boards::open_pack_file(a.scene, &storage_, &pack_);
     } else {
       const auto lib = apps::load_library();
-      const auto scene = scene::load_scene(a.scene, *lib);
+      const auto scene = apps::load_scene(a.scene, *lib);
       e = boards::open_pack(a.scene, tools::build_pack(*scene), &storage_, &pack_);
     }
     if (e.empty()) e = display_.init(pack_, board.display);

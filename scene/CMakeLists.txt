@@ -1,4 +1,5 @@
-# scene/: the JSON scene format (nlohmann-json), meshes (tinyobjloader) and the host renderer.
+# scene/: the JSON scene format (nlohmann-json), meshes (tinyobjloader, tinygltf) and the host
+# renderer.
 find_package(nlohmann_json REQUIRED)
 find_package(glm REQUIRED)
 
@@ -12,10 +13,12 @@ if(NOT SPECTRAST_HOST_TOOLS)
 endif()
 
 find_package(tinyobjloader REQUIRED)
-add_library(spectrast_scene STATIC mesh_loader.cpp scene_parser.cpp
+add_library(spectrast_scene STATIC mesh_loader.cpp gltf_loader.cpp tiny_gltf_impl.cpp scene_parser.cpp
             spectrum_parser.cpp renderer.cpp srgb8_frame.cpp parallel_setup.cpp frame_error.cpp accuracy_report.cpp stability.cpp
             stability_range.cpp)
 target_include_directories(spectrast_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectrast_scene PUBLIC spectrast_json spectrast_raster spectrast_platform spectrast_geometry spectrast_spectral
                       nlohmann_json::nlohmann_json PRIVATE tinyobjloader::tinyobjloader
                       spectrast_warnings)
+# tinygltf's own code is not held to our warnings.
+set_source_files_properties(tiny_gltf_impl.cpp PROPERTIES COMPILE_OPTIONS -w)

@@ -6,7 +6,9 @@
 #include <unordered_map>
 
 #include <tiny_obj_loader.h>
+
 #include <glm/geometric.hpp>
+#include "scene/gltf_loader.h"
 
 namespace spectrast::scene {
 namespace {
@@ -110,7 +112,7 @@ geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
 }
 
 geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& p,
-                         const SpectrumParser& files) {
+                         const SpectrumParser& files, std::vector<std::string>* notes) {
   r.expect_object(j, p);
   if (j.size() != 1)
     r.fail(p, "expected exactly one of: sphere, torus, plane, box, triangles, obj");
@@ -182,8 +184,13 @@ geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& 
     const std::string file = files.resolve(r.string(v, q));
     return load_obj(file, q, r);
   }
+  if (kind == "gltf") {
+    GltfMesh g = load_gltf(files.resolve(r.string(v, q)), q, r);
+    notes->insert(notes->end(), g.notes.begin(), g.notes.end());
+    return std::move(g.mesh);
+  }
   r.fail(q, "unknown mesh \"" + kind +
-                "\"; expected one of: sphere, torus, plane, box, triangles, obj");
+                "\"; expected one of: sphere, torus, plane, box, triangles, obj, gltf");
 }
 
 }  // namespace spectrast::scene

@@ -1,5 +1,5 @@
-// Meshes in a scene file: generated shapes, inline triangles, and Wavefront OBJ files
-// (tinyobjloader).
+// Meshes in a scene file: generated shapes, inline triangles, Wavefront OBJ files
+// (tinyobjloader) and glTF 2.0 files (gltf_loader.h).
 #pragma once
 
 #include "geometry/mesh.h"
@@ -8,8 +8,9 @@
 
 namespace spectrast::scene {
 
+// `notes` takes what a mesh file holds that is not drawn, one line each.
 geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& path,
-                         const SpectrumParser& files);
+                         const SpectrumParser& files, std::vector<std::string>* notes);
 
 // Reads an OBJ file; normals from the file, else averaged from the faces. Throws SceneError.
 geometry::Mesh load_obj(const std::string& file, const std::string& json_path, const JsonReader& r);

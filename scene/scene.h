@@ -65,6 +65,9 @@ struct Scene {
   std::vector<spectral::Material> materials;
   std::vector<Object> objects;
   Animation animation;
+  // What the scene's files hold and its frame does not draw (a glTF file's skins, animations,
+  // cameras, unsupported extensions...), one line each, for programs to print.
+  std::vector<std::string> notes;
 
   const spectral::Observer* observer = nullptr;  // the library's, for reference integrals
 

@@ -299,7 +299,7 @@ class Parser {
     if (!j.contains("mesh")) r_.fail(child(p, "mesh"), "expected a mesh");
     Object o;
     o.material = uint32_t(it - scene_.material_names.begin());
-    o.mesh = load_mesh(r_, j["mesh"], child(p, "mesh"), spectra_);
+    o.mesh = load_mesh(r_, j["mesh"], child(p, "mesh"), spectra_, &scene_.notes);
     const glm::mat4 t = transform(j, p);
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(t)));
     for (auto& v : o.mesh.positions) v = glm::vec3(t * glm::vec4(v, 1));

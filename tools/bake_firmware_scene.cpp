@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   }
   try {
     const auto lib = apps::load_library();
-    auto scene = scene::load_scene(argv[1], *lib);
+    auto scene = apps::load_scene(argv[1], *lib);
     scene::RenderOptions o;
     o.mode = spectral::ModeSpec{spectral::Mode::kBaked, 0};
     o.numeric = argc == 6 ? apps::parse_numeric(argv[5]) : scene::Numeric::kFixed;

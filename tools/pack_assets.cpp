@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   }
   try {
     const auto lib = apps::load_library();
-    const auto scene = scene::load_scene(argv[1], *lib);
+    const auto scene = apps::load_scene(argv[1], *lib);
     const std::vector<uint8_t> pack = tools::build_pack(*scene, options);
     const auto write = [](const char* path, const void* data, size_t n) {
       const std::string error =

@@ -1,0 +1,399 @@
+#include "scene/gltf_loader.h"
+
+#include "scene/tinygltf_config.h"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace spectrast::scene {
+namespace {
+
+constexpr size_t kMaxVertices = size_t{1} << 26;  // a mesh's, summed over its primitives
+constexpr int kTriangles = 4, kTriangleStrip = 5, kTriangleFan = 6;
+
+// The extensions whose absence changes nothing a mesh draws (KHR_lights_punctual and the
+// material extensions are named in a note; the object's material replaces the file's).
+bool mesh_ignores(const std::string& extension) {
+  return extension == "KHR_lights_punctual" || extension.rfind("KHR_materials_", 0) == 0 ||
+         extension == "KHR_texture_transform";
+}
+
+std::string at(const char* array, size_t i) {
+  return std::string(array) + "[" + std::to_string(i) + "]";
+}
+
+class Builder {
+ public:
+  Builder(const tinygltf::Model& m, const std::string& file, const std::string& json_path,
+          const JsonReader& r)
+      : m_(m), file_(file), json_path_(json_path), r_(r) {}
+
+  GltfMesh build() {
+    for (const std::string& e : m_.extensionsRequired) {
+      if (!mesh_ignores(e))
+        fail("extensionsRequired", "requires " + e + ", which is not supported");
+    }
+    note_unsupported();
+    for (const int root : roots()) visit(root, glm::dmat4(1.0), 0);
+    if (out_.mesh.indices.empty()) fail("scenes", "no triangles to draw");
+    return std::move(out_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    r_.fail(json_path_, file_ + ": " + where + ": " + what);
+  }
+
+  void note(const std::string& what) { out_.notes.push_back(file_ + ": " + what); }
+
+  void note_unsupported() {
+    if (!m_.skins.empty())
+      note("skins (" + std::to_string(m_.skins.size()) + "): the meshes are drawn in bind pose");
+    if (!m_.animations.empty())
+      note("animations (" + std::to_string(m_.animations.size()) + "): not played");
+    if (!m_.cameras.empty()) note("cameras: not taken when the file is an object's mesh");
+    if (m_.extensions.count("KHR_lights_punctual"))
+      note("KHR_lights_punctual lights: not taken when the file is an object's mesh");
+    for (const std::string& e : m_.extensionsUsed)
+      if (e != "KHR_lights_punctual") note("extension " + e + ": not used");
+  }
+
+  // The nodes the file's scene draws: its default scene's, else its first scene's, else every
+  // node that is no other's child.
+  std::vector<int> roots() const {
+    const int n = int(m_.nodes.size());
+    std::vector<int> out;
+    if (!m_.scenes.empty()) {
+      const int s = m_.defaultScene >= 0 ? m_.defaultScene : 0;
+      if (s >= int(m_.scenes.size())) fail("scene", "no scene " + std::to_string(s));
+      const auto& nodes = m_.scenes[size_t(s)].nodes;
+      for (size_t i = 0; i < nodes.size(); ++i) {
+        if (nodes[i] < 0 || nodes[i] >= n)
+          fail(at("scenes", size_t(s)) + ".nodes[" + std::to_string(i) + "]", "no such node");
+        out.push_back(nodes[i]);
+      }
+      return out;
+    }
+    std::vector<bool> child(size_t(n), false);
+    for (const tinygltf::Node& node : m_.nodes)
+      for (const int c : node.children)
+        if (c >= 0 && c < n) child[size_t(c)] = true;
+    for (int i = 0; i < n; ++i)
+      if (!child[size_t(i)]) out.push_back(i);
+    return out;
+  }
+
+  glm::dmat4 local(const tinygltf::Node& node, const std::string& where) const {
+    glm::dmat4 t(1.0);
+    if (node.matrix.size() == 16) {
+      t = glm::make_mat4(node.matrix.data());  // column-major, as glTF stores it
+    } else {
+      if (!node.matrix.empty()) fail(where + ".matrix", "expected 16 numbers");
+      glm::dvec3 tr(0.0), sc(1.0);
+      glm::dquat q(1.0, 0.0, 0.0, 0.0);
+      if (node.translation.size() == 3) tr = glm::make_vec3(node.translation.data());
+      if (node.scale.size() == 3) sc = glm::make_vec3(node.scale.data());
+      if (node.rotation.size() == 4) {
+        const auto& r = node.rotation;  // x, y, z, w
+        q = glm::dquat(r[3], r[0], r[1], r[2]);
+        const double len = glm::length(q);
+        if (!(len > 0.5 && len < 1.5)) fail(where + ".rotation", "expected a unit quaternion");
+        q /= len;
+      }
+      t = glm::translate(glm::dmat4(1.0), tr) * glm::mat4_cast(q) * glm::scale(glm::dmat4(1.0), sc);
+    }
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (!std::isfinite(t[c][r])) fail(where, "its transform is not finite");
+    return t;
+  }
+
+  void visit(int index, const glm::dmat4& parent, int depth) {
+    const std::string where = at("nodes", size_t(index));
+    if (index < 0 || index >= int(m_.nodes.size())) fail(where, "no such node");
+    if (depth > int(m_.nodes.size()) || on_path_.count(index))
+      fail(where, "a cycle: the node is its own ancestor");
+    on_path_.insert(index);
+    const tinygltf::Node& node = m_.nodes[size_t(index)];
+    const glm::dmat4 world = parent * local(node, where);
+    if (node.mesh >= 0) {
+      if (node.mesh >= int(m_.meshes.size())) fail(where + ".mesh", "no such mesh");
+      add_mesh(size_t(node.mesh), world);
+    }
+    for (const int c : node.children) visit(c, world, depth + 1);
+    on_path_.erase(index);
+  }
+
+  void add_mesh(size_t mesh, const glm::dmat4& world) {
+    const tinygltf::Mesh& me = m_.meshes[mesh];
+    if (me.primitives.empty())
+      fail(at("meshes", mesh), "expected primitives, an array of at least one");
+    for (size_t p = 0; p < me.primitives.size(); ++p) {
+      const std::string where = at("meshes", mesh) + at(".primitives", p);
+      const tinygltf::Primitive& pr = me.primitives[p];
+      if (pr.mode != kTriangles && pr.mode != kTriangleStrip && pr.mode != kTriangleFan) {
+        if (noted_points_lines_.insert(mesh * 65536 + p).second)
+          note(where + ": points or lines (mode " + std::to_string(pr.mode) + "): not drawn");
+        continue;
+      }
+      if (!pr.targets.empty()) note(where + ": morph targets: the base shape is drawn");
+      add_primitive(pr, where, world);
+    }
+  }
+
+  // Accessor `index` of element `type` (TINYGLTF_TYPE_*) checked against its buffer view and
+  // buffer: the address of element i is base + i * stride.
+  struct View {
+    const uint8_t* base;
+    size_t stride, count;
+    int component;
+  };
+  View view(int index, int type, const std::string& where) const {
+    if (index < 0 || index >= int(m_.accessors.size()))
+      fail(where, "no accessor " + std::to_string(index));
+    const tinygltf::Accessor& a = m_.accessors[size_t(index)];
+    const std::string aw = where + " (" + at("accessors", size_t(index)) + ")";
+    if (a.sparse.isSparse) fail(aw, "sparse accessors are not supported");
+    if (a.type != type) fail(aw, "expected element type " + std::to_string(type));
+    const int component_bytes = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+    if (component_bytes <= 0) fail(aw, "unknown componentType");
+    const size_t element =
+        size_t(component_bytes) * size_t(tinygltf::GetNumComponentsInType(uint32_t(type)));
+    if (a.bufferView < 0 || a.bufferView >= int(m_.bufferViews.size()))
+      fail(aw, "no bufferView " + std::to_string(a.bufferView));
+    const tinygltf::BufferView& bv = m_.bufferViews[size_t(a.bufferView)];
+    const std::string vw = at("bufferViews", size_t(a.bufferView));
+    if (bv.buffer < 0 || bv.buffer >= int(m_.buffers.size()))
+      fail(vw, "no buffer " + std::to_string(bv.buffer));
+    const tinygltf::Buffer& b = m_.buffers[size_t(bv.buffer)];
+    if (bv.byteOffset > b.data.size() || bv.byteLength > b.data.size() - bv.byteOffset)
+      fail(vw, "its bytes lie past its buffer's " + std::to_string(b.data.size()));
+    const size_t stride = bv.byteStride != 0 ? bv.byteStride : element;
+    if (stride < element) fail(vw, "byteStride below the element's size");
+    if (a.count > kMaxVertices * 3) fail(aw, "more than 2^26 vertices");
+    if (a.count > 0 && (a.byteOffset > bv.byteLength ||
+                        (a.count - 1) * stride + element > bv.byteLength - a.byteOffset)) {
+      fail(aw,
+           "its elements lie past its bufferView's " + std::to_string(bv.byteLength) + " bytes");
+    }
+    return {b.data.data() + bv.byteOffset + a.byteOffset, stride, a.count, a.componentType};
+  }
+
+  // Float VEC3 elements; with `finite`, each one checked to be finite.
+  std::vector<glm::dvec3> vec3s(int index, const std::string& where, bool finite) const {
+    const View v = view(index, TINYGLTF_TYPE_VEC3, where);
+    if (v.component != TINYGLTF_COMPONENT_TYPE_FLOAT)
+      fail(where, "expected float components (KHR_mesh_quantization is not supported)");
+    std::vector<glm::dvec3> out(v.count);
+    for (size_t i = 0; i < v.count; ++i) {
+      float f[3];
+      std::memcpy(f, v.base + i * v.stride, sizeof f);
+      if (finite && (!std::isfinite(f[0]) || !std::isfinite(f[1]) || !std::isfinite(f[2])))
+        fail(where, "element " + std::to_string(i) + " is not finite");
+      out[i] = {f[0], f[1], f[2]};
+    }
+    return out;
+  }
+
+  std::vector<uint32_t> indices(int index, size_t vertices, const std::string& where) const {
+    const View v = view(index, TINYGLTF_TYPE_SCALAR, where);
+    std::vector<uint32_t> out(v.count);
+    for (size_t i = 0; i < v.count; ++i) {
+      const uint8_t* p = v.base + i * v.stride;
+      uint32_t k = 0;
+      if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
+        k = *p;
+      } else if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+        uint16_t s;
+        std::memcpy(&s, p, 2);
+        k = s;
+      } else if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+        std::memcpy(&k, p, 4);
+      } else {
+        fail(where, "expected unsigned byte, short or int indices");
+      }
+      if (k >= vertices)
+        fail(where, "index " + std::to_string(k) + " (element " + std::to_string(i) +
+                        ") past the primitive's " + std::to_string(vertices) + " vertices");
+      out[i] = k;
+    }
+    return out;
+  }
+
+  // The primitive's corners as triangles (strips and fans unrolled, fronts counter-clockwise).
+  static std::vector<uint32_t> triangles(int mode, const std::vector<uint32_t>& c) {
+    std::vector<uint32_t> t;
+    if (mode == kTriangles) {
+      t.assign(c.begin(), c.begin() + std::ptrdiff_t(c.size() / 3 * 3));
+    } else if (mode == kTriangleStrip) {
+      for (size_t i = 2; i < c.size(); ++i) {
+        if (i % 2 == 0)
+          t.insert(t.end(), {c[i - 2], c[i - 1], c[i]});
+        else
+          t.insert(t.end(), {c[i - 1], c[i - 2], c[i]});
+      }
+    } else {
+      for (size_t i = 2; i < c.size(); ++i) t.insert(t.end(), {c[0], c[i - 1], c[i]});
+    }
+    return t;
+  }
+
+  void add_primitive(const tinygltf::Primitive& pr, const std::string& where,
+                     const glm::dmat4& world) {
+    const auto position = pr.attributes.find("POSITION");
+    if (position == pr.attributes.end()) fail(where + ".attributes", "no POSITION");
+    const std::vector<glm::dvec3> p = vec3s(position->second, where + ".attributes.POSITION", true);
+    const auto normal = pr.attributes.find("NORMAL");
+    std::vector<glm::dvec3> n;
+    if (normal != pr.attributes.end()) {
+      n = vec3s(normal->second, where + ".attributes.NORMAL", false);
+      if (n.size() != p.size()) fail(where + ".attributes.NORMAL", "not one per POSITION");
+    }
+    std::vector<uint32_t> corners;
+    if (pr.indices >= 0) {
+      corners = indices(pr.indices, p.size(), where + ".indices");
+    } else {
+      corners.resize(p.size());
+      for (size_t i = 0; i < p.size(); ++i) corners[i] = uint32_t(i);
+    }
+    if (pr.mode == kTriangles && corners.size() % 3 != 0) {
+      fail(where,
+           std::to_string(corners.size()) + " corners for triangles (mode 4), not a multiple of 3");
+    }
+    const std::vector<uint32_t> tri = triangles(pr.mode, corners);
+    if (out_.mesh.positions.size() + (n.empty() ? tri.size() : p.size()) > kMaxVertices)
+      fail(where, "the file's mesh passes 2^26 vertices");
+    const glm::dmat3 linear(world);
+    const double det = glm::determinant(linear);
+    if (!(std::fabs(det) > 1e-300)) fail(where, "its node's transform is singular");
+    const glm::dmat3 normal_matrix = glm::inverseTranspose(linear);
+    const bool mirror = det < 0;  // a mirroring transform turns the fronts round
+    geometry::Mesh& m = out_.mesh;
+    const auto place = [&](const glm::dvec3& v) { return glm::vec3(world * glm::dvec4(v, 1.0)); };
+    // Normals that are not directions (0, or not finite) leave the primitive flat-shaded.
+    std::vector<glm::vec3> unit(n.size());
+    for (size_t i = 0; i < n.size(); ++i) {
+      const glm::dvec3 d = normal_matrix * n[i];
+      const double len = glm::length(d);
+      if (!(len > 0) || !std::isfinite(len)) {
+        note(where + ".attributes.NORMAL: element " + std::to_string(i) +
+             " is not a direction: the primitive is drawn with flat normals");
+        n.clear();
+        break;
+      }
+      unit[i] = glm::vec3(d / len);
+    }
+    if (!n.empty()) {
+      const auto base = uint32_t(m.positions.size());
+      for (size_t i = 0; i < p.size(); ++i) {
+        m.positions.push_back(place(p[i]));
+        m.normals.push_back(unit[i]);
+      }
+      for (size_t i = 0; i + 2 < tri.size(); i += 3) {
+        m.indices.insert(m.indices.end(), {base + tri[i], base + tri[i + (mirror ? 2 : 1)],
+                                           base + tri[i + (mirror ? 1 : 2)]});
+      }
+      return;
+    }
+    // No normals: flat ones, as glTF asks (each triangle its own three vertices).
+    for (size_t i = 0; i + 2 < tri.size(); i += 3) {
+      glm::vec3 a = place(p[tri[i]]), b = place(p[tri[i + 1]]), c = place(p[tri[i + 2]]);
+      if (mirror) std::swap(b, c);
+      glm::vec3 f = glm::cross(b - a, c - a);
+      const float len = glm::length(f);
+      f = len > 0 ? f / len : glm::vec3(0, 0, 1);
+      const auto base = uint32_t(m.positions.size());
+      m.positions.insert(m.positions.end(), {a, b, c});
+      m.normals.insert(m.normals.end(), {f, f, f});
+      m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+    }
+  }
+
+  const tinygltf::Model& m_;
+  const std::string& file_;
+  const std::string& json_path_;
+  const JsonReader& r_;
+  GltfMesh out_;
+  std::set<int> on_path_;
+  std::set<size_t> noted_points_lines_;
+};
+
+// tinygltf's file system with every read refused: a buffer must be inside the bytes given.
+bool no_file(const std::string&, void*) {
+  return false;
+}
+std::string same_path(const std::string& p, void*) {
+  return p;
+}
+bool no_read(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
+  *err = "buffer " + path + " is in another file";
+  return false;
+}
+bool no_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+  return false;
+}
+
+// Images are the textures' work, not a mesh's: their bytes are left undecoded.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                const unsigned char*, int, void*) {
+  return true;
+}
+
+GltfMesh parse(const std::string& bytes, const std::string& file, const std::string& base_dir,
+               bool files, const std::string& json_path, const JsonReader& r) {
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&skip_image, nullptr);
+  if (!files) {
+    tinygltf::FsCallbacks none;
+    none.FileExists = &no_file;
+    none.ExpandFilePath = &same_path;
+    none.ReadWholeFile = &no_read;
+    none.WriteWholeFile = &no_write;
+    none.user_data = nullptr;
+    loader.SetFsCallbacks(none);
+  }
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data,
+                                                       unsigned(bytes.size()), base_dir)
+                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                                      unsigned(bytes.size()), base_dir);
+  if (!ok) {
+    while (!err.empty() && err.back() == '\n') err.pop_back();
+    r.fail(json_path, "cannot read glTF file " + file + (err.empty() ? "" : ": " + err));
+  }
+  return Builder(model, file, json_path, r).build();
+}
+
+}  // namespace
+
+GltfMesh load_gltf(const std::string& file, const std::string& json_path, const JsonReader& r) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    r.fail(json_path, "cannot read glTF file " + file + ": not a regular file");
+  if (std::filesystem::file_size(file, ec) > (1u << 30))
+    r.fail(json_path, file + ": larger than 1 GiB");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) r.fail(json_path, "cannot read glTF file " + file + ": no such file or no permission");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string dir = std::filesystem::path(file).parent_path().string();
+  return parse(text.str(), file, dir.empty() ? "." : dir, true, json_path, r);
+}
+
+GltfMesh load_gltf_bytes(const std::string& bytes, const std::string& file,
+                         const std::string& json_path, const JsonReader& r) {
+  return parse(bytes, file, "", false, json_path, r);
+}
+
+}  // namespace spectrast::scene

@@ -1,0 +1,35 @@
+// glTF 2.0 files (.gltf, .glb; Debian's tinygltf) as a scene object's mesh: every triangle
+// primitive the file's scene draws, placed by its node hierarchy, merged into one indexed mesh in
+// the file's world space (glTF's metres, +y up, counter-clockwise fronts: the scene format's own
+// conventions), which the object's transform then places.
+//
+// What is checked, with the file and the glTF JSON path in the message: every accessor, buffer
+// view and buffer index and byte range; component types and element types; indices within the
+// primitive's vertices; finite positions and normals; node cycles; extensions the file requires.
+// What the file holds and a mesh does not draw (skins, morph targets, animations, cameras,
+// lights, materials' extensions, points and lines) is named in one note line each.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geometry/mesh.h"
+#include "scene/json_reader.h"
+
+namespace spectrast::scene {
+
+struct GltfMesh {
+  geometry::Mesh mesh;
+  std::vector<std::string> notes;  // one line each: what the file holds that is not drawn
+};
+
+// Reads `file` (binary when it starts with the "glTF" magic); external buffers resolve against
+// its folder. Throws SceneError naming json_path (the scene file's place of the mesh).
+GltfMesh load_gltf(const std::string& file, const std::string& json_path, const JsonReader& r);
+
+// The same from the file's bytes (`file` names it in messages), with no file system access:
+// a buffer stored in another file is an error (the fuzz target's entry).
+GltfMesh load_gltf_bytes(const std::string& bytes, const std::string& file,
+                         const std::string& json_path, const JsonReader& r);
+
+}  // namespace spectrast::scene
