@@ -277,7 +277,12 @@ class Builder {
     const glm::dmat3 normal_matrix = glm::inverseTranspose(linear);
     const bool mirror = det < 0;  // a mirroring transform turns the fronts round
     geometry::Mesh& m = out_.mesh;
-    const auto place = [&](const glm::dvec3& v) { return glm::vec3(world * glm::dvec4(v, 1.0)); };
+    const auto place = [&](const glm::dvec3& v) {
+      const glm::vec3 q(world * glm::dvec4(v, 1.0));
+      if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+        fail(where + ".attributes.POSITION", "its node's transform takes it past float range");
+      return q;
+    };
     // Normals that are not directions (0, or not finite) leave the primitive flat-shaded.
     std::vector<glm::vec3> unit(n.size());
     for (size_t i = 0; i < n.size(); ++i) {
@@ -307,9 +312,10 @@ class Builder {
     for (size_t i = 0; i + 2 < tri.size(); i += 3) {
       glm::vec3 a = place(p[tri[i]]), b = place(p[tri[i + 1]]), c = place(p[tri[i + 2]]);
       if (mirror) std::swap(b, c);
-      glm::vec3 f = glm::cross(b - a, c - a);
-      const float len = glm::length(f);
-      f = len > 0 ? f / len : glm::vec3(0, 0, 1);
+      // In double: a float cross product of far or tiny coordinates can overflow or vanish.
+      const glm::dvec3 d = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
+      const double len = glm::length(d);
+      const glm::vec3 f = len > 0 && std::isfinite(len) ? glm::vec3(d / len) : glm::vec3(0, 0, 1);
       const auto base = uint32_t(m.positions.size());
       m.positions.insert(m.positions.end(), {a, b, c});
       m.normals.insert(m.normals.end(), {f, f, f});

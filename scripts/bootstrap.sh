@@ -15,7 +15,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libpng-dev liblcms2-dev colord-data
   nlohmann-json3-dev libopenexr-dev openexr libcli11-dev libtinyobjloader-dev libsdl2-dev
-  libgpiod-dev libosmesa6-dev libmeshoptimizer-dev
+  libgpiod-dev libosmesa6-dev libmeshoptimizer-dev libtinygltf-dev
 )
 if [ "$all" = 1 ]; then
   packages+=(
