@@ -10,7 +10,7 @@
 #     --full    every mesh (2k, 100k, 1M sphere, torus) at 320x240, 1280x720, 1920x1080; the
 #               default is the goal frame (100k sphere at 1280x720) in every variant
 # Both sets add a modelled mesh: Debian's 2CylinderEngine glTF sample (assimp-testmodels,
-# 121,496 triangles with vertex normals) exported to OBJ with assimp (scenes/bench/engine-121k.json).
+# 121,496 triangles with vertex normals), read as glTF (scenes/bench/engine-121k.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 set_name=goal
@@ -30,14 +30,6 @@ cmake --build --preset default -j "${jobs}" >/dev/null
 cmake --preset cortex-m7 >/dev/null
 cmake --build --preset cortex-m7 -j "${jobs}" >/dev/null
 
-engine=scenes/bench/2CylinderEngine.obj
-if [ ! -f "${engine}" ]; then
-  work="$(mktemp -d)"
-  assimp export /usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb \
-    "${work}/2CylinderEngine.obj" >/dev/null
-  mv "${work}/2CylinderEngine.obj" "${engine}"
-  rm -rf "${work}"
-fi
 
 mkdir -p out/bench
 tmp="$(mktemp out/bench/.bench.md.XXXXXX)"
