@@ -129,6 +129,7 @@ spectral::Spectrum SpectrumParser::parse_any(const Json& j, const std::string& p
                       "; names are CIE-A, CIE-C, CIE-D50 ... CIE-F12, CIE-TCS01 ... CIE-TCS15");
   }
   r_.expect_object(j, path);
+  if (is_rgb(j)) return from_rgb(j, path, use);
   if (j.contains("blackbody")) {
     r_.expect_keys(j, path, {"blackbody"});
     return spectral::Spectrum::blackbody(
@@ -192,7 +193,8 @@ spectral::Spectrum SpectrumParser::parse_any(const Json& j, const std::string& p
   }
   r_.fail(path,
           "expected a spectrum: a number, a name, {\"blackbody\"}, {\"gaussian\"}, {\"line\"}, "
-          "{\"nm\", \"value\"} or {\"file\"}");
+          "{\"nm\", \"value\"}, {\"file\"} or a colour {\"srgb\" | \"rec2020\" | \"display_p3\": "
+          "[r, g, b]}");
 }
 
 }  // namespace spectrast::scene

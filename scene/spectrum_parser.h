@@ -1,6 +1,7 @@
 // Spectra in a scene file: a number, a library name, a blackbody, a Gaussian, a line (or lines),
-// a table, or a file (two columns nm,value, or CGATS). Tables and files take "unit": "fraction"
-// (the default) or "percent". A reflectance must lie in [0, 1] at every wavelength of 360-830 nm.
+// a table, a file (two columns nm,value, or CGATS), or a colour (rgb_spectrum_parser.cpp). Tables
+// and files take "unit": "fraction" (the default) or "percent". A reflectance must lie in [0, 1] at
+// every wavelength of 360-830 nm.
 #pragma once
 
 #include "scene/json_reader.h"
@@ -29,6 +30,8 @@ class SpectrumParser {
                            const std::string& path, const std::string& name) const;
   spectral::Spectrum from_file(const std::string& file, const std::string& path) const;
   spectral::Spectrum parse_any(const Json& j, const std::string& path, SpectrumUse use) const;
+  static bool is_rgb(const Json& j);
+  spectral::Spectrum from_rgb(const Json& j, const std::string& path, SpectrumUse use) const;
   double unit_scale(const Json& j, const std::string& path) const;  // "unit": 1 or 1/100
 
   const JsonReader& r_;

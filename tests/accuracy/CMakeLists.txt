@@ -1,6 +1,7 @@
-add_executable(accuracy_tests accuracy_test.cpp)
+add_executable(accuracy_tests accuracy_test.cpp rgb_uplift_test.cpp)
 target_compile_definitions(accuracy_tests PRIVATE SPECTRAST_SOURCE="${PROJECT_SOURCE_DIR}")
-target_link_libraries(accuracy_tests PRIVATE spectrast_cli GTest::gtest_main spectrast_warnings)
+target_link_libraries(accuracy_tests PRIVATE spectrast_cli spectrast_uplift_tables GTest::gtest_main
+                      spectrast_warnings)
 gtest_discover_tests(accuracy_tests PROPERTIES LABELS "accuracy")
 
 # The report command end to end: CSV, Markdown and plots written.
