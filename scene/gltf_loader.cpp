@@ -42,7 +42,15 @@ class Builder {
         fail("extensionsRequired", "requires " + e + ", which is not supported");
     }
     note_unsupported();
+    read_materials();
     for (const int root : roots()) visit(root, glm::dmat4(1.0), 0);
+    for (const GltfPart& part : out_.parts) {  // the merged mesh, part after part
+      geometry::Mesh& m = out_.mesh;
+      const auto base = uint32_t(m.positions.size());
+      m.positions.insert(m.positions.end(), part.mesh.positions.begin(), part.mesh.positions.end());
+      m.normals.insert(m.normals.end(), part.mesh.normals.begin(), part.mesh.normals.end());
+      for (const uint32_t i : part.mesh.indices) m.indices.push_back(base + i);
+    }
     if (out_.mesh.indices.empty()) fail("scenes", "no triangles to draw");
     return std::move(out_);
   }
@@ -64,6 +72,39 @@ class Builder {
       note("KHR_lights_punctual lights: not taken when the file is an object's mesh");
     for (const std::string& e : m_.extensionsUsed)
       if (e != "KHR_lights_punctual") note("extension " + e + ": not used");
+  }
+
+  void read_materials() {
+    for (size_t i = 0; i < m_.materials.size(); ++i) {
+      const tinygltf::Material& t = m_.materials[i];
+      GltfMaterial g;
+      g.name = t.name.empty() ? "material " + std::to_string(i) : t.name;
+      const auto& pbr = t.pbrMetallicRoughness;
+      for (size_t k = 0; k < 4 && k < pbr.baseColorFactor.size(); ++k) {
+        g.base_color[k] = pbr.baseColorFactor[k];
+        if (!(g.base_color[k] >= 0 && g.base_color[k] <= 1))
+          fail(at("materials", i) + ".pbrMetallicRoughness.baseColorFactor", "expected [0, 1]");
+      }
+      g.metallic = pbr.metallicFactor, g.roughness = pbr.roughnessFactor;
+      if (!(g.metallic >= 0 && g.metallic <= 1) || !(g.roughness >= 0 && g.roughness <= 1))
+        fail(at("materials", i) + ".pbrMetallicRoughness", "factors must lie in [0, 1]");
+      g.double_sided = t.doubleSided;
+      g.alpha_mode = t.alphaMode.empty() ? "OPAQUE" : t.alphaMode;
+      g.base_color_texture = pbr.baseColorTexture.index >= 0;
+      if (t.extras.IsObject() && t.extras.Has("spectrast_metal") &&
+          t.extras.Get("spectrast_metal").IsString()) {
+        g.metal = t.extras.Get("spectrast_metal").Get<std::string>();
+      }
+      out_.materials.push_back(g);
+    }
+  }
+
+  geometry::Mesh& part_of(int material, const std::string& where) {
+    if (material >= int(m_.materials.size())) fail(where + ".material", "no such material");
+    for (GltfPart& p : out_.parts)
+      if (p.material == material) return p.mesh;
+    out_.parts.push_back({material < 0 ? -1 : material, {}});
+    return out_.parts.back().mesh;
   }
 
   // The nodes the file's scene draws: its default scene's, else its first scene's, else every
@@ -269,14 +310,14 @@ class Builder {
            std::to_string(corners.size()) + " corners for triangles (mode 4), not a multiple of 3");
     }
     const std::vector<uint32_t> tri = triangles(pr.mode, corners);
-    if (out_.mesh.positions.size() + (n.empty() ? tri.size() : p.size()) > kMaxVertices)
-      fail(where, "the file's mesh passes 2^26 vertices");
+    vertices_ += n.empty() ? tri.size() : p.size();
+    if (vertices_ > kMaxVertices) fail(where, "the file's mesh passes 2^26 vertices");
     const glm::dmat3 linear(world);
     const double det = glm::determinant(linear);
     if (!(std::fabs(det) > 1e-300)) fail(where, "its node's transform is singular");
     const glm::dmat3 normal_matrix = glm::inverseTranspose(linear);
     const bool mirror = det < 0;  // a mirroring transform turns the fronts round
-    geometry::Mesh& m = out_.mesh;
+    geometry::Mesh& m = part_of(pr.material, where);
     const auto place = [&](const glm::dvec3& v) {
       const glm::vec3 q(world * glm::dvec4(v, 1.0));
       if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
@@ -328,6 +369,7 @@ class Builder {
   const std::string& json_path_;
   const JsonReader& r_;
   GltfMesh out_;
+  size_t vertices_ = 0;
   std::set<int> on_path_;
   std::set<size_t> noted_points_lines_;
 };

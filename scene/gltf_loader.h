@@ -18,9 +18,28 @@
 
 namespace spectrast::scene {
 
-struct GltfMesh {
+// A glTF material's metallic-roughness parameters (glTF 2.0 section 3.9), as the file gives them.
+struct GltfMaterial {
+  std::string name;                     // the file's, or "material N"
+  double base_color[4] = {1, 1, 1, 1};  // linear, sRGB primaries, alpha last
+  double metallic = 1, roughness = 1;
+  bool double_sided = false;
+  std::string alpha_mode = "OPAQUE";
+  bool base_color_texture = false;
+  std::string metal;  // extras.spectrast_metal: "Au", "Ag", "Cu" or "Al", when the file names one
+};
+
+// The triangles of one glTF material (material -1: primitives without one, glTF's default).
+struct GltfPart {
+  int material = -1;
   geometry::Mesh mesh;
-  std::vector<std::string> notes;  // one line each: what the file holds that is not drawn
+};
+
+struct GltfMesh {
+  geometry::Mesh mesh;                  // every part merged
+  std::vector<GltfPart> parts;          // by material, in the order first drawn
+  std::vector<GltfMaterial> materials;  // the file's, indexed as GltfPart::material
+  std::vector<std::string> notes;       // one line each: what the file holds that is not drawn
 };
 
 // Reads `file` (binary when it starts with the "glTF" magic); external buffers resolve against

@@ -35,6 +35,12 @@ spectral::Spectrum SpectrumParser::from_rgb(const Json& j, const std::string& pa
     if (use == SpectrumUse::kReflectance && rgb[c] > 1)
       r_.fail(child(p, c), "a reflectance's colour takes channels in [0, 1] (linear)");
   }
+  return colour(space, rgb, use, path);
+}
+
+spectral::Spectrum SpectrumParser::colour(const spectral::RgbColorSpace& space, const double in[3],
+                                          SpectrumUse use, const std::string& path) const {
+  double rgb[3] = {in[0], in[1], in[2]};
   const platform::TabulatedSpectrum* d65 = lib_.find("CIE-D65");
   if (d65 == nullptr) r_.fail(path, "the spectral library has no CIE-D65 for the colour's white");
   const spectral::Spectrum white = spectral::Spectrum::table(d65->view());
@@ -52,7 +58,7 @@ spectral::Spectrum SpectrumParser::from_rgb(const Json& j, const std::string& pa
     nm.push_back(w);
     value.push_back(scale * s.at(w) * (use == SpectrumUse::kLight ? white.at(w) : 1.0));
   }
-  return table(std::move(nm), std::move(value), path, key + " colour");
+  return table(std::move(nm), std::move(value), path, std::string(space.name) + " colour");
 }
 
 }  // namespace spectrast::scene

@@ -21,6 +21,10 @@ class SpectrumParser {
   // The largest value over 360-830 nm (at every nm) and where.
   static double peak(const spectral::Spectrum& s, double* at_nm);
   std::string resolve(const std::string& relative) const;
+  // Linear RGB in `space` as a spectrum for `use` (rgb_spectrum_parser.cpp's rules), kept in the
+  // scene's tables; `path` names it in messages.
+  spectral::Spectrum colour(const spectral::RgbColorSpace& space, const double rgb[3],
+                            SpectrumUse use, const std::string& path) const;
   // A spectrum file's contents: two columns (nm, value) or CGATS. `resolved` names it in messages.
   spectral::Spectrum from_text(const std::string& text, const std::string& resolved,
                                const std::string& path) const;

@@ -1,0 +1,86 @@
+#include "scene/gltf_materials.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "platform/color_difference.h"
+
+namespace spectrast::scene {
+namespace {
+
+// XYZ of a reflectance lit by D65 (white Y = 1), on the observer's grid.
+template <class Reflectance>
+spectral::Xyz under_d65(const platform::SpectralLibrary& lib, const Reflectance& r) {
+  const spectral::Observer& o = lib.observer();
+  const spectral::Spectrum d65 = spectral::Spectrum::table(lib.find("CIE-D65")->view());
+  spectral::Xyz v;
+  double y = 0;
+  for (uint32_t i = 0; i < o.xbar.count; ++i) {
+    const double nm = o.xbar.nm[i], e = d65.at(nm), s = r(nm);
+    v.x += s * e * o.xbar.value[i], v.y += s * e * o.ybar.value[i], v.z += s * e * o.zbar.value[i];
+    y += e * o.ybar.value[i];
+  }
+  return {v.x / y, v.y / y, v.z / y};
+}
+
+// The metal of Au, Ag, Cu, Al whose normal-incidence reflectance ((n - 1)^2 + k^2) /
+// ((n + 1)^2 + k^2) looks nearest `base` (linear sRGB) under D65.
+std::string nearest_metal(const platform::SpectralLibrary& lib, const double base[3]) {
+  const spectral::Xyz want =
+      spectral::rgb_from_xyz(spectral::kSrgb).inverse() * spectral::Xyz{base[0], base[1], base[2]};
+  const spectral::Xyz white = under_d65(lib, [](double) { return 1.0; });
+  std::string best;
+  double best_de = 1e300;
+  for (const char* metal : {"Au", "Ag", "Cu", "Al"}) {
+    const platform::MetalConstants* m = lib.metal(metal);
+    const spectral::Spectrum n = spectral::Spectrum::table(m->n.view());
+    const spectral::Spectrum k = spectral::Spectrum::table(m->k.view());
+    const spectral::Xyz got = under_d65(lib, [&](double nm) {
+      const double a = n.at(nm), b = k.at(nm);
+      return ((a - 1) * (a - 1) + b * b) / ((a + 1) * (a + 1) + b * b);
+    });
+    const double de = platform::delta_e2000(want, got, white);
+    if (de < best_de) best_de = de, best = metal;
+  }
+  return best;
+}
+
+}  // namespace
+
+double blinn_exponent_of_roughness(double roughness) {
+  const double alpha = roughness * roughness;
+  const double n = alpha > 0 ? 2 / (alpha * alpha) - 2 : 1e300;
+  return std::clamp(n, 1.0, 10000.0);
+}
+
+spectral::Material material_from_gltf(const GltfMaterial& g, const SpectrumParser& spectra,
+                                      const platform::SpectralLibrary& lib, const std::string& file,
+                                      const std::string& path, std::vector<std::string>* notes) {
+  const std::string who = file + ": material \"" + g.name + "\"";
+  if (g.base_color_texture)
+    notes->push_back(who + ": its base colour texture is not applied (the factor is)");
+  if (g.alpha_mode != "OPAQUE")
+    notes->push_back(who + ": alpha mode " + g.alpha_mode + ": drawn opaque");
+  if (g.double_sided) notes->push_back(who + ": double-sided: drawn with back faces culled");
+  spectral::Material m;
+  m.model = spectral::Model::kBlinn;
+  m.shininess = blinn_exponent_of_roughness(g.roughness);
+  if (g.metallic >= 0.5) {
+    const std::string metal = g.metal.empty() ? nearest_metal(lib, g.base_color) : g.metal;
+    const platform::MetalConstants* c = lib.metal(metal);
+    if (c == nullptr)
+      throw SceneError(path + ": " + who + ": extras.spectrast_metal \"" + metal +
+                       "\" is not one of Au, Ag, Cu, Al");
+    m.kd = spectral::Spectrum::constant(0);
+    m.ks = {spectral::SpecularKind::kConductor, spectral::Spectrum::table(c->n.view()),
+            spectral::Spectrum::table(c->k.view())};
+    return m;
+  }
+  double kd[3];
+  for (int c = 0; c < 3; ++c) kd[c] = g.base_color[c] * (1 - kGltfDielectricF0);
+  m.kd = spectra.colour(spectral::kSrgb, kd, SpectrumUse::kReflectance, path);
+  m.ks = {spectral::SpecularKind::kSchlick, spectral::Spectrum::constant(kGltfDielectricF0), {}};
+  return m;
+}
+
+}  // namespace spectrast::scene

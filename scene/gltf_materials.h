@@ -1,0 +1,33 @@
+// glTF 2.0 metallic-roughness materials (gltf_loader.h's GltfMaterial) as the seed's models, by
+// these rules:
+//   - the model is Blinn, its exponent n = 2 / alpha^2 - 2 with glTF's alpha = roughness^2 (the
+//     Beckmann-to-Blinn-Phong correspondence of Walter et al. 2007, "Microfacet Models for
+//     Refraction through Rough Surfaces", section 5.2), clamped to [1, 10000];
+//   - metallic below 0.5: a dielectric, k_s Schlick with F0 = 0.04 (glTF's dielectric F0) and
+//     k_d the base colour (linear sRGB, uplifted: rgb_uplift_fit.h) times 1 - F0, so that k_d
+//     plus k_s stays at most 1;
+//   - metallic 0.5 or more: a conductor with exact Fresnel and k_d = 0, its metal the material's
+//     extras.spectrast_metal ("Au", "Ag", "Cu" or "Al"), else the one of the four whose colour at
+//     normal incidence under D65 is nearest the base colour (CIEDE2000).
+// What a rule leaves out (a base colour texture, alpha masks and blending, two-sided drawing) is
+// named in a note.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/gltf_loader.h"
+#include "scene/spectrum_parser.h"
+
+namespace spectrast::scene {
+
+inline constexpr double kGltfDielectricF0 = 0.04;
+
+double blinn_exponent_of_roughness(double roughness);
+
+// `file` names the glTF file in notes, `path` the scene's place in errors.
+spectral::Material material_from_gltf(const GltfMaterial& m, const SpectrumParser& spectra,
+                                      const platform::SpectralLibrary& lib, const std::string& file,
+                                      const std::string& path, std::vector<std::string>* notes);
+
+}  // namespace spectrast::scene
