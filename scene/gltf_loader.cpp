@@ -1,5 +1,6 @@
 #include "scene/gltf_loader.h"
 
+#include "scene/gltf_accessors.h"
 #include "scene/tinygltf_config.h"
 
 #include <cmath>
@@ -16,9 +17,6 @@
 namespace spectrast::scene {
 namespace {
 
-constexpr size_t kMaxVertices = size_t{1} << 26;  // a mesh's, summed over its primitives
-constexpr int kTriangles = 4, kTriangleStrip = 5, kTriangleFan = 6;
-
 // The extensions whose absence changes nothing a mesh draws (KHR_lights_punctual and the
 // material extensions are named in a note; the object's material replaces the file's).
 bool mesh_ignores(const std::string& extension) {
@@ -26,15 +24,11 @@ bool mesh_ignores(const std::string& extension) {
          extension == "KHR_texture_transform";
 }
 
-std::string at(const char* array, size_t i) {
-  return std::string(array) + "[" + std::to_string(i) + "]";
-}
-
 class Builder {
  public:
   Builder(const tinygltf::Model& m, const std::string& file, const std::string& json_path,
           const JsonReader& r)
-      : m_(m), file_(file), json_path_(json_path), r_(r) {}
+      : m_(m), file_(file), json_path_(json_path), r_(r), acc_(m, file, json_path, r) {}
 
   GltfMesh build() {
     for (const std::string& e : m_.extensionsRequired) {
@@ -83,11 +77,12 @@ class Builder {
       for (size_t k = 0; k < 4 && k < pbr.baseColorFactor.size(); ++k) {
         g.base_color[k] = pbr.baseColorFactor[k];
         if (!(g.base_color[k] >= 0 && g.base_color[k] <= 1))
-          fail(at("materials", i) + ".pbrMetallicRoughness.baseColorFactor", "expected [0, 1]");
+          fail(gltf_at("materials", i) + ".pbrMetallicRoughness.baseColorFactor",
+               "expected [0, 1]");
       }
       g.metallic = pbr.metallicFactor, g.roughness = pbr.roughnessFactor;
       if (!(g.metallic >= 0 && g.metallic <= 1) || !(g.roughness >= 0 && g.roughness <= 1))
-        fail(at("materials", i) + ".pbrMetallicRoughness", "factors must lie in [0, 1]");
+        fail(gltf_at("materials", i) + ".pbrMetallicRoughness", "factors must lie in [0, 1]");
       g.double_sided = t.doubleSided;
       g.alpha_mode = t.alphaMode.empty() ? "OPAQUE" : t.alphaMode;
       g.base_color_texture = pbr.baseColorTexture.index >= 0;
@@ -118,7 +113,7 @@ class Builder {
       const auto& nodes = m_.scenes[size_t(s)].nodes;
       for (size_t i = 0; i < nodes.size(); ++i) {
         if (nodes[i] < 0 || nodes[i] >= n)
-          fail(at("scenes", size_t(s)) + ".nodes[" + std::to_string(i) + "]", "no such node");
+          fail(gltf_at("scenes", size_t(s)) + ".nodes[" + std::to_string(i) + "]", "no such node");
         out.push_back(nodes[i]);
       }
       return out;
@@ -158,7 +153,7 @@ class Builder {
   }
 
   void visit(int index, const glm::dmat4& parent, int depth) {
-    const std::string where = at("nodes", size_t(index));
+    const std::string where = gltf_at("nodes", size_t(index));
     if (index < 0 || index >= int(m_.nodes.size())) fail(where, "no such node");
     if (depth > int(m_.nodes.size()) || on_path_.count(index))
       fail(where, "a cycle: the node is its own ancestor");
@@ -176,11 +171,12 @@ class Builder {
   void add_mesh(size_t mesh, const glm::dmat4& world) {
     const tinygltf::Mesh& me = m_.meshes[mesh];
     if (me.primitives.empty())
-      fail(at("meshes", mesh), "expected primitives, an array of at least one");
+      fail(gltf_at("meshes", mesh), "expected primitives, an array of at least one");
     for (size_t p = 0; p < me.primitives.size(); ++p) {
-      const std::string where = at("meshes", mesh) + at(".primitives", p);
+      const std::string where = gltf_at("meshes", mesh) + gltf_at(".primitives", p);
       const tinygltf::Primitive& pr = me.primitives[p];
-      if (pr.mode != kTriangles && pr.mode != kTriangleStrip && pr.mode != kTriangleFan) {
+      if (pr.mode != kGltfTriangles && pr.mode != kGltfTriangleStrip &&
+          pr.mode != kGltfTriangleFan) {
         if (noted_points_lines_.insert(mesh * 65536 + p).second)
           note(where + ": points or lines (mode " + std::to_string(pr.mode) + "): not drawn");
         continue;
@@ -190,128 +186,32 @@ class Builder {
     }
   }
 
-  // Accessor `index` of element `type` (TINYGLTF_TYPE_*) checked against its buffer view and
-  // buffer: the address of element i is base + i * stride.
-  struct View {
-    const uint8_t* base;
-    size_t stride, count;
-    int component;
-  };
-  View view(int index, int type, const std::string& where) const {
-    if (index < 0 || index >= int(m_.accessors.size()))
-      fail(where, "no accessor " + std::to_string(index));
-    const tinygltf::Accessor& a = m_.accessors[size_t(index)];
-    const std::string aw = where + " (" + at("accessors", size_t(index)) + ")";
-    if (a.sparse.isSparse) fail(aw, "sparse accessors are not supported");
-    if (a.type != type) fail(aw, "expected element type " + std::to_string(type));
-    const int component_bytes = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-    if (component_bytes <= 0) fail(aw, "unknown componentType");
-    const size_t element =
-        size_t(component_bytes) * size_t(tinygltf::GetNumComponentsInType(uint32_t(type)));
-    if (a.bufferView < 0 || a.bufferView >= int(m_.bufferViews.size()))
-      fail(aw, "no bufferView " + std::to_string(a.bufferView));
-    const tinygltf::BufferView& bv = m_.bufferViews[size_t(a.bufferView)];
-    const std::string vw = at("bufferViews", size_t(a.bufferView));
-    if (bv.buffer < 0 || bv.buffer >= int(m_.buffers.size()))
-      fail(vw, "no buffer " + std::to_string(bv.buffer));
-    const tinygltf::Buffer& b = m_.buffers[size_t(bv.buffer)];
-    if (bv.byteOffset > b.data.size() || bv.byteLength > b.data.size() - bv.byteOffset)
-      fail(vw, "its bytes lie past its buffer's " + std::to_string(b.data.size()));
-    const size_t stride = bv.byteStride != 0 ? bv.byteStride : element;
-    if (stride < element) fail(vw, "byteStride below the element's size");
-    if (a.count > kMaxVertices * 3) fail(aw, "more than 2^26 vertices");
-    if (a.count > 0 && (a.byteOffset > bv.byteLength ||
-                        (a.count - 1) * stride + element > bv.byteLength - a.byteOffset)) {
-      fail(aw,
-           "its elements lie past its bufferView's " + std::to_string(bv.byteLength) + " bytes");
-    }
-    return {b.data.data() + bv.byteOffset + a.byteOffset, stride, a.count, a.componentType};
-  }
-
-  // Float VEC3 elements; with `finite`, each one checked to be finite.
-  std::vector<glm::dvec3> vec3s(int index, const std::string& where, bool finite) const {
-    const View v = view(index, TINYGLTF_TYPE_VEC3, where);
-    if (v.component != TINYGLTF_COMPONENT_TYPE_FLOAT)
-      fail(where, "expected float components (KHR_mesh_quantization is not supported)");
-    std::vector<glm::dvec3> out(v.count);
-    for (size_t i = 0; i < v.count; ++i) {
-      float f[3];
-      std::memcpy(f, v.base + i * v.stride, sizeof f);
-      if (finite && (!std::isfinite(f[0]) || !std::isfinite(f[1]) || !std::isfinite(f[2])))
-        fail(where, "element " + std::to_string(i) + " is not finite");
-      out[i] = {f[0], f[1], f[2]};
-    }
-    return out;
-  }
-
-  std::vector<uint32_t> indices(int index, size_t vertices, const std::string& where) const {
-    const View v = view(index, TINYGLTF_TYPE_SCALAR, where);
-    std::vector<uint32_t> out(v.count);
-    for (size_t i = 0; i < v.count; ++i) {
-      const uint8_t* p = v.base + i * v.stride;
-      uint32_t k = 0;
-      if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
-        k = *p;
-      } else if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
-        uint16_t s;
-        std::memcpy(&s, p, 2);
-        k = s;
-      } else if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
-        std::memcpy(&k, p, 4);
-      } else {
-        fail(where, "expected unsigned byte, short or int indices");
-      }
-      if (k >= vertices)
-        fail(where, "index " + std::to_string(k) + " (element " + std::to_string(i) +
-                        ") past the primitive's " + std::to_string(vertices) + " vertices");
-      out[i] = k;
-    }
-    return out;
-  }
-
-  // The primitive's corners as triangles (strips and fans unrolled, fronts counter-clockwise).
-  static std::vector<uint32_t> triangles(int mode, const std::vector<uint32_t>& c) {
-    std::vector<uint32_t> t;
-    if (mode == kTriangles) {
-      t.assign(c.begin(), c.begin() + std::ptrdiff_t(c.size() / 3 * 3));
-    } else if (mode == kTriangleStrip) {
-      for (size_t i = 2; i < c.size(); ++i) {
-        if (i % 2 == 0)
-          t.insert(t.end(), {c[i - 2], c[i - 1], c[i]});
-        else
-          t.insert(t.end(), {c[i - 1], c[i - 2], c[i]});
-      }
-    } else {
-      for (size_t i = 2; i < c.size(); ++i) t.insert(t.end(), {c[0], c[i - 1], c[i]});
-    }
-    return t;
-  }
-
   void add_primitive(const tinygltf::Primitive& pr, const std::string& where,
                      const glm::dmat4& world) {
     const auto position = pr.attributes.find("POSITION");
     if (position == pr.attributes.end()) fail(where + ".attributes", "no POSITION");
-    const std::vector<glm::dvec3> p = vec3s(position->second, where + ".attributes.POSITION", true);
+    const std::vector<glm::dvec3> p =
+        acc_.vec3s(position->second, where + ".attributes.POSITION", true);
     const auto normal = pr.attributes.find("NORMAL");
     std::vector<glm::dvec3> n;
     if (normal != pr.attributes.end()) {
-      n = vec3s(normal->second, where + ".attributes.NORMAL", false);
+      n = acc_.vec3s(normal->second, where + ".attributes.NORMAL", false);
       if (n.size() != p.size()) fail(where + ".attributes.NORMAL", "not one per POSITION");
     }
     std::vector<uint32_t> corners;
     if (pr.indices >= 0) {
-      corners = indices(pr.indices, p.size(), where + ".indices");
+      corners = acc_.indices(pr.indices, p.size(), where + ".indices");
     } else {
       corners.resize(p.size());
       for (size_t i = 0; i < p.size(); ++i) corners[i] = uint32_t(i);
     }
-    if (pr.mode == kTriangles && corners.size() % 3 != 0) {
+    if (pr.mode == kGltfTriangles && corners.size() % 3 != 0) {
       fail(where,
            std::to_string(corners.size()) + " corners for triangles (mode 4), not a multiple of 3");
     }
-    const std::vector<uint32_t> tri = triangles(pr.mode, corners);
+    const std::vector<uint32_t> tri = triangle_corners(pr.mode, corners);
     vertices_ += n.empty() ? tri.size() : p.size();
-    if (vertices_ > kMaxVertices) fail(where, "the file's mesh passes 2^26 vertices");
+    if (vertices_ > kGltfMaxVertices) fail(where, "the file's mesh passes 2^26 vertices");
     const glm::dmat3 linear(world);
     const double det = glm::determinant(linear);
     if (!(std::fabs(det) > 1e-300)) fail(where, "its node's transform is singular");
@@ -368,6 +268,7 @@ class Builder {
   const std::string& file_;
   const std::string& json_path_;
   const JsonReader& r_;
+  GltfAccessors acc_;
   GltfMesh out_;
   size_t vertices_ = 0;
   std::set<int> on_path_;
