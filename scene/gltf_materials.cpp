@@ -53,15 +53,20 @@ double blinn_exponent_of_roughness(double roughness) {
   return std::clamp(n, 1.0, 10000.0);
 }
 
-spectral::Material material_from_gltf(const GltfMaterial& g, const SpectrumParser& spectra,
-                                      const platform::SpectralLibrary& lib, const std::string& file,
-                                      const std::string& path, std::vector<std::string>* notes) {
+void note_gltf_material(const GltfMaterial& g, const std::string& file,
+                        std::vector<std::string>* notes) {
   const std::string who = file + ": material \"" + g.name + "\"";
   if (g.base_color_texture)
     notes->push_back(who + ": its base colour texture is not applied (the factor is)");
   if (g.alpha_mode != "OPAQUE")
     notes->push_back(who + ": alpha mode " + g.alpha_mode + ": drawn opaque");
   if (g.double_sided) notes->push_back(who + ": double-sided: drawn with back faces culled");
+}
+
+spectral::Material material_from_gltf(const GltfMaterial& g, const SpectrumParser& spectra,
+                                      const platform::SpectralLibrary& lib,
+                                      const std::string& path) {
+  const std::string who = "glTF material \"" + g.name + "\"";
   spectral::Material m;
   m.model = spectral::Model::kBlinn;
   m.shininess = blinn_exponent_of_roughness(g.roughness);

@@ -25,9 +25,13 @@ inline constexpr double kGltfDielectricF0 = 0.04;
 
 double blinn_exponent_of_roughness(double roughness);
 
-// `file` names the glTF file in notes, `path` the scene's place in errors.
+// `path` names the scene's place in errors.
 spectral::Material material_from_gltf(const GltfMaterial& m, const SpectrumParser& spectra,
-                                      const platform::SpectralLibrary& lib, const std::string& file,
-                                      const std::string& path, std::vector<std::string>* notes);
+                                      const platform::SpectralLibrary& lib,
+                                      const std::string& path);
+
+// What the rules leave out of material m, one note each (`file` names the glTF file).
+void note_gltf_material(const GltfMaterial& m, const std::string& file,
+                        std::vector<std::string>* notes);
 
 }  // namespace spectrast::scene

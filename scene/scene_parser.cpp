@@ -6,8 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scene/gltf_loader.h"
-#include "scene/gltf_materials.h"
+#include "scene/gltf_objects.h"
 #include "scene/mesh_loader.h"
 #include "scene/scene.h"
 #include "scene/spectrum_parser.h"
@@ -309,72 +308,15 @@ class Parser {
     return uint32_t(it - scene_.material_names.begin());
   }
 
-  // A glTF file taken whole: one object per glTF material it draws, each with the material its
-  // metallic-roughness parameters give (gltf_materials.h) or the scene's material named for it
-  // in "materials".
-  void gltf_objects(const Json& j, const std::string& p) {
-    r_.expect_keys(j, p, {"gltf", "materials", "translate", "rotate_deg", "scale", "spin"});
-    const std::string file = spectra_.resolve(r_.string(j["gltf"], child(p, "gltf")));
-    GltfMesh g = load_gltf(file, child(p, "gltf"), r_);
-    scene_.notes.insert(scene_.notes.end(), g.notes.begin(), g.notes.end());
-    const auto gltf_name = [&](int m) {
-      return m < 0 ? std::string("default") : g.materials[size_t(m)].name;
-    };
-    std::map<std::string, uint32_t> replaced;
-    if (j.contains("materials")) {
-      const std::string mp = child(p, "materials");
-      r_.expect_object(j["materials"], mp);
-      for (const auto& [name, v] : j["materials"].items()) {
-        bool found = false;
-        std::vector<std::string> names;
-        for (const GltfPart& part : g.parts) {
-          names.push_back(gltf_name(part.material));
-          found = found || names.back() == name;
-        }
-        if (!found) {
-          const std::string guess = nearest(name, names);
-          r_.fail(child(mp, name), file + " draws no material \"" + name + "\"" +
-                                       (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
-        }
-        replaced[name] = material_index(v, child(mp, name));
-      }
-    }
-    // Materials with the same parameters are one spectral material (CAD exports repeat them).
-    std::map<std::string, uint32_t> made;
-    for (GltfPart& part : g.parts) {
-      Object o;
-      const std::string name = gltf_name(part.material);
-      if (replaced.count(name)) {
-        o.material = replaced[name];
-      } else {
-        GltfMaterial defaults;  // glTF's default material (section 3.9.6)
-        defaults.name = "default";
-        const GltfMaterial& gm = part.material < 0 ? defaults : g.materials[size_t(part.material)];
-        char key[256];
-        std::snprintf(key, sizeof key, "%.9g %.9g %.9g %.9g %.9g %s", gm.base_color[0],
-                      gm.base_color[1], gm.base_color[2], gm.metallic, gm.roughness,
-                      gm.metal.c_str());
-        if (!made.count(key)) {
-          const std::string mp = child(p, "gltf");
-          scene_.materials.push_back(
-              material_from_gltf(gm, spectra_, lib_, file, r_.file() + ": " + mp, &scene_.notes));
-          scene_.material_names.push_back(file + "#" + name);
-          if (scene_.materials.size() > spectral::kMaxMaterials)
-            r_.fail(mp, "the glTF file's distinct materials pass the scene's 32");
-          made[key] = uint32_t(scene_.materials.size() - 1);
-        } else {
-          material_from_gltf(gm, spectra_, lib_, file, r_.file() + ": " + child(p, "gltf"),
-                             &scene_.notes);  // its notes
-        }
-        o.material = made[key];
-      }
-      o.mesh = std::move(part.mesh);
-      place(std::move(o), j, p);
-    }
-  }
-
   void object(const Json& j, const std::string& p) {
-    if (j.is_object() && j.contains("gltf")) return gltf_objects(j, p);
+    if (j.is_object() && j.contains("gltf")) {
+      const auto index = [this](const Json& name, const std::string& at) {
+        return material_index(name, at);
+      };
+      for (Object& o : gltf_objects(j, p, {r_, lib_, spectra_, scene_, index}))
+        place(std::move(o), j, p);
+      return;
+    }
     r_.expect_keys(j, p, {"mesh", "material", "translate", "rotate_deg", "scale", "spin"});
     if (!j.contains("material")) r_.fail(child(p, "material"), "expected the name of a material");
     Object o;
