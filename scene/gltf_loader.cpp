@@ -61,9 +61,6 @@ class Builder {
       note("skins (" + std::to_string(m_.skins.size()) + "): the meshes are drawn in bind pose");
     if (!m_.animations.empty())
       note("animations (" + std::to_string(m_.animations.size()) + "): not played");
-    if (!m_.cameras.empty()) note("cameras: not taken when the file is an object's mesh");
-    if (m_.extensions.count("KHR_lights_punctual"))
-      note("KHR_lights_punctual lights: not taken when the file is an object's mesh");
     for (const std::string& e : m_.extensionsUsed)
       if (e != "KHR_lights_punctual") note("extension " + e + ": not used");
   }
@@ -164,8 +161,54 @@ class Builder {
       if (node.mesh >= int(m_.meshes.size())) fail(where + ".mesh", "no such mesh");
       add_mesh(size_t(node.mesh), world);
     }
+    if (node.camera >= 0) add_camera(node, where, world);
+    const auto light = node.extensions.find("KHR_lights_punctual");
+    if (light != node.extensions.end() && light->second.Has("light"))
+      add_light(light->second.Get("light").GetNumberAsInt(), where, world);
     for (const int c : node.children) visit(c, world, depth + 1);
     on_path_.erase(index);
+  }
+
+  static glm::dvec3 direction(const glm::dmat4& world, const glm::dvec3& local) {
+    return glm::normalize(glm::dvec3(world * glm::dvec4(local, 0.0)));
+  }
+
+  void add_camera(const tinygltf::Node& node, const std::string& where, const glm::dmat4& world) {
+    if (node.camera >= int(m_.cameras.size())) fail(where + ".camera", "no such camera");
+    const tinygltf::Camera& c = m_.cameras[size_t(node.camera)];
+    const std::string cw = gltf_at("cameras", size_t(node.camera));
+    if (c.type != "perspective") {
+      note(cw + ": a " + c.type + " camera: not taken");
+      return;
+    }
+    const auto& pc = c.perspective;
+    if (!(pc.yfov > 0 && pc.yfov < 3.14) || !(pc.znear > 0) ||
+        (pc.zfar != 0 && !(pc.zfar > pc.znear)))
+      fail(cw + ".perspective", "expected 0 < yfov < pi and 0 < znear < zfar");
+    out_.cameras.push_back({glm::dvec3(world * glm::dvec4(0, 0, 0, 1)),
+                            direction(world, {0, 0, -1}), direction(world, {0, 1, 0}), pc.yfov,
+                            pc.znear, pc.zfar});
+  }
+
+  void add_light(int index, const std::string& where, const glm::dmat4& world) {
+    if (index < 0 || index >= int(m_.lights.size()))
+      fail(where + ".extensions.KHR_lights_punctual.light", "no such light");
+    const tinygltf::Light& l = m_.lights[size_t(index)];
+    const std::string lw = "KHR_lights_punctual." + gltf_at("lights", size_t(index));
+    GltfLight g;
+    g.name = l.name.empty() ? lw : l.name;
+    g.type = l.type;
+    if (g.type != "directional" && g.type != "point" && g.type != "spot")
+      fail(lw + ".type", "expected directional, point or spot");
+    for (size_t k = 0; k < 3 && k < l.color.size(); ++k) g.color[k] = l.color[k];
+    for (const double c : g.color)
+      if (!(c >= 0 && std::isfinite(c))) fail(lw + ".color", "expected non-negative numbers");
+    if (!(l.intensity >= 0 && std::isfinite(l.intensity))) fail(lw + ".intensity", "expected >= 0");
+    g.intensity = l.intensity;
+    g.range = l.range;
+    g.position = glm::dvec3(world * glm::dvec4(0, 0, 0, 1));
+    g.direction = direction(world, {0, 0, -1});
+    out_.lights.push_back(g);
   }
 
   void add_mesh(size_t mesh, const glm::dmat4& world) {
@@ -325,6 +368,15 @@ GltfMesh parse(const std::string& bytes, const std::string& file, const std::str
 }
 
 }  // namespace
+
+void note_untaken(const GltfMesh& g, const std::string& file, bool camera, bool lights,
+                  std::vector<std::string>* notes) {
+  if (!camera && !g.cameras.empty())
+    notes->push_back(file + ": cameras (" + std::to_string(g.cameras.size()) + "): not taken");
+  if (!lights && !g.lights.empty())
+    notes->push_back(file + ": KHR_lights_punctual lights (" + std::to_string(g.lights.size()) +
+                     "): not taken");
+}
 
 GltfMesh load_gltf(const std::string& file, const std::string& json_path, const JsonReader& r) {
   std::error_code ec;

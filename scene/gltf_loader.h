@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "geometry/mesh.h"
 #include "scene/json_reader.h"
 
@@ -35,12 +37,34 @@ struct GltfPart {
   geometry::Mesh mesh;
 };
 
+// A perspective camera node, in the file's world space.
+struct GltfCamera {
+  glm::dvec3 eye, forward, up;               // forward: the node's -z, up: its +y
+  double yfov_rad = 0, znear = 0, zfar = 0;  // zfar 0: none given (infinite)
+};
+
+// A KHR_lights_punctual light node, in the file's world space.
+struct GltfLight {
+  std::string name, type;          // "directional", "point" or "spot"
+  double color[3] = {1, 1, 1};     // linear, sRGB primaries
+  double intensity = 1;            // lux (directional) or candela (point, spot)
+  double range = 0;                // 0: none
+  glm::dvec3 position, direction;  // direction: the node's -z, where the light travels
+};
+
 struct GltfMesh {
   geometry::Mesh mesh;                  // every part merged
   std::vector<GltfPart> parts;          // by material, in the order first drawn
   std::vector<GltfMaterial> materials;  // the file's, indexed as GltfPart::material
+  std::vector<GltfCamera> cameras;      // the scene's camera nodes, in node order
+  std::vector<GltfLight> lights;        // the scene's light nodes, in node order
   std::vector<std::string> notes;       // one line each: what the file holds that is not drawn
 };
+
+// The notes for the file's cameras and lights that a scene does not take (an object's mesh takes
+// neither).
+void note_untaken(const GltfMesh& g, const std::string& file, bool camera, bool lights,
+                  std::vector<std::string>* notes);
 
 // Reads `file` (binary when it starts with the "glTF" magic); external buffers resolve against
 // its folder. Throws SceneError naming json_path (the scene file's place of the mesh).

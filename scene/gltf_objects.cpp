@@ -6,15 +6,71 @@
 #include "scene/gltf_loader.h"
 #include "scene/gltf_materials.h"
 
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
 namespace spectrast::scene {
 
-std::vector<Object> gltf_objects(const Json& j, const std::string& p, const GltfObjectContext& c) {
+namespace {
+
+void take_camera(const GltfMesh& g, const std::string& file, const std::string& p,
+                 const glm::mat4& t, const JsonReader& r, Camera* out) {
+  if (g.cameras.empty()) r.fail(p, file + " has no perspective camera to take");
+  const GltfCamera& c = g.cameras.front();
+  const glm::vec3 eye(t * glm::vec4(glm::vec3(c.eye), 1));
+  const glm::vec3 forward = glm::normalize(glm::mat3(t) * glm::vec3(c.forward));
+  out->type = CameraType::kPerspective;
+  out->eye = eye;
+  out->target = eye + forward;
+  out->up = glm::normalize(glm::mat3(t) * glm::vec3(c.up));
+  out->fov_y_deg = float(c.yfov_rad * 180 / 3.14159265358979323846);
+  out->near_plane = float(c.znear);
+  // Without a far plane (glTF's infinite projection) depth takes 10^5 times the near distance.
+  out->far_plane = float(c.zfar > 0 ? c.zfar : c.znear * 1e5);
+}
+
+void take_lights(const GltfMesh& g, const std::string& file, const std::string& p,
+                 const glm::mat4& t, const GltfObjectContext& c) {
+  for (const GltfLight& l : g.lights) {
+    const std::string who = file + ": light \"" + l.name + "\"";
+    if (l.type == "spot") {
+      c.scene.notes.push_back(who + ": a spot light: not taken (spot lights are not supported)");
+      continue;
+    }
+    if (l.range > 0) c.scene.notes.push_back(who + ": its range is not applied (1/r^2 everywhere)");
+    spectral::Light s;
+    s.spectrum =
+        c.spectra.colour(spectral::kSrgb, l.color, SpectrumUse::kLight, c.reader.file() + ": " + p);
+    s.irradiance = l.intensity;
+    if (l.type == "directional") {
+      s.type = spectral::LightType::kDirectional;
+      const glm::vec3 d = glm::normalize(glm::mat3(t) * glm::vec3(l.direction));
+      s.direction = {d.x, d.y, d.z};
+    } else {
+      s.type = spectral::LightType::kPoint;
+      const glm::vec3 q(t * glm::vec4(glm::vec3(l.position), 1));
+      s.position = {q.x, q.y, q.z};
+    }
+    c.scene.lights.push_back(s);
+  }
+}
+
+}  // namespace
+
+std::vector<Object> gltf_objects(const Json& j, const std::string& p, const glm::mat4& placement,
+                                 const GltfObjectContext& c) {
   const JsonReader& r = c.reader;
   Scene& scene = c.scene;
-  r.expect_keys(j, p, {"gltf", "materials", "translate", "rotate_deg", "scale", "spin"});
+  r.expect_keys(
+      j, p, {"gltf", "materials", "camera", "lights", "translate", "rotate_deg", "scale", "spin"});
   const std::string file = c.spectra.resolve(r.string(j["gltf"], child(p, "gltf")));
   GltfMesh g = load_gltf(file, child(p, "gltf"), r);
   scene.notes.insert(scene.notes.end(), g.notes.begin(), g.notes.end());
+  const bool camera = j.contains("camera") && r.boolean(j["camera"], child(p, "camera"));
+  const bool lights = j.contains("lights") && r.boolean(j["lights"], child(p, "lights"));
+  note_untaken(g, file, camera, lights, &scene.notes);
+  if (camera) take_camera(g, file, child(p, "camera"), placement, r, &scene.camera);
+  if (lights) take_lights(g, file, child(p, "lights"), placement, c);
   const auto gltf_name = [&](int m) {
     return m < 0 ? std::string("default") : g.materials[size_t(m)].name;
   };

@@ -185,8 +185,10 @@ geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& 
     return load_obj(file, q, r);
   }
   if (kind == "gltf") {
-    GltfMesh g = load_gltf(files.resolve(r.string(v, q)), q, r);
+    const std::string file = files.resolve(r.string(v, q));
+    GltfMesh g = load_gltf(file, q, r);
     notes->insert(notes->end(), g.notes.begin(), g.notes.end());
+    note_untaken(g, file, false, false, notes);
     return std::move(g.mesh);
   }
   r.fail(q, "unknown mesh \"" + kind +

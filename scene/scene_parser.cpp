@@ -28,12 +28,18 @@ class Parser {
     if (root.contains("image")) image(root["image"], "/image");
     if (root.contains("camera")) camera(root["camera"], "/camera");
     if (root.contains("spectral")) mode(root["spectral"], "/spectral");
-    if (!root.contains("lights") || !root["lights"].is_array() || root["lights"].empty()) {
-      r_.fail("/lights", "expected an array of at least one light");
+    // Lights may also come from a glTF file an object takes ("lights": true), so the count is
+    // checked once the objects are read.
+    const bool gltf_lights = takes_gltf(root, "lights");
+    camera_given_ = root.contains("camera");
+    if (root.contains("lights") || !gltf_lights) {
+      if (!root.contains("lights") || !root["lights"].is_array() ||
+          (root["lights"].empty() && !gltf_lights)) {
+        r_.fail("/lights", "expected an array of at least one light");
+      }
+      for (size_t i = 0; i < root["lights"].size(); ++i)
+        light(root["lights"][i], child("/lights", i));
     }
-    for (size_t i = 0; i < root["lights"].size(); ++i)
-      light(root["lights"][i], child("/lights", i));
-    if (root["lights"].size() > spectral::kMaxLights) r_.fail("/lights", "at most 8 lights");
     if (!root.contains("materials")) r_.fail("/materials", "expected an object of named materials");
     r_.expect_object(root["materials"], "/materials");
     for (const auto& [name, m] : root["materials"].items())
@@ -45,6 +51,18 @@ class Parser {
     }
     for (size_t i = 0; i < root["objects"].size(); ++i)
       object(root["objects"][i], child("/objects", i));
+    if (scene_.lights.empty()) r_.fail("/lights", "no lights: the glTF files taken have none");
+    if (scene_.lights.size() > spectral::kMaxLights) r_.fail("/lights", "at most 8 lights");
+  }
+
+  // Whether an object takes a glTF file's `what` ("camera" or "lights": true).
+  static bool takes_gltf(const Json& root, const char* what) {
+    if (!root.contains("objects") || !root["objects"].is_array()) return false;
+    for (const Json& o : root["objects"])
+      if (o.is_object() && o.contains("gltf") && o.contains(what) && o[what].is_boolean() &&
+          o[what].get<bool>())
+        return true;
+    return false;
   }
 
  private:
@@ -313,7 +331,11 @@ class Parser {
       const auto index = [this](const Json& name, const std::string& at) {
         return material_index(name, at);
       };
-      for (Object& o : gltf_objects(j, p, {r_, lib_, spectra_, scene_, index}))
+      if (camera_given_ && j.contains("camera") && j["camera"].is_boolean() &&
+          j["camera"].get<bool>()) {
+        r_.fail(child(p, "camera"), "the scene gives its camera (/camera): take one or the other");
+      }
+      for (Object& o : gltf_objects(j, p, transform(j, p), {r_, lib_, spectra_, scene_, index}))
         place(std::move(o), j, p);
       return;
     }
@@ -330,6 +352,7 @@ class Parser {
   const platform::SpectralLibrary& lib_;
   Scene& scene_;
   SpectrumParser spectra_;
+  bool camera_given_ = false;
 };
 
 }  // namespace

@@ -228,7 +228,6 @@ TEST(Gltf, WhatAMeshDoesNotDrawIsNoted) {
   } cases[] = {
       {"simple_skin/simple_skin.gltf", "skins (1): the meshes are drawn in bind pose"},
       {"simple_skin/simple_skin.gltf", "animations (1): not played"},
-      {"cameras/Cameras.gltf", "cameras: not taken"},
       {"glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf",
        "morph targets: the base shape is drawn"},
   };
@@ -239,6 +238,30 @@ TEST(Gltf, WhatAMeshDoesNotDrawIsNoted) {
     for (const std::string& n : g.notes) all += n + "\n";
     EXPECT_NE(all.find(c.note), std::string::npos) << c.file << ":\n" << all;
   }
+}
+
+TEST(Gltf, CamerasAreReadAndNotedWhenNotTaken) {
+  const std::string file = kAssimp + "cameras/Cameras.gltf";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "needs assimp-testmodels";
+  const JsonReader r("test.json");
+  const GltfMesh g = load_gltf(file, "/objects/0/mesh/gltf", r);
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  size_t perspective = 0;  // camera nodes of a perspective camera
+  for (const auto& n : j["nodes"])
+    if (n.contains("camera") && j["cameras"][n["camera"].get<size_t>()]["type"] == "perspective")
+      ++perspective;
+  ASSERT_GT(perspective, 0u);
+  EXPECT_EQ(g.cameras.size(), perspective);
+  for (const auto& c : g.cameras) {
+    EXPECT_NEAR(glm::length(c.forward), 1.0, 1e-9);
+    EXPECT_GT(c.yfov_rad, 0);
+  }
+  std::vector<std::string> notes;
+  spectrast::scene::note_untaken(g, file, false, false, &notes);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("cameras (" + std::to_string(perspective) + "): not taken"),
+            std::string::npos);
 }
 
 TEST(Gltf, MalformedFilesAreRefusedWithTheFileAndThePlace) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_common.h"
@@ -52,23 +53,86 @@ std::string write_gltf() {
          {"alphaMode", "MASK"},
          {"extras", {{"spectrast_metal", "Cu"}}}}}},
       {"meshes", {{{"primitives", {prim(0), prim(1), prim(2)}}}}},
-      {"nodes", {{{"mesh", 0}}}},
-      {"scenes", {{{"nodes", {0}}}}},
+      {"cameras",
+       {{{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"zfar", 50}}}}}},
+      {"extensionsUsed", {"KHR_lights_punctual"}},
+      {"extensions",
+       {{"KHR_lights_punctual",
+         {{"lights",
+           {{{"name", "sun"}, {"type", "directional"}, {"color", {1, 0.5, 0.25}}, {"intensity", 3}},
+            {{"name", "bulb"}, {"type", "point"}, {"intensity", 2}, {"range", 10}},
+            {{"name", "cone"}, {"type", "spot"}, {"spot", nlohmann::json::object()}}}}}}}},
+      // The camera 5 along +z looking down -z; the sun pointing down (its -z turned to -y by a
+      // quarter turn about x); the bulb at (1, 2, 3).
+      {"nodes",
+       {{{"mesh", 0}},
+        {{"camera", 0}, {"translation", {0, 0, 5}}},
+        {{"rotation", {-0.7071067811865476, 0, 0, 0.7071067811865476}},
+         {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}},
+        {{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}},
+        {{"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}}}},
+      {"scenes", {{{"nodes", {0, 1, 2, 3, 4}}}}},
   };
   const std::string path = testing::TempDir() + "materials.gltf";
   std::ofstream(path) << j.dump();
   return path;
 }
 
-std::unique_ptr<scene::Scene> scene_with(const std::string& object) {
+std::unique_ptr<scene::Scene> scene_with(const std::string& object, bool camera_and_light = true) {
   static const auto lib = apps::load_library();
-  const std::string text = R"({
+  const std::string own = camera_and_light ? R"(
     "camera": {"type": "perspective", "eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 1, 0]},
-    "lights": [{"type": "directional", "direction": [0, 0, -1], "spectrum": "CIE-D65"}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "spectrum": "CIE-D65"}],)"
+                                           : "";
+  const std::string text = "{" + own + R"(
     "materials": {"paint": {"model": "lambert", "kd": 0.5}},
     "objects": [)" + object +
                            "]}";
   return scene::parse_scene(text, "test.json", *lib);
+}
+
+TEST(GltfScene, TheFilesCameraAndLightsAreTakenWhenAsked) {
+  const std::string file = write_gltf();
+  const auto s = scene_with(
+      R"({"gltf": ")" + file + R"(", "camera": true, "lights": true, "translate": [10, 0, 0]})",
+      false);
+  const scene::Camera& c = s->camera;
+  EXPECT_NEAR(glm::length(c.eye - glm::vec3(10, 0, 5)), 0, 1e-5f);  // placed by the entry
+  EXPECT_NEAR(glm::length(glm::normalize(c.target - c.eye) - glm::vec3(0, 0, -1)), 0, 1e-6f);
+  EXPECT_NEAR(c.fov_y_deg, 0.5 * 180 / 3.14159265358979, 1e-4);
+  EXPECT_FLOAT_EQ(c.near_plane, 0.1f);
+  EXPECT_FLOAT_EQ(c.far_plane, 50.0f);
+  ASSERT_EQ(s->lights.size(), 2u);  // the spot is not taken
+  EXPECT_EQ(s->lights[0].type, spectral::LightType::kDirectional);
+  EXPECT_NEAR(s->lights[0].direction.y, -1.0, 1e-6);
+  EXPECT_DOUBLE_EQ(s->lights[0].irradiance, 3.0);
+  // A warm colour: more power at 650 nm than at 450 nm, relative to D65.
+  const auto lib = apps::load_library();
+  const spectral::Spectrum d65 = spectral::Spectrum::table(lib->find("CIE-D65")->view());
+  EXPECT_GT(s->lights[0].spectrum.at(650) / d65.at(650),
+            3 * s->lights[0].spectrum.at(450) / d65.at(450));
+  EXPECT_EQ(s->lights[1].type, spectral::LightType::kPoint);
+  EXPECT_NEAR(s->lights[1].position.x, 11.0, 1e-6);
+  EXPECT_NEAR(s->lights[1].position.z, 3.0, 1e-6);
+  std::string notes;
+  for (const std::string& n : s->notes) notes += n + "\n";
+  EXPECT_NE(notes.find("light \"cone\": a spot light: not taken"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("light \"bulb\": its range is not applied"), std::string::npos);
+  // Not taken: noted.
+  const auto plain = scene_with(R"({"gltf": ")" + file + R"("})");
+  std::string plain_notes;
+  for (const std::string& n : plain->notes) plain_notes += n + "\n";
+  EXPECT_NE(plain_notes.find("cameras (1): not taken"), std::string::npos) << plain_notes;
+  EXPECT_NE(plain_notes.find("KHR_lights_punctual lights (3): not taken"), std::string::npos);
+  // A scene that gives its camera cannot take the file's as well.
+  try {
+    scene_with(R"({"gltf": ")" + file + R"(", "camera": true})");
+    FAIL() << "two cameras taken";
+  } catch (const scene::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/objects/0/camera: the scene gives its camera"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(GltfScene, RoughnessMapsToABlinnExponentByWaltersCorrespondence) {
