@@ -34,7 +34,7 @@ namespace {
 using namespace spectrast;
 
 struct SimArgs {
-  std::string board, scene, snapshot, vcd, fb, spectral, numeric = "float";
+  std::string board, scene, snapshot, vcd, fb, spectral, numeric = "float", light_spectrum;
   int frames = 10;
   bool headless = false, orbit = false, quiet = false, firmware = false, still = false,
        hashes = false;
@@ -135,14 +135,17 @@ class FirmwareFrames : public FrameSource {
           "--orbit moves the host renderer's camera; the firmware component plays the scene's "
           "\"animation\" (its \"orbit_turns\")");
     std::string e;
+    const auto lib = apps::load_library();
     if (is_pack_file(a.scene)) {
       e = boards::open_pack_file(a.scene, &storage_, &pack_);
     } else {
-      const auto lib = apps::load_library();
       const auto scene = apps::load_scene(a.scene, *lib);
-      e = boards::open_pack(a.scene, tools::build_pack(*scene), &storage_, &pack_);
+      tools::PackOptions o;
+      o.spectra = !a.light_spectrum.empty();
+      e = boards::open_pack(a.scene, tools::build_pack(*scene, o), &storage_, &pack_);
     }
     if (e.empty()) e = display_.init(pack_, board.display);
+    if (e.empty() && !a.light_spectrum.empty()) e = replace_light_spectrum(a, *lib);
     if (!e.empty()) throw scene::SceneError(e);
   }
   boards::FrameWork work(int i, platform::Display& d) override {
@@ -157,6 +160,32 @@ class FirmwareFrames : public FrameSource {
             },
             [](platform::Display&) {}};  // the strips went into the display as they finished
   }
+  // --light-spectrum: light 0 re-baked by the component (Renderer::set_light_spectrum) with a
+  // library spectrum or "blackbody:K", sampled at the pack's spectral samples.
+  std::string replace_light_spectrum(const SimArgs& a, const platform::SpectralLibrary& lib) {
+    if (!pack_.has_spectra())
+      return a.scene + ": the pack holds no spectra to re-bake with (pack it with --spectra)";
+    spectral::Spectrum s = spectral::Spectrum::constant(0);
+    const std::string& name = a.light_spectrum;
+    if (name.rfind("blackbody:", 0) == 0) {
+      const double k = std::atof(name.c_str() + 10);
+      if (!(k >= 100 && k <= 1e6)) return "--light-spectrum " + name + ": expected 100 to 1e6 K";
+      s = spectral::Spectrum::blackbody(k);
+    } else if (const platform::TabulatedSpectrum* t = lib.find(name)) {
+      s = spectral::Spectrum::table(t->view());
+    } else {
+      return "--light-spectrum: unknown spectrum \"" + name +
+             "\" (a library name such as CIE-A, or blackbody:K)";
+    }
+    std::vector<float> values;
+    for (uint32_t i = 0; i < pack_.spectra().sample_count; ++i)
+      values.push_back(float(s.at(pack_.spectral_samples()[i].nm)));
+    const runtime::BakeError b =
+        display_.set_light_spectrum(0, values.data(), uint32_t(values.size()));
+    return b == runtime::BakeError::kOk ? ""
+                                        : "--light-spectrum " + name + ": " + runtime::to_string(b);
+  }
+
   std::string describe() const override {
     return std::string("firmware component, ") +
            (display_.repacks() ? "repacked into the display's layout" : "the display's format");
@@ -281,6 +310,9 @@ int main(int argc, char** argv) {
   app.add_flag("--hashes", a.hashes,
                "With --firmware: print each frame's hash, as runtime_sequence and the MPS2 "
                "images do");
+  app.add_option("--light-spectrum", a.light_spectrum,
+                 "With --firmware: light 0's spectrum replaced on the device (a library name such "
+                 "as CIE-A, or blackbody:K), re-baked by the firmware component");
   app.add_option("--spectral", a.spectral, "reference | baked | sampled:N");
   app.add_option("--numeric", a.numeric,
                  "float | fixed | fixed-fast (32-bit tables, baked) | fixed-mcu (32-bit high-word "

@@ -90,6 +90,7 @@ std::string RuntimeDisplay::init(const runtime::AssetPack& pack,
   c.width = display.width;
   c.height = display.height;
   repack_ = !runtime_format_for(display.layout, &c.format);
+  c.light_spectra = pack.has_spectra();
   if (repack_) c.format = runtime::PixelFormat::kRgb888;
   const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
   if (bytes == 0) {

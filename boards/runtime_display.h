@@ -30,6 +30,11 @@ class RuntimeDisplay {
   // Frame `frame` of the pack's animation (runtime/animation.h), as render() draws it.
   runtime::FrameResult render_animation(uint32_t frame, uint8_t* pixels, uint64_t* hash);
 
+  // Light `light`'s spectrum re-baked by the component (a pack with spectra: init reserves room).
+  runtime::BakeError set_light_spectrum(uint32_t light, const float* values, uint32_t count) {
+    return renderer_.set_light_spectrum(light, values, count);
+  }
+
   const runtime::RuntimeConfig& config() const { return renderer_.config(); }
   bool repacks() const { return repack_; }  // the layout is not one the runtime writes
 

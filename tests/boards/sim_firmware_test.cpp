@@ -66,6 +66,38 @@ TEST(SimFirmware, ShowsTheFirmwaresSequenceBitForBit) {
   fs::remove(fb);
 }
 
+// --light-spectrum re-bakes light 0 in the component (spectrum_bake.h): the frames are those of
+// the scene lit by that spectrum and baked on the host (its coefficients agree to 5.5e-7 of the
+// largest, tests/runtime/spectrum_bake_test.cpp, and these frames come out the same pixels);
+// a pack without spectra, or a name the library does not have, is an error.
+TEST(SimFirmware, ALightSpectrumReplacedOnTheDeviceDrawsTheScenesFrames) {
+  const fs::path fb = temp("spectrum.fb"), scene_a = temp("seq-a.json");
+  std::ifstream in(std::string(SPECTRAST_SOURCE) + "/scenes/mcu-sequence.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("\"CIE-D65\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 9, "\"CIE-A\"");
+  std::ofstream(scene_a) << text;
+  const std::string sim =
+      std::string(SPECTRAST_SIM) + " --board " + SPECTRAST_SOURCE + "/boards/host-sim.json ";
+  const std::string frames = " --firmware --hashes --frames 6 --headless --fb " + fb.string();
+  const CommandResult rebaked = run_command(sim + SPECTRAST_SOURCE + "/scenes/mcu-sequence.json" +
+                                            frames + " --light-spectrum CIE-A");
+  const CommandResult host = run_command(sim + scene_a.string() + frames);
+  const CommandResult d65 =
+      run_command(sim + SPECTRAST_SOURCE + "/scenes/mcu-sequence.json" + frames);
+  ASSERT_EQ(rebaked.status, 0) << rebaked.output;
+  ASSERT_EQ(host.status, 0) << host.output;
+  EXPECT_EQ(hash_lines(rebaked.output), hash_lines(host.output));
+  EXPECT_NE(hash_lines(rebaked.output), hash_lines(d65.output));
+  const CommandResult unknown = run_command(sim + SPECTRAST_SOURCE + "/scenes/mcu-sequence.json" +
+                                            frames + " --light-spectrum CIE-Q");
+  EXPECT_EQ(unknown.status, 1);
+  EXPECT_NE(unknown.output.find("unknown spectrum \"CIE-Q\""), std::string::npos) << unknown.output;
+  fs::remove(fb);
+  fs::remove(scene_a);
+}
+
 // A whole frame of the pack's animation (frame `index`) as the runtime renders it here in
 // `format`, rows without padding.
 std::vector<uint8_t> runtime_frame(const runtime::AssetPack& pack, int w, int h,
