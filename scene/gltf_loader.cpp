@@ -82,6 +82,7 @@ class Builder {
         fail(gltf_at("materials", i) + ".pbrMetallicRoughness", "factors must lie in [0, 1]");
       g.double_sided = t.doubleSided;
       g.alpha_mode = t.alphaMode.empty() ? "OPAQUE" : t.alphaMode;
+      g.alpha_cutoff = t.alphaCutoff;
       g.base_color_texture = pbr.baseColorTexture.index >= 0;
       if (t.extras.IsObject() && t.extras.Has("spectrast_metal") &&
           t.extras.Get("spectrast_metal").IsString()) {
@@ -178,7 +179,7 @@ class Builder {
     const tinygltf::Camera& c = m_.cameras[size_t(node.camera)];
     const std::string cw = gltf_at("cameras", size_t(node.camera));
     if (c.type != "perspective") {
-      note(cw + ": a " + c.type + " camera: not taken");
+      note(cw + ": " + c.type + ": not taken (perspective cameras only)");
       return;
     }
     const auto& pc = c.perspective;

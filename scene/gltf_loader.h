@@ -27,6 +27,7 @@ struct GltfMaterial {
   double metallic = 1, roughness = 1;
   bool double_sided = false;
   std::string alpha_mode = "OPAQUE";
+  double alpha_cutoff = 0.5;  // MASK: drawn where alpha >= the cutoff
   bool base_color_texture = false;
   std::string metal;  // extras.spectrast_metal: "Au", "Ag", "Cu" or "Al", when the file names one
 };

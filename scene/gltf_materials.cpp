@@ -47,6 +47,10 @@ std::string nearest_metal(const platform::SpectralLibrary& lib, const double bas
 
 }  // namespace
 
+bool gltf_masked_out(const GltfMaterial& g) {
+  return g.alpha_mode == "MASK" && !g.base_color_texture && g.base_color[3] < g.alpha_cutoff;
+}
+
 double blinn_exponent_of_roughness(double roughness) {
   const double alpha = roughness * roughness;
   const double n = alpha > 0 ? 2 / (alpha * alpha) - 2 : 1e300;
@@ -58,8 +62,9 @@ void note_gltf_material(const GltfMaterial& g, const std::string& file,
   const std::string who = file + ": material \"" + g.name + "\"";
   if (g.base_color_texture)
     notes->push_back(who + ": its base colour texture is not applied (the factor is)");
-  if (g.alpha_mode != "OPAQUE")
-    notes->push_back(who + ": alpha mode " + g.alpha_mode + ": drawn opaque");
+  if (g.alpha_mode == "BLEND") notes->push_back(who + ": alpha mode BLEND: drawn opaque");
+  if (g.alpha_mode == "MASK" && g.base_color_texture)
+    notes->push_back(who + ": alpha mode MASK: its texture's alpha is not applied");
   if (g.double_sided) notes->push_back(who + ": double-sided: drawn with back faces culled");
 }
 

@@ -9,8 +9,8 @@
 //   - metallic 0.5 or more: a conductor with exact Fresnel and k_d = 0, its metal the material's
 //     extras.spectrast_metal ("Au", "Ag", "Cu" or "Al"), else the one of the four whose colour at
 //     normal incidence under D65 is nearest the base colour (CIEDE2000).
-// What a rule leaves out (a base colour texture, alpha masks and blending, two-sided drawing) is
-// named in a note.
+// What a rule leaves out (a base colour texture, blending, two-sided drawing) is named in a note;
+// alpha mode MASK is applied to the base colour factor's alpha (gltf_masked_out).
 #pragma once
 
 #include <string>
@@ -24,6 +24,10 @@ namespace spectrast::scene {
 inline constexpr double kGltfDielectricF0 = 0.04;
 
 double blinn_exponent_of_roughness(double roughness);
+
+// alpha mode MASK without a texture: the factor's alpha below the cutoff hides every pixel, so the
+// material's triangles are not drawn at all (glTF 2.0 section 3.9.5).
+bool gltf_masked_out(const GltfMaterial& m);
 
 // `path` names the scene's place in errors.
 spectral::Material material_from_gltf(const GltfMaterial& m, const SpectrumParser& spectra,

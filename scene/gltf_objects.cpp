@@ -110,6 +110,11 @@ std::vector<Object> gltf_objects(const Json& j, const std::string& p, const glm:
                     gm.base_color[1], gm.base_color[2], gm.metallic, gm.roughness,
                     gm.metal.c_str());
       note_gltf_material(gm, file, &scene.notes);
+      if (gltf_masked_out(gm)) {
+        scene.notes.push_back(file + ": material \"" + name +
+                              "\": its alpha is below its MASK cutoff: not drawn");
+        continue;
+      }
       if (!made.count(key)) {
         const std::string mp = child(p, "gltf");
         scene.materials.push_back(material_from_gltf(gm, c.spectra, c.lib, r.file() + ": " + mp));

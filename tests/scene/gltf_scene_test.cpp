@@ -16,8 +16,9 @@ namespace {
 
 using namespace spectrast;
 
-// Two primitives (the same triangle, facing +z) with materials "Red" (a dielectric) and "Gold"
-// (metallic, gold's colour), and a third with "Copper" (metallic, its metal named in extras).
+// Primitives (the same triangle, facing +z) with materials "Red" (a dielectric), "Gold"
+// (metallic, gold's colour), "Copper" (metallic, its metal named in extras) and "Hidden" (alpha
+// mode MASK, its alpha below the cutoff).
 std::string write_gltf() {
   const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   const std::string bin(reinterpret_cast<const char*>(tri), sizeof tri);
@@ -51,8 +52,11 @@ std::string write_gltf() {
         {{"name", "Copper"},
          {"pbrMetallicRoughness", {{"metallicFactor", 1}}},
          {"alphaMode", "MASK"},
-         {"extras", {{"spectrast_metal", "Cu"}}}}}},
-      {"meshes", {{{"primitives", {prim(0), prim(1), prim(2)}}}}},
+         {"extras", {{"spectrast_metal", "Cu"}}}},
+        {{"name", "Hidden"},
+         {"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.2}}}},
+         {"alphaMode", "MASK"}}}},
+      {"meshes", {{{"primitives", {prim(0), prim(1), prim(2), prim(3)}}}}},
       {"cameras",
        {{{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"zfar", 50}}}}}},
       {"extensionsUsed", {"KHR_lights_punctual"}},
@@ -180,7 +184,11 @@ TEST(GltfScene, EachMaterialIsAnObjectMappedByTheStatedRules) {
   std::string notes;
   for (const std::string& n : s->notes) notes += n + "\n";
   EXPECT_NE(notes.find("material \"Red\": double-sided"), std::string::npos) << notes;
-  EXPECT_NE(notes.find("material \"Copper\": alpha mode MASK: drawn opaque"), std::string::npos);
+  EXPECT_EQ(notes.find("material \"Copper\": alpha"), std::string::npos) << notes;  // alpha 1
+  // "Hidden" masks every pixel out (alpha 0.2 below the cutoff 0.5): no object.
+  EXPECT_NE(notes.find("material \"Hidden\": its alpha is below its MASK cutoff: not drawn"),
+            std::string::npos)
+      << notes;
 }
 
 TEST(GltfScene, AMaterialIsReplacedByNameWithTheScenesOwn) {
