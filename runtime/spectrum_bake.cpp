@@ -27,9 +27,10 @@ bool display_sum(const SpectralSampleRecord* samples, const float* e, const floa
   return to_q24(r, &out[0]) && to_q24(g, &out[1]) && to_q24(b, &out[2]);
 }
 
-bool bake_material(const AssetPack& pack, uint32_t material, const float* e, BakedPairRecord* out) {
+// e: the light's n samples (n the pack's sample count).
+bool bake_material(const AssetPack& pack, uint32_t material, const float* e, uint32_t n,
+                   BakedPairRecord* out) {
   const SpectralSampleRecord* s = pack.spectral_samples();
-  const uint32_t n = pack.spectra().sample_count;
   const MaterialSpectraRecord& r = pack.material_spectra(material);
   const auto spec = spectral::BakedSpecular(pack.material(material).specular);
   if (!display_sum(s, e, pack.floats(r.kd), n, out->kd)) return false;
@@ -92,7 +93,7 @@ BakeError bake_light_spectrum(const AssetPack& pack, uint32_t light, const float
   float e[spectral::kMaxSamples];
   for (uint32_t i = 0; i < n; ++i) e[i] = values[i] * scale;
   for (uint32_t m = 0; m < pack.material_count(); ++m)
-    if (!bake_material(pack, m, e, &out[m])) return BakeError::kRange;
+    if (!bake_material(pack, m, e, n, &out[m])) return BakeError::kRange;
   return BakeError::kOk;
 }
 

@@ -1,14 +1,13 @@
 #include "scene/gltf_loader.h"
 
 #include "scene/gltf_accessors.h"
+#include "scene/mesh_loader.h"
 #include "scene/tinygltf_config.h"
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -380,17 +379,9 @@ void note_untaken(const GltfMesh& g, const std::string& file, bool camera, bool 
 }
 
 GltfMesh load_gltf(const std::string& file, const std::string& json_path, const JsonReader& r) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    r.fail(json_path, "cannot read glTF file " + file + ": not a regular file");
-  if (std::filesystem::file_size(file, ec) > (1u << 30))
-    r.fail(json_path, file + ": larger than 1 GiB");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) r.fail(json_path, "cannot read glTF file " + file + ": no such file or no permission");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string bytes = read_mesh_file(file, "glTF", json_path, r);
   const std::string dir = std::filesystem::path(file).parent_path().string();
-  return parse(text.str(), file, dir.empty() ? "." : dir, true, json_path, r);
+  return parse(bytes, file, dir.empty() ? "." : dir, true, json_path, r);
 }
 
 GltfMesh load_gltf_bytes(const std::string& bytes, const std::string& file,

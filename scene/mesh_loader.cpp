@@ -31,18 +31,24 @@ void quad(geometry::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d)
 
 }  // namespace
 
-geometry::Mesh load_obj(const std::string& file, const std::string& json_path,
-                        const JsonReader& r) {
+std::string read_mesh_file(const std::string& file, const char* kind, const std::string& json_path,
+                           const JsonReader& r) {
   std::error_code ec;
+  const std::string cannot = std::string("cannot read ") + kind + " file " + file;
   if (!std::filesystem::is_regular_file(file, ec))
-    r.fail(json_path, "cannot read OBJ file " + file + ": not a regular file");
+    r.fail(json_path, cannot + ": not a regular file");
   if (std::filesystem::file_size(file, ec) > (1u << 30))
     r.fail(json_path, file + ": larger than 1 GiB");
   std::ifstream in(file, std::ios::binary);
-  if (!in) r.fail(json_path, "cannot read OBJ file " + file + ": no such file or no permission");
+  if (!in) r.fail(json_path, cannot + ": no such file or no permission");
   std::ostringstream text;
   text << in.rdbuf();
-  return load_obj_text(text.str(), file, json_path, r);
+  return text.str();
+}
+
+geometry::Mesh load_obj(const std::string& file, const std::string& json_path,
+                        const JsonReader& r) {
+  return load_obj_text(read_mesh_file(file, "OBJ", json_path, r), file, json_path, r);
 }
 
 geometry::Mesh load_obj_text(const std::string& text, const std::string& file,

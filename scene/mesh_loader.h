@@ -12,6 +12,11 @@ namespace spectrast::scene {
 geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& path,
                          const SpectrumParser& files, std::vector<std::string>* notes);
 
+// A mesh file's bytes (at most 1 GiB); SceneError naming json_path and the `kind` of file when it
+// cannot be read.
+std::string read_mesh_file(const std::string& file, const char* kind, const std::string& json_path,
+                           const JsonReader& r);
+
 // Reads an OBJ file; normals from the file, else averaged from the faces. Throws SceneError.
 geometry::Mesh load_obj(const std::string& file, const std::string& json_path, const JsonReader& r);
 // The same from the file's text (`file` names it in messages).
