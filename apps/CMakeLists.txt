@@ -9,7 +9,8 @@ target_include_directories(spectrast_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectrast_cli PUBLIC spectrast_scene PRIVATE spectrast_warnings)
 
 add_executable(spectrast spectrast.cpp)
-target_link_libraries(spectrast PRIVATE spectrast_cli CLI11::CLI11 spectrast_version spectrast_warnings)
+target_link_libraries(spectrast PRIVATE spectrast_cli spectrast_verify CLI11::CLI11 spectrast_version
+                      spectrast_warnings)
 
 add_executable(spectrast-sim spectrast_sim.cpp)
 target_link_libraries(spectrast-sim PRIVATE spectrast_cli spectrast_boards spectrast_runtime_display

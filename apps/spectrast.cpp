@@ -21,11 +21,11 @@
 #include "platform/install_paths.h"
 #include "platform/plan_report.h"
 #include "platform/png_writer.h"
-#include "scene/accuracy_report.h"
-#include "scene/frame_error.h"
 #include "scene/renderer.h"
-#include "scene/stability.h"
 #include "spectrast_version.h"
+#include "verify/accuracy_report.h"
+#include "verify/frame_error.h"
+#include "verify/stability.h"
 
 namespace {
 
@@ -125,7 +125,7 @@ int render_command(const RenderArgs& a) {
     scene::Frame truth;
     reference.render(truth);
     const double ref_ms = apps::ms_since(r0);
-    const scene::FrameError e = scene::frame_error(*scene, frame, truth);
+    const verify::FrameError e = verify::frame_error(*scene, frame, truth);
     std::printf(
         "error against reference: CIEDE2000 mean %.4f, p95 %.4f, max %.4f; XYZ relative %.2e "
         "(%zu pixels; %s frame %.2f ms, reference %.2f ms)\n",
@@ -152,7 +152,7 @@ struct ReportArgs {
 
 int report_command(const ReportArgs& a) {
   const auto lib = apps::load_library();
-  scene::ReportConfig cfg;
+  verify::ReportConfig cfg;
   const std::string dir = platform::data_dir() + "/scenes/accuracy/";
   for (const char* s : {"tcs-d65", "tcs-a", "tcs-f2", "tcs-f11", "metals", "lasers",
                         "blackbody-1000", "blackbody-2700", "blackbody-6500", "blackbody-20000",
@@ -169,12 +169,12 @@ int report_command(const ReportArgs& a) {
   cfg.height = a.height;
   std::filesystem::create_directories(a.out);
   apps::ProgressBar bar(isatty(STDERR_FILENO));
-  const auto rows = scene::run_report(
+  const auto rows = verify::run_report(
       cfg, *lib, [&](size_t done, size_t total) { bar.update(uint32_t(done), uint32_t(total)); });
   bar.finish();
   for (const auto& [name, text] :
-       {std::pair{std::string("report.csv"), scene::to_csv(rows)},
-        std::pair{std::string("report.md"), scene::to_markdown(rows, cfg)}}) {
+       {std::pair{std::string("report.csv"), verify::to_csv(rows)},
+        std::pair{std::string("report.md"), verify::to_markdown(rows, cfg)}}) {
     const std::string path = a.out + "/" + name;
     const std::string e =
         platform::write_atomically(path, [&](const std::string& temp) -> std::string {
@@ -258,8 +258,8 @@ int main(int argc, char** argv) {
   try {
     if (stability->parsed()) {
       const auto lib = apps::load_library();
-      const auto cases = scene::run_stability(*lib);
-      std::printf("%s", scene::stability_table(cases).c_str());
+      const auto cases = verify::run_stability(*lib);
+      std::printf("%s", verify::stability_table(cases).c_str());
       size_t held = 0;
       for (const auto& c : cases) held += c.holds;
       std::printf("%zu of %zu cases hold\n", held, cases.size());

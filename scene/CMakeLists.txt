@@ -20,8 +20,8 @@ target_link_libraries(spectrast_uplift_fit PUBLIC spectrast_spectral PRIVATE spe
 
 find_package(tinyobjloader REQUIRED)
 add_library(spectrast_scene STATIC mesh_loader.cpp gltf_loader.cpp gltf_accessors.cpp tiny_gltf_impl.cpp scene_parser.cpp
-            spectrum_parser.cpp rgb_spectrum_parser.cpp gltf_materials.cpp gltf_objects.cpp renderer.cpp srgb8_frame.cpp parallel_setup.cpp frame_error.cpp accuracy_report.cpp stability.cpp
-            stability_range.cpp)
+            spectrum_parser.cpp rgb_spectrum_parser.cpp gltf_materials.cpp gltf_objects.cpp renderer.cpp srgb8_frame.cpp parallel_setup.cpp
+           )
 target_include_directories(spectrast_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectrast_scene PUBLIC spectrast_json spectrast_raster spectrast_platform spectrast_geometry spectrast_spectral
                       nlohmann_json::nlohmann_json spectrast_uplift_fit spectrast_uplift_tables

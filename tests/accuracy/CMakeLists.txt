@@ -1,6 +1,6 @@
 add_executable(accuracy_tests accuracy_test.cpp rgb_uplift_test.cpp)
 target_compile_definitions(accuracy_tests PRIVATE SPECTRAST_SOURCE="${PROJECT_SOURCE_DIR}")
-target_link_libraries(accuracy_tests PRIVATE spectrast_cli spectrast_uplift_tables GTest::gtest_main
+target_link_libraries(accuracy_tests PRIVATE spectrast_cli spectrast_verify spectrast_uplift_tables GTest::gtest_main
                       spectrast_warnings)
 gtest_discover_tests(accuracy_tests PROPERTIES LABELS "accuracy")
 

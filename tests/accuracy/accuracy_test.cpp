@@ -4,22 +4,22 @@
 #include <gtest/gtest.h>
 
 #include "apps/cli_common.h"
-#include "scene/accuracy_report.h"
+#include "verify/accuracy_report.h"
 
 namespace spectrast::test {
 namespace {
 
-const std::vector<scene::ReportRow>& rows() {
-  static const std::vector<scene::ReportRow> r = [] {
+const std::vector<verify::ReportRow>& rows() {
+  static const std::vector<verify::ReportRow> r = [] {
     const auto lib = apps::load_library();
-    scene::ReportConfig cfg;
+    verify::ReportConfig cfg;
     const std::string dir = std::string(SPECTRAST_SOURCE) + "/scenes/accuracy/";
     cfg.scenes = {dir + "tcs-d65.json", dir + "lasers.json", dir + "metals.json"};
     cfg.bands = {2, 4, 8, 16, 32};
     cfg.repeats = 1;
     cfg.width = 96;
     cfg.height = 72;
-    return scene::run_report(cfg, *lib);
+    return verify::run_report(cfg, *lib);
   }();
   return r;
 }
@@ -62,7 +62,7 @@ TEST(Accuracy, LaserLinesAreNeverLost) {
 }
 
 TEST(Accuracy, ParetoFrontIsNonEmptyPerScene) {
-  const std::vector<bool> front = scene::pareto_front(rows());
+  const std::vector<bool> front = verify::pareto_front(rows());
   for (const char* s : {"tcs-d65", "lasers", "metals"}) {
     bool any = false;
     for (size_t i = 0; i < rows().size(); ++i) any = any || (front[i] && rows()[i].scene == s);

@@ -1,16 +1,16 @@
-// Every stiff and extreme case of scene/stability.cpp as its own test (registered at start-up),
+// Every stiff and extreme case of verify/stability.cpp as its own test (registered at start-up),
 // each asserting its measured worst error against its stated tolerance.
 #include <gtest/gtest.h>
 
 #include "apps/cli_common.h"
-#include "scene/stability.h"
+#include "verify/stability.h"
 
 namespace {
 
-const std::vector<spectrast::scene::StabilityCase>& cases() {
+const std::vector<spectrast::verify::StabilityCase>& cases() {
   static const auto c = [] {
     const auto lib = spectrast::apps::load_library();
-    return spectrast::scene::run_stability(*lib);
+    return spectrast::verify::run_stability(*lib);
   }();
   return c;
 }

@@ -1,15 +1,17 @@
 // Error against run time: each accuracy scene rendered once in `reference`, then in every fast
 // configuration (sampled:N and baked, float and fixed), each timed (median over repeats) and
-// compared with the reference (scene/frame_error.h).
+// compared with the reference (verify/frame_error.h).
 #pragma once
 
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "scene/frame_error.h"
+#include "verify/frame_error.h"
 
-namespace spectrast::scene {
+namespace spectrast::verify {
+
+using scene::Numeric;
 
 struct ReportConfig {
   std::vector<std::string> scenes;
@@ -42,4 +44,4 @@ std::vector<bool> pareto_front(const std::vector<ReportRow>& rows);
 std::string to_csv(const std::vector<ReportRow>& rows);
 std::string to_markdown(const std::vector<ReportRow>& rows, const ReportConfig& config);
 
-}  // namespace spectrast::scene
+}  // namespace spectrast::verify

@@ -1,4 +1,4 @@
-#include "scene/accuracy_report.h"
+#include "verify/accuracy_report.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,7 +6,11 @@
 #include <map>
 #include <sstream>
 
-namespace spectrast::scene {
+namespace spectrast::verify {
+
+using scene::Frame;
+using scene::Renderer;
+using scene::RenderOptions;
 namespace {
 
 std::string stem(const std::string& path) {
@@ -51,7 +55,7 @@ std::vector<ReportRow> run_report(const ReportConfig& cfg, const platform::Spect
   size_t done = 0;
   std::vector<ReportRow> rows;
   for (const std::string& path : cfg.scenes) {
-    auto scene = load_scene(path, lib);
+    auto scene = scene::load_scene(path, lib);
     RenderOptions base;
     base.width = cfg.width;
     base.height = cfg.height;
@@ -195,4 +199,4 @@ std::string to_markdown(const std::vector<ReportRow>& rows, const ReportConfig& 
   return out.str();
 }
 
-}  // namespace spectrast::scene
+}  // namespace spectrast::verify

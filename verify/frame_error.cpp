@@ -1,13 +1,13 @@
-#include "scene/frame_error.h"
+#include "verify/frame_error.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "platform/color_difference.h"
 
-namespace spectrast::scene {
+namespace spectrast::verify {
 
-FrameError frame_error(const Scene& scene, const Frame& f, const Frame& ref) {
+FrameError frame_error(const scene::Scene& scene, const scene::Frame& f, const scene::Frame& ref) {
   const spectral::Xyz w0 = scene.scene_white();
   double y = 0;
   for (const spectral::Light& l : scene.lights) y += l.irradiance;
@@ -17,7 +17,7 @@ FrameError frame_error(const Scene& scene, const Frame& f, const Frame& ref) {
   double diff = 0, total = 0;
   const size_t n = size_t(f.width) * f.height;
   for (size_t i = 0; i < n; ++i) {
-    if (f.primid[i] == kNoPrimitive && ref.primid[i] == kNoPrimitive) continue;
+    if (f.primid[i] == scene::kNoPrimitive && ref.primid[i] == scene::kNoPrimitive) continue;
     const spectral::Xyz a{f.xyz[3 * i], f.xyz[3 * i + 1], f.xyz[3 * i + 2]};
     const spectral::Xyz b{ref.xyz[3 * i], ref.xyz[3 * i + 1], ref.xyz[3 * i + 2]};
     des.push_back(platform::delta_e2000(a, b, white));
@@ -37,4 +37,4 @@ FrameError frame_error(const Scene& scene, const Frame& f, const Frame& ref) {
   return e;
 }
 
-}  // namespace spectrast::scene
+}  // namespace spectrast::verify

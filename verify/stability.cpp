@@ -1,4 +1,4 @@
-#include "scene/stability.h"
+#include "verify/stability.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,12 +11,12 @@
 #include "platform/thread_pool.h"
 #include "raster/rasterizer.h"
 #include "raster/tile_renderer.h"
-#include "scene/stability_cases.h"
 #include "spectral/fixed/fixed_plan.h"
 #include "spectral/frame_plan.h"
 #include "spectral/fresnel.h"
+#include "verify/stability_cases.h"
 
-namespace spectrast::scene {
+namespace spectrast::verify {
 namespace stability_support {
 
 Plans plans(const platform::SpectralLibrary& lib, const Material& m, const Light& l) {
@@ -499,4 +499,4 @@ std::string stability_table(const std::vector<StabilityCase>& cases) {
   return s;
 }
 
-}  // namespace spectrast::scene
+}  // namespace spectrast::verify

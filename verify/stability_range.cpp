@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "scene/stability_cases.h"
+#include "verify/stability_cases.h"
 
-namespace spectrast::scene::stability_support {
+namespace spectrast::verify::stability_support {
 namespace {
 
 void white_ramp(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
@@ -96,4 +96,4 @@ void range_cases(const platform::SpectralLibrary& lib, std::vector<StabilityCase
   bright_phong(lib, out);
 }
 
-}  // namespace spectrast::scene::stability_support
+}  // namespace spectrast::verify::stability_support

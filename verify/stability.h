@@ -9,7 +9,7 @@
 
 #include "platform/spectral_data.h"
 
-namespace spectrast::scene {
+namespace spectrast::verify {
 
 struct StabilityCase {
   std::string name;
@@ -23,4 +23,4 @@ std::vector<StabilityCase> run_stability(const platform::SpectralLibrary& lib);
 
 std::string stability_table(const std::vector<StabilityCase>& cases);
 
-}  // namespace spectrast::scene
+}  // namespace spectrast::verify

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "platform/spectral_data.h"
-#include "scene/stability.h"
 #include "spectral/fixed/fixed_plan.h"
 #include "spectral/frame_plan.h"
+#include "verify/stability.h"
 
-namespace spectrast::scene::stability_support {
+namespace spectrast::verify::stability_support {
 
 namespace fx = spectral::fixed;
 using spectral::Light;
@@ -50,4 +50,4 @@ Light light_of(const platform::SpectralLibrary& lib, const char* name, spectral:
 // tier, baked and sampled.
 void range_cases(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out);
 
-}  // namespace spectrast::scene::stability_support
+}  // namespace spectrast::verify::stability_support

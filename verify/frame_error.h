@@ -4,7 +4,7 @@
 
 #include "scene/renderer.h"
 
-namespace spectrast::scene {
+namespace spectrast::verify {
 
 struct FrameError {
   double mean_de = 0, p95_de = 0, max_de = 0;
@@ -14,6 +14,7 @@ struct FrameError {
 
 // Both frames need XYZ (RenderOptions::xyz) and primid. The Lab white is the scene's first
 // light's chromaticity at the luminance of all lights together (a white patch lit by them).
-FrameError frame_error(const Scene& scene, const Frame& frame, const Frame& reference);
+FrameError frame_error(const scene::Scene& scene, const scene::Frame& frame,
+                       const scene::Frame& reference);
 
-}  // namespace spectrast::scene
+}  // namespace spectrast::verify
