@@ -32,21 +32,23 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
   endif()
   target_compile_definitions(${target} PRIVATE SPECTRAST_FIRMWARE_SAMPLES=${samples})
   target_link_libraries(${target} PUBLIC spectrast_raster PRIVATE spectrast_freestanding)
-  if(SPECTRAST_BARE_METAL AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # GCC-only flags
-    # GCC 12's partial redundancy elimination and per-loop register allocation regions hoist the
-    # vertex loads and the pixel loop's constants out of shade_at and the tile job, and spill them
-    # back, and its value-range pass turns shade_at's sign tests into branches: without them the
-    # M7 budget frame is 26.89 M -> 26.34 M, and later 23.68 M -> 23.27 M instructions; with register
-    # renaming after allocation (-frename-registers) 21.26 M -> 21.16 M, the boards' frame
-    # 131.4 M -> 128.5 M. The frame loop with its loops unrolled (tile clears, pixel packing),
-    # the scene without (its shading measured 0.26 M worse unrolled): 20.64 M -> 20.38 M
-    # (docs/performance.md).
-    target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections -fno-tree-pre
-                                             -fira-region=one -fno-tree-vrp -frename-registers)
+  if(SPECTRAST_BARE_METAL)
+    target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections)
+  endif()
+  # Tuning measured with GCC 12 only (Debian 12's arm-none-eabi compiler); other compilers and
+  # versions keep their defaults. GCC 12's partial redundancy elimination and per-loop register
+  # allocation regions hoist the vertex loads and the pixel loop's constants out of shade_at and
+  # the tile job and spill them back, and its value-range pass turns shade_at's sign tests into
+  # branches (2% of the M7 budget frame's instructions); renaming registers after allocation
+  # saves 2.2% of the boards' frame; the frame loop unrolled (tile clears, pixel packing), the
+  # scene not (docs/performance.md). Flags that moved a count by less than half a percent are
+  # not kept.
+  if(SPECTRAST_BARE_METAL AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+     CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12 AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -fno-tree-pre -fira-region=one -fno-tree-vrp
+                                             -frename-registers)
     set_source_files_properties(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/render_frame.cpp
                                 PROPERTIES COMPILE_OPTIONS -funroll-loops)
-    # The scene without if-conversion after register allocation: 20.02 M -> 20.00 M.
-    set_source_files_properties(${scene_cpp} PROPERTIES COMPILE_OPTIONS -fno-if-conversion2)
   endif()
 endfunction()
 
