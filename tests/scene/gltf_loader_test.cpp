@@ -24,7 +24,7 @@ using spectrast::scene::JsonReader;
 using spectrast::scene::load_gltf;
 using spectrast::scene::load_gltf_bytes;
 
-const std::string kShared = SPECTRAST_SOURCE "/../shared/gltf/";
+const std::string kSamples = SPECTRAST_SOURCE "/tests/scene/gltf/";
 const std::string kAssimp = "/usr/share/assimp/models/glTF2/";
 
 std::string base64(const std::string& bytes) {
@@ -129,8 +129,8 @@ void expect_fronts_follow_normals(const Mesh& m) {
 TEST(Gltf, TheSamplesMeshesLieInTheBoundsTheirAccessorsState) {
   for (const std::string name : {"BoxVertexColors.gltf", "TextureCoordinateTest.gltf"}) {
     const JsonReader r("test.json");
-    const GltfMesh g = load_gltf(kShared + name, "/objects/0/mesh/gltf", r);
-    std::ifstream in(kShared + name);
+    const GltfMesh g = load_gltf(kSamples + name, "/objects/0/mesh/gltf", r);
+    std::ifstream in(kSamples + name);
     const nlohmann::json j = nlohmann::json::parse(in);
     Bounds want;
     size_t triangles = 0;
