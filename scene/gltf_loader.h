@@ -1,13 +1,16 @@
-// glTF 2.0 files (.gltf, .glb; Debian's tinygltf) as a scene object's mesh: every triangle
-// primitive the file's scene draws, placed by its node hierarchy, merged into one indexed mesh in
-// the file's world space (glTF's metres, +y up, counter-clockwise fronts: the scene format's own
-// conventions), which the object's transform then places.
+// glTF 2.0 files (.gltf, .glb; Debian's tinygltf): every triangle primitive the file's scene
+// draws, placed by its node hierarchy in the file's world space (glTF's metres, +y up,
+// counter-clockwise fronts: the scene format's own conventions), by material and merged into one
+// indexed mesh; the materials' metallic-roughness parameters; the perspective camera and
+// KHR_lights_punctual light nodes. An object's mesh takes the merged mesh (mesh_loader.h), an
+// object taking the file whole the rest too (gltf_objects.h).
 //
 // What is checked, with the file and the glTF JSON path in the message: every accessor, buffer
 // view and buffer index and byte range; component types and element types; indices within the
 // primitive's vertices; finite positions and normals; node cycles; extensions the file requires.
-// What the file holds and a mesh does not draw (skins, morph targets, animations, cameras,
-// lights, materials' extensions, points and lines) is named in one note line each.
+// What the file holds and is not drawn (skins, morph targets, animations, unused extensions,
+// points and lines) is named in one note line each; cameras and lights a scene does not take,
+// by note_untaken.
 #pragma once
 
 #include <string>
