@@ -4,42 +4,28 @@
 #include <cmath>
 
 #include "platform/color_difference.h"
+#include "scene/rgb_uplift_fit.h"
 
 namespace spectrast::scene {
 namespace {
 
-// XYZ of a reflectance lit by D65 (white Y = 1), on the observer's grid.
-template <class Reflectance>
-spectral::Xyz under_d65(const platform::SpectralLibrary& lib, const Reflectance& r) {
-  const spectral::Observer& o = lib.observer();
-  const spectral::Spectrum d65 = spectral::Spectrum::table(lib.find("CIE-D65")->view());
-  spectral::Xyz v;
-  double y = 0;
-  for (uint32_t i = 0; i < o.xbar.count; ++i) {
-    const double nm = o.xbar.nm[i], e = d65.at(nm), s = r(nm);
-    v.x += s * e * o.xbar.value[i], v.y += s * e * o.ybar.value[i], v.z += s * e * o.zbar.value[i];
-    y += e * o.ybar.value[i];
-  }
-  return {v.x / y, v.y / y, v.z / y};
-}
-
 // The metal of Au, Ag, Cu, Al whose normal-incidence reflectance ((n - 1)^2 + k^2) /
 // ((n + 1)^2 + k^2) looks nearest `base` (linear sRGB) under D65.
 std::string nearest_metal(const platform::SpectralLibrary& lib, const double base[3]) {
-  const spectral::Xyz want =
-      spectral::rgb_from_xyz(spectral::kSrgb).inverse() * spectral::Xyz{base[0], base[1], base[2]};
-  const spectral::Xyz white = under_d65(lib, [](double) { return 1.0; });
+  const UpliftFit d65(lib.observer(), spectral::Spectrum::table(lib.find("CIE-D65")->view()),
+                      spectral::kSrgb);
+  const spectral::Xyz want = d65.xyz_of_rgb(base);
   std::string best;
   double best_de = 1e300;
   for (const char* metal : {"Au", "Ag", "Cu", "Al"}) {
     const platform::MetalConstants* m = lib.metal(metal);
     const spectral::Spectrum n = spectral::Spectrum::table(m->n.view());
     const spectral::Spectrum k = spectral::Spectrum::table(m->k.view());
-    const spectral::Xyz got = under_d65(lib, [&](double nm) {
+    const spectral::Xyz got = d65.xyz_of([&](double nm) {
       const double a = n.at(nm), b = k.at(nm);
       return ((a - 1) * (a - 1) + b * b) / ((a + 1) * (a + 1) + b * b);
     });
-    const double de = platform::delta_e2000(want, got, white);
+    const double de = platform::delta_e2000(want, got, d65.white());
     if (de < best_de) best_de = de, best = metal;
   }
   return best;

@@ -42,15 +42,6 @@ UpliftFit::UpliftFit(const spectral::Observer& o, const spectral::Spectrum& whit
   white_ = xyz({0, 0, 1e300});
 }
 
-spectral::Xyz UpliftFit::xyz(const spectral::SigmoidPolynomial& s) const {
-  spectral::Xyz v;
-  for (size_t i = 0; i < nm_.size(); ++i) {
-    const double r = s.at(nm_[i]);
-    v.x += r * wx_[i], v.y += r * wy_[i], v.z += r * wz_[i];
-  }
-  return v;
-}
-
 spectral::Xyz UpliftFit::xyz_of_rgb(const double rgb[3]) const {
   return to_xyz_ * spectral::Xyz{rgb[0], rgb[1], rgb[2]};
 }

@@ -6,6 +6,7 @@
 // (measured at 32 nodes an axis: tests/accuracy/rgb_uplift_test.cpp).
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "spectral/color_space.h"
@@ -25,7 +26,19 @@ class UpliftFit {
   // bounded. Returns the CIELAB distance (Euclidean) left.
   double fit(const double rgb[3], spectral::SigmoidPolynomial* c, int iterations = 30) const;
 
-  spectral::Xyz xyz(const spectral::SigmoidPolynomial& s) const;
+  spectral::Xyz xyz(const spectral::SigmoidPolynomial& s) const {
+    return xyz_of([&s](double nm) { return s.at(nm); });
+  }
+  // The same for any reflectance, a function of the wavelength in nm.
+  template <class Reflectance>
+  spectral::Xyz xyz_of(const Reflectance& r) const {
+    spectral::Xyz v;
+    for (size_t i = 0; i < nm_.size(); ++i) {
+      const double s = r(nm_[i]);
+      v.x += s * wx_[i], v.y += s * wy_[i], v.z += s * wz_[i];
+    }
+    return v;
+  }
   spectral::Xyz xyz_of_rgb(const double rgb[3]) const;
   const spectral::Xyz& white() const { return white_; }
 
