@@ -8,6 +8,7 @@ the same on every machine. The log goes through a FIFO, so nothing large touches
 
   bench/mps2_profile.py build-cortex-m7/boards/mps2/firmware_mps2_budget.elf [--board mps2-an500]
       [--blocks NAME]   also the hottest blocks of the functions whose name contains NAME
+      [--block-count N] how many of them (12)
 """
 import argparse
 import bisect
@@ -83,6 +84,7 @@ def main():
     ap.add_argument("--top", type=int, default=15)
     ap.add_argument("--timeout", type=int, default=900)
     ap.add_argument("--blocks", help="list the hottest blocks of functions containing this")
+    ap.add_argument("--block-count", type=int, default=12, help="how many blocks --blocks lists")
     a = ap.parse_args()
     if not os.path.exists(a.elf):
         sys.exit(f"mps2_profile: {a.elf} is missing: build the cortex-m3 or cortex-m7 preset")
@@ -111,10 +113,10 @@ def main():
         print(f"| {n:,} | {100.0 * n / total:.1f}% | `{name}` |")
     print(f"| {total:,} | 100% | total |")
     if a.blocks:
-        hot_blocks(a, syms, executed, length)
+        hot_blocks(a, syms, executed, length, a.block_count)
 
 
-def hot_blocks(a, syms, executed, length, count=12):
+def hot_blocks(a, syms, executed, length, count):
     rows = []
     for pc, times in executed.items():
         if a.blocks in syms.name_at(pc & ~1):

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "spectral/fixed/fast_kernels.h"
+#include "spectral/fixed/mcu_light_sum.h"
 #include "spectral/fixed/mcu_vector.h"
 
 namespace spectrast::spectral::fixed {
@@ -119,7 +120,7 @@ Rgb24 shade_baked_mcu(const McuInput& in, const Material& m, const PowerTable& p
   }
   Vec3i n = in.normal, v = in.to_eye;
   if (!normalize_mcu(n) || !normalize_mcu(v)) return {0, 0, 0};
-  return sum_lights<kSpec, kDiffuse, kLights>(
+  return sum_lights_mcu<kSpec, kDiffuse, kLights>(
       {in.position.x, in.position.y, in.position.z}, m, lights,
       [&](const Vec3i& l) { return mcu_terms<kModel>(n, l, v, power); });
 }
