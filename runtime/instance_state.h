@@ -31,8 +31,11 @@ struct DimmedMaterial {
   fx::BakedPair* pair;
 };
 
-using Kernel = fx::Rgb24 (*)(const fx::McuInput&, const DimmedMaterial&, const fx::PowerTable&,
-                             const fx::Lights&);
+// A covered pixel's colour: the triangle's three packed vertices (asset_format.h's PackedVertex:
+// grid positions, 16-bit normals) interpolated at its Q2.30 weights in the microcontroller tier
+// (interpolate_mcu) and shaded by the instance's material, one call a pixel.
+using Kernel = fx::Rgb24 (*)(const Renderer::InstanceState& s, const PackedVertex* const corner[3],
+                             const int32_t weights[3]);
 
 struct Renderer::InstanceState {
   MeshView mesh;

@@ -6,15 +6,24 @@ namespace {
 using spectral::BakedSpecular;
 using spectral::Model;
 
-// A kernel with everything it calls inlined (its vectors' normalisations, the lobe, the light
-// loop): the firmware component's own copies, so other users of the microcontroller tier keep
-// their code as it is. Measured on the sequence (docs/firmware.md): its costliest frame 28.75 M
-// -> 27.75 M instructions on the Cortex-M7.
+// A pixel's interpolation and its kernel with everything it calls inlined (its vectors'
+// normalisations, the lobe, the light loop): the firmware component's own copies, so other users
+// of the microcontroller tier keep their code as it is, and the interpolated inputs go straight
+// into the kernel's registers.
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse, fx::LightSet kLights>
-[[gnu::flatten]] fx::Rgb24 flat_kernel(const fx::McuInput& in, const DimmedMaterial& m,
-                                       const fx::PowerTable& power, const fx::Lights& lights) {
-  return fx::shade_baked_mcu<kModel, kSpec, kDiffuse, kLights, DimmedMaterial>(in, m, power,
-                                                                               lights);
+[[gnu::flatten]] fx::Rgb24 flat_kernel(const Renderer::InstanceState& s,
+                                       const PackedVertex* const corner[3], const int32_t q[3]) {
+  const auto position = [&](int k) {
+    return fx::Vec3i{corner[k]->position[0], corner[k]->position[1], corner[k]->position[2]};
+  };
+  const auto normal = [&](int k) {
+    return fx::Vec3i{corner[k]->normal[0], corner[k]->normal[1], corner[k]->normal[2]};
+  };
+  const fx::McuInput in =
+      fx::mcu_input(fx::interpolate_mcu(q, position(0), position(1), position(2)),
+                    fx::interpolate_mcu(q, normal(0), normal(1), normal(2)), s.eye);
+  return fx::shade_baked_mcu<kModel, kSpec, kDiffuse, kLights, DimmedMaterial>(in, s.material,
+                                                                               *s.power, s.lights);
 }
 
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse>

@@ -49,8 +49,8 @@ void fill_rows(const StripCanvas& canvas, int32_t width, int32_t y0, int32_t y1,
 }
 
 // raster::TriangleSink::draw for a canvas (user): triangle prim & 127 of the canvas's meshlet,
-// its packed vertices read at its first shaded pixel, interpolated per pixel in the microcontroller
-// tier (interpolate_mcu) and shaded by the instance's kernel.
+// its packed vertices found at its first shaded pixel, interpolated and shaded per pixel by the
+// instance's kernel.
 template <PixelFormat kFormat>
 raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3], int64_t area2,
                                    uint32_t prim, const raster::ClipPolygon* poly,
@@ -77,17 +77,8 @@ raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3],
     }
     int32_t q[3];
     fx::bary_q30_inside(w, q);
-    const auto position = [&](int k) {
-      return fx::Vec3i{corner[k]->position[0], corner[k]->position[1], corner[k]->position[2]};
-    };
-    const auto normal = [&](int k) {
-      return fx::Vec3i{corner[k]->normal[0], corner[k]->normal[1], corner[k]->normal[2]};
-    };
-    const fx::McuInput in =
-        fx::mcu_input(fx::interpolate_mcu(q, position(0), position(1), position(2)),
-                      fx::interpolate_mcu(q, normal(0), normal(1), normal(2)), s.eye);
     uint8_t* out = canvas.pixels + (y - canvas.y0) * canvas.stride + x * bytes_per_pixel(kFormat);
-    store_pixel(*canvas.tables, kFormat, s.kernel(in, s.material, *s.power, s.lights), x, y, out);
+    store_pixel(*canvas.tables, kFormat, s.kernel(s, corner, q), x, y, out);
   });
 }
 
