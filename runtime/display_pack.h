@@ -64,8 +64,10 @@ inline void store_pixel(const DisplayTables& t, PixelFormat format, const spectr
     case PixelFormat::kRgb565Swapped: {
       const uint16_t p = pack_rgb565(t, c, rgb565_round_up(x, y));
       const bool swapped = format == PixelFormat::kRgb565Swapped;
-      out[swapped ? 1 : 0] = uint8_t(p);
-      out[swapped ? 0 : 1] = uint8_t(p >> 8);
+      // Low byte first (or high, swapped): on a little-endian core, one halfword store.
+      const uint16_t bytes =
+          uint16_t(swapped == (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__) ? (p >> 8 | p << 8) : p);
+      __builtin_memcpy(out, &bytes, 2);
       return;
     }
     case PixelFormat::kRgb888:
