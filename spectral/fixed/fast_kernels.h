@@ -92,17 +92,42 @@ inline int32_t fresnel_at(const BakedPair& p, int32_t cos_in, int c) {
 // type test, light vector and attenuation fold away. The same bits as kAny on such lights.
 enum class LightSet : uint8_t { kAny, kDirectional };
 
+// The fast tier's colour arithmetic (sum_lights' Ops): a lit light's factors in Q8.24 (its
+// cosine and lobe times the attenuation), each product with a Q8.24 coefficient in int64 and the
+// sums in int64: every term is below 2^38 (a factor below 2^31, |coefficient| <= 2^31, shifted by
+// 24), so 8 lights of two terms cannot overflow and nothing saturates before the end.
+struct FastSum {
+  using Acc = int64_t;
+  struct Factors {
+    int32_t diffuse, specular;  // Q8.24
+  };
+  static Factors factors(const FixedTerms& t, int32_t atten) {
+    return {attenuate_q24(t.cos_in, atten), attenuate_q24(t.specular, atten)};
+  }
+  static bool dark(const Factors& f) { return f.specular == 0; }
+  static void add(Acc& acc, int32_t factor, int32_t coefficient) {
+    acc += mul_q24(factor, coefficient);
+  }
+  struct Step {
+    int32_t cos_in;
+  };
+  static Step table_step(int32_t cos_in) { return {cos_in}; }
+  static int32_t table_at(const BakedPair& p, const Step& s, int c) {
+    return fresnel_at(p, s.cos_in, c);
+  }
+  static int32_t finish(Acc acc) { return saturate_i32(acc); }
+};
+
 // The lights' sum of a baked kernel at `position` (Q16.16), in Q8.24: each light's vector, the
-// model's terms from it (`terms(l)`: the tier's, with its unit N and V) and the colour. Shared by
-// the fast and microcontroller tiers, which differ in their vector arithmetic only. Material:
-// BakedMaterial, or any type with its fields whose pair[li] is a BakedPair (the firmware
-// component's, whose pairs live beside it, one per light of its pack).
-template <BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class Terms, class Material>
+// model's terms from it (`terms(l)`: the tier's, with its unit N and V) and the colour in the
+// tier's arithmetic Ops (FastSum, or mcu_light_sum.h's McuSum). Shared by the fast and
+// microcontroller tiers. Material: BakedMaterial, or any type with its fields whose pair[li] is a
+// BakedPair (the firmware component's, whose pairs live beside it, one per light of its pack).
+template <class Ops, BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class Terms,
+          class Material>
 Rgb24 sum_lights(const Vec3& position, const Material& m, const Lights& lights,
                  const Terms& terms) {
-  // Q8.24 sums: every term is below 2^38 (cd < 2^31, |coefficient| <= 2^31, shifted by 24), so
-  // 8 lights of two terms cannot overflow and nothing saturates before the end.
-  int64_t acc[3] = {0, 0, 0};
+  typename Ops::Acc acc[3] = {0, 0, 0};
   for (uint32_t li = 0; li < lights.count; ++li) {
     Vec3i l;
     int32_t atten = kOne24;
@@ -117,19 +142,20 @@ Rgb24 sum_lights(const Vec3& position, const Material& m, const Lights& lights,
     }
     const FixedTerms t = terms(l);
     if (t.cos_in <= 0) continue;
-    const int32_t cd = attenuate_q24(t.cos_in, atten), cs = attenuate_q24(t.specular, atten);
+    const typename Ops::Factors f = Ops::factors(t, atten);
     const BakedPair& p = m.pair[li];
     if constexpr (kDiffuse) {
-      for (int c = 0; c < 3; ++c) acc[c] += mul_q24(cd, p.kd[c]);
+      for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.diffuse, p.kd[c]);
     }
-    if (cs == 0) continue;  // a dark lobe (most of a shiny surface) adds exactly nothing
-    for (int c = 0; c < 3; ++c) {
-      if constexpr (kSpec == BakedSpecular::kConstant) acc[c] += mul_q24(cs, p.ks[c]);
-      if constexpr (kSpec == BakedSpecular::kTable)
-        acc[c] += mul_q24(cs, fresnel_at(p, t.cos_in, c));
+    if (Ops::dark(f)) continue;  // a dark lobe (most of a shiny surface) adds exactly nothing
+    if constexpr (kSpec == BakedSpecular::kConstant) {
+      for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.specular, p.ks[c]);
+    } else if constexpr (kSpec == BakedSpecular::kTable) {
+      const typename Ops::Step step = Ops::table_step(t.cos_in);
+      for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.specular, Ops::table_at(p, step, c));
     }
   }
-  return {saturate_i32(acc[0]), saturate_i32(acc[1]), saturate_i32(acc[2])};
+  return {Ops::finish(acc[0]), Ops::finish(acc[1]), Ops::finish(acc[2])};
 }
 
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny,
@@ -138,7 +164,7 @@ Rgb24 shade_baked_fast(const ShadingInput& in, const Material& m, const PowerTab
                        const Lights& lights) {
   Vec3i n = narrow(in.normal), v = narrow(in.eye - in.position);
   if (!normalize_fast(n) || !normalize_fast(v)) return {0, 0, 0};
-  return sum_lights<kSpec, kDiffuse, kLights>(
+  return sum_lights<FastSum, kSpec, kDiffuse, kLights>(
       in.position, m, lights, [&](const Vec3i& l) { return fast_terms<kModel>(n, l, v, power); });
 }
 

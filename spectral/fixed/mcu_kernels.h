@@ -120,7 +120,7 @@ Rgb24 shade_baked_mcu(const McuInput& in, const Material& m, const PowerTable& p
   }
   Vec3i n = in.normal, v = in.to_eye;
   if (!normalize_mcu(n) || !normalize_mcu(v)) return {0, 0, 0};
-  return sum_lights_mcu<kSpec, kDiffuse, kLights>(
+  return sum_lights<McuSum, kSpec, kDiffuse, kLights>(
       {in.position.x, in.position.y, in.position.z}, m, lights,
       [&](const Vec3i& l) { return mcu_terms<kModel>(n, l, v, power); });
 }

@@ -1,5 +1,5 @@
-// The lights' sum of the microcontroller tier (mcu_kernels.h): the fast tier's sum_lights with
-// its colour arithmetic in 32 bits. A lit light's diffuse and specular factors are Q2.30 values
+// The colour arithmetic of the microcontroller tier (mcu_kernels.h), as sum_lights' Ops (McuSum):
+// the fast tier's (FastSum) in 32 bits. A lit light's diffuse and specular factors are Q2.30 values
 // in [0, 1]; times a Q8.24 coefficient that is the high word of one 32 x 32-bit multiply, and
 // the sum over terms and lights is a 32-bit saturating add, where sum_lights carries 64-bit
 // products and accumulators (on a Cortex-M, two registers each, and the spills that follow).
@@ -19,7 +19,8 @@
 //   sum                       | Q8.24  | saturating at the int32 ends
 //
 // A light whose attenuation is not 1 (a point light) scales its factors past [0, 1]: those
-// terms are the fast tier's (64-bit, saturated to int32) before they join the 32-bit sum.
+// terms are the fast tier's (64-bit, saturated to int32) before they join the 32-bit sum; its
+// Fresnel table is looked up as above.
 #pragma once
 
 #include <cstdint>
@@ -65,55 +66,34 @@ inline int32_t mcu_table_at(const BakedPair& p, const McuTableStep& s, int c) {
   return add_saturating(a, int32_t(uint32_t(mul_hi(d, s.t << 8)) << 1));
 }
 
-// The sum over lights of the kernel's terms (terms(l): the tier's, with its unit N and V), in
-// Q8.24; as sum_lights, whose interface it shares.
-template <BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class Terms, class Material>
-Rgb24 sum_lights_mcu(const Vec3& position, const Material& m, const Lights& lights,
-                     const Terms& terms) {
-  int32_t acc[3] = {0, 0, 0};
-  for (uint32_t li = 0; li < lights.count; ++li) {
-    Vec3i l;
-    int32_t atten = kOne24;
-    if constexpr (kLights == LightSet::kDirectional) {
-      const Vec3& u = lights.light[li].to_light;  // as light_vector_fast, folded (sum_lights)
-      l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
-    } else if (!light_vector_fast(lights.light[li], position, &l, &atten)) {
-      continue;
-    }
-    const FixedTerms t = terms(l);
-    if (t.cos_in <= 0) continue;
-    const BakedPair& p = m.pair[li];
-    const int32_t cos_unit = unit_factor(t.cos_in);
-    if (atten == kOne24) {
-      if constexpr (kDiffuse) {
-        for (int c = 0; c < 3; ++c)
-          acc[c] = add_saturating(acc[c], scale_by_factor(cos_unit, p.kd[c]));
-      }
-      if (t.specular == 0) continue;  // a dark lobe (most of a shiny surface) adds nothing
-      const int32_t spec = unit_factor(t.specular);
-      if constexpr (kSpec == BakedSpecular::kConstant) {
-        for (int c = 0; c < 3; ++c) acc[c] = add_saturating(acc[c], scale_by_factor(spec, p.ks[c]));
-      } else if constexpr (kSpec == BakedSpecular::kTable) {
-        const McuTableStep step = mcu_table_step(cos_unit);
-        for (int c = 0; c < 3; ++c)
-          acc[c] = add_saturating(acc[c], scale_by_factor(spec, mcu_table_at(p, step, c)));
-      }
-      continue;
-    }
-    const int32_t cd = attenuate_q24(t.cos_in, atten), cs = attenuate_q24(t.specular, atten);
-    if constexpr (kDiffuse) {
-      for (int c = 0; c < 3; ++c)
-        acc[c] = add_saturating(acc[c], saturate_i32(mul_q24(cd, p.kd[c])));
-    }
-    if (cs == 0) continue;
-    for (int c = 0; c < 3; ++c) {
-      int64_t term = 0;
-      if constexpr (kSpec == BakedSpecular::kConstant) term = mul_q24(cs, p.ks[c]);
-      if constexpr (kSpec == BakedSpecular::kTable) term = mul_q24(cs, fresnel_at(p, t.cos_in, c));
-      acc[c] = add_saturating(acc[c], saturate_i32(term));
-    }
+// sum_lights' Ops for the microcontroller tier (the table above): a light of attenuation 1 gives
+// unit factors, scaled in 32 bits; another (a point light) the fast tier's Q8.24 factors, whose
+// 64-bit products are saturated to int32 before they join the sum. LightSet::kDirectional folds
+// the choice away.
+struct McuSum {
+  using Acc = int32_t;
+  struct Factor {
+    int32_t value;  // Q2.30 in unit_factor's range when unit, else Q8.24
+    bool unit;
+  };
+  struct Factors {
+    Factor diffuse, specular;
+  };
+  static Factors factors(const FixedTerms& t, int32_t atten) {
+    if (atten == kOne24) return {{unit_factor(t.cos_in), true}, {unit_factor(t.specular), true}};
+    return {{attenuate_q24(t.cos_in, atten), false}, {attenuate_q24(t.specular, atten), false}};
   }
-  return {acc[0], acc[1], acc[2]};
-}
+  static bool dark(const Factors& f) { return f.specular.value == 0; }
+  static void add(Acc& acc, const Factor& f, int32_t coefficient) {
+    acc = add_saturating(acc, f.unit ? scale_by_factor(f.value, coefficient)
+                                     : saturate_i32(mul_q24(f.value, coefficient)));
+  }
+  using Step = McuTableStep;
+  static Step table_step(int32_t cos_in) { return mcu_table_step(unit_factor(cos_in)); }
+  static int32_t table_at(const BakedPair& p, const Step& s, int c) {
+    return mcu_table_at(p, s, c);
+  }
+  static int32_t finish(Acc acc) { return acc; }
+};
 
 }  // namespace spectrast::spectral::fixed
