@@ -1,4 +1,5 @@
 #include "runtime/instance_state.h"
+#include "spectral/variant.h"
 
 namespace spectrast::runtime {
 namespace {
@@ -26,38 +27,17 @@ template <Model kModel, BakedSpecular kSpec, bool kDiffuse, fx::LightSet kLights
                                                                                *s.power, s.lights);
 }
 
-template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
-Kernel pick_lights(bool all_directional) {
-  using fx::LightSet;
-  return all_directional ? &flat_kernel<kModel, kSpec, kDiffuse, LightSet::kDirectional>
-                         : &flat_kernel<kModel, kSpec, kDiffuse, LightSet::kAny>;
-}
-
-template <Model kModel, BakedSpecular kSpec>
-Kernel pick_diffuse(bool diffuse, bool all_directional) {
-  return diffuse ? pick_lights<kModel, kSpec, true>(all_directional)
-                 : pick_lights<kModel, kSpec, false>(all_directional);
-}
-
-template <Model kModel>
-Kernel pick_specular(BakedSpecular spec, bool diffuse, bool all_directional) {
-  return spec == BakedSpecular::kTable
-             ? pick_diffuse<kModel, BakedSpecular::kTable>(diffuse, all_directional)
-             : pick_diffuse<kModel, BakedSpecular::kConstant>(diffuse, all_directional);
-}
-
 }  // namespace
 
-// A material without a specular term shades as Lambert, whatever its model (as the host's
-// frame plan does): the kernel then skips the lobe entirely.
+// A material without a specular term shades as Lambert, whatever its model, as the host's frame
+// plan does (spectral/variant.h's canonical form): the kernel then skips the lobe entirely.
 Kernel select_kernel(const MaterialRecord& m, bool all_directional) {
-  const auto spec = BakedSpecular(m.specular);
-  const bool diffuse = m.has_diffuse != 0;
-  if (spec == BakedSpecular::kNone || Model(m.model) == Model::kLambert)
-    return pick_diffuse<Model::kLambert, BakedSpecular::kNone>(diffuse, all_directional);
-  return Model(m.model) == Model::kPhong
-             ? pick_specular<Model::kPhong>(spec, diffuse, all_directional)
-             : pick_specular<Model::kBlinn>(spec, diffuse, all_directional);
+  const spectral::BakedVariant v{Model(m.model), BakedSpecular(m.specular), m.has_diffuse != 0};
+  return spectral::dispatch(
+      v, [all_directional]<Model kModel, BakedSpecular kSpec, bool kDiffuse>() {
+        return all_directional ? &flat_kernel<kModel, kSpec, kDiffuse, fx::LightSet::kDirectional>
+                               : &flat_kernel<kModel, kSpec, kDiffuse, fx::LightSet::kAny>;
+      });
 }
 
 }  // namespace spectrast::runtime

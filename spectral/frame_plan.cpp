@@ -1,91 +1,16 @@
 #include "spectral/frame_plan.h"
 
+#include "spectral/variant.h"
+
 namespace spectrast::spectral {
-namespace {
-
-template <class T, Model kModel, SpecularKind kSpec>
-auto pick_diffuse(bool diffuse) {
-  return diffuse ? &shade_spectral<T, kModel, kSpec, true>
-                 : &shade_spectral<T, kModel, kSpec, false>;
-}
-
-template <class T, Model kModel>
-auto pick_specular(SpecularKind s, bool diffuse) {
-  switch (s) {
-    case SpecularKind::kConstant:
-      return pick_diffuse<T, kModel, SpecularKind::kConstant>(diffuse);
-    case SpecularKind::kSchlick:
-      return pick_diffuse<T, kModel, SpecularKind::kSchlick>(diffuse);
-    case SpecularKind::kDielectric:
-      return pick_diffuse<T, kModel, SpecularKind::kDielectric>(diffuse);
-    case SpecularKind::kConductor:
-      return pick_diffuse<T, kModel, SpecularKind::kConductor>(diffuse);
-    case SpecularKind::kNone:
-      break;
-  }
-  return pick_diffuse<T, Model::kLambert, SpecularKind::kNone>(diffuse);
-}
-
-// Baked kernels come in two shapes, one point (bake.h) and a block (bake_block.h), picked by
-// the same decisions.
-template <bool kBlock, Model kModel, BakedSpecular kSpec, bool kDiffuse>
-auto baked_entry() {
-  if constexpr (kBlock) {
-    return &shade_baked_block<kModel, kSpec, kDiffuse>;
-  } else {
-    return &shade_baked<kModel, kSpec, kDiffuse>;
-  }
-}
-
-template <bool kBlock, Model kModel, BakedSpecular kSpec>
-auto pick_baked_diffuse(bool diffuse) {
-  return diffuse ? baked_entry<kBlock, kModel, kSpec, true>()
-                 : baked_entry<kBlock, kModel, kSpec, false>();
-}
-
-template <bool kBlock, Model kModel>
-auto pick_baked(BakedSpecular s, bool diffuse) {
-  switch (s) {
-    case BakedSpecular::kConstant:
-      return pick_baked_diffuse<kBlock, kModel, BakedSpecular::kConstant>(diffuse);
-    case BakedSpecular::kTable:
-      return pick_baked_diffuse<kBlock, kModel, BakedSpecular::kTable>(diffuse);
-    case BakedSpecular::kNone:
-      break;
-  }
-  return pick_baked_diffuse<kBlock, Model::kLambert, BakedSpecular::kNone>(diffuse);
-}
-
-template <bool kBlock>
-auto pick_baked_model(Model model, BakedSpecular specular, bool diffuse) {
-  if (specular == BakedSpecular::kNone) model = Model::kLambert;
-  switch (model) {
-    case Model::kPhong:
-      return pick_baked<kBlock, Model::kPhong>(specular, diffuse);
-    case Model::kBlinn:
-      return pick_baked<kBlock, Model::kBlinn>(specular, diffuse);
-    case Model::kLambert:
-      break;
-  }
-  return pick_baked_diffuse<kBlock, Model::kLambert, BakedSpecular::kNone>(diffuse);
-}
-
-}  // namespace
-
 template <class T>
 Xyz (*spectral_kernel(Model model, SpecularKind specular,
                       bool diffuse))(const ShadingInput<T>&, const PreparedMaterial<T>&,
                                      const PreparedLights<T>&, const PreparedSamples<T>&) {
-  if (specular == SpecularKind::kNone) model = Model::kLambert;
-  switch (model) {
-    case Model::kPhong:
-      return pick_specular<T, Model::kPhong>(specular, diffuse);
-    case Model::kBlinn:
-      return pick_specular<T, Model::kBlinn>(specular, diffuse);
-    case Model::kLambert:
-      break;
-  }
-  return pick_diffuse<T, Model::kLambert, SpecularKind::kNone>(diffuse);
+  return dispatch(SampledVariant{model, specular, diffuse},
+                  []<Model kModel, SpecularKind kSpec, bool kDiffuse>() {
+                    return &shade_spectral<T, kModel, kSpec, kDiffuse>;
+                  });
 }
 
 template Xyz (*spectral_kernel<float>(Model, SpecularKind, bool))(const ShadingInput<float>&,
@@ -97,12 +22,19 @@ template Xyz (*spectral_kernel<double>(Model, SpecularKind, bool))(const Shading
                                                                    const PreparedLights<double>&,
                                                                    const PreparedSamples<double>&);
 
+// Baked kernels come in two shapes, one point (bake.h) and a block (bake_block.h), chosen alike.
 BakedKernel baked_kernel(Model model, BakedSpecular specular, bool diffuse) {
-  return pick_baked_model<false>(model, specular, diffuse);
+  return dispatch(BakedVariant{model, specular, diffuse},
+                  []<Model kModel, BakedSpecular kSpec, bool kDiffuse>() {
+                    return &shade_baked<kModel, kSpec, kDiffuse>;
+                  });
 }
 
 BakedBlockKernel baked_block_kernel(Model model, BakedSpecular specular, bool diffuse) {
-  return pick_baked_model<true>(model, specular, diffuse);
+  return dispatch(BakedVariant{model, specular, diffuse},
+                  []<Model kModel, BakedSpecular kSpec, bool kDiffuse>() {
+                    return &shade_baked_block<kModel, kSpec, kDiffuse>;
+                  });
 }
 
 const char* to_string(PlanError error) {

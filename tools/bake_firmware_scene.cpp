@@ -13,23 +13,13 @@
 #include "raster/cluster_cull.h"
 #include "raster/rasterizer.h"
 #include "scene/renderer.h"
+#include "spectral/variant.h"
 #include "tools/asset_packer.h"
 
 namespace {
 
 using namespace spectrast;
 namespace fx = spectral::fixed;
-
-const char* model_name(spectral::Model m) {
-  return m == spectral::Model::kPhong   ? "kPhong"
-         : m == spectral::Model::kBlinn ? "kBlinn"
-                                        : "kLambert";
-}
-const char* spec_name(spectral::BakedSpecular s) {
-  return s == spectral::BakedSpecular::kConstant ? "kConstant"
-         : s == spectral::BakedSpecular::kTable  ? "kTable"
-                                                 : "kNone";
-}
 
 void vec(FILE* f, const fx::Vec3& v) {
   std::fprintf(f, "{%lld, %lld, %lld}", (long long)v.x, (long long)v.y, (long long)v.z);
@@ -229,13 +219,13 @@ int main(int argc, char** argv) {
           std::string cases;
           for (uint32_t m = 0; m < scene->materials.size(); ++m) {
             const fx::BakedMaterial& b = plan.baked(m);
-            const spectral::Model model =
-                b.specular == spectral::BakedSpecular::kNone ? spectral::Model::kLambert : b.model;
+            const spectral::BakedVariant kernel =
+                spectral::canonical(spectral::BakedVariant{b.model, b.specular, b.has_diffuse});
             std::fprintf(
                 f,
                 "const fx::BakedMaterial kMaterial%u = {Model::%s, BakedSpecular::%s, %s, %uu, {\n",
-                m, model_name(b.model), spec_name(b.specular), b.has_diffuse ? "true" : "false",
-                b.shininess_q8);
+                m, spectral::enumerator_name(b.model), spectral::enumerator_name(b.specular),
+                b.has_diffuse ? "true" : "false", b.shininess_q8);
             for (uint32_t l = 0; l < plan.lights().count; ++l) {
               std::fprintf(f, "    {");
               triple(f, b.pair[l].kd);
@@ -265,8 +255,9 @@ int main(int argc, char** argv) {
             const std::string k = std::string(mcu    ? "fx::shade_baked_mcu<Model::"
                                               : fast ? "fx::shade_baked_fast<Model::"
                                                      : "fx::shade_baked<Model::") +
-                                  model_name(model) + ", BakedSpecular::" + spec_name(b.specular) +
-                                  ", " + (b.has_diffuse ? "true" : "false") +
+                                  spectral::enumerator_name(kernel.model) +
+                                  ", BakedSpecular::" + spectral::enumerator_name(kernel.specular) +
+                                  ", " + (kernel.diffuse ? "true" : "false") +
                                   (fast && all_directional ? ", fx::LightSet::kDirectional" : "") +
                                   ">";
             kernels.insert(k);

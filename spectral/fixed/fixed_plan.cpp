@@ -3,12 +3,13 @@
 #include <algorithm>
 
 #include "spectral/fixed/interpolate.h"
+#include "spectral/variant.h"
 
 namespace spectrast::spectral::fixed {
 namespace {
 
 // The baked kernel families, one tier each: Family::kernel<model, specular, diffuse> is the
-// instantiation, so one chooser serves both.
+// instantiation, so one chooser serves them all.
 struct ExactBaked {
   template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
   static constexpr auto kernel = &shade_baked<kModel, kSpec, kDiffuse>;
@@ -23,39 +24,22 @@ struct McuBaked {
   static constexpr auto kernel = &shade_baked_mcu<kModel, kSpec, kDiffuse>;
 };
 
-template <class Family, Model kModel, BakedSpecular kSpec>
-auto baked_for(bool diffuse) {
-  return diffuse ? Family::template kernel<kModel, kSpec, true>
-                 : Family::template kernel<kModel, kSpec, false>;
-}
-template <class Family, Model kModel>
-auto baked_spec(BakedSpecular s, bool diffuse) {
-  return s == BakedSpecular::kConstant
-             ? baked_for<Family, kModel, BakedSpecular::kConstant>(diffuse)
-             : baked_for<Family, kModel, BakedSpecular::kTable>(diffuse);
-}
 template <class Family>
 auto pick_baked(Model model, BakedSpecular s, bool diffuse) {
-  if (s == BakedSpecular::kNone)
-    return baked_for<Family, Model::kLambert, BakedSpecular::kNone>(diffuse);
-  return model == Model::kPhong ? baked_spec<Family, Model::kPhong>(s, diffuse)
-                                : baked_spec<Family, Model::kBlinn>(s, diffuse);
+  return dispatch(BakedVariant{model, s, diffuse},
+                  []<Model kModel, BakedSpecular kSpec, bool kDiffuse>() {
+                    return Family::template kernel<kModel, kSpec, kDiffuse>;
+                  });
 }
 
-template <Model kModel, SpecularKind kSpec>
-auto sampled_for(bool diffuse) {
-  return diffuse ? &shade_sampled<kModel, kSpec, true> : &shade_sampled<kModel, kSpec, false>;
-}
-template <Model kModel>
-auto sampled_spec(SpecularKind s, bool diffuse) {
-  // Every Fresnel kind runs through the same per-sample tables.
-  return s == SpecularKind::kConstant ? sampled_for<kModel, SpecularKind::kConstant>(diffuse)
-                                      : sampled_for<kModel, SpecularKind::kConductor>(diffuse);
-}
+// Every Fresnel kind runs through the same per-sample tables: the conductor's kernel.
 auto pick_sampled(Model model, SpecularKind s, bool diffuse) {
-  if (s == SpecularKind::kNone) return sampled_for<Model::kLambert, SpecularKind::kNone>(diffuse);
-  return model == Model::kPhong ? sampled_spec<Model::kPhong>(s, diffuse)
-                                : sampled_spec<Model::kBlinn>(s, diffuse);
+  const SpecularKind lobe =
+      s == SpecularKind::kNone || s == SpecularKind::kConstant ? s : SpecularKind::kConductor;
+  return dispatch_over<SpecularKind::kConstant, SpecularKind::kConductor>(
+      SampledVariant{model, lobe, diffuse}, []<Model kModel, SpecularKind kSpec, bool kDiffuse>() {
+        return &shade_sampled<kModel, kSpec, kDiffuse>;
+      });
 }
 
 }  // namespace
