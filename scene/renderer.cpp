@@ -196,11 +196,12 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
                    samples,
                    &saturated};
   if (fixed_) {
-    run(SceneShader<false, true>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
+    run(SceneShader<ShaderOutput::kFixedRgb>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
   } else if (options_.spectral_channels) {
-    run(SceneShader<true, false>{&ctx}, FrameTarget<SpectralPixel>{&frame, samples}, progress);
+    run(SceneShader<ShaderOutput::kSpectralBands>{&ctx},
+        FrameTarget<SpectralPixel>{&frame, samples}, progress);
   } else if (aovs) {
-    run(SceneShader<false, false>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
+    run(SceneShader<ShaderOutput::kFloatRgb>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
   } else if (block_shaded) {
     RgbBlockShader shader{{{&ctx}}, {}};
     for (int r = 0; r < 3; ++r) {

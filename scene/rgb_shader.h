@@ -21,7 +21,7 @@ struct RgbPixel {
 // Float shading of the colour alone, one fragment at a time.
 struct RgbShader {
   using Color = RgbPixel;
-  using Full = SceneShader<false, false>;
+  using Full = SceneShader<ShaderOutput::kFloatRgb>;
   Full full;
 
   Color clear_color() const { return {{0, 0, 0}}; }

@@ -57,8 +57,14 @@ inline bool saturated(const spectral::fixed::Rgb24& q) {
   return at_limit(q.r) || at_limit(q.g) || at_limit(q.b);
 }
 
-template <bool kSpectral, bool kFixed>
+// What a SceneShader computes and writes: float RGB, the fixed-point kernels' RGB, or every
+// spectral band (the spectral EXR). Fixed point with bands does not exist, so it is not a choice.
+enum class ShaderOutput : uint8_t { kFloatRgb, kFixedRgb, kSpectralBands };
+
+template <ShaderOutput kOutput>
 struct SceneShader {
+  static constexpr bool kSpectral = kOutput == ShaderOutput::kSpectralBands;
+  static constexpr bool kFixed = kOutput == ShaderOutput::kFixedRgb;
   using Color = std::conditional_t<kSpectral, SpectralPixel, Pixel>;
   const ShadeContext* ctx;
 
