@@ -58,29 +58,27 @@ inline int32_t halving_add(int32_t a, int32_t b) {
   return (a & b) + ((a ^ b) >> 1);
 }
 
-// cos(N, H) in Q2.30 for unit N (Q2.30) and the half vector h = (L + V) / 2 at any length, not
-// normalised: H scaled to the top (scale_to_top, so a short H at a grazing mirror angle keeps its
-// 31 bits), then N.H over |H| from the square sum's reciprocal root, where normalising H and
-// taking N.H would cost three more products and a dot. 0 when N.H <= 0 or H = 0 (L = -V).
-//   t = H scaled: |t| in [2^30, 2^31.8); N.t exact in int64, |N.t| < 2^61.8; its high word
-//   d < 2^29.8, so 2 d fits int32.
-//   |t|^2 = 2^64 x (or 2^62 x), x in [1/4, 1), y = rsqrt_mcu = 2^30 / sqrt(x) within 4e-9;
-//   cos = N.t / (2^30 |t|), in Q2.30 d y / 2^30 (or / 2^29): 2 (or 4) mul_hi(2 d, y).
-// Within 10 Q2.30 steps (9e-9) of cos(N, H) for an exact unit N (tests/spectral/mcu_kernel_test).
-inline int32_t cos_to_half_vector(const Vec3i& n, const Vec3i& h) {
-  int32_t t[3];
-  if (!scale_to_top(h, t)) return 0;
-  const int64_t nt = int64_t{n.x} * t[0] + int64_t{n.y} * t[1] + int64_t{n.z} * t[2];
-  if (nt <= 0) return 0;
-  const uint64_t len2 = square_sum(t);
-  const uint32_t hi = uint32_t(len2 >> 32);
-  const bool low = hi < (1u << 30);
-  const uint32_t s = low ? (hi << 2 | uint32_t(len2) >> 30) : hi;
-  int32_t y = int32_t(rsqrt_mcu(s));
-  y ^= y >> 31;  // 2^31 (x = 1/4) as INT32_MAX, as normalize_mcu
-  const int32_t d = int32_t(nt >> 32);
-  const int32_t c = int32_t(uint32_t(mul_hi(d << 1, y)) << (low ? 2 : 1));
-  return c > kOne30 ? kOne30 : c;
+// True when the Blinn lobe at unit N (Q2.30) and half vector H = (L + V) / 2 (Q2.30, not
+// normalised) is certainly 0, decided without normalising H: cos(N, H) = N.H / |H| at most
+// lo - 2^-20, where lo is where the cos^n table starts (power_of gives 0 at or below it). The
+// kernel's cosine, from normalize_mcu and dot_mcu, is within 2e-8 of cos(N, H) (14 Q2.30 steps,
+// mcu_vector.h), far inside the margin of 1024 steps, so it is below lo too and the term is 0:
+// the same bits as the full path (tests/spectral/mcu_kernel_test.cpp checks both ways). About
+// half of a shiny sphere's pixels end here, for eight multiplies instead of a normalisation.
+//   N.H: Q4.60 sum, |N.H| < 2^61; its high word plus one (Q4.28) is an upper bound.
+//   |H|^2: below 3 2^60; its high word (Q4.28) a lower bound; (lo - 2^-20)^2 in Q4.28 floored.
+//   Both sides of the test are below 2^58, in int64.
+inline bool blinn_lobe_is_dark(const Vec3i& n, const Vec3i& h, const PowerTable& power) {
+  const int32_t margin = 1 << 10;
+  if (power.lo <= margin) return false;
+  const int64_t nh = int64_t{n.x} * h.x + int64_t{n.y} * h.y + int64_t{n.z} * h.z;
+  const int64_t nh_up = (nh >> 32) + 1;
+  if (nh_up <= 0) return true;
+  const uint64_t hh =
+      uint64_t(int64_t{h.x} * h.x) + uint64_t(int64_t{h.y} * h.y) + uint64_t(int64_t{h.z} * h.z);
+  const uint32_t lo = uint32_t(power.lo - margin);
+  const uint64_t lo2 = (uint64_t{lo} * lo) >> 32;
+  return uint64_t(nh_up * nh_up) <= lo2 * (hh >> 32);
 }
 
 template <Model kModel>
@@ -101,8 +99,10 @@ inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
     return {c, cr > 0 ? power_of(power, cr) : 0};
   } else {
     // H from the vector (L + V) / 2, exact, as the fast tier (its grazing-angle reason holds).
-    const Vec3i h{halving_add(l.x, v.x), halving_add(l.y, v.y), halving_add(l.z, v.z)};
-    const int32_t ch = cos_to_half_vector(n, h);
+    Vec3i h{halving_add(l.x, v.x), halving_add(l.y, v.y), halving_add(l.z, v.z)};
+    if (blinn_lobe_is_dark(n, h, power)) return {c, 0};
+    if (!normalize_mcu(h)) return {c, 0};  // L = -V
+    const int32_t ch = dot_mcu(n, h);
     return {c, ch > 0 ? power_of(power, ch) : 0};
   }
 }

@@ -1,7 +1,7 @@
 // The microcontroller tier (spectral/fixed/mcu_kernels.h): its reciprocal square root, unit
 // vectors and cosines against long double with the bounds mcu_vector.h states, its kernels against
-// the exact tier's, its hand-over to the fast kernel past kMcuMaxShininessQ8, and its cosine to
-// the half vector.
+// the exact tier's, its hand-over to the fast kernel past kMcuMaxShininessQ8, and the dark-lobe
+// shortcut against the full specular path.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -156,40 +156,59 @@ TEST(McuKernels, DirectionalOnlyKernelGivesTheGeneralKernelsBits) {
       });
 }
 
-// cos_to_half_vector against long double: N a unit vector exactly as Q2.30 rounds it, H at every
-// angle to it and at every length from a grazing mirror angle's 2^-29 to 1 (every bit count, as
-// worst_normalize_steps draws them), and at the ends of its reciprocal root's range.
-TEST(McuKernels, CosineToTheHalfVectorIsWithinTenSteps) {
+// blinn_lobe_is_dark skips H's normalisation only where the full path gives 0: checked on
+// half vectors at every angle and scale, and densely around each table's threshold lo, where a
+// bound taken the wrong way would show. It must also take most of the dark cases, or it saves
+// nothing.
+TEST(McuKernels, DarkLobeShortcutOnlyWhereTheFullPathIsDark) {
   std::mt19937_64 rng(29);
-  std::uniform_real_distribution<long double> u(-1, 1);
-  long double worst = 0;
-  int positive = 0;
-  for (int i = 0; i < 100000; ++i) {
-    const long double a[3] = {u(rng), u(rng), u(rng)};
-    const long double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    const fx::Vec3i n{int32_t(std::lround(a[0] / la * 1073741824.0L)),
-                      int32_t(std::lround(a[1] / la * 1073741824.0L)),
-                      int32_t(std::lround(a[2] / la * 1073741824.0L))};
-    const int bits = 1 + int(rng() % 30);
-    const auto component = [&] {
-      const int32_t m = int32_t(rng() % (uint64_t{1} << bits));
-      return (rng() & 1) ? -m : m;
-    };
-    const fx::Vec3i h =
-        i == 0 ? fx::Vec3i{0, 0, 0} : fx::Vec3i{component(), component(), component()};
-    const long double hx = h.x, hy = h.y, hz = h.z, lh = std::sqrt(hx * hx + hy * hy + hz * hz);
-    const long double nn =
-        std::sqrt((long double)n.x * n.x + (long double)n.y * n.y + (long double)n.z * n.z);
-    const long double want =
-        lh == 0 ? 0 : (n.x * hx + n.y * hy + n.z * hz) / (lh * nn) * 1073741824.0L;
-    const int32_t got = fx::cos_to_half_vector(n, h);
-    const long double err = std::fabs(got - std::max(want, 0.0L));
-    worst = std::max(worst, err);
-    positive += got > 0;
-    ASSERT_LE(err, 10.0L) << "H of " << bits << " bits";
+  std::uniform_real_distribution<double> u(-1, 1), scale(0.05, 1.0);
+  const auto unit = [&](double x, double y, double z) {
+    fx::Vec3i v{int32_t(std::lround(x * 1e9)), int32_t(std::lround(y * 1e9)),
+                int32_t(std::lround(z * 1e9))};
+    EXPECT_TRUE(fx::normalize_mcu(v));
+    return v;
+  };
+  for (const double shininess : {1.0, 8.0, 60.0, 1000.0}) {
+    fx::PowerTable power;
+    fx::make_power_table(uint32_t(shininess * 256), &power);
+    const double lo = power.lo / 1073741824.0;
+    int dark = 0, skipped = 0;
+    for (int i = 0; i < 40000; ++i) {
+      const fx::Vec3i n = unit(u(rng), u(rng), u(rng));
+      // H at a cosine with N either anywhere or within 3000 steps of lo, at any length.
+      const double cos_h =
+          i % 2 == 0 ? u(rng) : std::clamp(lo + u(rng) * 3000 / 1073741824.0, -1.0, 1.0);
+      double p[3] = {u(rng), u(rng), u(rng)};
+      const double nn[3] = {n.x / 1073741824.0, n.y / 1073741824.0, n.z / 1073741824.0};
+      const double along = p[0] * nn[0] + p[1] * nn[1] + p[2] * nn[2];
+      for (int k = 0; k < 3; ++k) p[k] -= along * nn[k];
+      const double lp = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      const double sin_h = std::sqrt(1 - cos_h * cos_h), len = scale(rng) * 1073741824.0;
+      fx::Vec3i h;
+      int32_t* hk[3] = {&h.x, &h.y, &h.z};
+      for (int k = 0; k < 3; ++k)
+        *hk[k] = int32_t(std::lround(len * (cos_h * nn[k] + sin_h * p[k] / lp)));
+      fx::Vec3i hn = h;
+      ASSERT_TRUE(fx::normalize_mcu(hn));
+      const int32_t ch = fx::dot_mcu(n, hn);
+      const int32_t full = ch > 0 ? fx::power_of(power, ch) : 0;
+      const bool skip = fx::blinn_lobe_is_dark(n, h, power);
+      if (skip) {
+        ASSERT_EQ(full, 0) << "n = " << shininess << ", cos " << cos_h;
+      }
+      dark += full == 0;
+      skipped += skip;
+    }
+    // Near lo a third of the samples lie inside the margin, which the shortcut leaves to the full
+    // path; n = 1 has lo = 2^-24, below the margin, so nothing is skipped there.
+    if (shininess > 1) {
+      EXPECT_GT(skipped, dark * 3 / 4) << "n = " << shininess;
+    } else {
+      EXPECT_EQ(skipped, 0);
+    }
+    std::printf("n = %g: %d of %d dark lobes skipped\n", shininess, skipped, dark);
   }
-  EXPECT_GT(positive, 40000);
-  std::printf("cos_to_half_vector: worst %.2f Q2.30 steps\n", double(worst));
 }
 
 }  // namespace
