@@ -1,27 +1,7 @@
 // Rendering one tile: walk its bin, traverse each triangle hierarchically (tile -> ... -> 4x4
 // blocks) with trivial accept and reject, depth-test and shade covered samples in tile-local
-// buffers, then resolve the tile into the frame through the Target.
-//
-//   Shader: using Color = ...;
-//           Color clear_color() const;
-//           Color shade(const Fragment&) const;
-//           Color resolve(const Color* samples, int count) const;  // MSAA average
-//           optional: void shade_to(const Fragment&, Color* out) const;
-//             shade() writing straight into the tile's sample: used instead of it when present
-//           optional: void shade_block(const FragmentBlock& b, Color* out) const;
-//             b.count <= kFragmentBlock fragments of one triangle at once (SIMD shading,
-//             fragment_block.h); when the shader has it, fragments shaded once per pixel are
-//             queued and shaded in blocks
-//   Target: void store(int32_t x, int32_t y, const Color&);          // one call per pixel
-//           optional, without MSAA:
-//           void store_row(int32_t x, int32_t y, const Color* c, int32_t n);  // n pixels from x
-//           optional: void store_fill(const TileArea& a, const Color& c);  // every pixel of a
-//           optional, with store_fill: bool shades_direct() const;
-//                                      void shade_direct(const Shader&, const Fragment&);
-//             one sample per pixel: when shades_direct(), the tile keeps no colour buffer: its
-//             area is filled with the clear colour first, each fragment that passes the depth
-//             test is shaded and stored in the frame at once (a later one at the same pixel
-//             overwrites it, as it would the buffer's sample), and nothing is resolved
+// buffers, then resolve the tile into the frame through the Target. What a Shader and a Target
+// provide, and the optional hooks they name: tile_contract.h.
 //
 // Tiles share nothing writable, so any number of threads may render distinct tiles at once and
 // the frame is the same bit for bit.
@@ -35,17 +15,23 @@
 #include "raster/fragment_block.h"
 #include "raster/rasterizer.h"
 #include "raster/sample_pattern.h"
+#include "raster/tile_contract.h"
 #include "raster/tile_fragment.h"
 #include "raster/tile_resolve.h"
 
 namespace spectrast::raster {
 
-// Bytes of one worker's tile buffers (colour and depth of every sample of a tile).
+// Bytes of one worker's tile buffers (colour and depth of every sample of a tile), from the
+// samples a pixel and the depth format: a constant where those are (a firmware's static buffer).
+template <class Color>
+constexpr size_t tile_workspace_bytes(int samples_per_pixel, DepthFormat format) {
+  const size_t samples = static_cast<size_t>(kTilePx) * kTilePx * samples_per_pixel;
+  const size_t depth = format == DepthFormat::kUnorm16 ? 2 : 4;
+  return samples * sizeof(Color) + alignof(Color) + samples * depth + 4;
+}
 template <class Color>
 constexpr size_t tile_workspace_bytes(const RasterConfig& config) {
-  const size_t samples = static_cast<size_t>(kTilePx) * kTilePx * config.samples;
-  const size_t depth = config.depth_format == DepthFormat::kUnorm16 ? 2 : 4;
-  return samples * sizeof(Color) + alignof(Color) + samples * depth + 4;
+  return tile_workspace_bytes<Color>(config.samples, config.depth_format);
 }
 
 // How a render_tile call stands to the tile's other calls. A tile whose triangles do not fit one
@@ -346,17 +332,10 @@ class TileJob {
   // pay three 64-bit evaluations and a mask per block; a row scan pays them once per rectangle).
   // Measured on the Cortex-M7 budget frame (docs/performance.md).
   static constexpr bool kRowScan = !kSimdBlockLanes;
-  static constexpr bool kShadesInPlace = requires(const Shader& s, const Fragment& f, Color* c) {
-    s.shade_to(f, c);
-  };
-  static constexpr bool kBlocks = requires(const Shader& s, const FragmentBlock& b, Color* c) {
-    s.shade_block(b, c);
-  };
-  static constexpr bool kDirectTarget =
-      kFillsRects<Target, Color> && requires(Target & t, const Shader& s, const Fragment& f) {
-    t.shades_direct();
-    t.shade_direct(s, f);
-  };
+  static_assert(check_tile_contract<Shader, Target>());
+  static constexpr bool kShadesInPlace = shader_hooks<Shader>().shade_to;
+  static constexpr bool kBlocks = shader_hooks<Shader>().shade_block;
+  static constexpr bool kDirectTarget = target_hooks<Target>().shade_direct;
 
   void shade_into(const Fragment& f, Color* out) const {
     if constexpr (kShadesInPlace) {
@@ -505,17 +484,10 @@ void render_tile_direct(const Rasterizer& r, uint32_t tile, void* depth, const S
   const Rasterizer* const parts[1] = {&r};
   const RasterConfig& c = r.config();
   static_assert(
-      requires(Target & t, const Shader& s, const Fragment& f) {
-        t.shades_direct();
-        t.shade_direct(s, f);
-        t.store_fill(detail::TileArea{}, s.clear_color());
-      },
+      target_hooks<Target>().shade_direct,
       "render_tile_direct needs a target that takes fragments straight from the tile job");
-  static_assert(
-      !requires(const Shader& s, const FragmentBlock& b, typename Shader::Color* o) {
-        s.shade_block(b, o);
-      },
-      "a block-shading shader keeps colours in the tile");
+  static_assert(!shader_hooks<Shader>().shade_block,
+                "a block-shading shader keeps colours in the tile");
   if (c.samples != 1 || !target.shades_direct()) return;  // the tile would need its colour buffer
   if (c.depth_format == DepthFormat::kUnorm16) {
     detail::TileJob<Shader, Target, DepthUnorm16>(parts, 1, tile, nullptr, shader,

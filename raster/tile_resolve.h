@@ -7,26 +7,14 @@
 #include <cstdint>
 
 #include "raster/limits.h"
+#include "raster/tile_contract.h"
 
 namespace spectrast::raster::detail {
 
-// The frame's pixels [x0, x1) x [y0, y1) that a tile covers (the frame's edge cuts the last ones).
-struct TileArea {
-  int32_t x0, y0, x1, y1;
-};
-inline TileArea tile_area(int32_t x0, int32_t y0, int32_t width, int32_t height) {
-  return {x0, y0, x0 + kTilePx < width ? x0 + kTilePx : width,
-          y0 + kTilePx < height ? y0 + kTilePx : height};
-}
-
 template <class Target, class Color>
-inline constexpr bool kStoresRows = requires(Target& to, const Color* c) {
-  to.store_row(0, 0, c, 0);
-};
+inline constexpr bool kStoresRows = target_hooks<Target>().store_row;
 template <class Target, class Color>
-inline constexpr bool kFillsRects = requires(Target& to, const Color& c) {
-  to.store_fill(TileArea{}, c);
-};
+inline constexpr bool kFillsRects = target_hooks<Target>().store_fill;
 
 // A tile no triangle touches: every pixel the clear colour, without its buffers (a resolve of
 // clear samples is the clear colour itself). `scratch` holds kTilePx colours.

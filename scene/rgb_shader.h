@@ -44,6 +44,7 @@ struct RgbShader {
 // through the frame plan's block kernels (bake_block.h, four lanes at a time) where it has them
 // for the material, else its one-point kernel fragment by fragment.
 struct RgbBlockShader : RgbShader {
+  static constexpr raster::ShaderHooks kTileHooks{.shade_block = true};
   float rgb_from_xyz[3][3];  // the output transform, in the block path's precision
 
   void shade_block(const raster::FragmentBlock& f, Color* out) const {
@@ -79,6 +80,7 @@ struct RgbBlockShader : RgbShader {
 };
 
 struct RgbTarget {
+  static constexpr raster::TargetHooks kTileHooks{.store_row = true};
   Frame* frame;
   void store(int32_t x, int32_t y, const RgbPixel& c) {
     float* to = &frame->rgb[3 * (size_t(y) * frame->width + x)];
@@ -94,6 +96,7 @@ struct RgbTarget {
 // The frame for a display: each resolved tile row encoded to 8-bit sRGB (the image's colour
 // space is sRGB; Renderer::render checks).
 struct Srgb8Target {
+  static constexpr raster::TargetHooks kTileHooks{.store_row = true};
   Frame* frame;
   const spectral::Srgb8Encoder* encode;
   void store(int32_t x, int32_t y, const RgbPixel& c) { store_row(x, y, &c, 1); }

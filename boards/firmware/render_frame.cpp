@@ -11,6 +11,7 @@ namespace spectrast::firmware {
 namespace {
 
 struct Shader {
+  static constexpr raster::ShaderHooks kTileHooks{.shade_to = true};
   using Color = fx::Rgb24;
   Color clear_color() const { return {0, 0, 0}; }
   void shade_to(const raster::Fragment& f, Color* out) const {
@@ -29,6 +30,8 @@ struct Shader {
 };
 
 struct Target {
+  static constexpr raster::TargetHooks kTileHooks{
+      .store_row = true, .store_fill = true, .shade_direct = true};
   const FrameTarget& to;
   const bool rgb565 = to.layout == platform::kLayoutRgb565;  // decided once, not per pixel
   void store(int32_t x, int32_t y, const fx::Rgb24& c) {
@@ -68,7 +71,7 @@ struct Target {
   // A rectangle of one colour (tiles no triangle touches): in RGB565 the dither repeats every
   // four pixels across and down, so each of the four rows of the pattern is packed once and
   // written four pixels per 64-bit store, the same bits as store_row.
-  void store_fill(const raster::detail::TileArea& a, const fx::Rgb24& c) {
+  void store_fill(const raster::TileArea& a, const fx::Rgb24& c) {
     if (!rgb565) {
       for (int32_t y = a.y0; y < a.y1; ++y)
         for (int32_t x = a.x0; x < a.x1; ++x) store(x, y, c);
@@ -114,9 +117,8 @@ raster::RasterConfig config() {
 #ifndef SPECTRAST_FIRMWARE_SAMPLES
 #define SPECTRAST_FIRMWARE_SAMPLES 4
 #endif
-alignas(8) uint8_t g_workspace[raster::kTilePx * raster::kTilePx * SPECTRAST_FIRMWARE_SAMPLES *
-                                   (sizeof(fx::Rgb24) + 4) +
-                               64];
+alignas(8) uint8_t g_workspace[raster::tile_workspace_bytes<fx::Rgb24>(
+    SPECTRAST_FIRMWARE_SAMPLES, raster::RasterConfig{}.depth_format)];
 
 raster::Rasterizer g_rasterizer;
 

@@ -56,3 +56,17 @@ add_executable(raster_unit_tests unit_test.cpp block_lanes_test.cpp cluster_cull
 target_link_libraries(raster_unit_tests PRIVATE raster_test_support spectrast_geometry
                       spectrast_platform_core GTest::gtest_main spectrast_warnings)
 gtest_discover_tests(raster_unit_tests PROPERTIES LABELS "unit")
+
+# The tile contract refuses a hook that is named but not defined as such, or defined but not
+# named (raster/tile_contract.h): each mistake fails to compile, with the contract's message.
+foreach(kind 1 2)
+  add_library(tile_contract_mistake_${kind} OBJECT EXCLUDE_FROM_ALL contract/misspelt_hook.cpp)
+  target_compile_definitions(tile_contract_mistake_${kind} PRIVATE KIND=${kind})
+  target_include_directories(tile_contract_mistake_${kind} PRIVATE ${PROJECT_SOURCE_DIR})
+  add_test(NAME a_misspelt_tile_hook_does_not_compile_${kind}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target
+                   tile_contract_mistake_${kind})
+  set_tests_properties(a_misspelt_tile_hook_does_not_compile_${kind} PROPERTIES
+                       LABELS "raster" TIMEOUT 300 RESOURCE_LOCK build_tree
+                       PASS_REGULAR_EXPRESSION "shade_to.*go together")
+endforeach()

@@ -28,16 +28,18 @@ struct MixShader {
 };
 
 struct BufferedFrame {
+  static constexpr raster::TargetHooks kTileHooks{.store_fill = true};
   int32_t width;
   std::vector<uint64_t>* px;
   void store(int32_t x, int32_t y, const uint64_t& c) { (*px)[size_t(y) * width + x] = c; }
-  void store_fill(const raster::detail::TileArea& a, const uint64_t& c) {
+  void store_fill(const raster::TileArea& a, const uint64_t& c) {
     for (int32_t y = a.y0; y < a.y1; ++y)
       for (int32_t x = a.x0; x < a.x1; ++x) store(x, y, c);
   }
 };
 
 struct DirectFrame : BufferedFrame {
+  static constexpr raster::TargetHooks kTileHooks{.store_fill = true, .shade_direct = true};
   uint32_t* direct_fragments;
   bool shades_direct() const { return true; }
   void shade_direct(const MixShader& s, const raster::Fragment& f) {

@@ -34,7 +34,8 @@ struct Frame {
   void store(int32_t x, int32_t y, const uint64_t& c) { px[size_t(y) * kWidth + x] = c; }
 };
 struct DirectFrame : Frame {
-  void store_fill(const raster::detail::TileArea& a, const uint64_t& c) {
+  static constexpr raster::TargetHooks kTileHooks{.store_fill = true, .shade_direct = true};
+  void store_fill(const raster::TileArea& a, const uint64_t& c) {
     for (int32_t y = a.y0; y < a.y1; ++y)
       for (int32_t x = a.x0; x < a.x1; ++x) store(x, y, c);
   }
