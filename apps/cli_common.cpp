@@ -45,10 +45,8 @@ spectral::ModeSpec parse_mode(const std::string& t) {
 scene::Numeric parse_numeric(const std::string& t) {
   if (t == "float") return scene::Numeric::kFloat;
   if (t == "fixed") return scene::Numeric::kFixed;
-  if (t == "fixed-fast") return scene::Numeric::kFixedFast;
   if (t == "fixed-mcu") return scene::Numeric::kFixedMcu;
-  throw scene::SceneError("--numeric: expected float, fixed, fixed-fast or fixed-mcu, got \"" + t +
-                          "\"");
+  throw scene::SceneError("--numeric: expected float, fixed or fixed-mcu, got \"" + t + "\"");
 }
 
 void parse_aov(const std::string& text, scene::RenderOptions* o) {

@@ -216,9 +216,9 @@ int main(int argc, char** argv) {
   render->add_option("--spectral", r.spectral, "reference | baked | sampled:N (N = 1..95)");
   render
       ->add_option("--numeric", r.numeric,
-                   "float | fixed | fixed-fast (32-bit tables, baked) | fixed-mcu (32-bit "
+                   "float | fixed | fixed-mcu (32-bit "
                    "high-word products, baked)")
-      ->check(CLI::IsMember({"float", "fixed", "fixed-fast", "fixed-mcu"}));
+      ->check(CLI::IsMember({"float", "fixed", "fixed-mcu"}));
   render->add_option("--threads", r.threads, "Worker threads (0: every core)");
   render->add_flag("--xyz", r.xyz,
                    "Add a float XYZ layer (XYZ.X, XYZ.Y, XYZ.Z; absolute, unadapted)");

@@ -315,9 +315,9 @@ int main(int argc, char** argv) {
                  "as CIE-A, or blackbody:K), re-baked by the firmware component");
   app.add_option("--spectral", a.spectral, "reference | baked | sampled:N");
   app.add_option("--numeric", a.numeric,
-                 "float | fixed | fixed-fast (32-bit tables, baked) | fixed-mcu (32-bit high-word "
+                 "float | fixed | fixed-mcu (32-bit high-word "
                  "products, baked)")
-      ->check(CLI::IsMember({"float", "fixed", "fixed-fast", "fixed-mcu"}));
+      ->check(CLI::IsMember({"float", "fixed", "fixed-mcu"}));
   app.add_option("--threads", a.threads, "Worker threads (0: every core)");
   app.add_flag("--quiet", a.quiet, "Print nothing but errors");
   if (const auto code = apps::parse_command_line(app, argc, argv)) return *code;

@@ -45,8 +45,6 @@ const PeerVariant kSampledFloat{
     "sampled:16 float", {spectral::Mode::kSampled, 16}, scene::Numeric::kFloat};
 const PeerVariant kSampledFixed{
     "sampled:16 fixed", {spectral::Mode::kSampled, 16}, scene::Numeric::kFixed};
-const PeerVariant kBakedFixedFast{
-    "baked fixed-fast", {spectral::Mode::kBaked, 0}, scene::Numeric::kFixedFast};
 const PeerVariant kBakedFixedMcu{
     "baked fixed-mcu", {spectral::Mode::kBaked, 0}, scene::Numeric::kFixedMcu};
 
@@ -157,8 +155,8 @@ double median(std::vector<double> v) {
 }
 
 std::vector<PeerCase> cases_of(const std::string& set) {
-  const PeerVariant variants[] = {kBakedFloat,   kBakedFixed,     kSampledFloat,
-                                  kSampledFixed, kBakedFixedFast, kBakedFixedMcu};
+  const PeerVariant variants[] = {kBakedFloat, kBakedFixed, kSampledFloat, kSampledFixed,
+                                  kBakedFixedMcu};
   std::vector<PeerCase> out;
   auto add = [&](const PeerMesh& m, Size s) {
     for (const PeerVariant& v : variants) out.push_back({m, s.w, s.h, v});
@@ -226,13 +224,13 @@ PeerResult measure(const PeerCase& c, const platform::SpectralLibrary& lib, Llvm
 }
 
 void print_goals(const std::vector<PeerResult>& results) {
-  const PeerResult* row[6] = {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
-  const PeerVariant* names[6] = {&kBakedFloat,   &kBakedFixed,     &kSampledFloat,
-                                 &kSampledFixed, &kBakedFixedFast, &kBakedFixedMcu};
+  const PeerResult* row[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
+  const PeerVariant* names[5] = {&kBakedFloat, &kBakedFixed, &kSampledFloat, &kSampledFixed,
+                                 &kBakedFixedMcu};
   for (const PeerResult& r : results) {
     if (r.what.mesh.name != kSphere100k.name || r.what.width != 1280 || r.what.height != 720)
       continue;
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < 5; ++k) {
       if (r.what.variant.name == names[k]->name) row[k] = &r;
     }
   }
@@ -242,8 +240,8 @@ void print_goals(const std::vector<PeerResult>& results) {
   const auto speedup = [&](int k) { return row[k]->peer_ms / row[k]->spectrast_ms; };
   std::printf("in one process: baked float %.2fx llvmpipe (goal >= 2.5x process against process)\n",
               speedup(0));
-  if (row[5] != nullptr) {
-    std::printf("in one process: baked fixed-mcu %.2fx llvmpipe (goal >= 1.5x)\n", speedup(5));
+  if (row[4] != nullptr) {
+    std::printf("in one process: baked fixed-mcu %.2fx llvmpipe (goal >= 1.5x)\n", speedup(4));
   }
   if (row[2] != nullptr) {
     std::printf("in one process: sampled:16 float costs %.2fx baked float (goal <= 1.5x)\n",

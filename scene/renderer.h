@@ -20,22 +20,21 @@
 
 namespace spectrast::scene {
 
-// kFixed: the exact fixed-point kernels; kFixedFast: the 32-bit table-driven tier
-// (spectral/fixed/fast_kernels.h); kFixedMcu: the microcontroller tier (mcu_kernels.h). The last
-// two run the baked mode only.
-enum class Numeric { kFloat, kFixed, kFixedFast, kFixedMcu };
+// kFixed: the exact fixed-point kernels; kFixedMcu: the microcontroller tier (mcu_kernels.h),
+// baked mode only. (The 32-bit table-driven tier of spectral/fixed/fast_kernels.h is not a choice
+// of its own: it has the microcontroller tier's accuracy and, on x86-64, its speed, and remains
+// as that tier's kernel for materials sharper than n = 1024.)
+enum class Numeric { kFloat, kFixed, kFixedMcu };
 inline bool is_fixed(Numeric n) {
   return n != Numeric::kFloat;
 }
 inline bool is_baked_only(Numeric n) {
-  return n == Numeric::kFixedFast || n == Numeric::kFixedMcu;
+  return n == Numeric::kFixedMcu;
 }
 inline const char* to_string(Numeric n) {
   switch (n) {
     case Numeric::kFixed:
       return "fixed";
-    case Numeric::kFixedFast:
-      return "fixed-fast";
     case Numeric::kFixedMcu:
       return "fixed-mcu";
     case Numeric::kFloat:
@@ -44,9 +43,8 @@ inline const char* to_string(Numeric n) {
   return "float";
 }
 inline spectral::fixed::FixedTier fixed_tier(Numeric n) {
-  return n == Numeric::kFixedFast  ? spectral::fixed::FixedTier::kFast
-         : n == Numeric::kFixedMcu ? spectral::fixed::FixedTier::kMcu
-                                   : spectral::fixed::FixedTier::kExact;
+  return n == Numeric::kFixedMcu ? spectral::fixed::FixedTier::kMcu
+                                 : spectral::fixed::FixedTier::kExact;
 }
 
 struct RenderOptions {

@@ -1,7 +1,7 @@
 // Bakes a scene into firmware C++: the host renderer (baked mode, fixed point) prepares every
 // table, and this writes them out with a shade_at() that names only the kernels the scene uses and
 // the interpolation of its fixed-point tier.
-//   bake_firmware_scene SCENE.json OUT.cpp WIDTH HEIGHT [fixed | fixed-fast | fixed-mcu]
+//   bake_firmware_scene SCENE.json OUT.cpp WIDTH HEIGHT [fixed | fixed-mcu]
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -75,14 +75,7 @@ TierCode tier_code(scene::Numeric numeric) {
             "      fx::interpolate_mcu(w, a.normal, b.normal, c.normal), kEye);\n",
             "[[gnu::flatten]] "};
   }
-  if (numeric == scene::Numeric::kFixedFast) {
-    return {
-        "fx::Vec3i",
-        "  const fx::ShadingInput in{fx::interpolate_fast(w, a.position, b.position, c.position),\n"
-        "                            fx::interpolate_fast(w, a.normal, b.normal, c.normal), "
-        "kEye};\n",
-        "[[gnu::flatten]] "};
-  }
+
   return {"fx::Vec3",
           "  const fx::ShadingInput in{fx::interpolate(w, a.position, b.position, c.position),\n"
           "                            fx::interpolate(w, a.normal, b.normal, c.normal), kEye};\n",
@@ -98,8 +91,7 @@ const char* separator(size_t i, size_t per_line) {
 
 int main(int argc, char** argv) {
   if (argc != 5 && argc != 6) {
-    std::fprintf(stderr,
-                 "usage: %s SCENE.json OUT.cpp WIDTH HEIGHT [fixed | fixed-fast | fixed-mcu]\n",
+    std::fprintf(stderr, "usage: %s SCENE.json OUT.cpp WIDTH HEIGHT [fixed | fixed-mcu]\n",
                  argv[0]);
     return 2;
   }
@@ -110,10 +102,8 @@ int main(int argc, char** argv) {
     o.mode = spectral::ModeSpec{spectral::Mode::kBaked, 0};
     o.numeric = argc == 6 ? apps::parse_numeric(argv[5]) : scene::Numeric::kFixed;
     if (!scene::is_fixed(o.numeric)) throw scene::SceneError("firmware is fixed point");
-    // The fast and microcontroller tiers share the cos^n tables; they differ in kernel and
-    // interpolation.
+    // The microcontroller tier takes the cos^n tables and its own interpolation.
     const bool mcu = o.numeric == scene::Numeric::kFixedMcu;
-    const bool fast = o.numeric == scene::Numeric::kFixedFast || mcu;
     o.width = std::atoi(argv[3]);
     o.height = std::atoi(argv[4]);
     o.threads = 1;
@@ -144,11 +134,9 @@ int main(int argc, char** argv) {
                        "#include \"boards/firmware/firmware_scene.h\"\n#include "
                        "\"boards/firmware/pixel_pack.h\"\n%s\nnamespace "
                        "spectrast::firmware {\n\n",
-                       mcu    ? "#include \"spectral/fixed/interpolate.h\"\n"
-                                "#include \"spectral/fixed/mcu_kernels.h\"\n"
-                       : fast ? "#include \"spectral/fixed/fast_kernels.h\"\n"
-                                "#include \"spectral/fixed/interpolate.h\"\n"
-                              : "#include \"spectral/fixed/interpolate.h\"\n");
+                       mcu ? "#include \"spectral/fixed/interpolate.h\"\n"
+                             "#include \"spectral/fixed/mcu_kernels.h\"\n"
+                           : "#include \"spectral/fixed/interpolate.h\"\n");
           std::fprintf(f,
                        "using spectral::BakedSpecular;\nusing spectral::LightType;\nusing "
                        "spectral::Model;\n\n");
@@ -202,7 +190,7 @@ int main(int argc, char** argv) {
           }
           std::fprintf(f, "};\n\nnamespace {\n\nconst fx::Lights kLights = {%u, {\n",
                        plan.lights().count);
-          bool all_directional = true;  // then the fast kernels skip the per-light type tests
+          bool all_directional = true;  // then the mcu kernels skip the per-light type tests
           for (uint32_t l = 0; l < plan.lights().count; ++l) {
             const fx::Light& L = plan.lights().light[l];
             all_directional = all_directional && L.type == spectral::LightType::kDirectional;
@@ -214,7 +202,7 @@ int main(int argc, char** argv) {
             std::fprintf(f, "},\n");
           }
           std::fprintf(f, "}};\n\n");
-          if (fast) std::fprintf(f, "const fx::PowerTable kNoPower{};\n\n");
+          if (mcu) std::fprintf(f, "const fx::PowerTable kNoPower{};\n\n");
           std::set<std::string> kernels;
           std::string cases;
           for (uint32_t m = 0; m < scene->materials.size(); ++m) {
@@ -241,7 +229,7 @@ int main(int argc, char** argv) {
             std::fprintf(f, "}};\n");
             const std::string ms = std::to_string(m);
             std::string tables = "kMaterial" + ms;
-            if (fast && b.specular != spectral::BakedSpecular::kNone) {
+            if (mcu && b.specular != spectral::BakedSpecular::kNone) {
               const fx::PowerTable& t = plan.power(m);
               std::fprintf(f, "const fx::PowerTable kPower%u = {%d, %uu, %d, {", m, t.lo, t.scale,
                            t.shift);
@@ -249,17 +237,15 @@ int main(int argc, char** argv) {
                 std::fprintf(f, "%s%d", separator(size_t(i), 8), t.value[i]);
               std::fprintf(f, "}};\n");
               tables += ", kPower" + ms;
-            } else if (fast) {
+            } else if (mcu) {
               tables += ", kNoPower";  // Lambert: the kernel never reads it
             }
-            const std::string k = std::string(mcu    ? "fx::shade_baked_mcu<Model::"
-                                              : fast ? "fx::shade_baked_fast<Model::"
-                                                     : "fx::shade_baked<Model::") +
-                                  spectral::enumerator_name(kernel.model) +
-                                  ", BakedSpecular::" + spectral::enumerator_name(kernel.specular) +
-                                  ", " + (kernel.diffuse ? "true" : "false") +
-                                  (fast && all_directional ? ", fx::LightSet::kDirectional" : "") +
-                                  ">";
+            const std::string k =
+                std::string(mcu ? "fx::shade_baked_mcu<Model::" : "fx::shade_baked<Model::") +
+                spectral::enumerator_name(kernel.model) +
+                ", BakedSpecular::" + spectral::enumerator_name(kernel.specular) + ", " +
+                (kernel.diffuse ? "true" : "false") +
+                (mcu && all_directional ? ", fx::LightSet::kDirectional" : "") + ">";
             kernels.insert(k);
             const std::string call = k + "(in, " + tables + ", kLights);\n";
             cases += one_material ? "  *out = " + call

@@ -17,8 +17,7 @@ struct ReportConfig {
   std::vector<std::string> scenes;
   std::vector<uint32_t> bands{1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 95};
   bool baked = true;
-  std::vector<Numeric> numerics{Numeric::kFloat, Numeric::kFixed, Numeric::kFixedFast,
-                                Numeric::kFixedMcu};
+  std::vector<Numeric> numerics{Numeric::kFloat, Numeric::kFixed, Numeric::kFixedMcu};
   int repeats = 5;  // timed frames per configuration, after one warm-up
   int32_t width = 160, height = 120;
   unsigned threads = 1;

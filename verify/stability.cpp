@@ -129,8 +129,8 @@ void mirror_peak(const platform::SpectralLibrary& lib, std::vector<StabilityCase
                      std::fabs(sam - 0.5), 1e-6));
   out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fixed)", "|Y/Y_white - k_s|",
                      std::fabs(fix - 0.5), 1e-6));
-  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fixed-fast)", "|Y/Y_white - k_s|",
-                     std::fabs(fast - 0.5), 1e-6));
+  out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fast tier: fixed-mcu past n = 1024)",
+                     "|Y/Y_white - k_s|", std::fabs(fast - 0.5), 1e-6));
   out.push_back(make("N.H = 1, n = 1e6: peak is k_s (baked fixed-mcu)", "|Y/Y_white - k_s|",
                      std::fabs(mcu - 0.5), 1e-6));
 }
@@ -165,8 +165,9 @@ void grazing(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& o
                      "|Y - Y_ref| / E", worst_float, 1e-3));
   out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked fixed)",
                      "|Y - Y_ref| / E", worst_fixed, 1e-3));
-  out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked fixed-fast)",
-                     "|Y - Y_ref| / E", worst_fast, 1e-3));
+  out.push_back(make(
+      "grazing light and view, N.L and N.V 1e-7..1e-2 (baked fast tier: fixed-mcu past n = 1024)",
+      "|Y - Y_ref| / E", worst_fast, 1e-3));
   out.push_back(make("grazing light and view, N.L and N.V 1e-7..1e-2 (baked fixed-mcu)",
                      "|Y - Y_ref| / E", worst_mcu, 1e-3));
 }

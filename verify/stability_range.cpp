@@ -62,13 +62,14 @@ void bright_phong(const platform::SpectralLibrary& lib, std::vector<StabilityCas
     ModeSpec mode;
     fx::FixedTier tier;
   };
-  const Tier tiers[] = {{"baked fixed", {Mode::kBaked, 0}, fx::FixedTier::kExact},
-                        {"baked fixed-fast", {Mode::kBaked, 0}, fx::FixedTier::kFast},
-                        {"baked fixed-mcu", {Mode::kBaked, 0}, fx::FixedTier::kMcu},
-                        {"sampled:1 fixed", {Mode::kSampled, 1}, fx::FixedTier::kExact},
-                        {"sampled:4 fixed", {Mode::kSampled, 4}, fx::FixedTier::kExact},
-                        {"sampled:16 fixed", {Mode::kSampled, 16}, fx::FixedTier::kExact},
-                        {"sampled:95 fixed", {Mode::kSampled, 95}, fx::FixedTier::kExact}};
+  const Tier tiers[] = {
+      {"baked fixed", {Mode::kBaked, 0}, fx::FixedTier::kExact},
+      {"baked fast tier (fixed-mcu past n = 1024)", {Mode::kBaked, 0}, fx::FixedTier::kFast},
+      {"baked fixed-mcu", {Mode::kBaked, 0}, fx::FixedTier::kMcu},
+      {"sampled:1 fixed", {Mode::kSampled, 1}, fx::FixedTier::kExact},
+      {"sampled:4 fixed", {Mode::kSampled, 4}, fx::FixedTier::kExact},
+      {"sampled:16 fixed", {Mode::kSampled, 16}, fx::FixedTier::kExact},
+      {"sampled:95 fixed", {Mode::kSampled, 95}, fx::FixedTier::kExact}};
   for (const Tier& t : tiers) {
     double worst = 0;
     for (double e : {1.0, 1e2, 1e4, 1e6, 1e8, 1e9, 1e10}) {

@@ -9,7 +9,7 @@ set(SPECTRAST_FIRMWARE_SCENE ${PROJECT_SOURCE_DIR}/scenes/tcs-metals-d65.json CA
     "Scene baked into the firmware images")
 set(SPECTRAST_FIRMWARE_SIZE 160 120 CACHE STRING "Firmware frame width and height")
 
-# NUMERIC: fixed (the exact tier), fixed-fast or fixed-mcu.
+# NUMERIC: fixed (the exact tier) or fixed-mcu.
 function(spectrast_add_firmware_scene target scene generated width height numeric)
   set(scene_cpp ${SPECTRAST_GENERATED}/${generated})
   if(SPECTRAST_HOST_TOOLS)

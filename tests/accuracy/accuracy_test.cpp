@@ -1,4 +1,4 @@
-// A reduced accuracy report (three scenes, five band counts, float, fixed, fixed-fast and
+// A reduced accuracy report (three scenes, five band counts, float, fixed and
 // fixed-mcu), asserting what must hold: baked within 0.05 CIEDE2000 (max) of reference in every
 // number format, error falling with N for smooth spectra, laser lines never lost at any N.
 #include <gtest/gtest.h>
@@ -32,7 +32,7 @@ TEST(Accuracy, BakedIsWithinFiveHundredthsOfReferenceEverywhere) {
     EXPECT_GT(r.error.pixels, 1000u) << r.scene;
     ++checked;
   }
-  EXPECT_EQ(checked, 12);  // three scenes, float, fixed, fixed-fast and fixed-mcu
+  EXPECT_EQ(checked, 9);  // three scenes, float, fixed and fixed-mcu
 }
 
 TEST(Accuracy, SampledErrorFallsWithBandsForSmoothSpectra) {
@@ -58,7 +58,7 @@ TEST(Accuracy, LaserLinesAreNeverLost) {
     EXPECT_LT(r.error.xyz_rel, 1e-5) << r.config();
     ++checked;
   }
-  EXPECT_EQ(checked, 14);  // sampled at five band counts, float and fixed; baked in four formats
+  EXPECT_EQ(checked, 13);  // sampled at five band counts, float and fixed; baked in three formats
 }
 
 TEST(Accuracy, ParetoFrontIsNonEmptyPerScene) {

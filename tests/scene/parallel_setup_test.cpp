@@ -43,7 +43,7 @@ Result render(unsigned threads, scene::Numeric numeric) {
 
 TEST(ParallelSetup, FramesAreBitIdenticalForAnyNumberOfShares) {
   for (scene::Numeric numeric :
-       {scene::Numeric::kFloat, scene::Numeric::kFixed, scene::Numeric::kFixedFast}) {
+       {scene::Numeric::kFloat, scene::Numeric::kFixed, scene::Numeric::kFixedMcu}) {
     const Result one = render(1, numeric);
     EXPECT_GT(one.stats.clipped, 0u);
     EXPECT_GT(one.stats.drawn, 2000u);
