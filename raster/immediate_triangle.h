@@ -54,7 +54,7 @@ struct ImmediateConstants {
 // stepping to it; every covered pixel's depth tested, and shade(x, y, w) called with its
 // perspective-correct barycentrics when it passes (its depth already written).
 template <class Int, class Shade>
-void walk_rows(const Int origin[3], const Int step_x[3], const Int step_y[3], const int32_t bias[3],
+[[gnu::always_inline]] inline void walk_rows(const Int origin[3], const Int step_x[3], const Int step_y[3], const int32_t bias[3],
                int32_t px0, int32_t py0, int32_t px1, int32_t py1, const ImmediateConstants& k,
                const DepthWindow& d, Shade& shade) {
   Int row[3] = {origin[0], origin[1], origin[2]};
