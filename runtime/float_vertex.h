@@ -69,7 +69,7 @@ inline bool float_snap(const FloatWindowTransform& f, const int16_t q[3],
   const float inv_w = 1.0f / d[3];
   const float x = d[0] * inv_w, y = d[1] * inv_w, z = d[2] * inv_w;
   constexpr float kLimit = float(raster::kMaxCoordSub - raster::kSubpixelOne);
-  if (!(x > -kLimit && x < kLimit && y > -kLimit && y < kLimit && z >= 0 && z <= 1))
+  if (!(__builtin_fabsf(x) < kLimit && __builtin_fabsf(y) < kLimit && z >= 0 && z <= 1))
     return false;  // also NaN and infinities
   v->x = detail::round_to_int(x);
   v->y = detail::round_to_int(y);

@@ -73,6 +73,16 @@ uint32_t strip_hash(const uint8_t* p, int32_t stride, int32_t row_bytes, int32_t
   return h;
 }
 
+// n floats of depth set to 1 (the far plane), eight at a time as one block copy where it can:
+// a Cortex-M stores the block with one store-multiple instead of eight stores and their loop.
+void clear_depth(float* depth, size_t n) {
+  float far[8];
+  for (float& f : far) f = 1.0f;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) __builtin_memcpy(depth + i, far, sizeof far);
+  for (; i < n; ++i) depth[i] = 1.0f;
+}
+
 }  // namespace
 
 const char* to_string(InitError e) {
@@ -283,7 +293,7 @@ void Renderer::draw_strip_in(uint32_t strip, const Output& out, FrameResult& res
                      nullptr,
                      nullptr};
   fill_rows<kFormat>(canvas, config_.width, y0, y1, fx::Rgb24{0, 0, 0});
-  for (size_t i = 0, n = size_t(config_.width) * size_t(y1 - y0); i < n; ++i) depth_[i] = 1.0f;
+  clear_depth(depth_, size_t(config_.width) * size_t(y1 - y0));
   const raster::PixelWindow window{0, y0, config_.width, y1};
   raster_.begin_immediate(window, raster::TriangleSink{&canvas, &draw_to_canvas<kFormat>});
   for_each_meshlet(window, [&](uint32_t i, uint32_t k) {
