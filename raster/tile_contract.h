@@ -91,22 +91,22 @@ concept DirectTarget = FillTarget<T, typename Shader::Color> &&
   t.shade_direct(s, f);
 };
 
-// The hooks a type names (its kTileHooks), none when it names none.
-template <class S>
-constexpr ShaderHooks shader_hooks() {
-  if constexpr (requires { S::kTileHooks; }) {
-    return S::kTileHooks;
-  } else {
-    return {};
-  }
-}
-template <class T>
-constexpr TargetHooks target_hooks() {
+// The hooks a type names (its kTileHooks, a Hooks), none when it names none.
+template <class T, class Hooks>
+constexpr Hooks named_hooks() {
   if constexpr (requires { T::kTileHooks; }) {
     return T::kTileHooks;
   } else {
-    return {};
+    return Hooks{};
   }
+}
+template <class S>
+constexpr ShaderHooks shader_hooks() {
+  return named_hooks<S, ShaderHooks>();
+}
+template <class T>
+constexpr TargetHooks target_hooks() {
+  return named_hooks<T, TargetHooks>();
 }
 
 // The checks the tile renderer makes where it takes a Shader and a Target: each named hook is
