@@ -52,11 +52,15 @@ struct ImmediateConstants {
 
 // The rows of [px0, px1) x [py0, py1): each row of a triangle is one run of pixels, found by
 // stepping to it; every covered pixel's depth tested, and shade(x, y, w) called with its
-// perspective-correct barycentrics when it passes (its depth already written).
+// perspective-correct barycentrics when it passes (its depth already written). Inlined into the
+// triangle's draw: left to GCC it is a call per triangle with its arrays passed through memory
+// (4.8% of the firmware sequence's frame on the Cortex-M7, docs/firmware.md).
 template <class Int, class Shade>
-[[gnu::always_inline]] inline void walk_rows(const Int origin[3], const Int step_x[3], const Int step_y[3], const int32_t bias[3],
-               int32_t px0, int32_t py0, int32_t px1, int32_t py1, const ImmediateConstants& k,
-               const DepthWindow& d, Shade& shade) {
+[[gnu::always_inline]] inline void walk_rows(const Int origin[3], const Int step_x[3],
+                                             const Int step_y[3], const int32_t bias[3],
+                                             int32_t px0, int32_t py0, int32_t px1, int32_t py1,
+                                             const ImmediateConstants& k, const DepthWindow& d,
+                                             Shade& shade) {
   Int row[3] = {origin[0], origin[1], origin[2]};
   float* depth_row = d.depth + (py0 - d.y0) * d.stride - d.x0;
   for (int32_t y = py0; y < py1; ++y, depth_row += d.stride) {
