@@ -11,11 +11,6 @@
 
 namespace spectrast::raster::detail {
 
-template <class Target, class Color>
-inline constexpr bool kStoresRows = target_hooks<Target>().store_row;
-template <class Target, class Color>
-inline constexpr bool kFillsRects = target_hooks<Target>().store_fill;
-
 // A tile no triangle touches: every pixel the clear colour, without its buffers (a resolve of
 // clear samples is the clear colour itself). `scratch` holds kTilePx colours.
 template <class Shader, class Target>
@@ -28,9 +23,9 @@ void store_clear(const TileArea& a, int samples, const Shader& shader,
     for (int s = 0; s < samples; ++s) scratch[s] = clear;
     pixel = shader.resolve(scratch, samples);
   }
-  if constexpr (kFillsRects<Target, Color>) {
+  if constexpr (target_hooks<Target>().store_fill) {
     target.store_fill(a, pixel);
-  } else if constexpr (kStoresRows<Target, Color>) {
+  } else if constexpr (target_hooks<Target>().store_row) {
     for (int32_t x = a.x0; x < a.x1; ++x) scratch[x - a.x0] = pixel;
     for (int32_t y = a.y0; y < a.y1; ++y) target.store_row(a.x0, y, scratch, a.x1 - a.x0);
   } else {
@@ -45,7 +40,7 @@ void store_clear(const TileArea& a, int samples, const Shader& shader,
 template <class Shader, class Target>
 void resolve_tile(const TileArea& a, int samples, const Shader& shader,
                   const typename Shader::Color* color, Target& target) {
-  if constexpr (kStoresRows<Target, typename Shader::Color>) {
+  if constexpr (target_hooks<Target>().store_row) {
     if (samples == 1) {
       for (int32_t y = a.y0; y < a.y1; ++y)
         target.store_row(a.x0, y, &color[static_cast<size_t>(y - a.y0) * kTilePx], a.x1 - a.x0);
