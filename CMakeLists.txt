@@ -104,6 +104,7 @@ if(SPECTRAST_BUILD_TESTS)
   enable_testing()
 endif()
 
+include(cmake/bare_metal_tuning.cmake)
 add_subdirectory(raster)
 add_subdirectory(runtime)
 add_subdirectory(spectral)

@@ -10,13 +10,7 @@ function(spectrast_add_raster name tile_size)
   target_compile_definitions(${name} PUBLIC SPECTRAST_TILE_SIZE=${tile_size})
   target_link_libraries(${name} PRIVATE $<BUILD_INTERFACE:spectrast_warnings>
                         $<BUILD_INTERFACE:spectrast_freestanding>)
-  # Tuning measured with GCC 12 only (the compiler Debian 12 ships for arm-none-eabi), so other
-  # compilers and versions keep their defaults: on the Cortex-M7 budget frame (boards/firmware),
-  # loops unrolled and without tree PRE save 0.58% of its instructions.
-  if(SPECTRAST_BARE_METAL AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
-     CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12 AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${name} PRIVATE -funroll-loops -fno-tree-pre)
-  endif()
+  spectrast_bare_metal_tuning(${name} raster)  # cmake/bare_metal_tuning.cmake
 endfunction()
 
 spectrast_add_raster(spectrast_raster ${SPECTRAST_TILE_SIZE})

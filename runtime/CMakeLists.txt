@@ -40,3 +40,4 @@ add_library(spectrast::runtime ALIAS spectrast_runtime)
 if(SPECTRAST_BARE_METAL)
   target_compile_options(spectrast_runtime PRIVATE -ffunction-sections -fdata-sections)
 endif()
+spectrast_bare_metal_tuning(spectrast_runtime frame)  # cmake/bare_metal_tuning.cmake

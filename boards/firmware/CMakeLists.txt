@@ -35,21 +35,7 @@ function(spectrast_add_firmware_scene target scene generated width height numeri
   if(SPECTRAST_BARE_METAL)
     target_compile_options(${target} PRIVATE -ffunction-sections -fdata-sections)
   endif()
-  # Tuning measured with GCC 12 only (Debian 12's arm-none-eabi compiler); other compilers and
-  # versions keep their defaults. GCC 12's partial redundancy elimination and per-loop register
-  # allocation regions hoist the vertex loads and the pixel loop's constants out of shade_at and
-  # the tile job and spill them back, and its value-range pass turns shade_at's sign tests into
-  # branches (2% of the M7 budget frame's instructions); renaming registers after allocation
-  # saves 2.2% of the boards' frame; the frame loop unrolled (tile clears, pixel packing), the
-  # scene not (docs/performance.md). Flags that moved a count by less than half a percent are
-  # not kept.
-  if(SPECTRAST_BARE_METAL AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
-     CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12 AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${target} PRIVATE -fno-tree-pre -fira-region=one -fno-tree-vrp
-                                             -frename-registers)
-    set_source_files_properties(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/render_frame.cpp
-                                PROPERTIES COMPILE_OPTIONS -funroll-loops)
-  endif()
+  spectrast_bare_metal_tuning(${target} frame)  # cmake/bare_metal_tuning.cmake
 endfunction()
 
 spectrast_add_firmware_scene(spectrast_firmware_scene ${SPECTRAST_FIRMWARE_SCENE}
