@@ -3,9 +3,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unordered_map>
-
-#include <tiny_obj_loader.h>
 
 #include <glm/geometric.hpp>
 #include "scene/gltf_loader.h"
@@ -44,77 +41,6 @@ std::string read_mesh_file(const std::string& file, const char* kind, const std:
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-geometry::Mesh load_obj(const std::string& file, const std::string& json_path,
-                        const JsonReader& r) {
-  return load_obj_text(read_mesh_file(file, "OBJ", json_path, r), file, json_path, r);
-}
-
-geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
-                             const std::string& json_path, const JsonReader& r) {
-  tinyobj::ObjReader reader;
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  if (!reader.ParseFromString(text, "", config)) {
-    r.fail(json_path,
-           "cannot read OBJ file " + file + (reader.Error().empty() ? "" : ": " + reader.Error()));
-  }
-  const tinyobj::attrib_t& a = reader.GetAttrib();
-  size_t corners = 0;
-  bool has_normals = !a.normals.empty();
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-    for (const tinyobj::index_t& idx : shape.mesh.indices) {
-      // Indices as size_t before any arithmetic: a face may name vertex 2^31 - 1 (found by
-      // fuzzing).
-      const size_t v = size_t(idx.vertex_index) * 3, n = size_t(idx.normal_index) * 3;
-      if (idx.vertex_index < 0 || v + 2 >= a.vertices.size()) {
-        r.fail(json_path, file + ": a face refers to a vertex that does not exist");
-      }
-      has_normals = has_normals && idx.normal_index >= 0 && n + 2 < a.normals.size();
-      ++corners;
-    }
-  }
-  if (corners == 0) r.fail(json_path, file + ": no faces");
-  geometry::Mesh m;
-  m.indices.reserve(corners);
-  if (has_normals) {
-    // Corners naming the same position and normal are one vertex, as the file shares them: each
-    // is transformed once a frame, not once per face around it.
-    std::unordered_map<uint64_t, uint32_t> vertex_of;
-    vertex_of.reserve(corners);
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-      for (const tinyobj::index_t& idx : shape.mesh.indices) {
-        const uint64_t key =
-            uint64_t(uint32_t(idx.vertex_index)) << 32 | uint32_t(idx.normal_index);
-        const auto [at, added] = vertex_of.try_emplace(key, uint32_t(m.positions.size()));
-        if (added) {
-          const size_t v = size_t(idx.vertex_index) * 3, n = size_t(idx.normal_index) * 3;
-          m.positions.push_back({a.vertices[v], a.vertices[v + 1], a.vertices[v + 2]});
-          m.normals.push_back({a.normals[n], a.normals[n + 1], a.normals[n + 2]});
-        }
-        m.indices.push_back(at->second);
-      }
-    }
-    return m;
-  }
-  // Without normals every face is flat: each corner is a vertex of its own with the face's
-  // normal.
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-    for (const tinyobj::index_t& idx : shape.mesh.indices) {
-      const size_t v = size_t(idx.vertex_index) * 3;
-      m.positions.push_back({a.vertices[v], a.vertices[v + 1], a.vertices[v + 2]});
-      m.indices.push_back(uint32_t(m.indices.size()));
-    }
-  }
-  m.normals.assign(m.positions.size(), glm::vec3(0));
-  for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-    const glm::vec3 n =
-        glm::cross(m.positions[t + 1] - m.positions[t], m.positions[t + 2] - m.positions[t]);
-    for (int k = 0; k < 3; ++k) m.normals[t + k] = n;
-  }
-  for (auto& n : m.normals) n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
-  return m;
 }
 
 geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& p,

@@ -17,7 +17,9 @@ geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& 
 std::string read_mesh_file(const std::string& file, const char* kind, const std::string& json_path,
                            const JsonReader& r);
 
-// Reads an OBJ file; normals from the file, else averaged from the faces. Throws SceneError.
+// Reads an OBJ file (scene/obj_loader.cpp): one vertex per distinct position and normal of its
+// face corners; a corner without a normal (or with one that is not a direction) takes the
+// crease-angle rule of geometry/crease_normals.h. Throws SceneError.
 geometry::Mesh load_obj(const std::string& file, const std::string& json_path, const JsonReader& r);
 // The same from the file's text (`file` names it in messages).
 geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
