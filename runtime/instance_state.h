@@ -32,8 +32,8 @@ struct DimmedMaterial {
 };
 
 // A covered pixel's colour: the triangle's three packed vertices (asset_format.h's PackedVertex:
-// grid positions, 16-bit normals) interpolated at its Q2.30 weights in the microcontroller tier
-// (interpolate_mcu) and shaded by the instance's material, one call a pixel.
+// grid positions, 16-bit normals) interpolated at its Q2.30 weights (packed_interpolate.h) and
+// shaded by the instance's material, one call a pixel.
 using Kernel = fx::Rgb24 (*)(const Renderer::InstanceState& s, const PackedVertex* const corner[3],
                              const int32_t weights[3]);
 

@@ -1,4 +1,5 @@
 #include "runtime/instance_state.h"
+#include "runtime/packed_interpolate.h"
 #include "spectral/variant.h"
 
 namespace spectrast::runtime {
@@ -7,22 +8,16 @@ namespace {
 using spectral::BakedSpecular;
 using spectral::Model;
 
-// A pixel's interpolation and its kernel with everything it calls inlined (its vectors'
-// normalisations, the lobe, the light loop): the firmware component's own copies, so other users
-// of the microcontroller tier keep their code as it is, and the interpolated inputs go straight
-// into the kernel's registers.
+// A pixel's interpolation (packed_interpolate.h) and its kernel with everything it calls inlined
+// (its vectors' normalisations, the lobe, the light loop): the firmware component's own copies, so
+// other users of the microcontroller tier keep their code as it is, and the interpolated inputs go
+// straight into the kernel's registers.
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse, fx::LightSet kLights>
 [[gnu::flatten]] fx::Rgb24 flat_kernel(const Renderer::InstanceState& s,
                                        const PackedVertex* const corner[3], const int32_t q[3]) {
-  const auto position = [&](int k) {
-    return fx::Vec3i{corner[k]->position[0], corner[k]->position[1], corner[k]->position[2]};
-  };
-  const auto normal = [&](int k) {
-    return fx::Vec3i{corner[k]->normal[0], corner[k]->normal[1], corner[k]->normal[2]};
-  };
-  const fx::McuInput in =
-      fx::mcu_input(fx::interpolate_mcu(q, position(0), position(1), position(2)),
-                    fx::interpolate_mcu(q, normal(0), normal(1), normal(2)), s.eye);
+  fx::Vec3i position, normal;
+  interpolate_packed(q, corner, &position, &normal);
+  const fx::McuInput in = fx::mcu_input(position, normal, s.eye);
   return fx::shade_baked_mcu<kModel, kSpec, kDiffuse, kLights, DimmedMaterial>(in, s.material,
                                                                                *s.power, s.lights);
 }

@@ -17,12 +17,37 @@ inline void bary_q30(const float bary[3], int32_t out[3]) {
   }
 }
 
+// int32_t(b * 2^30) for |b| < 2 (a truncation toward zero), from b's bits: b = m 2^(e - 23) with
+// the 24-bit significand m (hidden bit set) and e its unbiased exponent, so b 2^30 = m 2^(e + 7):
+// m shifted left by e + 7 (at most 7, as |b| < 2: below 2^31) or right by -(e + 7), which drops
+// the fraction as the conversion does, then the sign. Subnormals and zero (biased exponent 0)
+// are below 2^-126 and give 0, as the multiply does. Tested against the multiply over every
+// exponent (tests/spectral/interpolate_test.cpp).
+inline int32_t q30_from_float_bits(float b) {
+  uint32_t u;
+  __builtin_memcpy(&u, &b, sizeof u);
+  const int32_t biased = int32_t(u >> 23 & 0xffu);
+  const int32_t shift = biased - 127 + 7;  // e + 7
+  if (biased == 0 || shift < -24) return 0;
+  const uint32_t m = (u & 0x7fffffu) | 0x800000u;
+  const uint32_t magnitude = shift >= 0 ? m << shift : m >> -shift;
+  return (u >> 31) != 0 ? -int32_t(magnitude) : int32_t(magnitude);
+}
+
 // The same for the barycentrics of a sample inside its triangle, as the tile renderer produces
 // them: each is a non-negative term over the sum of all three (or a convex combination of clip
 // points' barycentrics), so in [0, 1] up to a few ulp, far from the clamps at 2: the same bits
 // without their tests.
+//
+// A core without an FPU (Cortex-M3, M0+) would spend a software multiply and conversion on each
+// (about 50 instructions); there the same truncation is read off the float's bits instead
+// (q30_from_float_bits), which is exact, so every target keeps the same weights.
 inline void bary_q30_inside(const float bary[3], int32_t out[3]) {
+#if defined(__arm__) && !defined(__ARM_FP)
+  for (int k = 0; k < 3; ++k) out[k] = q30_from_float_bits(bary[k]);
+#else
   for (int k = 0; k < 3; ++k) out[k] = int32_t(bary[k] * 1073741824.0f);
+#endif
 }
 
 // sum_k w_k v_k with Q2.30 weights; |v| < 2^32 per component keeps each product below 2^63.
