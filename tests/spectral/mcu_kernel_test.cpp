@@ -95,6 +95,19 @@ TierPlans tier_plans(const spectral::Material& material,
 // shininess limit, as the fast tier is (fast_kernel_test.cpp).
 constexpr double kMcuBound = 0.01;
 
+// The colour sums' saturating add at the int32 ends, against the int64 sum clamped.
+TEST(McuLightSum, AddSaturatingHoldsAtTheInt32Ends) {
+  const int32_t edge[] = {INT32_MIN, INT32_MIN + 1, -(1 << 30),    -1,       0,
+                          1,         1 << 30,       INT32_MAX - 1, INT32_MAX};
+  for (int32_t a : edge) {
+    for (int32_t b : edge) {
+      const int64_t wide = int64_t{a} + b;
+      const int64_t want = std::clamp<int64_t>(wide, INT32_MIN, INT32_MAX);
+      EXPECT_EQ(fx::add_saturating(a, b), want) << a << " + " << b;
+    }
+  }
+}
+
 TEST(McuKernels, AgreeWithTheExactTierForEveryModel) {
   std::vector<NamedMaterial> materials = one_material_per_model();
   NamedMaterial sharp = materials.back();  // gold: a tight highlight, at the tier's limit
