@@ -72,13 +72,13 @@ inline bool blinn_lobe_is_dark(const Vec3i& n, const Vec3i& h, const PowerTable&
   const int32_t margin = 1 << 10;
   if (power.lo <= margin) return false;
   const int64_t nh = int64_t{n.x} * h.x + int64_t{n.y} * h.y + int64_t{n.z} * h.z;
-  const int64_t nh_up = (nh >> 32) + 1;
+  const int32_t nh_up = int32_t(nh >> 32) + 1;  // below 2^29 + 1
   if (nh_up <= 0) return true;
   const uint64_t hh =
       uint64_t(int64_t{h.x} * h.x) + uint64_t(int64_t{h.y} * h.y) + uint64_t(int64_t{h.z} * h.z);
   const uint32_t lo = uint32_t(power.lo - margin);
   const uint64_t lo2 = (uint64_t{lo} * lo) >> 32;
-  return uint64_t(nh_up * nh_up) <= lo2 * (hh >> 32);
+  return uint64_t{uint32_t(nh_up)} * uint32_t(nh_up) <= lo2 * (hh >> 32);
 }
 
 template <Model kModel>
