@@ -53,8 +53,8 @@ struct ImmediateConstants {
 // The rows of [px0, px1) x [py0, py1): each row of a triangle is one run of pixels, found by
 // stepping to it; every covered pixel's depth tested, and shade(x, y, w) called with its
 // perspective-correct barycentrics when it passes (its depth already written). Inlined into the
-// triangle's draw: left to GCC it is a call per triangle with its arrays passed through memory
-// (4.8% of the firmware sequence's frame on the Cortex-M7, docs/firmware.md).
+// triangle's draw: left to GCC 12 it is a call per triangle with its arrays passed through memory
+// (docs/performance-log.md).
 template <class Int, class Shade>
 [[gnu::always_inline]] inline void walk_rows(const Int origin[3], const Int step_x[3],
                                              const Int step_y[3], const int32_t bias[3],

@@ -218,8 +218,8 @@ void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
     const VertexState* s[3] = {&vertex_states_[tri[0]], &vertex_states_[tri[1]],
                                &vertex_states_[tri[2]]};
     if constexpr (kLazy) {
-      // Unrolled: GCC keeps the loop otherwise (its body, the vertex pass, is too large to peel)
-      // and spills the three state pointers to walk them. M7 budget 21.16 M -> 20.99 M.
+      // Unrolled: GCC 12 otherwise keeps the loop (its body, the vertex pass, is too large to
+      // peel) and spills the three state pointers to walk them (docs/performance-log.md).
 #pragma GCC unroll 3
       for (int k = 0; k < 3; ++k) {
         if (s[k]->outcode == kPending)

@@ -34,7 +34,7 @@ SetupResult setup_triangle(const SnappedVertex v[3], int64_t area2, const SetupS
     const SnappedVertex& from = v[(k + 1) % 3];
     const SnappedVertex& to = v[(k + 2) % 3];
     // edge_coefficients (setup.h), written out: through the helper GCC 12 allocates this loop's
-    // registers worse, 49,800 instructions more on the Cortex-M7 budget frame (measured).
+    // registers worse (docs/performance-log.md).
     // Direction of the edge as the positively oriented triangle runs it.
     const int32_t dx = (to.x - from.x) * orientation;
     const int32_t dy = (to.y - from.y) * orientation;

@@ -133,8 +133,8 @@ Rgb24 sum_lights(const Vec3& position, const Material& m, const Lights& lights,
     int32_t atten = kOne24;
     if constexpr (kLights == LightSet::kDirectional) {
       // As light_vector_fast, written out: inlined into the firmware's generated shade(), the
-      // scene's constant light vectors fold into the code (a shared helper changed GCC's
-      // inlining there and cost the M7 budget frame 4.1 M instructions, measured).
+      // scene's constant light vectors fold into the code, which a shared helper keeps GCC 12
+      // from doing (docs/performance-log.md).
       const Vec3& u = lights.light[li].to_light;
       l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
     } else if (!light_vector_fast(lights.light[li], position, &l, &atten)) {
