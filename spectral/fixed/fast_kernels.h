@@ -42,30 +42,31 @@ inline int32_t reflect_component(int32_t n, int32_t cos_in, int32_t l) {
   return clamp_unit_q30(r);
 }
 
-template <Model kModel>
-inline FixedTerms fast_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
-                             const PowerTable& power) {
-  const int32_t c = dot_fast(n, l);
-  if (c <= 0) return {0, 0};
-  if constexpr (kModel == Model::kLambert) {
-    return {c, 0};
-  } else if constexpr (kModel == Model::kPhong) {
-    const Vec3i r{reflect_component(n.x, c, l.x), reflect_component(n.y, c, l.y),
-                  reflect_component(n.z, c, l.z)};
-    const int32_t cr = dot_fast(r, v);
-    return {c, cr > 0 ? power_of(power, cr) : 0};
-  } else {
-    // H from the vector L + V, normalised: at a grazing mirror angle L + V is tiny but exact, and
-    // normalize_fast's scaling keeps its direction; the scalar form (N.L + N.V) / sqrt(2 + 2 L.V)
-    // loses it entirely to cancellation in 2 + 2 L.V (the stability report's grazing case).
-    // (L + V) / 2 has the same direction and fits int32.
-    Vec3i h{int32_t((int64_t{l.x} + v.x) >> 1), int32_t((int64_t{l.y} + v.y) >> 1),
-            int32_t((int64_t{l.z} + v.z) >> 1)};
-    if (!normalize_fast(h)) return {c, 0};  // L = -V
-    const int32_t ch = dot_fast(n, h);
-    return {c, ch > 0 ? power_of(power, ch) : 0};
+// The fast tier's vector arithmetic for model_terms (model_terms.h): int32 vectors, unit ones in
+// Q2.30 from normalize_fast, cos^n from the material's table (power_of).
+struct FastOps {
+  using Vector = Vec3i;
+  using Power = PowerTable;
+  static int32_t dot(const Vec3i& a, const Vec3i& b) { return dot_fast(a, b); }
+  static Vec3i reflect(const Vec3i& n, const Vec3i& l, int32_t c) {
+    return {reflect_component(n.x, c, l.x), reflect_component(n.y, c, l.y),
+            reflect_component(n.z, c, l.z)};
   }
-}
+  // (L + V) / 2: the direction of L + V in int32. Normalised from the vector rather than by the
+  // scalar form (N.L + N.V) / sqrt(2 + 2 L.V): at a grazing mirror angle L + V is tiny but exact
+  // and normalize_fast's scaling keeps its direction, where 2 + 2 L.V loses it entirely to
+  // cancellation (the stability report's grazing case).
+  static Vec3i half_vector(const Vec3i& l, const Vec3i& v) {
+    return {int32_t((int64_t{l.x} + v.x) >> 1), int32_t((int64_t{l.y} + v.y) >> 1),
+            int32_t((int64_t{l.z} + v.z) >> 1)};
+  }
+  static bool lobe_is_dark(const Vec3i&, const Vec3i&, const PowerTable&) { return false; }
+  static bool normalize(Vec3i& v) { return normalize_fast(v); }
+  static int32_t lobe(const PowerTable& power, const Vec3i& a, const Vec3i& b) {
+    const int32_t c = dot_fast(a, b);
+    return c > 0 ? power_of(power, c) : 0;
+  }
+};
 
 // A Q2.30 factor times a Q8.24 attenuation, in Q8.24, saturating.
 inline int32_t attenuate_q24(int32_t factor, int32_t atten) {
@@ -164,8 +165,9 @@ Rgb24 shade_baked_fast(const ShadingInput& in, const Material& m, const PowerTab
                        const Lights& lights) {
   Vec3i n = narrow(in.normal), v = narrow(in.eye - in.position);
   if (!normalize_fast(n) || !normalize_fast(v)) return {0, 0, 0};
-  return sum_lights<FastSum, kSpec, kDiffuse, kLights>(
-      in.position, m, lights, [&](const Vec3i& l) { return fast_terms<kModel>(n, l, v, power); });
+  return sum_lights<FastSum, kSpec, kDiffuse, kLights>(in.position, m, lights, [&](const Vec3i& l) {
+    return model_terms<kModel, FastOps>(n, l, v, power);
+  });
 }
 
 }  // namespace spectrast::spectral::fixed

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "spectral/bake.h"
+#include "spectral/fixed/model_terms.h"
 #include "spectral/fixed/power.h"
 #include "spectral/fixed/vector.h"
 
@@ -85,30 +86,23 @@ inline bool light_vector(const Light& light, Vec3 p, Vec3* l, int32_t* atten) {
   return true;
 }
 
-struct FixedTerms {
-  int32_t cos_in;    // Q2.30, > 0 when lit
-  int32_t specular;  // Q2.30
-};
-
-template <Model kModel>
-inline FixedTerms fixed_terms(Vec3 n, Vec3 l, Vec3 v, uint32_t n_q8) {
-  const int32_t c = dot30(n, l);
-  if (c <= 0) return {0, 0};
-  if constexpr (kModel == Model::kLambert) {
-    return {c, 0};
-  } else if constexpr (kModel == Model::kPhong) {
-    // R = 2 (N.L) N - L
-    const Vec3 r{2 * n.x * c / kOne30 - l.x, 2 * n.y * c / kOne30 - l.y,
-                 2 * n.z * c / kOne30 - l.z};
-    if (dot30(r, v) <= 0) return {c, 0};
-    return {c, int32_t(pow_q30(one_minus_cos_q62(r, v), n_q8))};
-  } else {
-    Vec3 h = l + v;
-    if (!normalize(h)) return {c, 0};  // L = -V
-    if (dot30(n, h) <= 0) return {c, 0};
-    return {c, int32_t(pow_q30(one_minus_cos_q62(n, h), n_q8))};
+// The exact tier's vector arithmetic for model_terms (model_terms.h): int64 vectors, unit ones in
+// Q2.30; cos^n from the two vectors by pow_q30 (power.h), the shininess n in Q24.8.
+struct ExactOps {
+  using Vector = Vec3;
+  using Power = uint32_t;
+  static int32_t dot(const Vec3& a, const Vec3& b) { return dot30(a, b); }
+  static Vec3 reflect(const Vec3& n, const Vec3& l, int32_t c) {
+    return {2 * n.x * c / kOne30 - l.x, 2 * n.y * c / kOne30 - l.y, 2 * n.z * c / kOne30 - l.z};
   }
-}
+  static Vec3 half_vector(const Vec3& l, const Vec3& v) { return l + v; }
+  static bool lobe_is_dark(const Vec3&, const Vec3&, uint32_t) { return false; }
+  static bool normalize(Vec3& v) { return fixed::normalize(v); }
+  static int32_t lobe(uint32_t n_q8, const Vec3& a, const Vec3& b) {
+    if (dot30(a, b) <= 0) return 0;
+    return int32_t(pow_q30(one_minus_cos_q62(a, b), n_q8));
+  }
+};
 
 // factor (Q2.30) * attenuation (Q8.24) in Q2.30, saturating.
 inline int64_t attenuate(int32_t factor, int32_t atten) {
@@ -145,7 +139,7 @@ Rgb24 over_lit_lights(const ShadingInput& in, const Lights& lights, uint32_t shi
     Vec3 l;
     int32_t atten;
     if (!light_vector(lights.light[li], in.position, &l, &atten)) continue;
-    const FixedTerms t = fixed_terms<kModel>(n, l, v, shininess_q8);
+    const FixedTerms t = model_terms<kModel, ExactOps>(n, l, v, shininess_q8);
     if (t.cos_in <= 0) continue;
     per_light(li, t, attenuate(t.cos_in, atten), attenuate(t.specular, atten), acc);
   }

@@ -81,31 +81,32 @@ inline bool blinn_lobe_is_dark(const Vec3i& n, const Vec3i& h, const PowerTable&
   return uint64_t{uint32_t(nh_up)} * uint32_t(nh_up) <= lo2 * (hh >> 32);
 }
 
-template <Model kModel>
-inline FixedTerms mcu_terms(const Vec3i& n, const Vec3i& l, const Vec3i& v,
-                            const PowerTable& power) {
-  const int32_t c = dot_mcu(n, l);
-  if (c <= 0) return {0, 0};
-  if constexpr (kModel == Model::kLambert) {
-    return {c, 0};
-  } else if constexpr (kModel == Model::kPhong) {
-    // R = 2 (N.L) N - L: n c / 2^32 is Q4.28, so 2 n c in Q2.30 is 8 times it; clamped to [-1, 1].
-    const auto reflect = [c](int32_t n_i, int32_t l_i) {
-      const int64_t r = int64_t{mul_hi(n_i, c)} * 8 - l_i;
-      return clamp_unit_q30(r);
+// The microcontroller tier's vector arithmetic for model_terms (model_terms.h): high-word
+// products (mcu_vector.h), cos^n from the material's table, and Blinn's dark-lobe test.
+struct McuOps {
+  using Vector = Vec3i;
+  using Power = PowerTable;
+  static int32_t dot(const Vec3i& a, const Vec3i& b) { return dot_mcu(a, b); }
+  // R = 2 (N.L) N - L: n c / 2^32 is Q4.28, so 2 n c in Q2.30 is 8 times it; clamped to [-1, 1].
+  static Vec3i reflect(const Vec3i& n, const Vec3i& l, int32_t c) {
+    const auto component = [c](int32_t n_i, int32_t l_i) {
+      return clamp_unit_q30(int64_t{mul_hi(n_i, c)} * 8 - l_i);
     };
-    const Vec3i r{reflect(n.x, l.x), reflect(n.y, l.y), reflect(n.z, l.z)};
-    const int32_t cr = dot_mcu(r, v);
-    return {c, cr > 0 ? power_of(power, cr) : 0};
-  } else {
-    // H from the vector (L + V) / 2, exact, as the fast tier (its grazing-angle reason holds).
-    Vec3i h{halving_add(l.x, v.x), halving_add(l.y, v.y), halving_add(l.z, v.z)};
-    if (blinn_lobe_is_dark(n, h, power)) return {c, 0};
-    if (!normalize_mcu(h)) return {c, 0};  // L = -V
-    const int32_t ch = dot_mcu(n, h);
-    return {c, ch > 0 ? power_of(power, ch) : 0};
+    return {component(n.x, l.x), component(n.y, l.y), component(n.z, l.z)};
   }
-}
+  // (L + V) / 2, exact, as the fast tier's (its grazing-angle reason holds).
+  static Vec3i half_vector(const Vec3i& l, const Vec3i& v) {
+    return {halving_add(l.x, v.x), halving_add(l.y, v.y), halving_add(l.z, v.z)};
+  }
+  static bool lobe_is_dark(const Vec3i& n, const Vec3i& h, const PowerTable& power) {
+    return blinn_lobe_is_dark(n, h, power);
+  }
+  static bool normalize(Vec3i& v) { return normalize_mcu(v); }
+  static int32_t lobe(const PowerTable& power, const Vec3i& a, const Vec3i& b) {
+    const int32_t c = dot_mcu(a, b);
+    return c > 0 ? power_of(power, c) : 0;
+  }
+};
 
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny,
           class Material = BakedMaterial>  // sum_lights's
@@ -122,7 +123,7 @@ Rgb24 shade_baked_mcu(const McuInput& in, const Material& m, const PowerTable& p
   if (!normalize_mcu(n) || !normalize_mcu(v)) return {0, 0, 0};
   return sum_lights<McuSum, kSpec, kDiffuse, kLights>(
       {in.position.x, in.position.y, in.position.z}, m, lights,
-      [&](const Vec3i& l) { return mcu_terms<kModel>(n, l, v, power); });
+      [&](const Vec3i& l) { return model_terms<kModel, McuOps>(n, l, v, power); });
 }
 
 }  // namespace spectrast::spectral::fixed
