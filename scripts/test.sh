@@ -8,11 +8,18 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh --all
 jobs="$(nproc)"
+# Each stage's wall time, printed as it ends (where a CI run's minutes go).
+stage_start=$SECONDS
+stage_done() {
+  echo "-- $1: $((SECONDS - stage_start)) s"
+  stage_start=$SECONDS
+}
 
 build() {
   echo "== preset $1: configure and build"
   cmake --preset "$1" >/dev/null
   cmake --build --preset "$1" -j "${jobs}"
+  stage_done "build $1"
 }
 
 # The host build first: the cross builds compile its generated sources and compare against it.
@@ -21,9 +28,11 @@ for preset in aarch64 armhf cortex-m3 cortex-m7; do
   build "${preset}"
   echo "== preset ${preset}: ctest"
   ctest --preset "${preset}" -j "${jobs}"
+  stage_done "ctest ${preset}"
 done
 echo "== preset default: ctest"
 ctest --preset default -j "${jobs}"
+stage_done "ctest default"
 build asan
 echo "== preset asan: ctest"
 # The asan test preset leaves out the labels board (the virtual board runs the aarch64 build's
@@ -32,6 +41,8 @@ echo "== preset asan: ctest"
 # packaging does not depend on sanitizers) and soak (not in the default run). A preset's label
 # filter is not replaced by -LE on the command line, so it is stated there only.
 ctest --preset asan -j "${jobs}"
+stage_done "ctest asan"
 echo "== fuzzing: every target, a fixed number of runs from a fixed seed (scripts/fuzz.sh)"
 scripts/fuzz.sh --runs 4000
+stage_done "fuzzing"
 echo "test: every preset passed, and the fuzz targets found nothing"
