@@ -129,33 +129,35 @@ template <class Ops, BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class
 Rgb24 sum_lights(const Vec3& position, const Material& m, const Lights& lights,
                  const Terms& terms) {
   typename Ops::Acc acc[3] = {0, 0, 0};
-  for (uint32_t li = 0; li < lights.count; ++li) {
-    Vec3i l;
-    int32_t atten = kOne24;
+  const auto light_vector = [&](const Light& light, Vec3i* l, int32_t* atten) {
     if constexpr (kLights == LightSet::kDirectional) {
       // As light_vector_fast, written out: inlined into the firmware's generated shade(), the
       // scene's constant light vectors fold into the code, which a shared helper keeps GCC 12
       // from doing (docs/performance-log.md).
-      const Vec3& u = lights.light[li].to_light;
-      l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
-    } else if (!light_vector_fast(lights.light[li], position, &l, &atten)) {
-      continue;
+      const Vec3& u = light.to_light;
+      *l = {int32_t(u.x), int32_t(u.y), int32_t(u.z)};
+      return true;
+    } else {
+      return light_vector_fast(light, position, l, atten);
     }
-    const FixedTerms t = terms(l);
-    if (t.cos_in <= 0) continue;
-    const typename Ops::Factors f = Ops::factors(t, atten);
-    const BakedPair& p = m.pair[li];
-    if constexpr (kDiffuse) {
-      for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.diffuse, p.kd[c]);
-    }
-    if (Ops::dark(f)) continue;  // a dark lobe (most of a shiny surface) adds exactly nothing
-    if constexpr (kSpec == BakedSpecular::kConstant) {
-      for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.specular, p.ks[c]);
-    } else if constexpr (kSpec == BakedSpecular::kTable) {
-      const typename Ops::Step step = Ops::table_step(t.cos_in);
-      for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.specular, Ops::table_at(p, step, c));
-    }
-  }
+  };
+  for_lit_lights<Vec3i>(lights, light_vector, terms,
+                        [&](uint32_t li, const FixedTerms& t, int32_t atten) {
+                          const typename Ops::Factors f = Ops::factors(t, atten);
+                          const BakedPair& p = m.pair[li];
+                          if constexpr (kDiffuse) {
+                            for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.diffuse, p.kd[c]);
+                          }
+                          // A dark lobe (most of a shiny surface) adds exactly nothing.
+                          if (Ops::dark(f)) return;
+                          if constexpr (kSpec == BakedSpecular::kConstant) {
+                            for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.specular, p.ks[c]);
+                          } else if constexpr (kSpec == BakedSpecular::kTable) {
+                            const typename Ops::Step step = Ops::table_step(t.cos_in);
+                            for (int c = 0; c < 3; ++c)
+                              Ops::add(acc[c], f.specular, Ops::table_at(p, step, c));
+                          }
+                        });
   return {Ops::finish(acc[0]), Ops::finish(acc[1]), Ops::finish(acc[2])};
 }
 

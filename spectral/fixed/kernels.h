@@ -127,22 +127,42 @@ inline int32_t lerp_q30(int64_t a, int64_t b, int64_t f) {
   return saturate_i32(a + ((b - a) * f >> 30));
 }
 
-// The loop both kernels share: normalise N and V, then for every light that lights the point
-// call per_light(light index, terms, diffuse factor, specular factor, acc), factors attenuated.
+// The one light loop of every fixed-point kernel: for each light, its vector to the point and
+// its attenuation (Q8.24) from `light_vector(light, &l, &atten)` (false: the point is at the
+// light), the model's terms from `terms(l)`, and `lit(light index, terms, atten)` where the
+// light lights the point (cos_in > 0). Always inline: GCC 12 otherwise leaves it out of line in
+// the exact tier's kernels, their captures passed through memory (docs/performance-log.md).
+template <class Vector, class LightVector, class Terms, class Lit>
+[[gnu::always_inline]] inline void for_lit_lights(const Lights& lights,
+                                                  const LightVector& light_vector,
+                                                  const Terms& terms, const Lit& lit) {
+  for (uint32_t li = 0; li < lights.count; ++li) {
+    Vector l;
+    int32_t atten = kOne24;
+    if (!light_vector(lights.light[li], &l, &atten)) continue;
+    const FixedTerms t = terms(l);
+    if (t.cos_in <= 0) continue;
+    lit(li, t, atten);
+  }
+}
+
+// The exact tier's: N and V normalised, then per_light(light index, terms, diffuse factor,
+// specular factor, acc) for every light that lights the point, the factors attenuated.
 template <Model kModel, class PerLight>
 Rgb24 over_lit_lights(const ShadingInput& in, const Lights& lights, uint32_t shininess_q8,
                       PerLight&& per_light) {
   Vec3 n = in.normal, v = in.eye - in.position;
   if (!normalize(n) || !normalize(v)) return {0, 0, 0};
   int64_t acc[3] = {0, 0, 0};
-  for (uint32_t li = 0; li < lights.count; ++li) {
-    Vec3 l;
-    int32_t atten;
-    if (!light_vector(lights.light[li], in.position, &l, &atten)) continue;
-    const FixedTerms t = model_terms<kModel, ExactOps>(n, l, v, shininess_q8);
-    if (t.cos_in <= 0) continue;
-    per_light(li, t, attenuate(t.cos_in, atten), attenuate(t.specular, atten), acc);
-  }
+  for_lit_lights<Vec3>(
+      lights,
+      [&](const Light& light, Vec3* l, int32_t* atten) {
+        return light_vector(light, in.position, l, atten);
+      },
+      [&](const Vec3& l) { return model_terms<kModel, ExactOps>(n, l, v, shininess_q8); },
+      [&](uint32_t li, const FixedTerms& t, int32_t atten) {
+        per_light(li, t, attenuate(t.cos_in, atten), attenuate(t.specular, atten), acc);
+      });
   return finish(acc);
 }
 
