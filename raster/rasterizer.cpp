@@ -268,15 +268,20 @@ void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_c
   });
 }
 void Rasterizer::submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count,
-                                const uint8_t* indices, uint32_t triangle_count,
-                                uint32_t prim_base) {
+                                const uint8_t* indices, uint32_t triangle_count, uint32_t prim_base,
+                                Reach reach) {
+  if (config_.immediate && reach == Reach::kInsideWindow) {
+    submit_snapped_triangles<uint8_t, Pass::kImmediate, true>(vertices, vertex_count, indices,
+                                                              triangle_count, prim_base);
+    return;
+  }
   with_pass([&](auto pass) {
     submit_snapped_triangles<uint8_t, decltype(pass)::value>(vertices, vertex_count, indices,
                                                              triangle_count, prim_base);
   });
 }
 
-template <class Index, Rasterizer::Pass kPass>
+template <class Index, Rasterizer::Pass kPass, bool kInsideWindow>
 void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
                                           const Index* indices, uint32_t triangle_count,
                                           uint32_t prim_base) {
@@ -290,7 +295,8 @@ void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_
       continue;
     }
     const SnappedVertex v[3] = {vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]};
-    if (kPass != Pass::kFrame && outside_window(v[0], v[1], v[2])) {  // as submit_triangles
+    if (kPass != Pass::kFrame && !kInsideWindow &&
+        outside_window(v[0], v[1], v[2])) {  // as submit_triangles
       ++stats_.outside;
       continue;
     }

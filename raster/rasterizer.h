@@ -101,8 +101,12 @@ class Rasterizer {
   // does with such vertices.
   void submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                       uint32_t triangle_count, uint32_t prim_base);
+  // `reach`: kInsideWindow when the caller knows every vertex lies within an immediate pass's
+  // window (a bound of the meshlet's screen box), so the per-triangle window test is skipped; a
+  // triangle outside it anyway draws nothing, as the sink's draw keeps to its window.
+  enum class Reach : uint8_t { kUnknown, kInsideWindow };
   void submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count, const uint8_t* indices,
-                      uint32_t triangle_count, uint32_t prim_base);
+                      uint32_t triangle_count, uint32_t prim_base, Reach reach = Reach::kUnknown);
   // submit_clip (prim_base 0) for a mesh in clusters of `cluster_triangles` consecutive triangles
   // (the last may be shorter), clusters[c] the bounds of cluster c: a cluster the rasterizer would
   // cull whole (cluster_cull.h, against `view`, the frame's) is skipped, and a vertex is projected
@@ -169,7 +173,7 @@ class Rasterizer {
   template <class Vertex, bool kLazy, class Index, Pass kPass>
   void submit_triangles(const Vertex* vertices, uint32_t vertex_count, const Index* indices,
                         uint32_t first, uint32_t end, uint32_t prim_base, const Viewport& viewport);
-  template <class Index, Pass kPass>
+  template <class Index, Pass kPass, bool kInsideWindow = false>
   void submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
                                 const Index* indices, uint32_t triangle_count, uint32_t prim_base);
   template <class Vertex>

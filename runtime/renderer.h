@@ -157,7 +157,8 @@ class Renderer {
   FrameStatus prepare(const FrameInput& input, FrameResult& result);
   template <class Visit>
   void for_each_meshlet(const raster::PixelWindow& window, Visit&& visit) const;
-  void submit_meshlet(StripCanvas& canvas, uint32_t instance, uint32_t meshlet);
+  void submit_meshlet(StripCanvas& canvas, uint32_t instance, uint32_t meshlet,
+                      raster::Rasterizer::Reach reach);
   bool snap_fixed(const InstanceState& s, const MeshletRecord& ml);
   bool snap_float(const InstanceState& s, const MeshletRecord& ml);
   void draw_strip(uint32_t strip, const Output& out, FrameResult& result);

@@ -3,6 +3,7 @@
 // depth-test winners, depths and barycentrics, for strips of any height, with micro-triangles,
 // triangles too large for the int32 walk, pieces clipped at the near plane and the guard band,
 // and depth ties decided by submission order.
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -158,6 +159,49 @@ TEST(Immediate, StripsOfAnyHeightGiveTheTiledFrame) {
       EXPECT_EQ(sum.clipped, tiled_stats.clipped);
     }
   }
+}
+
+// Snapped triangles handed over with Reach::kInsideWindow skip the per-triangle window test, and
+// a wrong hint costs nothing but that: a triangle outside the strip draws nothing (the sink's
+// draw keeps to its window), so the frame and the accounting equal those of kUnknown.
+TEST(Immediate, AnInsideWindowHintNeverChangesTheFrame) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int32_t> x(-20 * 256, (kWidth + 20) * 256);
+  std::uniform_int_distribution<int32_t> y(-20 * 256, (kHeight + 20) * 256);
+  std::uniform_int_distribution<int32_t> d(-6 * 256, 6 * 256);
+  std::uniform_real_distribution<float> z(0.05f, 0.95f);
+  std::vector<raster::SnappedVertex> v;
+  for (int t = 0; t < 85; ++t) {  // 255 vertices: uint8 indices
+    const int32_t cx = x(rng), cy = y(rng);
+    for (int k = 0; k < 3; ++k) v.push_back({cx + d(rng), cy + d(rng), z(rng), 1.0f});
+  }
+  std::vector<uint8_t> idx(v.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = uint8_t(i);
+  const raster::RasterConfig c = config(true);
+  std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
+  raster::Rasterizer r;
+  ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
+  const auto draw = [&](raster::Rasterizer::Reach reach, raster::FrameStats* sum) {
+    Frame to;
+    std::vector<float> depth(size_t(kWidth) * 32);
+    for (int32_t y0 = 0; y0 < kHeight; y0 += 32) {
+      const int32_t y1 = y0 + 32 < kHeight ? y0 + 32 : kHeight;
+      std::fill(depth.begin(), depth.end(), 1.0f);
+      Strip strip{&to, {depth.data(), 0, y0, kWidth, y1, kWidth}};
+      EXPECT_TRUE(r.begin_immediate({0, y0, kWidth, y1}, {&strip, &Strip::draw}));
+      r.submit_snapped(v.data(), uint32_t(v.size()), idx.data(), uint32_t(idx.size() / 3), 0,
+                       reach);
+      EXPECT_EQ(r.stats().submitted, r.stats().accounted());
+      *sum += r.stats();
+    }
+    return to.px;
+  };
+  raster::FrameStats tested, hinted;
+  const std::vector<uint64_t> want = draw(raster::Rasterizer::Reach::kUnknown, &tested);
+  EXPECT_EQ(draw(raster::Rasterizer::Reach::kInsideWindow, &hinted), want);
+  EXPECT_EQ(hinted.drawn, tested.drawn);
+  EXPECT_GT(tested.outside, 0u);
+  EXPECT_NE(std::count(want.begin(), want.end(), uint64_t{0x5eed}), ptrdiff_t(want.size()));
 }
 
 TEST(Immediate, RefusesWhatItCannotDraw) {
