@@ -33,6 +33,9 @@ done
 echo "== preset default: ctest"
 ctest --preset default -j "${jobs}"
 stage_done "ctest default"
+# The asan build (CMakePresets.json) keeps line tables only (-g1: what the sanitizers' reports
+# print, for a quarter less compile time than -g) and leaves out the benchmarks, whose tests the
+# asan test preset does not run.
 build asan
 echo "== preset asan: ctest"
 # The asan test preset leaves out the labels board (the virtual board runs the aarch64 build's
