@@ -211,9 +211,9 @@ int32_t Renderer::strip_height(uint32_t strip) const {
   return left < rows ? left : rows;
 }
 
-// Calls visit(instance, meshlet of its mesh, inside) for the frame's meshlets that can reach the
+// Calls visit(instance, meshlet of its mesh, reach) for the frame's meshlets that can reach the
 // window's pixels, instance by instance, each in its mesh's order (the order of a single pass);
-// inside: every pixel the meshlet can reach lies in the window.
+// reach is kInsideWindow when every pixel the meshlet can reach lies in the window.
 template <class Visit>
 void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visit&& visit) const {
   const int32_t x0 = window.x0, x1 = window.x1, y0 = window.y0, y1 = window.y1;
@@ -224,7 +224,10 @@ void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visit&& visit
     for (uint32_t k = 0; k < s.mesh.record->meshlet_count; ++k) {
       const int16_t* box = boxes[k];  // x0, x1, y0, y1, or x0 > x1
       if (box[0] > box[1] || box[1] < x0 || box[0] >= x1 || box[3] < y0 || box[2] >= y1) continue;
-      visit(i, k, box[0] >= x0 && box[1] < x1 && box[2] >= y0 && box[3] < y1);
+      const bool inside = box[0] >= x0 && box[1] < x1 && box[2] >= y0 && box[3] < y1;
+      visit(
+          i, k,
+          inside ? raster::Rasterizer::Reach::kInsideWindow : raster::Rasterizer::Reach::kUnknown);
     }
   }
 }
@@ -299,10 +302,8 @@ void Renderer::draw_strip_in(uint32_t strip, const Output& out, FrameResult& res
   clear_depth(depth_, size_t(config_.width) * size_t(y1 - y0));
   const raster::PixelWindow window{0, y0, config_.width, y1};
   raster_.begin_immediate(window, raster::TriangleSink{&canvas, &draw_to_canvas<kFormat>});
-  for_each_meshlet(window, [&](uint32_t i, uint32_t k, bool inside) {
-    submit_meshlet(
-        canvas, i, k,
-        inside ? raster::Rasterizer::Reach::kInsideWindow : raster::Rasterizer::Reach::kUnknown);
+  for_each_meshlet(window, [&](uint32_t i, uint32_t k, raster::Rasterizer::Reach reach) {
+    submit_meshlet(canvas, i, k, reach);
     ++result.meshlets_drawn;
   });
   ++result.passes;

@@ -16,14 +16,12 @@ namespace spectrast::scene {
 namespace {
 
 // A file normal as a unit vector, normalised in double (a float's square sum under- or
-// overflows for components near 1e-20 or 1e20); false when it is not a direction: zero, or not
-// finite.
-bool unit_normal(const float* n, glm::vec3* out) {
+// overflows for components near 1e-20 or 1e20); the zero vector when it is not a direction:
+// zero, or not finite.
+glm::vec3 unit_normal(const float* n) {
   const glm::dvec3 d(n[0], n[1], n[2]);
   const double length = glm::length(d);
-  if (!(length > 0 && std::isfinite(length))) return false;
-  *out = glm::vec3(d / length);
-  return true;
+  return length > 0 && std::isfinite(length) ? glm::vec3(d / length) : glm::vec3(0);
 }
 
 struct Corner {
@@ -50,10 +48,8 @@ geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
   const tinyobj::attrib_t& a = reader.GetAttrib();
   const size_t position_count = a.vertices.size() / 3, normal_count = a.normals.size() / 3;
   std::vector<Corner> corners;
-  std::vector<glm::vec3> file_normals(normal_count);
-  std::vector<bool> normal_usable(normal_count);
-  for (size_t n = 0; n < normal_count; ++n)
-    normal_usable[n] = unit_normal(&a.normals[3 * n], &file_normals[n]);
+  std::vector<glm::vec3> file_normals(normal_count);  // zero where not a direction
+  for (size_t n = 0; n < normal_count; ++n) file_normals[n] = unit_normal(&a.normals[3 * n]);
   bool every_corner_has_a_normal = true;
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     for (const tinyobj::index_t& idx : shape.mesh.indices) {
@@ -68,7 +64,8 @@ geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
                file + ": a face refers to normal " + std::to_string(int64_t{idx.normal_index} + 1) +
                    ", which does not exist (the file has " + std::to_string(normal_count) + ")");
       }
-      const bool has = idx.normal_index >= 0 && normal_usable[size_t(idx.normal_index)];
+      const bool has =
+          idx.normal_index >= 0 && file_normals[size_t(idx.normal_index)] != glm::vec3(0);
       every_corner_has_a_normal = every_corner_has_a_normal && has;
       corners.push_back({uint32_t(idx.vertex_index), has ? idx.normal_index : -1});
     }
