@@ -1,5 +1,6 @@
 // Renderer::prepare: the per-frame state of every visible instance (instance_state.h) and the
 // pixels each of its meshlets can reach, before the frame's first pass.
+#include "runtime/draw_order.h"
 #include "runtime/instance_state.h"
 
 namespace spectrast::runtime {
@@ -85,6 +86,8 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
 
   uint32_t meshlets = 0;
   instance_count_ = 0;
+  draw_count_ = 0;
+  DepthRange depths;
   for (uint32_t i = 0; i < in.instance_count; ++i) {
     const Instance& inst = in.instances[i];
     if (inst.mesh >= pack.mesh_count() || inst.material >= pack.material_count())
@@ -197,19 +200,30 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
     s.kernel = select_kernel(m, all_directional);
     s.power = m.power == kNoPower ? &pack.power(0) : &pack.power(m.power);
     // The meshlets: skipped whole when their cone culls them (cluster_cull.h: exactly the frame
-    // the rasterizer would draw), else the rows they can reach.
+    // the rasterizer would draw), else the rows they can reach and their place in the order.
     const raster::ClusterView view = raster::cluster_view(clip_from_object_units, raster_.config());
+    // The draw order's key (draw_order.h): the least clip z of the meshlet's bounding sphere,
+    // its centre's less the radius times how far clip z moves per object unit.
+    const float* zr = clip_from_object_units[2];
+    const float z_per_unit = __builtin_sqrtf((zr[0] * zr[0] + zr[1] * zr[1]) + zr[2] * zr[2]);
     for (uint32_t k = 0; k < s.mesh.record->meshlet_count; ++k) {
       int16_t* box = meshlet_boxes_[meshlets + k];
       const MeshletRecord& ml = s.mesh.meshlets[k];
       if (raster::cluster_never_drawn(ml.bounds, view) ||
           !meshlet_box(ml, clip_from_object_units, config_.width, config_.height, box)) {
-        box[0] = 1, box[1] = 0;
         ++result.meshlets_culled;
+        continue;
       }
+      const float* c = ml.bounds.center;
+      const float* z = clip_from_object_units[2];
+      const float nearest =
+          (((z[0] * c[0] + z[1] * c[1]) + z[2] * c[2]) + z[3]) - ml.bounds.radius * z_per_unit;
+      draw_entries_[draw_count_++] = {nearest, (instance_count_ - 1) << 24 | k};
+      depths.add(nearest);
     }
     meshlets += s.mesh.record->meshlet_count;
   }
+  sort_draw_order(draw_entries_, draw_count_, depths, draw_order_);
   return FrameStatus::kOk;
 }
 

@@ -1,6 +1,7 @@
 #include "runtime/renderer.h"
 
 #include "raster/arena.h"
+#include "runtime/draw_order.h"
 #include "runtime/instance_state.h"
 #include "runtime/strip_draw.h"
 
@@ -14,6 +15,8 @@ struct Renderer::Layout {
   fx::BakedPair* pairs;  // light_count per instance
   int16_t (*meshlet_boxes)[4];
   uint32_t* meshlet_first;
+  DrawEntry* draw_entries;
+  uint32_t* draw_order;
   raster::ClipVertex* clip;
   raster::SnappedVertex* snapped;
   uint8_t* strips[2];
@@ -137,6 +140,8 @@ size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t*
   out->pairs = arena.take<fx::BakedPair>(size_t{c.max_instances} * pack.light_count());
   out->meshlet_boxes = reinterpret_cast<int16_t(*)[4]>(arena.take<uint64_t>(c.max_meshlets));
   out->meshlet_first = arena.take<uint32_t>(c.max_instances);
+  out->draw_entries = arena.take<DrawEntry>(c.max_meshlets);
+  out->draw_order = arena.take<uint32_t>(c.max_meshlets);
   out->clip = arena.take<raster::ClipVertex>(kMeshletVertices);
   out->snapped = arena.take<raster::SnappedVertex>(kMeshletVertices);
   const size_t strip_bytes = size_t(c.width) * bytes_per_pixel(c.format) * strip_rows_px(c);
@@ -183,6 +188,9 @@ InitError Renderer::init(const RuntimeConfig& config, const AssetPack& pack, voi
     instances_[i].material.pair = l.pairs + size_t{i} * pack.light_count();
   meshlet_boxes_ = l.meshlet_boxes;
   meshlet_first_ = l.meshlet_first;
+  draw_entries_ = l.draw_entries;
+  draw_order_ = l.draw_order;
+  draw_count_ = 0;
   clip_ = l.clip;
   snapped_ = l.snapped;
   strips_[0] = l.strips[0];
@@ -212,23 +220,18 @@ int32_t Renderer::strip_height(uint32_t strip) const {
 }
 
 // Calls visit(instance, meshlet of its mesh, reach) for the frame's meshlets that can reach the
-// window's pixels, instance by instance, each in its mesh's order (the order of a single pass);
-// reach is kInsideWindow when every pixel the meshlet can reach lies in the window.
+// window's pixels, in the frame's draw order (draw_order.h: the same in every pass); reach is
+// kInsideWindow when every pixel the meshlet can reach lies in the window.
 template <class Visit>
 void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visit&& visit) const {
   const int32_t x0 = window.x0, x1 = window.x1, y0 = window.y0, y1 = window.y1;
-  for (uint32_t i = 0; i < instance_count_; ++i) {
-    const InstanceState& s = instances_[i];
-    if (s.mesh.record == nullptr) continue;  // not visible
-    const int16_t(*boxes)[4] = meshlet_boxes_ + meshlet_first_[i];
-    for (uint32_t k = 0; k < s.mesh.record->meshlet_count; ++k) {
-      const int16_t* box = boxes[k];  // x0, x1, y0, y1, or x0 > x1
-      if (box[0] > box[1] || box[1] < x0 || box[0] >= x1 || box[3] < y0 || box[2] >= y1) continue;
-      const bool inside = box[0] >= x0 && box[1] < x1 && box[2] >= y0 && box[3] < y1;
-      visit(
-          i, k,
+  for (uint32_t d = 0; d < draw_count_; ++d) {
+    const uint32_t i = draw_order_[d] >> 24, k = draw_order_[d] & 0xffffffu;
+    const int16_t* box = meshlet_boxes_[meshlet_first_[i] + k];  // x0, x1, y0, y1
+    if (box[1] < x0 || box[0] >= x1 || box[3] < y0 || box[2] >= y1) continue;
+    const bool inside = box[0] >= x0 && box[1] < x1 && box[2] >= y0 && box[3] < y1;
+    visit(i, k,
           inside ? raster::Rasterizer::Reach::kInsideWindow : raster::Rasterizer::Reach::kUnknown);
-    }
   }
 }
 

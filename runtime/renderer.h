@@ -119,6 +119,7 @@ struct FrameResult {
 };
 
 struct StripCanvas;  // strip_draw.h
+struct DrawEntry;    // draw_order.h
 
 // In the tile size's namespace like raster::Rasterizer, which it holds (raster/limits.h): a
 // program compiled with another tile size than the library's fails to link.
@@ -175,9 +176,14 @@ class Renderer {
   float* depth_ = nullptr;              // a strip's: width x strip_rows
   InstanceState* instances_ = nullptr;  // config_.max_instances
   uint32_t instance_count_ = 0;
-  // config_.max_meshlets: the pixels a meshlet can reach (x0, x1, y0, y1), or x0 > x1
+  // config_.max_meshlets: the pixels a meshlet can reach (x0, x1, y0, y1) when not culled
   int16_t (*meshlet_boxes_)[4] = nullptr;
-  uint32_t* meshlet_first_ = nullptr;         // per instance: its first entry in meshlet_boxes_
+  uint32_t* meshlet_first_ = nullptr;  // per instance: its first entry in meshlet_boxes_
+  // config_.max_meshlets: the frame's meshlets that are not culled, in submission order with
+  // their keys, then as instance << 24 | meshlet in the frame's draw order (draw_order.h)
+  DrawEntry* draw_entries_ = nullptr;
+  uint32_t* draw_order_ = nullptr;
+  uint32_t draw_count_ = 0;
   raster::ClipVertex* clip_ = nullptr;        // kMeshletVertices
   raster::SnappedVertex* snapped_ = nullptr;  // kMeshletVertices
   uint8_t* strips_[2] = {nullptr, nullptr};

@@ -1,0 +1,59 @@
+// The order a frame's meshlets are drawn in: nearest first, so that a pixel covered by several
+// meshlets is shaded once by the nearest and the farther ones end at its depth test (a shaded
+// pixel costs the Cortex-M7 about 450 instructions, a failed depth test about 30). The depth test
+// keeps the nearest fragment whatever the order; the order decides only between fragments of
+// equal depth, where the first drawn stays, and it is the same on every target (single-precision
+// products, sums and one conversion in a fixed order, ties kept in submission order).
+//
+// A meshlet's key is the least clip-space z of its bounding sphere: clip z grows with the
+// distance along the view axis for perspective and orthographic projections alike, and needs no
+// division; eight single-precision operations a meshlet (a Cortex-M3 does each in software, some
+// 30 instructions: the key of the box's eight corners cost it 0.8 M a frame). The keys go into
+// kDrawDepthBuckets buckets spread evenly over the frame's range of keys, and the meshlets are
+// drawn bucket by bucket, each bucket's in submission order: a counting sort, stable, two passes
+// over the meshlets whatever their order, where a comparison sort of the 370 meshlets of the
+// firmware sequence's frame costs the Cortex-M7 80,000 instructions (a heapsort, measured).
+#pragma once
+
+#include <cstdint>
+
+namespace spectrast::runtime {
+
+inline constexpr uint32_t kDrawDepthBuckets = 64;
+
+// A meshlet that may be drawn: its key, and instance << 24 | meshlet of its mesh (the
+// submission order).
+struct DrawEntry {
+  float depth;
+  uint32_t meshlet;
+};
+
+// The keys' range.
+struct DepthRange {
+  float lo = 3.0e38f, hi = -3.0e38f;
+  void add(float depth) {
+    lo = depth < lo ? depth : lo;
+    hi = depth > hi ? depth : hi;
+  }
+};
+
+// entries [0, n) in submission order -> their meshlet fields, nearest bucket first, into order.
+inline void sort_draw_order(const DrawEntry* entries, uint32_t n, const DepthRange& range,
+                            uint32_t* order) {
+  const float span = range.hi - range.lo;
+  // Keys within [lo, hi] give (depth - lo) * scale in [0, kDrawDepthBuckets] (the top clamped).
+  const float scale = span > 0 ? float(kDrawDepthBuckets) / span : 0.0f;
+  // Written so that no key converts out of range (undefined): a NaN or infinite key, which only
+  // a camera matrix of such values makes, lands in the first or last bucket.
+  const auto bucket = [&](float depth) -> uint32_t {
+    if (!(depth > range.lo)) return 0;
+    const float t = (depth - range.lo) * scale;
+    return t < float(kDrawDepthBuckets) ? uint32_t(t) : kDrawDepthBuckets - 1;
+  };
+  uint32_t first[kDrawDepthBuckets + 1] = {};
+  for (uint32_t i = 0; i < n; ++i) ++first[bucket(entries[i].depth) + 1];
+  for (uint32_t b = 1; b <= kDrawDepthBuckets; ++b) first[b] += first[b - 1];
+  for (uint32_t i = 0; i < n; ++i) order[first[bucket(entries[i].depth)]++] = entries[i].meshlet;
+}
+
+}  // namespace spectrast::runtime
