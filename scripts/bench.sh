@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Runs the benchmarks and writes them as Markdown to out/bench/bench.md (and to stdout):
+# Runs the benchmarks and writes them as Markdown to out/bench/bench.md (and to stdout), and
+# every figure README.md and docs/*.md quote into those files and docs/figures.json
+# (bench/figures.py: the docs' figures all come from this one run; `--keep-docs` leaves them):
 # spectrast against Mesa's llvmpipe as a user would compare them, each in its own process
 # (bench/process_vs_process.py), on one thread and on every core; the same in one process
 # (bench/vs_llvmpipe, what separates the two is in docs/performance.md); the scaling sweeps;
 # where a frame's instructions go (callgrind); and the microcontroller budget on the Cortex-M7
-# image under qemu-system-arm -icount. The machine's load moves timings, so compare the ratios
-# of one run, not the milliseconds of two.
-#   scripts/bench.sh [--full] [--rounds N]
+# image under qemu-system-arm -icount; the firmware component's sequence on the Cortex-M7 and
+# Cortex-M3 images (and the M7 at every strip height of docs/firmware.md's table), the budget
+# frame and the boards' frame on both. The machine's load moves timings, so compare the ratios
+# of one run, not the milliseconds of two; instruction counts do not move.
+#   scripts/bench.sh [--full] [--rounds N] [--keep-docs]
 #     --full    every mesh (2k, 100k, 1M sphere, torus) at 320x240, 1280x720, 1920x1080; the
 #               default is the goal frame (100k sphere at 1280x720) in every variant
 # Both sets add a modelled mesh: Debian's 2CylinderEngine glTF sample (assimp-testmodels,
@@ -15,36 +19,80 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 set_name=goal
 rounds=9
+keep_docs=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --full) set_name=full ;;
     --rounds) rounds="$2"; shift ;;
-    *) echo "usage: scripts/bench.sh [--full] [--rounds N]" >&2; exit 2 ;;
+    --keep-docs) keep_docs=1 ;;
+    *) echo "usage: scripts/bench.sh [--full] [--rounds N] [--keep-docs]" >&2; exit 2 ;;
   esac
   shift
 done
 scripts/bootstrap.sh --all
 jobs="$(nproc)"
-cmake --preset default >/dev/null
-cmake --build --preset default -j "${jobs}" >/dev/null
-cmake --preset cortex-m7 >/dev/null
-cmake --build --preset cortex-m7 -j "${jobs}" >/dev/null
-
+for preset in default cortex-m7 cortex-m3; do
+  cmake --preset "${preset}" >/dev/null
+  cmake --build --preset "${preset}" -j "${jobs}" >/dev/null
+done
+# The strip heights of docs/firmware.md's table besides the sequence's 64 rows.
+strip_heights="32 48 80 96"
+for rows in ${strip_heights}; do
+  cmake --preset cortex-m7 -B "build-bench/m7-strips-${rows}" \
+    -DSPECTRAST_RUNTIME_STRIP_ROWS="${rows}" >/dev/null
+  cmake --build "build-bench/m7-strips-${rows}" --target runtime_mps2 -j "${jobs}" >/dev/null
+done
 
 mkdir -p out/bench
+raw="$(mktemp -d out/bench/.raw.XXXXXX)"
 tmp="$(mktemp out/bench/.bench.md.XXXXXX)"
-trap 'rm -f "${tmp}"' EXIT
+trap 'rm -rf "${tmp}" "${raw}"' EXIT
+qemu="$(command -v qemu-system-arm)"
+# An image's output under QEMU with its sizes after it (bench/figures.py reads both).
+mps2() {
+  local board="$1" elf="$2"
+  timeout --kill-after=10 900 "${qemu}" -M "${board}" -nographic -monitor none -serial null \
+    -semihosting-config enable=on,target=native -icount shift=0 -kernel "${elf}"
+  arm-none-eabi-size "${elf}"
+}
+mps2 mps2-an500 build-cortex-m7/boards/mps2/runtime_mps2.elf >"${raw}/m7-runtime.txt"
+cp "${raw}/m7-runtime.txt" "${raw}/m7-strips-64.txt"
+mps2 mps2-an500 build-cortex-m7/boards/mps2/runtime_mps2_fixed.elf >"${raw}/m7-runtime-fixed.txt"
+mps2 mps2-an385 build-cortex-m3/boards/mps2/runtime_mps2.elf >"${raw}/m3-runtime.txt"
+for rows in ${strip_heights}; do
+  mps2 mps2-an500 "build-bench/m7-strips-${rows}/boards/mps2/runtime_mps2.elf" \
+    >"${raw}/m7-strips-${rows}.txt"
+done
+mps2 mps2-an500 build-cortex-m7/boards/mps2/firmware_mps2_budget.elf >"${raw}/m7-budget.txt"
+mps2 mps2-an385 build-cortex-m3/boards/mps2/firmware_mps2_budget.elf >"${raw}/m3-budget.txt"
+arm-none-eabi-nm -S -C build-cortex-m7/boards/mps2/firmware_mps2_budget.elf \
+  >"${raw}/m7-budget-symbols.txt"
+mps2 mps2-an500 build-cortex-m7/boards/mps2/firmware_mps2.elf >"${raw}/m7-boards.txt"
+mps2 mps2-an385 build-cortex-m3/boards/mps2/firmware_mps2.elf >"${raw}/m3-boards.txt"
+# The demo's main job and its simulator run (scripts/demo.sh), the accuracy report and the
+# stability cases, whose figures the README quotes too.
+scene=scenes/tcs-metals-d65.json
+./build/apps/spectrast render "${scene}" -o "${raw}/demo.exr" --error-vs-reference >"${raw}/demo.txt"
+./build/apps/spectrast-sim --board boards/host-sim.json "${scene}" --frames 10 --headless \
+  --fb "${raw}/host-sim.fb" >"${raw}/sim.txt"
+./build/apps/spectrast report --out "${raw}/report" >/dev/null
+./build/apps/spectrast stability >"${raw}/stability.txt"
+command_line="scripts/bench.sh$([ "${set_name}" = full ] && echo ' --full') --rounds ${rounds}"
+python3 -c 'import json, sys; print(json.dumps(dict(zip(["date", "machine", "commit", "command"], sys.argv[1:]))))' \
+  "$(date -u '+%Y-%m-%d %H:%M UTC')" "$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p')" \
+  "$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- . ':!docs' ':!README.md' || echo ' (modified)')" \
+  "${command_line}" >"${raw}/run.json"
 {
   echo "# spectrast benchmarks"
   echo
   echo "$(date -u '+%Y-%m-%d %H:%M UTC'); $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p');"
-  echo "command: \`scripts/bench.sh$([ "${set_name}" = full ] && echo ' --full') --rounds ${rounds}\`"
+  echo "command: \`${command_line}\`"
   echo
   for threads in one all; do
     echo "## Against llvmpipe, each in its own process, $([ ${threads} = one ] && echo 'one thread' || echo 'every core')"
     echo
     bench/process_vs_process.py build --set "${set_name}" --scene scenes/bench/engine-121k.json \
-      --threads "${threads}" --rounds "$(( (rounds + 1) / 2 ))"
+      --threads "${threads}" --rounds "$(( (rounds + 1) / 2 ))" | tee "${raw}/pvp-${threads}.md"
     echo
   done
   echo "## Against llvmpipe in one process, one thread (frames alternating; docs/performance.md)"
@@ -53,18 +101,23 @@ trap 'rm -f "${tmp}"' EXIT
   echo
   echo "## How frame time grows"
   echo
-  ./build/bench/scaling --rounds "${rounds}"
+  ./build/bench/scaling --rounds "${rounds}" | tee "${raw}/scaling.md"
   echo
   echo "## Where a frame's instructions go (100k sphere, 1280x720, baked float, one thread)"
   echo
-  bench/stage_profile.py build scenes/bench/sphere-100k.json
+  bench/stage_profile.py build scenes/bench/sphere-100k.json | tee "${raw}/stage.md"
+  echo
+  echo "## The firmware component's sequence (scenes/mcu-sequence.json, 36 frames, 320x240)"
+  echo
+  for image in m7-runtime m7-runtime-fixed m3-runtime; do
+    echo "${image}: $(grep 'per frame (strips)' "${raw}/${image}.txt")"
+    grep '^RAM' "${raw}/${image}.txt"
+  done
   echo
   echo "## Microcontroller budget: 20k triangles, 320x240, per-pixel Blinn, baked, fixed-mcu"
   echo
   elf=build-cortex-m7/boards/mps2/firmware_mps2_budget.elf
-  run=$(boards/mps2/run_mps2.sh "$(command -v qemu-system-arm)" mps2-an500 "${elf}" \
-    build/boards/firmware_host_budget)
-  instructions=$(echo "${run}" | sed -n 's/.*instructions per frame: \([0-9]*\).*/\1/p')
+  instructions=$(sed -n 's/.*instructions per frame: \([0-9]*\).*/\1/p' "${raw}/m7-budget.txt")
   read -r text data bss _ < <(arm-none-eabi-size "${elf}" | tail -1)
   symbol_bytes() {
     local hex
@@ -81,12 +134,19 @@ trap 'rm -f "${tmp}"' EXIT
   echo "| rasterizer arena (setups, bins) | $(symbol_bytes "g_arena$") bytes |"
   echo "| framebuffer (RGB565) | $(symbol_bytes "g_framebuffer$") bytes |"
   echo
-  echo "${run}" | grep '^  frame' | sed 's/^  /frame on the board: /'
+  grep '^frame' "${raw}/m7-budget.txt" | sed 's/^/frame on the board: /'
   echo
   echo "Where its instructions go (bench/mps2_profile.py: every executed block, per function):"
   echo
   bench/mps2_profile.py "${elf}" --top 10 | sed -n '/^| instructions/,$p'
 } | tee "${tmp}"
 mv "${tmp}" out/bench/bench.md
+bench/figures.py collect "${raw}" out/bench/figures.json
+echo "bench: wrote out/bench/bench.md and out/bench/figures.json"
+if [ "${keep_docs}" = 0 ]; then
+  bench/figures.py write out/bench/figures.json
+  echo "bench: README.md, docs/*.md and docs/figures.json now quote this run"
+fi
+rm -rf out/bench/raw
+mv "${raw}" out/bench/raw  # what each measurement printed, for whoever measures again
 trap - EXIT
-echo "bench: wrote out/bench/bench.md"

@@ -34,6 +34,14 @@ if(SPECTRAST_HOST_TOOLS)
   add_subdirectory(fuzz)
   add_subdirectory(vboard)
   add_subdirectory(soak)
+  # The figures README.md and docs/ quote are those of the recorded scripts/bench.sh run.
+  add_test(NAME docs_quote_the_recorded_bench_run
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/figures.py check)
+  add_test(NAME figures_tool_checks_and_writes_spans
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/figures_test.sh
+                   ${PROJECT_SOURCE_DIR}/bench/figures.py)
+  set_tests_properties(docs_quote_the_recorded_bench_run figures_tool_checks_and_writes_spans
+                       PROPERTIES LABELS "unit")
   add_test(NAME programs_print_their_version
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_check.sh ${PROJECT_VERSION}
                    $<TARGET_FILE:spectrast> $<TARGET_FILE:spectrast-sim>
