@@ -102,7 +102,6 @@ def runtime_figures(f, core, text, what):
 
 def frame_figures(f, key, text, what):
     n = int(need(r"instructions per frame: (\d+)", text, what).group(1))
-    text = text.replace("\r", "")
     f[key] = grouped(n)
     f[f"{key}.m"] = mega(n)
     t, d, b = sizes(text, what)
