@@ -77,7 +77,7 @@ scene=scenes/tcs-metals-d65.json
   --fb "${raw}/host-sim.fb" >"${raw}/sim.txt"
 ./build/apps/spectrast report --out "${raw}/report" >/dev/null
 ./build/apps/spectrast stability >"${raw}/stability.txt"
-command_line="scripts/bench.sh$([ "${set_name}" = full ] && echo ' --full') --rounds ${rounds}"
+command_line="scripts/bench.sh$(if [ "${set_name}" = full ]; then echo ' --full'; fi) --rounds ${rounds}"
 python3 -c 'import json, sys; print(json.dumps(dict(zip(["date", "machine", "commit", "command"], sys.argv[1:]))))' \
   "$(date -u '+%Y-%m-%d %H:%M UTC')" "$(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p')" \
   "$(git rev-parse --short HEAD)$(git diff --quiet HEAD -- . ':!docs' ':!README.md' || echo ' (modified)')" \

@@ -33,9 +33,10 @@ done
 echo "== preset default: ctest"
 ctest --preset default -j "${jobs}"
 stage_done "ctest default"
-# The asan build (CMakePresets.json) keeps line tables only (-g1: what the sanitizers' reports
-# print, for a quarter less compile time than -g) and leaves out the benchmarks, whose tests the
-# asan test preset does not run.
+# The asan build (CMakePresets.json) is -O1 (AddressSanitizer's own advice: a third less compile
+# time than -O2 on the largest sources, and the sanitizers see the same code paths) with line
+# tables only (-g1: what the sanitizers' reports print, a quarter less compile time than -g), and
+# leaves out the benchmarks, whose tests the asan test preset does not run.
 build asan
 echo "== preset asan: ctest"
 # The asan test preset leaves out the labels board (the virtual board runs the aarch64 build's
