@@ -182,7 +182,7 @@ def process_figures(f, suffix, text):
 
 
 def scaling_figures(f, text):
-    fits = re.findall(r"linear fit: ([0-9.]+) ms \+ ([0-9.]+) (ns|us) per (\w+)", text)
+    fits = re.findall(r"linear fit: (-?[0-9.]+) ms \+ (-?[0-9.]+) (ns|us|ms) per (\w+)", text)
     for base, slope, unit, what in fits:
         f[f"scaling.{what}"] = f"{base} ms + {slope} {unit} per {what}"
     m = need(r"speedup on 2 threads: ([0-9.]+)x", text, "scaling")

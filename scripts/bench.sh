@@ -142,11 +142,11 @@ python3 -c 'import json, sys; print(json.dumps(dict(zip(["date", "machine", "com
 } | tee "${tmp}"
 mv "${tmp}" out/bench/bench.md
 bench/figures.py collect "${raw}" out/bench/figures.json
-echo "bench: wrote out/bench/bench.md and out/bench/figures.json"
+rm -rf out/bench/raw
+mv "${raw}" out/bench/raw  # what each measurement printed, for whoever measures again
+trap - EXIT
+echo "bench: wrote out/bench/bench.md, out/bench/figures.json and out/bench/raw/"
 if [ "${keep_docs}" = 0 ]; then
   bench/figures.py write out/bench/figures.json
   echo "bench: README.md, docs/*.md and docs/figures.json now quote this run"
 fi
-rm -rf out/bench/raw
-mv "${raw}" out/bench/raw  # what each measurement printed, for whoever measures again
-trap - EXIT
