@@ -131,6 +131,9 @@ def strip_table(f, raw):
                re.findall(r"^  \d+ instructions, (\d+) passes, (\d+) meshlets drawn", text, re.M)]
         if not (counts and ram and per):
             sys.exit(f"figures: {name}: not a runtime image's output")
+        hashes = re.findall(r"(?m)^frame \d+ hash (\w+)", text)
+        if hashes != re.findall(r"(?m)^frame \d+ hash (\w+)", read(raw, "m7-runtime.txt")):
+            sys.exit(f"figures: {name}: the frames differ from the 64-row strips' (a defect)")
         rows.append((int(m.group(1)), int(counts.group(3)), int(counts.group(2)),
                      int(ram.group(1)), statistics.mean(p for p, _ in per),
                      statistics.mean(s for _, s in per)))
