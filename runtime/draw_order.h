@@ -1,18 +1,18 @@
 // The order a frame's meshlets are drawn in: nearest first, so that a pixel covered by several
-// meshlets is shaded once by the nearest and the farther ones end at its depth test (a shaded
-// pixel costs the Cortex-M7 about 450 instructions, a failed depth test about 30). The depth test
-// keeps the nearest fragment whatever the order; the order decides only between fragments of
-// equal depth, where the first drawn stays, and it is the same on every target (single-precision
-// products, sums and one conversion in a fixed order, ties kept in submission order).
+// meshlets is shaded once, by the nearest, and the farther ones end at its depth test (on a
+// Cortex-M a shaded pixel costs over ten times a failed depth test). The depth test keeps the
+// nearest fragment whatever the order; the order decides only between fragments of equal depth,
+// where the first drawn stays, and it is the same on every target (single-precision products,
+// sums and one conversion in a fixed order, ties kept in submission order).
 //
 // A meshlet's key is the least clip-space z of its bounding sphere: clip z grows with the
 // distance along the view axis for perspective and orthographic projections alike, and needs no
-// division; eight single-precision operations a meshlet (a Cortex-M3 does each in software, some
-// 30 instructions: the key of the box's eight corners cost it 0.8 M a frame). The keys go into
-// kDrawDepthBuckets buckets spread evenly over the frame's range of keys, and the meshlets are
-// drawn bucket by bucket, each bucket's in submission order: a counting sort, stable, two passes
-// over the meshlets whatever their order, where a comparison sort of the 370 meshlets of the
-// firmware sequence's frame costs the Cortex-M7 80,000 instructions (a heapsort, measured).
+// division and eight single-precision operations a meshlet (software ones on a Cortex-M3, which
+// is why the box's eight corners are not used). The keys go into kDrawDepthBuckets buckets spread
+// evenly over the frame's range of keys, and the meshlets are drawn bucket by bucket, each
+// bucket's in submission order: a counting sort, stable, two passes over the meshlets whatever
+// their order, where a comparison sort takes n log n comparisons (what each cost on the Cortex-M7
+// is in docs/performance-log.md).
 #pragma once
 
 #include <cstdint>

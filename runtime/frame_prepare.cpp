@@ -215,9 +215,8 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
         continue;
       }
       const float* c = ml.bounds.center;
-      const float* z = clip_from_object_units[2];
       const float nearest =
-          (((z[0] * c[0] + z[1] * c[1]) + z[2] * c[2]) + z[3]) - ml.bounds.radius * z_per_unit;
+          (((zr[0] * c[0] + zr[1] * c[1]) + zr[2] * c[2]) + zr[3]) - ml.bounds.radius * z_per_unit;
       draw_entries_[draw_count_++] = {nearest, (instance_count_ - 1) << 24 | k};
       depths.add(nearest);
     }
