@@ -170,11 +170,14 @@ def process_figures(f, suffix, text):
     table = [line for line in text.splitlines() if line.startswith("|")]
     f[f"pvp.{suffix}.table"] = block(table)
     ratios = {}
+    # The goal frame and the modelled mesh by short names; --full's other meshes by their own.
+    scenes = {"sphere-100k-1280x720": "sphere", "engine-121k": "engine"}
+    variants = {"baked float": "baked", "baked fixed-mcu": "mcu", "sampled:16 float": "sampled16"}
     for scene, target, variant, ours, theirs, ratio, _ in table_rows(text):
-        s = "sphere" if scene.startswith("sphere-100k") else scene.split("-")[0]
+        name = scene.split(" (")[0]
+        s = scenes.get(name, name)
         t = "half" if target.startswith("RGBA16F") else "srgb8"
-        v = {"baked float": "baked", "baked fixed-mcu": "mcu", "sampled:16 float": "sampled16"}[
-            variant]
+        v = variants.get(variant, re.sub(r"[^a-z0-9]+", "-", variant))
         k = f"pvp.{suffix}.{s}.{t}.{v}"
         f[k] = ratio
         f[f"{k}.ms"] = f"{ours} / {theirs} ms"
