@@ -60,11 +60,12 @@ struct FastOps {
     return {int32_t((int64_t{l.x} + v.x) >> 1), int32_t((int64_t{l.y} + v.y) >> 1),
             int32_t((int64_t{l.z} + v.z) >> 1)};
   }
-  static bool lobe_is_dark(const Vec3i&, const Vec3i&, const PowerTable&) { return false; }
-  static bool normalize(Vec3i& v) { return normalize_fast(v); }
   static int32_t lobe(const PowerTable& power, const Vec3i& a, const Vec3i& b) {
     const int32_t c = dot_fast(a, b);
     return c > 0 ? power_of(power, c) : 0;
+  }
+  static int32_t half_lobe(const PowerTable& power, const Vec3i& n, Vec3i h) {
+    return normalize_fast(h) ? lobe(power, n, h) : 0;
   }
 };
 

@@ -96,11 +96,12 @@ struct ExactOps {
     return {2 * n.x * c / kOne30 - l.x, 2 * n.y * c / kOne30 - l.y, 2 * n.z * c / kOne30 - l.z};
   }
   static Vec3 half_vector(const Vec3& l, const Vec3& v) { return l + v; }
-  static bool lobe_is_dark(const Vec3&, const Vec3&, uint32_t) { return false; }
-  static bool normalize(Vec3& v) { return fixed::normalize(v); }
   static int32_t lobe(uint32_t n_q8, const Vec3& a, const Vec3& b) {
     if (dot30(a, b) <= 0) return 0;
     return int32_t(pow_q30(one_minus_cos_q62(a, b), n_q8));
+  }
+  static int32_t half_lobe(uint32_t n_q8, const Vec3& n, Vec3 h) {
+    return fixed::normalize(h) ? lobe(n_q8, n, h) : 0;
   }
 };
 

@@ -58,31 +58,59 @@ inline int32_t halving_add(int32_t a, int32_t b) {
   return (a & b) + ((a ^ b) >> 1);
 }
 
-// True when the Blinn lobe at unit N (Q2.30) and half vector H = (L + V) / 2 (Q2.30, not
-// normalised) is certainly 0, decided without normalising H: cos(N, H) = N.H / |H| at most
-// lo - 2^-20, where lo is where the cos^n table starts (power_of gives 0 at or below it). The
-// kernel's cosine, from normalize_mcu and dot_mcu, is within 2e-8 of cos(N, H) (14 Q2.30 steps,
-// mcu_vector.h), far inside the margin of 1024 steps, so it is below lo too and the term is 0:
-// the same bits as the full path (tests/spectral/mcu_kernel_test.cpp checks both ways). About
-// half of a shiny sphere's pixels end here, for eight multiplies instead of a normalisation.
-//   N.H: Q4.60 sum, |N.H| < 2^61; its high word plus one (Q4.28) is an upper bound.
-//   |H|^2: below 3 2^60; its high word (Q4.28) a lower bound; (lo - 2^-20)^2 in Q4.28 floored.
+// N.H and |H|^2 of a unit N (Q2.30) and a half vector H = (L + V) / 2 (Q2.30, not normalised),
+// exact in 64 bits (Q4.60): |N.H| < 2^61 and |H|^2 < 3 2^60. The Blinn lobe's dark test and its
+// cosine both take them, so H is never normalised.
+struct HalfProducts {
+  int64_t nh;
+  uint64_t hh;
+};
+inline HalfProducts half_products(const Vec3i& n, const Vec3i& h) {
+  return {
+      int64_t{n.x} * h.x + int64_t{n.y} * h.y + int64_t{n.z} * h.z,
+      uint64_t(int64_t{h.x} * h.x) + uint64_t(int64_t{h.y} * h.y) + uint64_t(int64_t{h.z} * h.z)};
+}
+
+// True when the Blinn lobe is certainly 0, decided from N.H and |H|^2: cos(N, H) = N.H / |H| at
+// most lo - 2^-20, where lo is where the cos^n table starts (power_of gives 0 at or below it).
+// blinn_cos_mcu is within 12 Q2.30 steps of N.H / |H| (below), far inside the margin of 1024
+// steps, so it is below lo too and the term is 0: the same bits as taking the cosine
+// (tests/spectral/mcu_kernel_test.cpp checks both ways). About half of a shiny sphere's pixels
+// end here.
+//   N.H: its high word plus one (Q4.28) is an upper bound, below 2^29 + 1.
+//   |H|^2: its high word (Q4.28) a lower bound; (lo - 2^-20)^2 in Q4.28 floored.
 //   Both sides of the test are below 2^58, in int64.
-inline bool blinn_lobe_is_dark(const Vec3i& n, const Vec3i& h, const PowerTable& power) {
+inline bool blinn_lobe_is_dark(const HalfProducts& p, const PowerTable& power) {
   const int32_t margin = 1 << 10;
   if (power.lo <= margin) return false;
-  const int64_t nh = int64_t{n.x} * h.x + int64_t{n.y} * h.y + int64_t{n.z} * h.z;
-  const int32_t nh_up = int32_t(nh >> 32) + 1;  // below 2^29 + 1
+  const int32_t nh_up = int32_t(p.nh >> 32) + 1;
   if (nh_up <= 0) return true;
-  const uint64_t hh =
-      uint64_t(int64_t{h.x} * h.x) + uint64_t(int64_t{h.y} * h.y) + uint64_t(int64_t{h.z} * h.z);
   const uint32_t lo = uint32_t(power.lo - margin);
   const uint64_t lo2 = (uint64_t{lo} * lo) >> 32;
-  return uint64_t{uint32_t(nh_up)} * uint32_t(nh_up) <= lo2 * (hh >> 32);
+  return uint64_t{uint32_t(nh_up)} * uint32_t(nh_up) <= lo2 * (p.hh >> 32);
+}
+
+// cos(N, H) = N.H / |H| in Q2.30 from the two products and one reciprocal square root, clamped
+// to 1 as dot_mcu; 0 where N.H <= 0 (the lobe's 0) or H = 0 (L = -V).
+//   s: the even shift that puts |H|^2 << s in [2^62, 2^64); x = its high word, in [2^30, 2^32),
+//      so |H| 2^30 = sqrt(x / 2^32) 2^(32 - s/2) and y = rsqrt_mcu(x) = 2^30 / sqrt(x / 2^32).
+//   N.H << s/2 <= 2^30 sqrt(|H|^2 << s) (1 + 6 2^-30) < 2^62 (Cauchy-Schwarz, |N| within six
+//      steps of 1): no overflow, and H's length, however short, costs no precision.
+//   cos in Q2.30 = (N.H << s/2) y / 2^62 = 4 mul_hi((N.H << s/2) >> 32, y).
+// Error against N.H / |H| of the integer vectors: the high word's truncation 2 steps, mul_hi's
+// 4, rsqrt_mcu's 4e-9 relative 4.3, x's truncated low word 0.5: within 12 steps (tested).
+inline int32_t blinn_cos_mcu(const HalfProducts& p) {
+  if (p.nh <= 0 || p.hh == 0) return 0;
+  const int s = __builtin_clzll(p.hh) & ~1;
+  int32_t y = int32_t(rsqrt_mcu(uint32_t((p.hh << s) >> 32)));
+  y ^= y >> 31;  // y = 2^31 as INT32_MAX, as normalize_mcu
+  const int32_t c = mul_hi(int32_t((p.nh << (s / 2)) >> 32), y);  // Q4.28
+  return c >= (1 << 28) ? kOne30 : c << 2;
 }
 
 // The microcontroller tier's vector arithmetic for model_terms (model_terms.h): high-word
-// products (mcu_vector.h), cos^n from the material's table, and Blinn's dark-lobe test.
+// products (mcu_vector.h), cos^n from the material's table, and Blinn's lobe from N.H and |H|^2
+// (its dark test, then its cosine without normalising H).
 struct McuOps {
   using Vector = Vec3i;
   using Power = PowerTable;
@@ -98,12 +126,14 @@ struct McuOps {
   static Vec3i half_vector(const Vec3i& l, const Vec3i& v) {
     return {halving_add(l.x, v.x), halving_add(l.y, v.y), halving_add(l.z, v.z)};
   }
-  static bool lobe_is_dark(const Vec3i& n, const Vec3i& h, const PowerTable& power) {
-    return blinn_lobe_is_dark(n, h, power);
-  }
-  static bool normalize(Vec3i& v) { return normalize_mcu(v); }
   static int32_t lobe(const PowerTable& power, const Vec3i& a, const Vec3i& b) {
     const int32_t c = dot_mcu(a, b);
+    return c > 0 ? power_of(power, c) : 0;
+  }
+  static int32_t half_lobe(const PowerTable& power, const Vec3i& n, const Vec3i& h) {
+    const HalfProducts p = half_products(n, h);
+    if (blinn_lobe_is_dark(p, power)) return 0;
+    const int32_t c = blinn_cos_mcu(p);
     return c > 0 ? power_of(power, c) : 0;
   }
 };

@@ -8,15 +8,15 @@
 // which an Ops policy supplies: ExactOps (kernels.h: int64 vectors, cos^n from the two vectors by
 // pow_q30, the oracle and sampled mode's), FastOps (fast_kernels.h: int32 vectors, two Newton
 // steps, the cos^n table) and McuOps (mcu_kernels.h: high-word 32-bit products, one Newton step,
-// and Blinn's dark-lobe test). An Ops provides:
+// Blinn's dark-lobe test and its cosine without H's normalisation). An Ops provides:
 //
 //   Vector, Power                           its vector and its cos^n (an exponent or a table)
 //   int32_t dot(a, b)                       a . b of unit vectors, Q2.30, clamped to [-1, 1]
 //   Vector reflect(n, l, c)                 2 c N - L for c = N.L
 //   Vector half_vector(l, v)                a vector along L + V, exact, not normalised
-//   bool lobe_is_dark(n, h, power)          true only where the Blinn lobe is certainly 0
-//   bool normalize(Vector&)                 false for the zero vector (L = -V)
 //   int32_t lobe(power, a, b)               cos(a, b)^n of unit a, b; 0 where a . b <= 0
+//   int32_t half_lobe(power, n, h)          cos(N, H)^n of unit N and H = half_vector(l, v);
+//                                           0 where N.H <= 0 or H = 0 (L = -V)
 #pragma once
 
 #include <cstdint>
@@ -40,10 +40,7 @@ inline FixedTerms model_terms(const typename Ops::Vector& n, const typename Ops:
   } else if constexpr (kModel == Model::kPhong) {
     return {c, Ops::lobe(power, Ops::reflect(n, l, c), v)};
   } else {
-    typename Ops::Vector h = Ops::half_vector(l, v);
-    if (Ops::lobe_is_dark(n, h, power)) return {c, 0};
-    if (!Ops::normalize(h)) return {c, 0};  // L = -V
-    return {c, Ops::lobe(power, n, h)};
+    return {c, Ops::half_lobe(power, n, Ops::half_vector(l, v))};
   }
 }
 

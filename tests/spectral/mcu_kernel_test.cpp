@@ -1,7 +1,7 @@
 // The microcontroller tier (spectral/fixed/mcu_kernels.h): its reciprocal square root, unit
 // vectors and cosines against long double with the bounds mcu_vector.h states, its kernels against
-// the exact tier's, its hand-over to the fast kernel past kMcuMaxShininessQ8, and the dark-lobe
-// shortcut against the full specular path.
+// the exact tier's, its hand-over to the fast kernel past kMcuMaxShininessQ8, Blinn's cosine
+// without H's normalisation, and the dark-lobe shortcut against the full specular path.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -169,10 +169,49 @@ TEST(McuKernels, DirectionalOnlyKernelGivesTheGeneralKernelsBits) {
       });
 }
 
-// blinn_lobe_is_dark skips H's normalisation only where the full path gives 0: checked on
-// half vectors at every angle and scale, and densely around each table's threshold lo, where a
-// bound taken the wrong way would show. It must also take most of the dark cases, or it saves
-// nothing.
+// Blinn's cosine from N.H and |H|^2 (blinn_cos_mcu) against long double N.H / |H| of the same
+// integer vectors: within the 12 steps mcu_kernels.h states at every length of H, down to the
+// grazing mirror angle's short L + V, clamped to 1, and 0 for N.H <= 0 and H = 0.
+TEST(McuKernels, BlinnCosineIsWithinTwelveStepsAtEveryLengthOfH) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-1, 1), exponent(-13, 0.2);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    fx::Vec3i n{int32_t(std::lround(u(rng) * 1e9)), int32_t(std::lround(u(rng) * 1e9)),
+                int32_t(std::lround(u(rng) * 1e9))};
+    if (!fx::normalize_mcu(n)) continue;
+    // H near N (where the lobe is lit) half of the time, anywhere otherwise, at 2^-13 .. 1.15.
+    const double len = std::exp2(exponent(rng)) * 1073741824.0, spread = i % 2 ? 0.05 : 1.0;
+    double d[3] = {n.x / 1073741824.0 + spread * u(rng), n.y / 1073741824.0 + spread * u(rng),
+                   n.z / 1073741824.0 + spread * u(rng)};
+    const double dl = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const fx::Vec3i h{int32_t(std::lround(len * d[0] / dl)), int32_t(std::lround(len * d[1] / dl)),
+                      int32_t(std::lround(len * d[2] / dl))};
+    const long double nh = (long double)n.x * h.x + (long double)n.y * h.y + (long double)n.z * h.z;
+    const long double hl =
+        std::sqrt((long double)h.x * h.x + (long double)h.y * h.y + (long double)h.z * h.z);
+    const int32_t got = fx::blinn_cos_mcu(fx::half_products(n, h));
+    if (nh <= 0 || hl == 0) {
+      ASSERT_EQ(got, 0);
+      continue;
+    }
+    const long double want = std::min<long double>(nh / hl, 1073741824.0L);
+    const double err = double(std::fabs(got - want));
+    worst = std::max(worst, err);
+    ASSERT_LE(err, 12.0) << "|H| = " << double(hl) / 1073741824.0;
+  }
+  EXPECT_EQ(fx::blinn_cos_mcu(fx::half_products({1 << 30, 0, 0}, {0, 0, 0})), 0);
+  EXPECT_EQ(fx::blinn_cos_mcu(fx::half_products({1 << 30, 0, 0}, {-5, 3, 0})), 0);
+  // An N a few steps longer than unit (normalize_mcu's error) along H: clamped to 1.
+  EXPECT_EQ(fx::blinn_cos_mcu(fx::half_products({(1 << 30) + 64, 0, 0}, {1 << 29, 0, 0})),
+            1 << 30);
+  std::printf("worst %.2f steps\n", worst);
+}
+
+// blinn_lobe_is_dark skips the cosine only where the full path (blinn_cos_mcu and the table)
+// gives 0: checked on half vectors at every angle and scale, and densely around each table's
+// threshold lo, where a bound taken the wrong way would show. It must also take most of the dark
+// cases, or it saves nothing.
 TEST(McuKernels, DarkLobeShortcutOnlyWhereTheFullPathIsDark) {
   std::mt19937_64 rng(29);
   std::uniform_real_distribution<double> u(-1, 1), scale(0.05, 1.0);
@@ -202,11 +241,10 @@ TEST(McuKernels, DarkLobeShortcutOnlyWhereTheFullPathIsDark) {
       int32_t* hk[3] = {&h.x, &h.y, &h.z};
       for (int k = 0; k < 3; ++k)
         *hk[k] = int32_t(std::lround(len * (cos_h * nn[k] + sin_h * p[k] / lp)));
-      fx::Vec3i hn = h;
-      ASSERT_TRUE(fx::normalize_mcu(hn));
-      const int32_t ch = fx::dot_mcu(n, hn);
+      const fx::HalfProducts products = fx::half_products(n, h);
+      const int32_t ch = fx::blinn_cos_mcu(products);
       const int32_t full = ch > 0 ? fx::power_of(power, ch) : 0;
-      const bool skip = fx::blinn_lobe_is_dark(n, h, power);
+      const bool skip = fx::blinn_lobe_is_dark(products, power);
       if (skip) {
         ASSERT_EQ(full, 0) << "n = " << shininess << ", cos " << cos_h;
       }
