@@ -69,17 +69,29 @@ def sizes(text, what):
     sys.exit(f"figures: {what}: no arm-none-eabi-size line")
 
 
+class RuntimeRun:
+    """What a firmware component image printed over the sequence (boards/mps2/runtime_main.cpp):
+    min, median and max instructions in strips, and each frame's hash, count, passes and
+    meshlet submissions."""
+
+    def __init__(self, text, what):
+        m = need(r"instructions per frame \(strips\): min (\d+) median (\d+) max (\d+)", text,
+                 what)
+        self.min, self.median, self.max = (int(v) for v in m.groups())
+        self.hashes = re.findall(r"(?m)^frame (\d+) hash (\w+)", text)
+        self.frames = [tuple(int(v) for v in row) for row in re.findall(
+            r"(?m)^  (\d+) instructions, (\d+) passes, (\d+) meshlets drawn", text)]
+        if len(self.frames) != len(self.hashes) or not self.frames:
+            sys.exit(f"figures: {what}: not a runtime image's output")
+
+
 def runtime_figures(f, core, text, what):
-    m = need(r"instructions per frame \(strips\): min (\d+) median (\d+) max (\d+)", text, what)
-    lo, mid, hi = (int(v) for v in m.groups())
-    per_frame = [int(v) for v in re.findall(r"^  (\d+) instructions, \d+ passes", text, re.M)]
+    run = RuntimeRun(text, what)
+    lo, mid, hi = run.min, run.median, run.max
     p = f"{core}.sequence"
     f[f"{p}.min"], f[f"{p}.median"], f[f"{p}.max"] = mega(lo), mega(mid), mega(hi)
     f[f"{p}.max_exact"] = grouped(hi)
-    f[f"{p}.frames"] = str(len(per_frame))
-    f[f"{p}.within_goal"] = str(sum(1 for v in per_frame if v <= M7_GOAL))
-    f[f"{p}.over_goal"] = f"{hi / M7_GOAL:.2f}"
-    f[f"{p}.fps600"] = f"{600e6 / hi:.0f}"  # frames a second at 600 MHz, one a cycle
+    f[f"{p}.frames"] = str(len(run.frames))
     m = need(r"instructions per frame \(whole frame\): min (\d+) median (\d+) max (\d+)", text, what)
     f[f"{p}.frame_min"], f[f"{p}.frame_median"], f[f"{p}.frame_max"] = (
         mega(int(v)) for v in m.groups())
@@ -97,7 +109,14 @@ def runtime_figures(f, core, text, what):
     f[f"{core}.pack"] = grouped(int(need(r"pack in flash: (\d+) bytes", text, what).group(1)))
     text_bytes, _, _ = sizes(text, what)
     f[f"{core}.runtime.text"] = grouped(text_bytes)
-    return hi
+    return run
+
+
+def goal_figures(f, run):
+    """The M7 sequence against its goal: at most 20 M instructions a frame."""
+    f["m7.sequence.within_goal"] = str(sum(1 for count, _, _ in run.frames if count <= M7_GOAL))
+    f["m7.sequence.over_goal"] = f"{run.max / M7_GOAL:.2f}"
+    f["m7.sequence.fps600"] = f"{600e6 / run.max:.0f}"  # frames a second at 600 MHz, one a cycle
 
 
 def frame_figures(f, key, text, what):
@@ -117,26 +136,20 @@ def frame_figures(f, key, text, what):
     return n
 
 
-def strip_table(f, raw):
+def strip_table(f, raw, sequence):
     rows = []
     for name in sorted(os.listdir(raw)):
         m = re.fullmatch(r"m7-strips-(\d+)\.txt", name)
         if not m:
             continue
         text = read(raw, name)
-        counts = re.search(r"instructions per frame \(strips\): min (\d+) median (\d+) max (\d+)",
-                           text)
-        ram = re.search(r"stack high water \d+ \(bound \d+\): strips (\d+) bytes", text)
-        per = [(int(p), int(s)) for p, s in
-               re.findall(r"^  \d+ instructions, (\d+) passes, (\d+) meshlets drawn", text, re.M)]
-        if not (counts and ram and per):
-            sys.exit(f"figures: {name}: not a runtime image's output")
-        hashes = re.findall(r"(?m)^frame \d+ hash (\w+)", text)
-        if hashes != re.findall(r"(?m)^frame \d+ hash (\w+)", read(raw, "m7-runtime.txt")):
+        run = RuntimeRun(text, name)
+        ram = need(r"stack high water \d+ \(bound \d+\): strips (\d+) bytes", text, name)
+        if run.hashes != sequence.hashes:
             sys.exit(f"figures: {name}: the frames differ from the 64-row strips' (a defect)")
-        rows.append((int(m.group(1)), int(counts.group(3)), int(counts.group(2)),
-                     int(ram.group(1)), statistics.mean(p for p, _ in per),
-                     statistics.mean(s for _, s in per)))
+        rows.append((int(m.group(1)), run.max, run.median, int(ram.group(1)),
+                     statistics.mean(p for _, p, _ in run.frames),
+                     statistics.mean(s for _, _, s in run.frames)))
     rows.sort()
     by_rows = {r[0]: r for r in rows}
     if 64 in by_rows and 80 in by_rows:  # the sequence's height against the next one up
@@ -305,13 +318,12 @@ def accuracy_table(f, rows, row):
 
 def collect(raw, out_path):
     f = {}
-    m7_max = runtime_figures(f, "m7", read(raw, "m7-runtime.txt"), "m7-runtime.txt")
-    m3_max = runtime_figures(f, "m3", read(raw, "m3-runtime.txt"), "m3-runtime.txt")
-    runtime_figures(f, "m7fixed", read(raw, "m7-runtime-fixed.txt"), "m7-runtime-fixed.txt")
-    f["m3_over_m7"] = f"{m3_max / m7_max:.2f}"
-    hashes = [re.findall(r"^frame (\d+) hash (\w+)", read(raw, n), re.M)
-              for n in ("m7-runtime.txt", "m7-runtime-fixed.txt")]
-    f["vertex_stages.same_frames"] = str(len(set(hashes[0]) & set(hashes[1])))
+    m7 = runtime_figures(f, "m7", read(raw, "m7-runtime.txt"), "m7-runtime.txt")
+    m3 = runtime_figures(f, "m3", read(raw, "m3-runtime.txt"), "m3-runtime.txt")
+    fixed = runtime_figures(f, "m7fixed", read(raw, "m7-runtime-fixed.txt"), "m7-runtime-fixed.txt")
+    goal_figures(f, m7)
+    f["m3_over_m7"] = f"{m3.max / m7.max:.2f}"
+    f["vertex_stages.same_frames"] = str(len(set(m7.hashes) & set(fixed.hashes)))
     budget = frame_figures(f, "m7.budget", read(raw, "m7-budget.txt"), "m7-budget.txt")
     f["m7.budget.margin"] = f"{100 * abs(M7_GOAL - budget) / M7_GOAL:.1f}%"
     f["m7.budget.under"] = "under" if budget <= M7_GOAL else "over"
@@ -323,7 +335,7 @@ def collect(raw, out_path):
         f[f"m7.budget.{key}"] = grouped(int(m.group(1), 16))
     frame_figures(f, "m7.boards", read(raw, "m7-boards.txt"), "m7-boards.txt")
     frame_figures(f, "m3.boards", read(raw, "m3-boards.txt"), "m3-boards.txt")
-    f["m7.strip_table"] = strip_table(f, raw)
+    f["m7.strip_table"] = strip_table(f, raw, m7)
     process_figures(f, "one", read(raw, "pvp-one.md"))
     process_figures(f, "all", read(raw, "pvp-all.md"))
     scaling_figures(f, read(raw, "scaling.md"))

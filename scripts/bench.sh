@@ -116,13 +116,12 @@ python3 -c 'import json, sys; print(json.dumps(dict(zip(["date", "machine", "com
   echo
   echo "## Microcontroller budget: 20k triangles, 320x240, per-pixel Blinn, baked, fixed-mcu"
   echo
-  elf=build-cortex-m7/boards/mps2/firmware_mps2_budget.elf
+  # From the image's run and its symbols saved above, not read from the ELF again.
   instructions=$(sed -n 's/.*instructions per frame: \([0-9]*\).*/\1/p' "${raw}/m7-budget.txt")
-  read -r text data bss _ < <(arm-none-eabi-size "${elf}" | tail -1)
+  read -r text data bss _ < <(tail -1 "${raw}/m7-budget.txt")
   symbol_bytes() {
     local hex
-    # awk reads nm's whole output (no early exit): under pipefail nm must not die of SIGPIPE.
-    hex=$(arm-none-eabi-nm -S -C "${elf}" | awk -v s="$1" '$0 ~ s && !found {print $2; found = 1}')
+    hex=$(awk -v s="$1" '$0 ~ s && !found {print $2; found = 1}' "${raw}/m7-budget-symbols.txt")
     echo $((16#${hex}))
   }
   echo "| Cortex-M7 (mps2-an500, -icount shift=0) | value |"
@@ -138,7 +137,8 @@ python3 -c 'import json, sys; print(json.dumps(dict(zip(["date", "machine", "com
   echo
   echo "Where its instructions go (bench/mps2_profile.py: every executed block, per function):"
   echo
-  bench/mps2_profile.py "${elf}" --top 10 | sed -n '/^| instructions/,$p'
+  bench/mps2_profile.py build-cortex-m7/boards/mps2/firmware_mps2_budget.elf --top 10 |
+    sed -n '/^| instructions/,$p'
 } | tee "${tmp}"
 mv "${tmp}" out/bench/bench.md
 bench/figures.py collect "${raw}" out/bench/figures.json
