@@ -5,9 +5,12 @@
 //
 // The same pixels and values as setup_triangle and the tile job's one-sample path (setup.cpp,
 // tile_renderer.h) give a triangle: the top-left fill rule from the same integer edge functions,
-// E_k = a_k (s.x - from.x) + b_k (s.y - from.y) - bias_k at pixel centres, the same screen-linear
-// depth z0 + E1 dz/dE1 + E2 dz/dE2 and the same perspective weights, so the depth test (kLess,
-// writing) keeps the same fragment of two triangles in submission order.
+// E_k = a_k (s.x - from.x) + b_k (s.y - from.y) - bias_k at pixel centres, so the same pixels
+// are covered. Their depth and perspective-correct weights come from a plane policy: FloatPlane,
+// the tile renderer's float arithmetic (its depths and barycentrics bit for bit, for cores with
+// an FPU), or ImmediatePlane, integers (immediate_plane.h: within 2^-23 of those depths and 2^-15
+// of those weights, for cores without one). Either way the depth test (kLess, writing) keeps the
+// first of two triangles at one depth, as the tile renderer does.
 //
 //   value                                              | bound (limits.h's)           | type
 //   ---------------------------------------------------+------------------------------+------
@@ -28,41 +31,70 @@
 #include <cstdint>
 
 #include "raster/block_lanes.h"
+#include "raster/immediate_plane.h"
 #include "raster/limits.h"
 #include "raster/setup.h"
 #include "raster/tile_fragment.h"
 
 namespace spectrast::raster {
 
-// Pixels [x0, x1) x [y0, y1) of the frame and their depth, row by row, `stride` floats apart
-// (the window's first pixel at depth[0]).
+// Pixels [x0, x1) x [y0, y1) of the frame and their depth, row by row, `stride` values apart
+// (the window's first pixel at depth[0]): values of the plane policy's Depth type (float for
+// FloatPlane, Q4.28 int32 for ImmediatePlane), 1 at the far plane.
 struct DepthWindow {
-  float* depth;
+  void* depth;
   int32_t x0, y0, x1, y1, stride;
+};
+
+// setup.cpp's and the tile job's depth and weights (tile_fragment.h, block_lanes.h), in float:
+// the edge values converted (from int32 where they fit), the screen-linear depth z0 + E1 dz/dE1 +
+// E2 dz/dE2, the perspective weights, and those truncated to Q2.30.
+struct FloatPlane {
+  using Depth = float;
+  static constexpr float kFar = 1.0f;
+  struct Edges {
+    float e[3];
+  };
+  float z0, dz_de1, dz_de2;
+  float inv_w[3];
+
+  static FloatPlane from(const SnappedVertex v[3], int64_t area) {
+    const float area_f = area <= INT32_MAX ? static_cast<float>(static_cast<int32_t>(area))
+                                           : static_cast<float>(area);
+    const float inv_area = 1.0f / area_f;
+    return {v[0].z,
+            (v[1].z - v[0].z) * inv_area,
+            (v[2].z - v[0].z) * inv_area,
+            {v[0].inv_w, v[1].inv_w, v[2].inv_w}};
+  }
+  template <class Int>
+  Edges edges(const Int unbiased[3]) const {
+    return {{detail::edge_to_float(unbiased[0]), detail::edge_to_float(unbiased[1]),
+             detail::edge_to_float(unbiased[2])}};
+  }
+  float depth(const Edges& e) const { return detail::depth_at(*this, e.e[1], e.e[2]); }
+  void weights(const Edges& e, int32_t q[3]) const {
+    float w[3];
+    perspective_weights(*this, e.e, w);
+    for (int k = 0; k < 3; ++k) q[k] = int32_t(w[k] * 1073741824.0f);
+  }
 };
 
 namespace detail {
 
-// What a covered pixel's depth and weights need (depth_at and perspective_weights read these
-// names, as they read PixelConstants').
-struct ImmediateConstants {
-  float z0, dz_de1, dz_de2;
-  float inv_w[3];
-};
-
 // The rows of [px0, px1) x [py0, py1): each row of a triangle is one run of pixels, found by
 // stepping to it; every covered pixel's depth tested, and shade(x, y, w) called with its
-// perspective-correct barycentrics when it passes (its depth already written). Inlined into the
-// triangle's draw: left to GCC 12 it is a call per triangle with its arrays passed through memory
-// (docs/performance-log.md).
-template <class Int, class Shade>
+// perspective-correct weights (Q2.30, summing to 1) when it passes (its depth already written).
+// Inlined into the triangle's draw: left to GCC 12 it is a call per triangle with its arrays passed
+// through memory (docs/performance-log.md).
+template <class Int, class Plane, class Shade>
 [[gnu::always_inline]] inline void walk_rows(const Int origin[3], const Int step_x[3],
                                              const Int step_y[3], const int32_t bias[3],
                                              int32_t px0, int32_t py0, int32_t px1, int32_t py1,
-                                             const ImmediateConstants& k, const DepthWindow& d,
-                                             Shade& shade) {
+                                             const Plane& k, const DepthWindow& d, Shade& shade) {
+  using Depth = typename Plane::Depth;
   Int row[3] = {origin[0], origin[1], origin[2]};
-  float* depth_row = d.depth + (py0 - d.y0) * d.stride - d.x0;
+  Depth* depth_row = static_cast<Depth*>(d.depth) + (py0 - d.y0) * d.stride - d.x0;
   for (int32_t y = py0; y < py1; ++y, depth_row += d.stride) {
     Int e[3] = {row[0], row[1], row[2]};
     for (int i = 0; i < 3; ++i) row[i] += step_y[i];
@@ -70,14 +102,15 @@ template <class Int, class Shade>
     for (; x < px1 && (e[0] | e[1] | e[2]) < 0; ++x)
       for (int i = 0; i < 3; ++i) e[i] += step_x[i];
     for (; x < px1 && (e[0] | e[1] | e[2]) >= 0; ++x) {
-      float ef[3];
-      for (int i = 0; i < 3; ++i) ef[i] = edge_to_float(e[i] + static_cast<Int>(bias[i]));
+      Int unbiased[3];
+      for (int i = 0; i < 3; ++i) unbiased[i] = e[i] + static_cast<Int>(bias[i]);
+      const typename Plane::Edges values = k.edges(unbiased);
       for (int i = 0; i < 3; ++i) e[i] += step_x[i];
-      const float z = depth_at(k, ef[1], ef[2]);
+      const Depth z = k.depth(values);
       if (!(z < depth_row[x])) continue;
       depth_row[x] = z;
-      float w[3];
-      perspective_weights(k, ef, w);
+      int32_t w[3];
+      k.weights(values, w);
       shade(x, y, w);
     }
   }
@@ -88,9 +121,9 @@ struct WalkBox {
 };
 
 // The triangle's edge functions in Int at the box's first pixel centre, and its rows walked.
-template <class Int, class Shade>
+template <class Int, class Plane, class Shade>
 [[gnu::always_inline]] inline void walk_triangle(const SnappedVertex v[3], int32_t orientation,
-                                                 const WalkBox& box, const ImmediateConstants& k,
+                                                 const WalkBox& box, const Plane& k,
                                                  const DepthWindow& d, Shade& shade) {
   Int origin[3], step_x[3], step_y[3];
   int32_t bias[3];
@@ -119,7 +152,7 @@ static_assert(2 * int64_t{kImmediateInt32Extent} * (kImmediateInt32Extent + 2 * 
 // Draws triangle v (area2 = signed_area2(v), not 0; its orientation already chosen by the cull
 // test) into window d: kOk when its box holds a pixel centre of the window (whether or not one is
 // covered), else kOutside.
-template <class Shade>
+template <class Plane, class Shade>
 [[gnu::always_inline]] inline SetupResult draw_immediate(const SnappedVertex v[3], int64_t area2,
                                                          const DepthWindow& d, Shade&& shade) {
   const int32_t orientation = area2 > 0 ? 1 : -1;
@@ -132,14 +165,7 @@ template <class Shade>
   py1 = py1 > d.y1 ? d.y1 : py1;
   if (px0 >= px1 || py0 >= py1) return SetupResult::kOutside;
 
-  // setup.cpp's depth and weights: the area as float from int32 where it fits.
-  const float area_f =
-      area <= INT32_MAX ? static_cast<float>(static_cast<int32_t>(area)) : static_cast<float>(area);
-  const float inv_area = 1.0f / area_f;
-  const detail::ImmediateConstants k{v[0].z,
-                                     (v[1].z - v[0].z) * inv_area,
-                                     (v[2].z - v[0].z) * inv_area,
-                                     {v[0].inv_w, v[1].inv_w, v[2].inv_w}};
+  const Plane k = Plane::from(v, area);
   const detail::WalkBox box{px0, py0, px1, py1};
   const int32_t extent = vb.extent();
   if (extent < kImmediateInt32Extent) {

@@ -10,7 +10,7 @@ namespace spectrast::runtime {
 struct Renderer::Layout {
   void* raster_arena;
   size_t raster_bytes;
-  float* depth;  // a strip's
+  int32_t* depth;  // a strip's (Q4.28)
   InstanceState* instances;
   fx::BakedPair* pairs;  // light_count per instance
   int16_t (*meshlet_boxes)[4];
@@ -76,14 +76,18 @@ uint32_t strip_hash(const uint8_t* p, int32_t stride, int32_t row_bytes, int32_t
   return h;
 }
 
-// n floats of depth set to 1 (the far plane), eight at a time as one block copy where it can:
-// a Cortex-M stores the block with one store-multiple instead of eight stores and their loop.
-void clear_depth(float* depth, size_t n) {
-  float far[8];
-  for (float& f : far) f = 1.0f;
+// n depths of the plane's type set to 1 (the far plane), eight at a time as one block copy
+// where it can: a Cortex-M stores the block with one store-multiple instead of eight stores and
+// their loop.
+template <class Plane>
+void clear_depth(void* buffer, size_t n) {
+  using Depth = typename Plane::Depth;
+  Depth* depth = static_cast<Depth*>(buffer);
+  Depth far[8];
+  for (Depth& f : far) f = Plane::kFar;
   size_t i = 0;
   for (; i + 8 <= n; i += 8) __builtin_memcpy(depth + i, far, sizeof far);
-  for (; i < n; ++i) depth[i] = 1.0f;
+  for (; i < n; ++i) depth[i] = Plane::kFar;
 }
 
 }  // namespace
@@ -135,7 +139,7 @@ size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t*
   raster::Arena arena(base, size);
   out->raster_bytes = raster_bytes;
   out->raster_arena = arena.take<uint64_t>((raster_bytes + 7) / 8);
-  out->depth = arena.take<float>(size_t(c.width) * strip_rows_px(c));
+  out->depth = arena.take<int32_t>(size_t(c.width) * strip_rows_px(c));
   out->instances = arena.take<InstanceState>(c.max_instances);
   out->pairs = arena.take<fx::BakedPair>(size_t{c.max_instances} * pack.light_count());
   out->meshlet_boxes = reinterpret_cast<int16_t(*)[4]>(arena.take<uint64_t>(c.max_meshlets));
@@ -290,7 +294,7 @@ void Renderer::submit_meshlet(StripCanvas& canvas, uint32_t i, uint32_t k,
 
 // One strip: cleared, then the meshlets that can reach it, in order, each triangle drawn into
 // the strip's pixels and depth as the rasterizer hands it over (strip_draw.h).
-template <PixelFormat kFormat>
+template <PixelFormat kFormat, class Plane>
 void Renderer::draw_strip_in(uint32_t strip, const Output& out, FrameResult& result) {
   const int32_t y0 = strip_top(strip), y1 = y0 + strip_height(strip);
   StripCanvas canvas{&pack_->display(),
@@ -302,9 +306,9 @@ void Renderer::draw_strip_in(uint32_t strip, const Output& out, FrameResult& res
                      nullptr,
                      nullptr};
   fill_rows<kFormat>(canvas, config_.width, y0, y1, fx::Rgb24{0, 0, 0});
-  clear_depth(depth_, size_t(config_.width) * size_t(y1 - y0));
+  clear_depth<Plane>(depth_, size_t(config_.width) * size_t(y1 - y0));
   const raster::PixelWindow window{0, y0, config_.width, y1};
-  raster_.begin_immediate(window, raster::TriangleSink{&canvas, &draw_to_canvas<kFormat>});
+  raster_.begin_immediate(window, raster::TriangleSink{&canvas, &draw_to_canvas<kFormat, Plane>});
   for_each_meshlet(window, [&](uint32_t i, uint32_t k, raster::Rasterizer::Reach reach) {
     submit_meshlet(canvas, i, k, reach);
     ++result.meshlets_drawn;
@@ -314,17 +318,26 @@ void Renderer::draw_strip_in(uint32_t strip, const Output& out, FrameResult& res
   if (!raster_.stats().complete()) result.status = FrameStatus::kIncomplete;
 }
 
-// The pixel format chosen once a strip, not per pixel.
-void Renderer::draw_strip(uint32_t strip, const Output& out, FrameResult& result) {
+// The pixel format and the plane arithmetic (the vertex stage's: raster/immediate_triangle.h)
+// chosen once a strip, not per pixel.
+template <class Plane>
+void Renderer::draw_strip_with(uint32_t strip, const Output& out, FrameResult& result) {
   switch (config_.format) {
     case PixelFormat::kRgb565:
-      return draw_strip_in<PixelFormat::kRgb565>(strip, out, result);
+      return draw_strip_in<PixelFormat::kRgb565, Plane>(strip, out, result);
     case PixelFormat::kRgb565Swapped:
-      return draw_strip_in<PixelFormat::kRgb565Swapped>(strip, out, result);
+      return draw_strip_in<PixelFormat::kRgb565Swapped, Plane>(strip, out, result);
     case PixelFormat::kRgb888:
-      return draw_strip_in<PixelFormat::kRgb888>(strip, out, result);
+      return draw_strip_in<PixelFormat::kRgb888, Plane>(strip, out, result);
     case PixelFormat::kXrgb8888:
-      return draw_strip_in<PixelFormat::kXrgb8888>(strip, out, result);
+      return draw_strip_in<PixelFormat::kXrgb8888, Plane>(strip, out, result);
+  }
+}
+void Renderer::draw_strip(uint32_t strip, const Output& out, FrameResult& result) {
+  if (config_.vertex_stage == VertexStage::kFixed) {
+    draw_strip_with<raster::ImmediatePlane>(strip, out, result);
+  } else {
+    draw_strip_with<raster::FloatPlane>(strip, out, result);
   }
 }
 

@@ -42,11 +42,12 @@ constexpr int32_t bytes_per_pixel(PixelFormat f) {
 
 enum class OutputMode : uint8_t { kFrame, kStrips };
 
-// Positions to snapped window vertices: float where the core has an FPU, integers where it has
-// none (runtime/float_vertex.h, runtime/fixed_vertex.h; a meshlet that needs clipping takes the
-// rasterizer's clipping path, in double).
-// Each stage gives the same bits on every target; the two differ from each other only in
-// samples within about a subpixel of an edge.
+// Positions to snapped window vertices, and each covered pixel's depth and weights: float where
+// the core has an FPU, integers where it has none (runtime/float_vertex.h, runtime/fixed_vertex.h,
+// raster/immediate_triangle.h's FloatPlane and ImmediatePlane; a meshlet that needs clipping
+// takes the rasterizer's clipping path, in double). Each stage gives the same bits on every
+// target; the two differ from each other in samples within about a subpixel of an edge, and by
+// a few 2^-26 in the weights a pixel is shaded at.
 enum class VertexStage : uint8_t { kFloat, kFixed };
 #if defined(__arm__) && !defined(__ARM_FP)
 inline constexpr VertexStage kNativeVertexStage = VertexStage::kFixed;
@@ -163,8 +164,10 @@ class Renderer {
   bool snap_fixed(const InstanceState& s, const MeshletRecord& ml);
   bool snap_float(const InstanceState& s, const MeshletRecord& ml);
   void draw_strip(uint32_t strip, const Output& out, FrameResult& result);
-  template <PixelFormat kFormat>
+  template <PixelFormat kFormat, class Plane>
   void draw_strip_in(uint32_t strip, const Output& out, FrameResult& result);
+  template <class Plane>
+  void draw_strip_with(uint32_t strip, const Output& out, FrameResult& result);
   int32_t strip_top(uint32_t strip) const;     // first frame row
   int32_t strip_height(uint32_t strip) const;  // rows (the last strip may be shorter)
   bool strip_changed(uint32_t strip, const uint8_t* pixels, int32_t stride, int32_t rows);
@@ -173,7 +176,7 @@ class Renderer {
   RuntimeConfig config_{};
   const AssetPack* pack_ = nullptr;
   raster::Rasterizer raster_;
-  float* depth_ = nullptr;              // a strip's: width x strip_rows
+  int32_t* depth_ = nullptr;            // a strip's: width x strip_rows
   InstanceState* instances_ = nullptr;  // config_.max_instances
   uint32_t instance_count_ = 0;
   // config_.max_meshlets: the pixels a meshlet can reach (x0, x1, y0, y1) when not culled

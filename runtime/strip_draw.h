@@ -51,7 +51,7 @@ void fill_rows(const StripCanvas& canvas, int32_t width, int32_t y0, int32_t y1,
 // raster::TriangleSink::draw for a canvas (user): triangle prim & 127 of the canvas's meshlet,
 // its packed vertices found at its first shaded pixel, interpolated and shaded per pixel by the
 // instance's kernel.
-template <PixelFormat kFormat>
+template <PixelFormat kFormat, class Plane>
 raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3], int64_t area2,
                                    uint32_t prim, const raster::ClipPolygon* poly,
                                    const uint8_t fan[3]) {
@@ -62,24 +62,24 @@ raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3],
   // 16-bit scale: asset_format.h's PackedVertex), found at the first pixel shaded (most
   // micro-triangles cover no pixel centre, or lose every depth test) and read in place.
   const PackedVertex* corner[3] = {nullptr, nullptr, nullptr};
-  return raster::draw_immediate(v, area2, canvas.depth, [&](int32_t x, int32_t y, float w[3]) {
-    if (corner[0] == nullptr) {
-      const uint8_t* t = canvas.triangles + 3 * (prim & 127u);
-      for (int k = 0; k < 3; ++k) corner[k] = &s.mesh.vertices[canvas.to_mesh[t[k]]];
-    }
-    if (poly != nullptr) {  // a piece of a clipped triangle: its weights in the whole triangle
-      float whole[3];
-      for (int i = 0; i < 3; ++i) {
-        whole[i] = w[0] * poly->bary[fan[0]][i] + w[1] * poly->bary[fan[1]][i] +
-                   w[2] * poly->bary[fan[2]][i];
-      }
-      for (int i = 0; i < 3; ++i) w[i] = whole[i];
-    }
-    int32_t q[3];
-    fx::bary_q30_inside(w, q);
-    uint8_t* out = canvas.pixels + (y - canvas.y0) * canvas.stride + x * bytes_per_pixel(kFormat);
-    store_pixel(*canvas.tables, kFormat, s.kernel(s, corner, q), x, y, out);
-  });
+  return raster::draw_immediate<Plane>(
+      v, area2, canvas.depth, [&](int32_t x, int32_t y, int32_t q[3]) {
+        if (corner[0] == nullptr) {
+          const uint8_t* t = canvas.triangles + 3 * (prim & 127u);
+          for (int k = 0; k < 3; ++k) corner[k] = &s.mesh.vertices[canvas.to_mesh[t[k]]];
+        }
+        if (poly != nullptr) {  // a piece of a clipped triangle: its weights in the whole triangle
+          float whole[3];
+          for (int i = 0; i < 3; ++i) {
+            whole[i] = 0.0f;
+            for (int k = 0; k < 3; ++k) whole[i] += float(q[k]) * 0x1p-30f * poly->bary[fan[k]][i];
+          }
+          fx::bary_q30_inside(whole, q);
+        }
+        uint8_t* out =
+            canvas.pixels + (y - canvas.y0) * canvas.stride + x * bytes_per_pixel(kFormat);
+        store_pixel(*canvas.tables, kFormat, s.kernel(s, corner, q), x, y, out);
+      });
 }
 
 }  // namespace spectrast::runtime

@@ -19,6 +19,7 @@ set(RASTER_TEST_SOURCES
   direct_target_test.cpp
   tile_window_test.cpp
   immediate_test.cpp
+  immediate_plane_test.cpp
 )
 
 # One suite per rasterizer build: the configured tile size, and the other allowed sizes, so the

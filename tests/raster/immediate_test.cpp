@@ -1,11 +1,15 @@
 // Immediate windows (RasterConfig::immediate, Rasterizer::begin_immediate with
-// raster::draw_immediate) give the tile renderer's pixels bit for bit: the same covered pixels,
-// depth-test winners, depths and barycentrics, for strips of any height, with micro-triangles,
-// triangles too large for the int32 walk, pieces clipped at the near plane and the guard band,
-// and depth ties decided by submission order.
+// raster::draw_immediate) give the tile renderer's frame: the same covered pixels and depth-test
+// winners, with its depths and (in Q2.30) barycentrics by the float plane, and within
+// immediate_plane.h's bounds of them by the integer one, for
+// strips of any height, with micro-triangles, triangles too large for the int32 walk, pieces
+// clipped at the near plane and the guard band, and depth ties decided by submission order; and
+// the integer depth and weights against the float plane and barycentrics they replace.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -18,27 +22,48 @@ namespace {
 
 constexpr int32_t kWidth = 150, kHeight = 100;
 
-uint64_t name(uint32_t prim, const float bary[3], float depth) {
-  uint64_t h = prim * 0x9e3779b97f4a7c15ull;
-  for (const float b : {bary[0], bary[1], bary[2], depth}) {
-    uint32_t bits;
-    std::memcpy(&bits, &b, sizeof bits);
-    h = (h ^ bits) * 0xbf58476d1ce4e5b9ull;
-  }
-  return h;
-}
+// What a pixel ended as: its triangle (kNone: none), barycentrics and depth.
+struct Sample {
+  static constexpr uint32_t kNone = ~0u;
+  uint32_t prim = kNone;
+  float bary[3] = {0, 0, 0};
+  float depth = 1.0f;
+};
 
-struct NameShader {
-  using Color = uint64_t;
-  Color clear_color() const { return 0x5eed; }
-  Color shade(const raster::Fragment& f) const { return name(f.prim, f.bary, f.depth); }
+struct SampleShader {
+  using Color = Sample;
+  Color clear_color() const { return {}; }
+  Color shade(const raster::Fragment& f) const {
+    return {f.prim, {f.bary[0], f.bary[1], f.bary[2]}, f.depth};
+  }
   Color resolve(const Color* s, int) const { return s[0]; }
 };
 
 struct Frame {
-  std::vector<uint64_t> px = std::vector<uint64_t>(size_t(kWidth) * kHeight, 0x5eed);
-  void store(int32_t x, int32_t y, const uint64_t& c) { px[size_t(y) * kWidth + x] = c; }
+  std::vector<Sample> px = std::vector<Sample>(size_t(kWidth) * kHeight);
+  void store(int32_t x, int32_t y, const Sample& c) { px[size_t(y) * kWidth + x] = c; }
 };
+
+// Worst differences of an immediate frame from the tiled one where both kept one triangle; the
+// pixels whose triangle (or its absence) differs are counted.
+struct Difference {
+  size_t other_triangle = 0;
+  double bary = 0, depth = 0;
+};
+Difference compare(const Frame& immediate, const Frame& tiled) {
+  Difference d;
+  for (size_t i = 0; i < tiled.px.size(); ++i) {
+    const Sample &a = immediate.px[i], &b = tiled.px[i];
+    if (a.prim != b.prim) {
+      ++d.other_triangle;
+      continue;
+    }
+    if (a.prim == Sample::kNone) continue;
+    for (int k = 0; k < 3; ++k) d.bary = std::max(d.bary, double(std::fabs(a.bary[k] - b.bary[k])));
+    d.depth = std::max(d.depth, double(std::fabs(a.depth - b.depth)));
+  }
+  return d;
+}
 
 // Triangles of every size in clip space: micro ones, screen-filling ones, ones through the near
 // plane and ones reaching past the guard band; every seventh at one depth, nearest.
@@ -90,7 +115,8 @@ raster::RasterConfig config(bool immediate) {
   return c;
 }
 
-// The sink: the strip's pixels and depth, each covered pixel named as NameShader names it.
+// The sink: the strip's pixels and depth, each covered pixel recorded as SampleShader does.
+template <class Plane>
 struct Strip {
   Frame* frame;
   raster::DepthWindow depth;
@@ -98,39 +124,66 @@ struct Strip {
                                   uint32_t prim, const raster::ClipPolygon* poly,
                                   const uint8_t fan[3]) {
     Strip& s = *static_cast<Strip*>(user);
-    return raster::draw_immediate(v, area2, s.depth, [&](int32_t x, int32_t y, const float w[3]) {
-      float bary[3] = {w[0], w[1], w[2]};
+    return raster::draw_immediate<
+        Plane>(v, area2, s.depth, [&](int32_t x, int32_t y, const int32_t q[3]) {
+      const float w[3] = {float(q[0]) * 0x1p-30f, float(q[1]) * 0x1p-30f, float(q[2]) * 0x1p-30f};
+      Sample out{prim, {w[0], w[1], w[2]}, 0};
       if (poly != nullptr) {
         for (int i = 0; i < 3; ++i) {
-          bary[i] = w[0] * poly->bary[fan[0]][i] + w[1] * poly->bary[fan[1]][i] +
-                    w[2] * poly->bary[fan[2]][i];
+          out.bary[i] = w[0] * poly->bary[fan[0]][i] + w[1] * poly->bary[fan[1]][i] +
+                        w[2] * poly->bary[fan[2]][i];
         }
       }
-      const float z = s.depth.depth[(y - s.depth.y0) * s.depth.stride + (x - s.depth.x0)];
-      s.frame->store(x, y, name(prim, bary, z));
+      const auto z = static_cast<const typename Plane::Depth*>(
+          s.depth.depth)[(y - s.depth.y0) * s.depth.stride + (x - s.depth.x0)];
+      out.depth = std::is_same_v<typename Plane::Depth, float> ? float(z) : float(z) * 0x1p-28f;
+      s.frame->store(x, y, out);
     });
   }
 };
 
-std::vector<uint64_t> tiled(const Scene& scene, raster::FrameStats* stats) {
+// A strip's depth buffer at the far plane.
+template <class Plane>
+std::vector<typename Plane::Depth> far_depth(size_t n) {
+  return std::vector<typename Plane::Depth>(n, Plane::kFar);
+}
+
+// The bounds each plane keeps to against the tile renderer's float depths and barycentrics.
+struct Tolerance {
+  double depth, bary;
+};
+// FloatPlane: its depths exactly; its weights as Q2.30 (truncated by 2^-30), then through a
+// clipped piece's map in float (2^-24 near 1).
+template <class Plane>
+constexpr Tolerance kTolerance{0, 0x1p-23};
+template <>
+constexpr Tolerance kTolerance<raster::ImmediatePlane>{0x1p-23, 0x1p-15};
+
+template <class T>
+class ImmediatePlanes : public ::testing::Test {};
+using Planes = ::testing::Types<raster::FloatPlane, raster::ImmediatePlane>;
+TYPED_TEST_SUITE(ImmediatePlanes, Planes);
+
+Frame tiled(const Scene& scene, raster::FrameStats* stats) {
   const raster::RasterConfig c = config(false);
   std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
-  std::vector<unsigned char> workspace(raster::tile_workspace_bytes<uint64_t>(c));
+  std::vector<unsigned char> workspace(raster::tile_workspace_bytes<Sample>(c));
   raster::Rasterizer r;
   EXPECT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
   r.begin_frame();
   r.submit_clip(scene.v.data(), uint32_t(scene.v.size()), scene.idx.data(), scene.triangles(), 0);
   Frame to;
   for (uint32_t t = 0; t < r.tile_count(); ++t)
-    raster::render_tile(r, t, workspace.data(), NameShader{}, to);
+    raster::render_tile(r, t, workspace.data(), SampleShader{}, to);
   *stats = r.stats();
-  return to.px;
+  return to;
 }
 
-TEST(Immediate, StripsOfAnyHeightGiveTheTiledFrame) {
+TYPED_TEST(ImmediatePlanes, StripsOfAnyHeightGiveTheTiledFrame) {
+  using Plane = TypeParam;
   const Scene scene;
   raster::FrameStats tiled_stats;
-  const std::vector<uint64_t> want = tiled(scene, &tiled_stats);
+  const Frame want = tiled(scene, &tiled_stats);
   EXPECT_GT(tiled_stats.clipped, 100u);
   EXPECT_GT(tiled_stats.wide_setups, 0u) << "no triangle took the 64-bit steps";
 
@@ -140,19 +193,26 @@ TEST(Immediate, StripsOfAnyHeightGiveTheTiledFrame) {
   ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
   for (const int32_t rows : {1, 7, 32, kHeight}) {
     Frame to;
-    std::vector<float> depth(size_t(kWidth) * rows);
+    std::vector<typename Plane::Depth> depth;
     raster::FrameStats sum;
     for (int32_t y0 = 0; y0 < kHeight; y0 += rows) {
       const int32_t y1 = y0 + rows < kHeight ? y0 + rows : kHeight;
-      std::fill(depth.begin(), depth.end(), 1.0f);
-      Strip strip{&to, {depth.data(), 0, y0, kWidth, y1, kWidth}};
-      ASSERT_TRUE(r.begin_immediate({0, y0, kWidth, y1}, {&strip, &Strip::draw}));
+      depth = far_depth<Plane>(size_t(kWidth) * rows);
+      Strip<Plane> strip{&to, {depth.data(), 0, y0, kWidth, y1, kWidth}};
+      ASSERT_TRUE(r.begin_immediate({0, y0, kWidth, y1}, {&strip, &Strip<Plane>::draw}));
       r.submit_clip(scene.v.data(), uint32_t(scene.v.size()), scene.idx.data(), scene.triangles(),
                     0);
       EXPECT_EQ(r.stats().submitted, r.stats().accounted());
       sum += r.stats();
     }
-    EXPECT_EQ(to.px, want) << rows << " rows a strip";
+    // The same winners everywhere (the scene's depths are far apart but for its exact ties).
+    // The integer plane: depths within 2^-23 (the float depth's own rounding, 2^-24 near 1, and
+    // the integer's) and weights within 2^-15 (1.2e-5 seen, on the clipped pieces' large 1/w
+    // ratios: immediate_plane.h).
+    const Difference d = compare(to, want);
+    EXPECT_EQ(d.other_triangle, 0u) << rows << " rows a strip";
+    EXPECT_LE(d.depth, kTolerance<Plane>.depth) << rows << " rows a strip";
+    EXPECT_LE(d.bary, kTolerance<Plane>.bary) << rows << " rows a strip";
     EXPECT_TRUE(sum.complete());
     if (rows == kHeight) {
       EXPECT_EQ(sum.drawn, tiled_stats.drawn);
@@ -164,7 +224,8 @@ TEST(Immediate, StripsOfAnyHeightGiveTheTiledFrame) {
 // Snapped triangles handed over with Reach::kInsideWindow skip the per-triangle window test, and
 // a wrong hint costs nothing but that: a triangle outside the strip draws nothing (the sink's
 // draw keeps to its window), so the frame and the accounting equal those of kUnknown.
-TEST(Immediate, AnInsideWindowHintNeverChangesTheFrame) {
+TYPED_TEST(ImmediatePlanes, AnInsideWindowHintNeverChangesTheFrame) {
+  using Plane = TypeParam;
   std::mt19937 rng(11);
   std::uniform_int_distribution<int32_t> x(-20 * 256, (kWidth + 20) * 256);
   std::uniform_int_distribution<int32_t> y(-20 * 256, (kHeight + 20) * 256);
@@ -183,25 +244,27 @@ TEST(Immediate, AnInsideWindowHintNeverChangesTheFrame) {
   ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
   const auto draw = [&](raster::Rasterizer::Reach reach, raster::FrameStats* sum) {
     Frame to;
-    std::vector<float> depth(size_t(kWidth) * 32);
+    std::vector<typename Plane::Depth> depth;
     for (int32_t y0 = 0; y0 < kHeight; y0 += 32) {
       const int32_t y1 = y0 + 32 < kHeight ? y0 + 32 : kHeight;
-      std::fill(depth.begin(), depth.end(), 1.0f);
-      Strip strip{&to, {depth.data(), 0, y0, kWidth, y1, kWidth}};
-      EXPECT_TRUE(r.begin_immediate({0, y0, kWidth, y1}, {&strip, &Strip::draw}));
+      depth = far_depth<Plane>(size_t(kWidth) * 32);
+      Strip<Plane> strip{&to, {depth.data(), 0, y0, kWidth, y1, kWidth}};
+      EXPECT_TRUE(r.begin_immediate({0, y0, kWidth, y1}, {&strip, &Strip<Plane>::draw}));
       r.submit_snapped(v.data(), uint32_t(v.size()), idx.data(), uint32_t(idx.size() / 3), 0,
                        reach);
       EXPECT_EQ(r.stats().submitted, r.stats().accounted());
       *sum += r.stats();
     }
-    return to.px;
+    return to;
   };
   raster::FrameStats tested, hinted;
-  const std::vector<uint64_t> want = draw(raster::Rasterizer::Reach::kUnknown, &tested);
-  EXPECT_EQ(draw(raster::Rasterizer::Reach::kInsideWindow, &hinted), want);
+  const Frame want = draw(raster::Rasterizer::Reach::kUnknown, &tested);
+  const Frame hint = draw(raster::Rasterizer::Reach::kInsideWindow, &hinted);
+  EXPECT_EQ(std::memcmp(hint.px.data(), want.px.data(), want.px.size() * sizeof(Sample)), 0);
   EXPECT_EQ(hinted.drawn, tested.drawn);
   EXPECT_GT(tested.outside, 0u);
-  EXPECT_NE(std::count(want.begin(), want.end(), uint64_t{0x5eed}), ptrdiff_t(want.size()));
+  EXPECT_TRUE(std::any_of(want.px.begin(), want.px.end(),
+                          [](const Sample& p) { return p.prim != Sample::kNone; }));
 }
 
 TEST(Immediate, RefusesWhatItCannotDraw) {
@@ -210,18 +273,21 @@ TEST(Immediate, RefusesWhatItCannotDraw) {
   raster::Rasterizer r;
   ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
   Frame to;
-  std::vector<float> depth(size_t(kWidth) * kHeight, 1.0f);
-  Strip strip{&to, {depth.data(), 0, 0, kWidth, kHeight, kWidth}};
-  EXPECT_FALSE(r.begin_immediate({0, 0, kWidth, kHeight}, {&strip, nullptr}));   // no sink
-  EXPECT_FALSE(r.begin_immediate({0, 10, kWidth, 10}, {&strip, &Strip::draw}));  // empty
-  EXPECT_FALSE(r.begin_immediate({0, 0, kWidth, kHeight + 1}, {&strip, &Strip::draw}));
+  std::vector<float> depth = far_depth<raster::FloatPlane>(size_t(kWidth) * kHeight);
+  Strip<raster::FloatPlane> strip{&to, {depth.data(), 0, 0, kWidth, kHeight, kWidth}};
+  EXPECT_FALSE(r.begin_immediate({0, 0, kWidth, kHeight}, {&strip, nullptr}));  // no sink
+  EXPECT_FALSE(
+      r.begin_immediate({0, 10, kWidth, 10}, {&strip, &Strip<raster::FloatPlane>::draw}));  // empty
+  EXPECT_FALSE(
+      r.begin_immediate({0, 0, kWidth, kHeight + 1}, {&strip, &Strip<raster::FloatPlane>::draw}));
   EXPECT_FALSE(r.begin_frame(raster::TileWindow{0, 0, 1, 1}));  // no bins for a tiled window
 
   raster::Rasterizer tiled_r;
   const raster::RasterConfig t = config(false);
   std::vector<unsigned char> tiled_arena(raster::Rasterizer::arena_bytes(t));
   ASSERT_EQ(tiled_r.init(t, tiled_arena.data(), tiled_arena.size()), raster::ConfigError::kOk);
-  EXPECT_FALSE(tiled_r.begin_immediate({0, 0, kWidth, kHeight}, {&strip, &Strip::draw}));
+  EXPECT_FALSE(
+      tiled_r.begin_immediate({0, 0, kWidth, kHeight}, {&strip, &Strip<raster::FloatPlane>::draw}));
   EXPECT_LT(raster::Rasterizer::arena_bytes(c), raster::Rasterizer::arena_bytes(t) / 10);
 }
 
