@@ -69,8 +69,10 @@ inline int32_t depth_q28(float z) {
 // 2^63 / d in Q1.31 for d in [2^31, 2^32): r0 from d's top 16 bits (a 32-bit division, relative
 // error below 2^-15), then r1 = r0 (2 - d r0) in Q1.31, where r0 d / 2^32 is d r0 in Q1.31 and
 // 2^32 minus it is 2 - d r0 (modulo 2^32: it lies in (0, 2^32)). Error 2^-30 plus the two
-// products' floors, 2^-31 each: within 2^-28 relative, below 2^32.
+// products' floors, 2^-31 each: within 2^-28 relative, below 2^32. (d's top bit is set by the
+// callers' ranges; setting it again changes no such d and keeps any other from dividing by 0.)
 inline uint32_t reciprocal_q31(uint32_t d) {
+  d |= 0x80000000u;
   const uint32_t r0 = (0xffffffffu / (d >> 16)) << 15;
   const uint32_t dr = uint32_t((uint64_t{d} * r0) >> 32);
   return uint32_t((uint64_t{r0} * (0u - dr)) >> 31);
@@ -138,7 +140,7 @@ struct ImmediatePlane {
     uint64_t p[3];
     for (int k = 0; k < 3; ++k) p[k] = uint64_t{e[k]} * iw[k];
     const uint32_t s = uint32_t((p[0] + p[1] + p[2]) >> 25);  // >= 10: some E'_k >= 2^30 / 3
-    const int n = __builtin_clz(s);
+    const int n = __builtin_clz(s | 1u);                      // (s >= 10: the | 1 changes no n)
     const uint32_t r = detail::reciprocal_q31(s << n);
     const auto weight = [&](uint64_t pk) {
       return int32_t((uint64_t{uint32_t(pk >> 25) << n} * r) >> 33);
