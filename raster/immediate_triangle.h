@@ -7,9 +7,9 @@
 // tile_renderer.h) give a triangle: the top-left fill rule from the same integer edge functions,
 // E_k = a_k (s.x - from.x) + b_k (s.y - from.y) - bias_k at pixel centres, so the same pixels
 // are covered. Their depth and perspective-correct weights come from a plane policy: FloatPlane,
-// the tile renderer's float arithmetic (its depths and barycentrics bit for bit, for cores with
-// an FPU), or ImmediatePlane, integers (immediate_plane.h: within 2^-23 of those depths and 2^-15
-// of those weights, for cores without one). Either way the depth test (kLess, writing) keeps the
+// the tile renderer's float arithmetic (its depths bit for bit, its barycentrics truncated to
+// Q2.30, for cores with an FPU), or ImmediatePlane, integers (immediate_plane.h: within 2^-23 of
+// those depths and 2^-15 of those weights, for cores without one). Either way the depth test (kLess, writing) keeps the
 // first of two triangles at one depth, as the tile renderer does.
 //
 //   value                                              | bound (limits.h's)           | type
