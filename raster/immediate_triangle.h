@@ -9,8 +9,8 @@
 // are covered. Their depth and perspective-correct weights come from a plane policy: FloatPlane,
 // the tile renderer's float arithmetic (its depths bit for bit, its barycentrics truncated to
 // Q2.30, for cores with an FPU), or ImmediatePlane, integers (immediate_plane.h: within 2^-23 of
-// those depths and 2^-15 of those weights, for cores without one). Either way the depth test (kLess, writing) keeps the
-// first of two triangles at one depth, as the tile renderer does.
+// those depths and 2^-15 of those weights, for cores without one). Either way the depth test
+// (kLess, writing) keeps the first of two triangles at one depth, as the tile renderer does.
 //
 //   value                                              | bound (limits.h's)           | type
 //   ---------------------------------------------------+------------------------------+------
