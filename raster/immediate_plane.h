@@ -17,19 +17,20 @@
 //   K_k = (z_k - z_0) 2^32  | int32     | (z_k - z_0) R(2 A') / 2^30; |K_k| <= 2^30 as |z_k -
 //         / A'              |           | z_0| <= 2^28 and 2^32 / A' <= 4
 //   depth                   | Q4.28     | z_0 + floor((E'_1 K_1 + E'_2 K_2) / 2^32): |E' K| <
-//                           |           | 2^61; within 4 steps (1.5e-8) of the plane through the
-//                           |           | three z_k (tested against the tile renderer's float)
+//                           |           | 2^61; within 8 steps (3e-8) of the plane through the
+//                           |           | three z_k (tested), 2^-23 of the tile renderer's float
 //   iw_k (1 / w_k)          | Q0.24     | relative to the largest 1/w of the three, floored from
 //                           |           | its float's mantissa; at least 1 (a vertex 2^24 times
 //                           |           | farther than another counts as 2^-24 of it)
 //   p_k = E'_k iw_k         | uint64    | below 2^55; their sum S below 2^57
-//   s = S / 2^25            | uint32    | at least 2^28 when the 1/w are within 2x of each other,
-//                           |           | at least 2^29 / ratio for a larger ratio
+//   s = S / 2^25            | uint32    | at least 2^28 / r, r the ratio of the largest 1/w to
+//                           |           | the smallest (S >= A' min iw_k >= 2^53 / r)
 //   weight w_k = p_k / S    | Q2.30     | w_1, w_2 from (p_k / 2^25) / s by s's reciprocal, and
 //                           |           | w_0 = 1 - w_1 - w_2, so they sum to 1 exactly; within
-//                           |           | 2^-26 of the perspective-correct barycentric when the
-//                           |           | 1/w are within 2x (a micro-triangle's are within
-//                           |           | 1.01x), 2^-27 ratio for a larger ratio (tested)
+//                           |           | 2^-26 of the perspective-correct barycentric when
+//                           |           | r <= 2 (a micro-triangle's r is within 1.01; tested),
+//                           |           | coarser as r grows (2^-15 on the immediate test's
+//                           |           | clipped pieces)
 //
 #pragma once
 
