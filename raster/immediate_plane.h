@@ -88,6 +88,7 @@ inline int leading_zeros64(uint64_t v) {
 // The table's per-triangle values, from the snapped vertices and A (> 0).
 struct ImmediatePlane {
   using Depth = int32_t;
+  using Weight = int32_t;  // Q2.30
   static constexpr int32_t kFar = kImmediateDepthOne;
   struct Edges {
     uint32_t e[3];  // E'

@@ -7,8 +7,8 @@
 // tile_renderer.h) give a triangle: the top-left fill rule from the same integer edge functions,
 // E_k = a_k (s.x - from.x) + b_k (s.y - from.y) - bias_k at pixel centres, so the same pixels
 // are covered. Their depth and perspective-correct weights come from a plane policy: FloatPlane,
-// the tile renderer's float arithmetic (its depths bit for bit, its barycentrics truncated to
-// Q2.30, for cores with an FPU), or ImmediatePlane, integers (immediate_plane.h: within 2^-23 of
+// the tile renderer's float arithmetic (its depths and barycentrics bit for bit, for cores with
+// an FPU), or ImmediatePlane, integers (immediate_plane.h: within 2^-23 of
 // those depths and 2^-15 of those weights, for cores without one). Either way the depth test
 // (kLess, writing) keeps the first of two triangles at one depth, as the tile renderer does.
 //
@@ -48,9 +48,10 @@ struct DepthWindow {
 
 // setup.cpp's and the tile job's depth and weights (tile_fragment.h, block_lanes.h), in float:
 // the edge values converted (from int32 where they fit), the screen-linear depth z0 + E1 dz/dE1 +
-// E2 dz/dE2, the perspective weights, and those truncated to Q2.30.
+// E2 dz/dE2 and the perspective weights.
 struct FloatPlane {
   using Depth = float;
+  using Weight = float;
   static constexpr float kFar = 1.0f;
   struct Edges {
     float e[3];
@@ -73,18 +74,15 @@ struct FloatPlane {
              detail::edge_to_float(unbiased[2])}};
   }
   float depth(const Edges& e) const { return detail::depth_at(*this, e.e[1], e.e[2]); }
-  void weights(const Edges& e, int32_t q[3]) const {
-    float w[3];
-    perspective_weights(*this, e.e, w);
-    for (int k = 0; k < 3; ++k) q[k] = int32_t(w[k] * 1073741824.0f);
-  }
+  void weights(const Edges& e, float w[3]) const { perspective_weights(*this, e.e, w); }
 };
 
 namespace detail {
 
 // The rows of [px0, px1) x [py0, py1): each row of a triangle is one run of pixels, found by
 // stepping to it; every covered pixel's depth tested, and shade(x, y, w) called with its
-// perspective-correct weights (Q2.30, summing to 1) when it passes (its depth already written).
+// perspective-correct weights (the plane's Weight values) when it passes (its depth already
+// written).
 // Inlined into the triangle's draw: left to GCC 12 it is a call per triangle with its arrays passed
 // through memory (docs/performance-log.md).
 template <class Int, class Plane, class Shade>
@@ -109,7 +107,7 @@ template <class Int, class Plane, class Shade>
       const Depth z = k.depth(values);
       if (!(z < depth_row[x])) continue;
       depth_row[x] = z;
-      int32_t w[3];
+      typename Plane::Weight w[3];
       k.weights(values, w);
       shade(x, y, w);
     }

@@ -48,6 +48,36 @@ void fill_rows(const StripCanvas& canvas, int32_t width, int32_t y0, int32_t y1,
   }
 }
 
+// A piece of a clipped triangle: weights w in the piece to those in the whole triangle, as the
+// tile renderer maps them (raster/tile_fragment.h's fragment_at), in float.
+inline void weights_in_whole(const raster::ClipPolygon& poly, const uint8_t fan[3],
+                             const float w[3], float whole[3]) {
+  for (int i = 0; i < 3; ++i)
+    whole[i] =
+        w[0] * poly.bary[fan[0]][i] + w[1] * poly.bary[fan[1]][i] + w[2] * poly.bary[fan[2]][i];
+}
+
+// The kernels' Q2.30 weights of a pixel from its plane's (raster/immediate_triangle.h): the float
+// plane's truncated (bary_q30_inside), after the clip map for a piece, so they are the tile
+// renderer's bits; the integer plane's as they are, or through the same map for a piece.
+inline void kernel_weights(const float w[3], const raster::ClipPolygon* poly, const uint8_t fan[3],
+                           int32_t q[3]) {
+  namespace fx = spectral::fixed;
+  if (poly == nullptr) return fx::bary_q30_inside(w, q);
+  float whole[3];
+  weights_in_whole(*poly, fan, w, whole);
+  fx::bary_q30_inside(whole, q);
+}
+inline void kernel_weights(const int32_t w[3], const raster::ClipPolygon* poly,
+                           const uint8_t fan[3], int32_t q[3]) {
+  if (poly == nullptr) {
+    for (int k = 0; k < 3; ++k) q[k] = w[k];
+    return;
+  }
+  const float piece[3] = {float(w[0]) * 0x1p-30f, float(w[1]) * 0x1p-30f, float(w[2]) * 0x1p-30f};
+  kernel_weights(piece, poly, fan, q);
+}
+
 // raster::TriangleSink::draw for a canvas (user): triangle prim & 127 of the canvas's meshlet,
 // its packed vertices found at its first shaded pixel, interpolated and shaded per pixel by the
 // instance's kernel.
@@ -55,7 +85,6 @@ template <PixelFormat kFormat, class Plane>
 raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3], int64_t area2,
                                    uint32_t prim, const raster::ClipPolygon* poly,
                                    const uint8_t fan[3]) {
-  namespace fx = spectral::fixed;
   const StripCanvas& canvas = *static_cast<const StripCanvas*>(user);
   const Renderer::InstanceState& s = *canvas.instance;
   // The triangle's packed vertices (positions as Q16.16 of the grid space, normals at their
@@ -63,19 +92,13 @@ raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3],
   // micro-triangles cover no pixel centre, or lose every depth test) and read in place.
   const PackedVertex* corner[3] = {nullptr, nullptr, nullptr};
   return raster::draw_immediate<Plane>(
-      v, area2, canvas.depth, [&](int32_t x, int32_t y, int32_t q[3]) {
+      v, area2, canvas.depth, [&](int32_t x, int32_t y, const typename Plane::Weight w[3]) {
         if (corner[0] == nullptr) {
           const uint8_t* t = canvas.triangles + 3 * (prim & 127u);
           for (int k = 0; k < 3; ++k) corner[k] = &s.mesh.vertices[canvas.to_mesh[t[k]]];
         }
-        if (poly != nullptr) {  // a piece of a clipped triangle: its weights in the whole triangle
-          float whole[3];
-          for (int i = 0; i < 3; ++i) {
-            whole[i] = 0.0f;
-            for (int k = 0; k < 3; ++k) whole[i] += float(q[k]) * 0x1p-30f * poly->bary[fan[k]][i];
-          }
-          fx::bary_q30_inside(whole, q);
-        }
+        int32_t q[3];
+        kernel_weights(w, poly, fan, q);
         uint8_t* out =
             canvas.pixels + (y - canvas.y0) * canvas.stride + x * bytes_per_pixel(kFormat);
         store_pixel(*canvas.tables, kFormat, s.kernel(s, corner, q), x, y, out);

@@ -124,21 +124,22 @@ struct Strip {
                                   uint32_t prim, const raster::ClipPolygon* poly,
                                   const uint8_t fan[3]) {
     Strip& s = *static_cast<Strip*>(user);
-    return raster::draw_immediate<
-        Plane>(v, area2, s.depth, [&](int32_t x, int32_t y, const int32_t q[3]) {
-      const float w[3] = {float(q[0]) * 0x1p-30f, float(q[1]) * 0x1p-30f, float(q[2]) * 0x1p-30f};
-      Sample out{prim, {w[0], w[1], w[2]}, 0};
-      if (poly != nullptr) {
-        for (int i = 0; i < 3; ++i) {
-          out.bary[i] = w[0] * poly->bary[fan[0]][i] + w[1] * poly->bary[fan[1]][i] +
-                        w[2] * poly->bary[fan[2]][i];
-        }
-      }
-      const auto z = static_cast<const typename Plane::Depth*>(
-          s.depth.depth)[(y - s.depth.y0) * s.depth.stride + (x - s.depth.x0)];
-      out.depth = std::is_same_v<typename Plane::Depth, float> ? float(z) : float(z) * 0x1p-28f;
-      s.frame->store(x, y, out);
-    });
+    return raster::draw_immediate<Plane>(
+        v, area2, s.depth, [&](int32_t x, int32_t y, const typename Plane::Weight q[3]) {
+          constexpr float kUnit = std::is_same_v<typename Plane::Weight, float> ? 1.0f : 0x1p-30f;
+          const float w[3] = {float(q[0]) * kUnit, float(q[1]) * kUnit, float(q[2]) * kUnit};
+          Sample out{prim, {w[0], w[1], w[2]}, 0};
+          if (poly != nullptr) {
+            for (int i = 0; i < 3; ++i) {
+              out.bary[i] = w[0] * poly->bary[fan[0]][i] + w[1] * poly->bary[fan[1]][i] +
+                            w[2] * poly->bary[fan[2]][i];
+            }
+          }
+          const auto z = static_cast<const typename Plane::Depth*>(
+              s.depth.depth)[(y - s.depth.y0) * s.depth.stride + (x - s.depth.x0)];
+          out.depth = std::is_same_v<typename Plane::Depth, float> ? float(z) : float(z) * 0x1p-28f;
+          s.frame->store(x, y, out);
+        });
   }
 };
 
@@ -152,10 +153,9 @@ std::vector<typename Plane::Depth> far_depth(size_t n) {
 struct Tolerance {
   double depth, bary;
 };
-// FloatPlane: its depths exactly; its weights as Q2.30 (truncated by 2^-30), then through a
-// clipped piece's map in float (2^-24 near 1).
+// FloatPlane: its depths and weights exactly.
 template <class Plane>
-constexpr Tolerance kTolerance{0, 0x1p-23};
+constexpr Tolerance kTolerance{0, 0};
 template <>
 constexpr Tolerance kTolerance<raster::ImmediatePlane>{0x1p-23, 0x1p-15};
 
