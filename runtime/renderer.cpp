@@ -10,7 +10,7 @@ namespace spectrast::runtime {
 struct Renderer::Layout {
   void* raster_arena;
   size_t raster_bytes;
-  int32_t* depth;  // a strip's (Q4.28)
+  void* depth;  // a strip's: the plane's Depth values, float or Q4.28, 4 bytes each
   InstanceState* instances;
   fx::BakedPair* pairs;  // light_count per instance
   int16_t (*meshlet_boxes)[4];

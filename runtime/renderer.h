@@ -176,7 +176,7 @@ class Renderer {
   RuntimeConfig config_{};
   const AssetPack* pack_ = nullptr;
   raster::Rasterizer raster_;
-  int32_t* depth_ = nullptr;            // a strip's: width x strip_rows
+  void* depth_ = nullptr;  // a strip's, width x strip_rows: the plane's Depth values (4 bytes)
   InstanceState* instances_ = nullptr;  // config_.max_instances
   uint32_t instance_count_ = 0;
   // config_.max_meshlets: the pixels a meshlet can reach (x0, x1, y0, y1) when not culled
