@@ -6,6 +6,10 @@
 #include "raster/snap.h"
 
 namespace spectrast::raster {
+// The fan of a triangle that was not clipped: its own three vertices. In static storage, so
+// a submit loop passes its address rather than building it on the stack per triangle.
+constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
+
 namespace {
 
 // Outcode bits: 0..6 outside clip plane p, 7..10 outside a viewport side, 11 non-finite.
@@ -206,7 +210,6 @@ template <class Vertex, bool kLazy, class Index, Rasterizer::Pass kPass>
 void Rasterizer::submit_triangles(const Vertex* vertices, uint32_t vertex_count,
                                   const Index* indices, uint32_t first, uint32_t end,
                                   uint32_t prim_base, const Viewport& viewport) {
-  constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
   for (uint32_t t = first; t < end; ++t) {
     const Index* tri = indices + 3 * t;
     const uint32_t prim = prim_base + t;
@@ -285,30 +288,68 @@ template <class Index, Rasterizer::Pass kPass, bool kInsideWindow>
 void Rasterizer::submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
                                           const Index* indices, uint32_t triangle_count,
                                           uint32_t prim_base) {
-  constexpr uint8_t kWholeTriangle[3] = {0, 1, 2};
   stats_.submitted += triangle_count;
   for (uint32_t t = 0; t < triangle_count; ++t) {
-    const Index* tri = indices + 3 * t;
-    const uint32_t top = tri[0] > tri[1] ? tri[0] : tri[1];
-    if ((top > tri[2] ? top : uint32_t{tri[2]}) >= vertex_count) {
-      ++stats_.non_finite;
-      continue;
+    submit_snapped_triangle<Index, kPass, kInsideWindow, false>(vertices, vertex_count,
+                                                                indices + 3 * t, prim_base + t);
+  }
+}
+
+template <class Index, Rasterizer::Pass kPass, bool kInsideWindow, bool kCarry>
+inline bool Rasterizer::submit_snapped_triangle(const SnappedVertex* vertices,
+                                                uint32_t vertex_count, const Index* tri,
+                                                uint32_t prim) {
+  const uint32_t top = tri[0] > tri[1] ? tri[0] : tri[1];
+  if ((top > tri[2] ? top : uint32_t{tri[2]}) >= vertex_count) {
+    ++stats_.non_finite;
+    return false;
+  }
+  const SnappedVertex v[3] = {vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]};
+  // Before the window's own tests: a triangle wholly below the window is carried too.
+  const bool below = kCarry && max3(v[0].y, v[1].y, v[2].y) >= carry_y_lo_;
+  if (kPass != Pass::kFrame && !kInsideWindow &&
+      outside_window(v[0], v[1], v[2])) {  // as submit_triangles
+    ++stats_.outside;
+    return below;
+  }
+  const int64_t area2 = signed_area2(v[0], v[1], v[2]);
+  const SetupResult early = orientation_result(area2, setup_state_);  // as submit_triangles
+  if (early != SetupResult::kOk &&
+      (kPass == Pass::kImmediate || setup_count_ < config_.max_triangles)) {
+    count(early);
+    return false;  // culled or degenerate here is so in every strip
+  }
+  count(kPass == Pass::kImmediate ? to_sink(v, area2, prim, nullptr, kWholeTriangle)
+                                  : add<kPass>(v, area2, prim, -1, kWholeTriangle));
+  return below;
+}
+
+void Rasterizer::submit_snapped_strip(const SnappedVertex* vertices, uint32_t vertex_count,
+                                      const uint8_t* indices, uint32_t triangle_count,
+                                      uint32_t prim_base, const TriangleMask* take,
+                                      TriangleMask* carry) {
+  if (!config_.immediate || triangle_count > kMaskTriangles) {
+    stats_.submitted += triangle_count;  // counted as dropped: the frame is flagged
+    stats_.dropped_capacity += triangle_count;
+    return;
+  }
+  const auto one = [&](uint32_t t) {
+    const bool below = submit_snapped_triangle<uint8_t, Pass::kImmediate, false, true>(
+        vertices, vertex_count, indices + 3 * t, prim_base + t);
+    if (carry != nullptr && below) carry->bits[t / 32] |= 1u << (t % 32);
+  };
+  if (take == nullptr) {
+    stats_.submitted += triangle_count;
+    for (uint32_t t = 0; t < triangle_count; ++t) one(t);
+    return;
+  }
+  for (uint32_t w = 0; w < kMaskTriangles / 32; ++w) {
+    for (uint32_t bits = take->bits[w]; bits != 0; bits &= bits - 1) {
+      const uint32_t t = w * 32 + uint32_t(__builtin_ctz(bits));
+      if (t >= triangle_count) return;
+      ++stats_.submitted;
+      one(t);
     }
-    const SnappedVertex v[3] = {vertices[tri[0]], vertices[tri[1]], vertices[tri[2]]};
-    if (kPass != Pass::kFrame && !kInsideWindow &&
-        outside_window(v[0], v[1], v[2])) {  // as submit_triangles
-      ++stats_.outside;
-      continue;
-    }
-    const int64_t area2 = signed_area2(v[0], v[1], v[2]);
-    const SetupResult early = orientation_result(area2, setup_state_);  // as submit_triangles
-    if (early != SetupResult::kOk &&
-        (kPass == Pass::kImmediate || setup_count_ < config_.max_triangles)) {
-      count(early);
-      continue;
-    }
-    count(kPass == Pass::kImmediate ? to_sink(v, area2, prim_base + t, nullptr, kWholeTriangle)
-                                    : add<kPass>(v, area2, prim_base + t, -1, kWholeTriangle));
   }
 }
 

@@ -107,6 +107,18 @@ class Rasterizer {
   enum class Reach : uint8_t { kUnknown, kInsideWindow };
   void submit_snapped(const SnappedVertex* vertices, uint32_t vertex_count, const uint8_t* indices,
                       uint32_t triangle_count, uint32_t prim_base, Reach reach = Reach::kUnknown);
+  // The same in an immediate pass over one strip of a frame drawn in strips, for at most
+  // kMaskTriangles triangles: only those whose bit is set in `take` (null: all), and each of
+  // them whose vertices reach the rows below the window (the next strip: what outside_window
+  // would not refuse there) gets its bit set in `carry`, which the caller cleared. A strip
+  // below then takes just those, and no triangle another strip alone can hold is tested twice.
+  static constexpr uint32_t kMaskTriangles = 128;
+  struct TriangleMask {
+    uint32_t bits[kMaskTriangles / 32];
+  };
+  void submit_snapped_strip(const SnappedVertex* vertices, uint32_t vertex_count,
+                            const uint8_t* indices, uint32_t triangle_count, uint32_t prim_base,
+                            const TriangleMask* take, TriangleMask* carry);
   // submit_clip (prim_base 0) for a mesh in clusters of `cluster_triangles` consecutive triangles
   // (the last may be shorter), clusters[c] the bounds of cluster c: a cluster the rasterizer would
   // cull whole (cluster_cull.h, against `view`, the frame's) is skipped, and a vertex is projected
@@ -176,6 +188,12 @@ class Rasterizer {
   template <class Index, Pass kPass, bool kInsideWindow = false>
   void submit_snapped_triangles(const SnappedVertex* vertices, uint32_t vertex_count,
                                 const Index* indices, uint32_t triangle_count, uint32_t prim_base);
+  // One triangle of submit_snapped_triangles (tri: its three indices); with kCarry, true when
+  // it reaches the rows below the window (carry_y_lo_).
+  template <class Index, Pass kPass, bool kInsideWindow, bool kCarry>
+  [[gnu::always_inline]] bool submit_snapped_triangle(const SnappedVertex* vertices,
+                                                      uint32_t vertex_count, const Index* tri,
+                                                      uint32_t prim);
   template <class Vertex>
   [[gnu::always_inline]] void vertex_state(const Vertex& vertex, VertexState& state,
                                            const Viewport& viewport) const;
@@ -222,6 +240,7 @@ class Rasterizer {
   // The window's reach in subpixels: a triangle whose vertices all lie below lo or all above hi
   // on an axis has no sample inside it (outside_window), what add() and setup would decide.
   int32_t reach_x_lo_ = 0, reach_x_hi_ = 0, reach_y_lo_ = 0, reach_y_hi_ = 0;
+  int32_t carry_y_lo_ = 0;  // reach_y_lo_ of the window's rows below it (submit_snapped_strip)
 
   VertexState* vertex_states_ = nullptr;
   TriangleSetup* setups_ = nullptr;

@@ -118,6 +118,7 @@ void Rasterizer::set_window(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
   reach_y_lo_ = y0 * kSubpixelOne + kSubpixelHalf - r;
   reach_x_hi_ = (x1 - 1) * kSubpixelOne + kSubpixelHalf + r;
   reach_y_hi_ = (y1 - 1) * kSubpixelOne + kSubpixelHalf + r;
+  carry_y_lo_ = y1 * kSubpixelOne + kSubpixelHalf - r;
   polygon_count_ = 0;
   stats_ = FrameStats{};
 }

@@ -19,6 +19,9 @@ struct Renderer::Layout {
   uint32_t* draw_order;
   raster::ClipVertex* clip;
   raster::SnappedVertex* snapped;
+  CarriedMeshlet* carried;  // carry_meshlets each
+  uint8_t* carry_free;
+  uint8_t* carry_slot_of;  // max_meshlets
   uint8_t* strips[2];
   uint32_t* strip_hashes;
   BakedPairRecord* rebaked;
@@ -55,7 +58,7 @@ bool config_ok(const RuntimeConfig& c) {
   return c.width >= 1 && c.height >= 1 && c.width <= raster::kMaxViewportPx &&
          c.height <= raster::kMaxViewportPx && c.strip_rows >= 1 &&
          c.strip_rows <= raster::kMaxViewportPx && c.max_instances >= 1 && c.max_instances <= 256 &&
-         c.max_meshlets >= 1 &&
+         c.max_meshlets >= 1 && c.carry_meshlets < StripCarry::kMaxSlots &&
          (c.vertex_stage == VertexStage::kFloat || c.vertex_stage == VertexStage::kFixed);
 }
 
@@ -148,6 +151,9 @@ size_t Renderer::lay_out(const RuntimeConfig& c, const AssetPack& pack, uint8_t*
   out->draw_order = arena.take<uint32_t>(c.max_meshlets);
   out->clip = arena.take<raster::ClipVertex>(kMeshletVertices);
   out->snapped = arena.take<raster::SnappedVertex>(kMeshletVertices);
+  out->carried = arena.take<CarriedMeshlet>(c.carry_meshlets);
+  out->carry_free = arena.take<uint8_t>(c.carry_meshlets);
+  out->carry_slot_of = arena.take<uint8_t>(c.max_meshlets);
   const size_t strip_bytes = size_t(c.width) * bytes_per_pixel(c.format) * strip_rows_px(c);
   for (uint8_t*& s : out->strips)
     s = c.output == OutputMode::kStrips ? arena.take<uint8_t>(strip_bytes) : nullptr;
@@ -197,6 +203,7 @@ InitError Renderer::init(const RuntimeConfig& config, const AssetPack& pack, voi
   draw_count_ = 0;
   clip_ = l.clip;
   snapped_ = l.snapped;
+  carry_.bind(l.carried, l.carry_free, l.carry_slot_of, config.carry_meshlets);
   strips_[0] = l.strips[0];
   strips_[1] = l.strips[1];
   strip_hashes_ = l.strip_hashes;
@@ -223,59 +230,60 @@ int32_t Renderer::strip_height(uint32_t strip) const {
   return left < rows ? left : rows;
 }
 
-// Calls visit(instance, meshlet of its mesh, reach) for the frame's meshlets that can reach the
-// window's pixels, in the frame's draw order (draw_order.h: the same in every pass); reach is
-// kInsideWindow when every pixel the meshlet can reach lies in the window.
-template <class Visit>
-void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visit&& visit) const {
+// A meshlet as a strip visits it: draw entry d, meshlet k of instance i, and how its pixels lie
+// against the strip's window.
+struct Renderer::Visit {
+  uint32_t d, i, k;
+  raster::Rasterizer::Reach reach;  // kInsideWindow: every pixel it can reach is in the window
+  bool continues;                   // it can reach the strip below too
+};
+
+// Calls visit(Visit) for the frame's meshlets that can reach the window's pixels, in the frame's
+// draw order (draw_order.h: the same in every pass).
+template <class Visitor>
+void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visitor&& visit) const {
   const int32_t x0 = window.x0, x1 = window.x1, y0 = window.y0, y1 = window.y1;
+  const bool last = y1 >= config_.height;
   for (uint32_t d = 0; d < draw_count_; ++d) {
     const uint32_t i = draw_order_[d] >> 24, k = draw_order_[d] & 0xffffffu;
     const int16_t* box = meshlet_boxes_[meshlet_first_[i] + k];  // x0, x1, y0, y1
     if (box[1] < x0 || box[0] >= x1 || box[3] < y0 || box[2] >= y1) continue;
     const bool inside = box[0] >= x0 && box[1] < x1 && box[2] >= y0 && box[3] < y1;
-    visit(i, k,
-          inside ? raster::Rasterizer::Reach::kInsideWindow : raster::Rasterizer::Reach::kUnknown);
+    visit(Visit{
+        d, i, k,
+        inside ? raster::Rasterizer::Reach::kInsideWindow : raster::Rasterizer::Reach::kUnknown,
+        !last && box[3] >= y1});
   }
 }
 
-// The meshlet's vertices snapped by the fixed-point stage into snapped_; false when one of them
-// needs the rasterizer's clipping path.
-bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml) {
+// The meshlet's vertices snapped into out by the fixed-point stage (fixed_vertex.h); false when
+// one of them needs the rasterizer's clipping path.
+bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml,
+                          raster::SnappedVertex* out) {
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   const FixedWindowTransform f = s.fixed_window;  // a copy the stores cannot alias
   for (uint32_t v = 0; v < ml.vertex_count; ++v) {
     const int16_t* q = s.mesh.vertices[to_mesh[v]].position;
     const int32_t p[3] = {q[0], q[1], q[2]};  // Q16.16 in the grid space (asset_format.h)
-    if (!fixed_snap(f, p, &snapped_[v])) return false;
+    if (!fixed_snap(f, p, &out[v])) return false;
   }
   return true;
 }
 
-// The same by the single-precision stage (float_vertex.h).
-bool Renderer::snap_float(const InstanceState& s, const MeshletRecord& ml) {
+// The same by the single-precision stage (float_vertex.h). The two stay apart: one function
+// for both keeps neither transform in registers (5 instructions a vertex more on a Cortex-M7).
+bool Renderer::snap_float(const InstanceState& s, const MeshletRecord& ml,
+                          raster::SnappedVertex* out) {
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   const FloatWindowTransform f = s.float_window;  // a copy the stores cannot alias
   for (uint32_t v = 0; v < ml.vertex_count; ++v) {
-    if (!float_snap(f, s.mesh.vertices[to_mesh[v]].position, &snapped_[v])) return false;
+    if (!float_snap(f, s.mesh.vertices[to_mesh[v]].position, &out[v])) return false;
   }
   return true;
 }
 
-// Meshlet k of instance i, transformed and submitted: its triangles drawn into the canvas.
-void Renderer::submit_meshlet(StripCanvas& canvas, uint32_t i, uint32_t k,
-                              raster::Rasterizer::Reach reach) {
-  const InstanceState& s = instances_[i];
-  const MeshletRecord& ml = s.mesh.meshlets[k];
-  const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;  // read in place
-  canvas.instance = &s;
-  canvas.triangles = tri;
-  canvas.to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
-  if (config_.vertex_stage == VertexStage::kFixed ? snap_fixed(s, ml) : snap_float(s, ml)) {
-    raster_.submit_snapped(snapped_, ml.vertex_count, tri, ml.triangle_count, prim_base(i, k),
-                           reach);
-    return;
-  }
+// The meshlet through the rasterizer's clipping path, from its clip-space vertices.
+void Renderer::submit_clipped(const InstanceState& s, const MeshletRecord& ml, uint32_t prim) {
   // A copy the stores to clip_ cannot alias (both are float), so it stays in registers.
   float m[4][4];
   __builtin_memcpy(m, s.clip_from_object, sizeof m);
@@ -289,7 +297,43 @@ void Renderer::submit_meshlet(StripCanvas& canvas, uint32_t i, uint32_t k,
       out[r] = ((m[r][0] * p[0] + m[r][1] * p[1]) + m[r][2] * p[2]) + m[r][3];
     clip_[v] = {out[0], out[1], out[2], out[3]};
   }
-  raster_.submit_clip(clip_, ml.vertex_count, tri, ml.triangle_count, prim_base(i, k));
+  raster_.submit_clip(clip_, ml.vertex_count, s.mesh.meshlet_triangles + ml.first_triangle_byte,
+                      ml.triangle_count, prim);
+}
+
+// The visited meshlet, transformed and submitted: its triangles drawn into the canvas. One that
+// reaches across into the next strip keeps its snapped vertices and the mask of its triangles
+// there in a carry slot while one is free (strip_carry.h).
+void Renderer::submit_meshlet(StripCanvas& canvas, const Visit& m) {
+  const InstanceState& s = instances_[m.i];
+  const MeshletRecord& ml = s.mesh.meshlets[m.k];
+  const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;  // read in place
+  const uint32_t prim = prim_base(m.i, m.k);
+  canvas.instance = &s;
+  canvas.triangles = tri;
+  canvas.to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
+  if (CarriedMeshlet* c = carry_.carried(m.d)) {  // snapped by a strip above
+    const raster::Rasterizer::TriangleMask take = c->reach_below;
+    c->reach_below = {};
+    raster_.submit_snapped_strip(c->vertices, ml.vertex_count, tri, ml.triangle_count, prim, &take,
+                                 m.continues ? &c->reach_below : nullptr);
+    if (!m.continues) carry_.release(m.d);
+    return;
+  }
+  CarriedMeshlet* c = m.continues ? carry_.take(m.d) : nullptr;
+  raster::SnappedVertex* snapped = c != nullptr ? c->vertices : snapped_;
+  if (!(config_.vertex_stage == VertexStage::kFixed ? snap_fixed(s, ml, snapped)
+                                                    : snap_float(s, ml, snapped))) {
+    if (c != nullptr) carry_.release(m.d);
+    return submit_clipped(s, ml, prim);
+  }
+  if (c != nullptr) {
+    c->reach_below = {};
+    raster_.submit_snapped_strip(c->vertices, ml.vertex_count, tri, ml.triangle_count, prim,
+                                 nullptr, &c->reach_below);
+  } else {
+    raster_.submit_snapped(snapped_, ml.vertex_count, tri, ml.triangle_count, prim, m.reach);
+  }
 }
 
 // One strip: cleared, then the meshlets that can reach it, in order, each triangle drawn into
@@ -309,8 +353,8 @@ void Renderer::draw_strip_in(uint32_t strip, const Output& out, FrameResult& res
   clear_depth<Plane>(depth_, size_t(config_.width) * size_t(y1 - y0));
   const raster::PixelWindow window{0, y0, config_.width, y1};
   raster_.begin_immediate(window, raster::TriangleSink{&canvas, &draw_to_canvas<kFormat, Plane>});
-  for_each_meshlet(window, [&](uint32_t i, uint32_t k, raster::Rasterizer::Reach reach) {
-    submit_meshlet(canvas, i, k, reach);
+  for_each_meshlet(window, [&](const Visit& visit) {
+    submit_meshlet(canvas, visit);
     ++result.meshlets_drawn;
   });
   ++result.passes;
@@ -358,6 +402,7 @@ FrameResult Renderer::begin(const FrameInput& input, OutputMode mode) {
     return result;
   }
   result.status = prepare(input, result);
+  carry_.reset(draw_count_);
   return result;
 }
 

@@ -26,6 +26,7 @@
 #include "runtime/asset_pack.h"
 #include "runtime/frame_input.h"
 #include "runtime/spectrum_bake.h"
+#include "runtime/strip_carry.h"
 #include "spectral/fixed/mcu_kernels.h"
 
 namespace spectrast::runtime {
@@ -63,6 +64,9 @@ struct RuntimeConfig {
   VertexStage vertex_stage = kNativeVertexStage;
   uint32_t max_instances = 4;    // instances one frame draws
   uint32_t max_meshlets = 1024;  // meshlets of one frame's instances, summed
+  // Meshlets whose snapped vertices a strip keeps for the strip below (strip_carry.h), 0 .. 254,
+  // 1,040 bytes each: fewer only snap and test more again, the pictures are the same.
+  uint32_t carry_meshlets = 48;
   // Memory for every material's baked pair of every light (1,560 bytes each), so that
   // Renderer::set_light_spectrum can replace a light's spectrum; the pack must hold its spectra.
   bool light_spectra = false;
@@ -157,12 +161,15 @@ class Renderer {
   static uint32_t strip_count(const RuntimeConfig& config);
   FrameResult begin(const FrameInput& input, OutputMode mode);
   FrameStatus prepare(const FrameInput& input, FrameResult& result);
-  template <class Visit>
-  void for_each_meshlet(const raster::PixelWindow& window, Visit&& visit) const;
-  void submit_meshlet(StripCanvas& canvas, uint32_t instance, uint32_t meshlet,
-                      raster::Rasterizer::Reach reach);
-  bool snap_fixed(const InstanceState& s, const MeshletRecord& ml);
-  bool snap_float(const InstanceState& s, const MeshletRecord& ml);
+  struct Visit;
+  template <class Visitor>
+  void for_each_meshlet(const raster::PixelWindow& window, Visitor&& visit) const;
+  void submit_meshlet(StripCanvas& canvas, const Visit& visit);
+  static bool snap_fixed(const InstanceState& s, const MeshletRecord& ml,
+                         raster::SnappedVertex* out);
+  static bool snap_float(const InstanceState& s, const MeshletRecord& ml,
+                         raster::SnappedVertex* out);
+  void submit_clipped(const InstanceState& s, const MeshletRecord& ml, uint32_t prim);
   void draw_strip(uint32_t strip, const Output& out, FrameResult& result);
   template <PixelFormat kFormat, class Plane>
   void draw_strip_in(uint32_t strip, const Output& out, FrameResult& result);
@@ -189,6 +196,7 @@ class Renderer {
   uint32_t draw_count_ = 0;
   raster::ClipVertex* clip_ = nullptr;        // kMeshletVertices
   raster::SnappedVertex* snapped_ = nullptr;  // kMeshletVertices
+  StripCarry carry_;                          // config_.carry_meshlets slots
   uint8_t* strips_[2] = {nullptr, nullptr};
   uint32_t* strip_hashes_ = nullptr;  // per strip, the previous frame's
   // light_spectra: per light, its material_count re-baked pairs and whether frames take them

@@ -291,5 +291,82 @@ TEST(Immediate, RefusesWhatItCannotDraw) {
   EXPECT_LT(raster::Rasterizer::arena_bytes(c), raster::Rasterizer::arena_bytes(t) / 10);
 }
 
+// A strip that hands the next the triangles reaching below it (submit_snapped_strip) draws the
+// frame submit_snapped draws strip by strip, with the same triangles drawn; the triangles it does
+// not test again are only ones the next strip would have found outside it.
+TYPED_TEST(ImmediatePlanes, CarryingTrianglesToTheNextStripNeverChangesTheFrame) {
+  using Plane = TypeParam;
+  std::mt19937 rng(29);
+  std::uniform_int_distribution<int32_t> x(-20 * 256, (kWidth + 20) * 256);
+  std::uniform_int_distribution<int32_t> y(-20 * 256, (kHeight + 20) * 256);
+  std::uniform_int_distribution<int32_t> d(-40 * 256, 40 * 256);  // many cross a strip boundary
+  std::uniform_real_distribution<float> z(0.05f, 0.95f);
+  std::vector<raster::SnappedVertex> v;
+  for (int t = 0; t < 85; ++t) {
+    const int32_t cx = x(rng), cy = y(rng);
+    for (int k = 0; k < 3; ++k) v.push_back({cx + d(rng), cy + d(rng), z(rng), 1.0f});
+  }
+  std::vector<uint8_t> idx(v.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = uint8_t(i);
+  const uint32_t triangles = uint32_t(idx.size() / 3);
+  const raster::RasterConfig c = config(true);
+  std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
+  raster::Rasterizer r;
+  ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
+  const auto draw = [&](bool carry, raster::FrameStats* sum) {
+    Frame to;
+    std::vector<typename Plane::Depth> depth;
+    raster::Rasterizer::TriangleMask masks[2] = {};
+    for (int32_t y0 = 0, n = 0; y0 < kHeight; y0 += 24, ++n) {  // 24: strips end mid-tile
+      const int32_t y1 = y0 + 24 < kHeight ? y0 + 24 : kHeight;
+      depth = far_depth<Plane>(size_t(kWidth) * 24);
+      Strip<Plane> strip{&to, {depth.data(), 0, y0, kWidth, y1, kWidth}};
+      EXPECT_TRUE(r.begin_immediate({0, y0, kWidth, y1}, {&strip, &Strip<Plane>::draw}));
+      if (carry) {
+        raster::Rasterizer::TriangleMask& next = masks[(n + 1) & 1];
+        next = {};
+        r.submit_snapped_strip(v.data(), uint32_t(v.size()), idx.data(), triangles, 0,
+                               n == 0 ? nullptr : &masks[n & 1], &next);
+      } else {
+        r.submit_snapped(v.data(), uint32_t(v.size()), idx.data(), triangles, 0);
+      }
+      EXPECT_EQ(r.stats().submitted, r.stats().accounted());
+      *sum += r.stats();
+    }
+    return to;
+  };
+  raster::FrameStats tested, carried;
+  const Frame want = draw(false, &tested);
+  const Frame got = draw(true, &carried);
+  EXPECT_EQ(std::memcmp(got.px.data(), want.px.data(), want.px.size() * sizeof(Sample)), 0);
+  EXPECT_EQ(carried.drawn, tested.drawn);
+  EXPECT_LT(carried.submitted, tested.submitted);
+  EXPECT_LT(carried.outside, tested.outside);  // those left above are not tested again
+  EXPECT_TRUE(std::any_of(want.px.begin(), want.px.end(),
+                          [](const Sample& p) { return p.prim != Sample::kNone; }));
+}
+
+TEST(Immediate, AStripOfMoreTrianglesThanAMaskHoldsIsCountedDropped) {
+  const raster::RasterConfig c = config(true);
+  std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
+  raster::Rasterizer r;
+  ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
+  Frame to;
+  std::vector<float> depth = far_depth<raster::FloatPlane>(size_t(kWidth) * kHeight);
+  Strip<raster::FloatPlane> strip{&to, {depth.data(), 0, 0, kWidth, kHeight, kWidth}};
+  ASSERT_TRUE(
+      r.begin_immediate({0, 0, kWidth, kHeight}, {&strip, &Strip<raster::FloatPlane>::draw}));
+  const raster::SnappedVertex v[3] = {{0, 0, 0.5f, 1}, {0, 2560, 0.5f, 1}, {2560, 0, 0.5f, 1}};
+  const uint32_t n = raster::Rasterizer::kMaskTriangles + 1;
+  std::vector<uint8_t> idx(3 * n);
+  for (uint32_t t = 0; t < n; ++t)
+    for (uint32_t k = 0; k < 3; ++k) idx[3 * t + k] = uint8_t(k);
+  raster::Rasterizer::TriangleMask carry{};
+  r.submit_snapped_strip(v, 3, idx.data(), n, 0, nullptr, &carry);
+  EXPECT_EQ(r.stats().dropped_capacity, n);
+  EXPECT_EQ(r.stats().drawn, 0u);
+  EXPECT_FALSE(r.stats().complete());
+}
+
 }  // namespace
 }  // namespace spectrast::test

@@ -326,6 +326,38 @@ TEST_P(EveryVertexStage, StripsEqualWholeFramesAtEveryHeightAndFormat) {
   }
 }
 
+// The carry slots trade RAM against instructions only: any number of them, none to one a
+// meshlet, draws the same frames and the same triangles, and more slots test fewer again.
+TEST_P(EveryVertexStage, CarrySlotsNeverChangeTheFrame) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  for (const uint32_t i : {0u, 11u}) {
+    uint64_t want = 0;
+    raster::FrameStats none;
+    for (const uint32_t slots : {0u, 1u, 5u, 48u, 254u}) {
+      runtime::RuntimeConfig c = firmware::sequence_config(p, runtime::OutputMode::kStrips, 32);
+      c.vertex_stage = GetParam();
+      c.carry_meshlets = slots;
+      auto r = renderer(p, c);
+      std::vector<uint8_t> fb(size_t(c.width) * c.height * 4);
+      uint64_t h = 0;
+      const runtime::FrameResult f = firmware::render_sequence_frame(r->r, p, i, fb.data(), &h);
+      ASSERT_EQ(f.status, runtime::FrameStatus::kOk);
+      EXPECT_EQ(f.stats.submitted, f.stats.accounted());
+      if (slots == 0) {
+        want = h, none = f.stats;
+        continue;
+      }
+      EXPECT_EQ(h, want) << slots;
+      EXPECT_EQ(f.stats.drawn, none.drawn) << slots;
+      EXPECT_LT(f.stats.submitted, none.submitted) << slots;
+    }
+  }
+  runtime::RuntimeConfig c = firmware::sequence_config(p, runtime::OutputMode::kStrips);
+  c.carry_meshlets = 255;  // slot numbers are bytes, 255 marks none
+  EXPECT_EQ(runtime::Renderer::memory_bytes(c, p), 0u);
+}
+
 // The RGB565 packer from the pack's tables gives platform::pack_pixel's pixels.
 TEST(Runtime, Rgb565PackerMatchesTheLayoutPacker) {
   AssetPack p;
