@@ -165,6 +165,37 @@ def strip_table(f, raw, sequence):
     return block(out)
 
 
+def carry_table(f, raw, sequence):
+    """Carry slots (runtime/strip_carry.h) against instructions and RAM, strips of 64 rows: the
+    default image's run and one a slot count of scripts/bench.sh's."""
+    rows = []
+    for name in ["m7-runtime.txt"] + sorted(os.listdir(raw)):
+        if name != "m7-runtime.txt" and not re.fullmatch(r"m7-carry-\d+\.txt", name):
+            continue
+        text = read(raw, name)
+        run = RuntimeRun(text, name)
+        if run.hashes != sequence.hashes:
+            sys.exit(f"figures: {name}: the frames differ from the default image's (a defect)")
+        slots = int(need(r"(\d+) carry slots", text, name).group(1))
+        ram = int(need(r"stack high water \d+ \(bound \d+\): strips (\d+) bytes", text,
+                       name).group(1))
+        rows.append((slots, run.max, run.median, ram, name == "m7-runtime.txt"))
+    rows.sort()
+    none = rows[0]
+    if none[0] != 0:
+        sys.exit("figures: no run without carry slots (m7-carry-0.txt)")
+    default = next(r for r in rows if r[4])
+    f["m7.carry.default"] = str(default[0])
+    f["m7.carry.saved"] = f"{100 * (1 - default[1] / none[1]):.1f}%"
+    f["m7.carry.none_max"] = mega(none[1], 2)
+    out = ["| carry slots | max instructions | median | RAM (strips) |", "|---|---|---|---|"]
+    for slots, hi, mid, ram, is_default in rows:
+        over = " (past 256 KB)" if ram > 256 * 1024 else ""
+        name = f"**{slots}** (the default)" if is_default else str(slots)
+        out.append(f"| {name} | {mega(hi, 2)} | {mega(mid, 2)} | {grouped(ram)}{over} |")
+    return block(out)
+
+
 def table_rows(text):
     """The rows of the first Markdown table in text, as lists of cells."""
     rows = []
@@ -336,6 +367,7 @@ def collect(raw, out_path):
     frame_figures(f, "m7.boards", read(raw, "m7-boards.txt"), "m7-boards.txt")
     frame_figures(f, "m3.boards", read(raw, "m3-boards.txt"), "m3-boards.txt")
     f["m7.strip_table"] = strip_table(f, raw, m7)
+    f["m7.carry_table"] = carry_table(f, raw, m7)
     process_figures(f, "one", read(raw, "pvp-one.md"))
     process_figures(f, "all", read(raw, "pvp-all.md"))
     scaling_figures(f, read(raw, "scaling.md"))

@@ -42,6 +42,13 @@ for rows in ${strip_heights}; do
     -DSPECTRAST_RUNTIME_STRIP_ROWS="${rows}" >/dev/null
   cmake --build "build-bench/m7-strips-${rows}" --target runtime_mps2 -j "${jobs}" >/dev/null
 done
+# The carry slot counts of docs/firmware.md's table besides the default (RuntimeConfig).
+carry_slots="0 32 64"
+for slots in ${carry_slots}; do
+  cmake --preset cortex-m7 -B "build-bench/m7-carry-${slots}" \
+    -DSPECTRAST_RUNTIME_CARRY_MESHLETS="${slots}" >/dev/null
+  cmake --build "build-bench/m7-carry-${slots}" --target runtime_mps2 -j "${jobs}" >/dev/null
+done
 
 mkdir -p out/bench
 raw="$(mktemp -d out/bench/.raw.XXXXXX)"
@@ -62,6 +69,10 @@ mps2 mps2-an385 build-cortex-m3/boards/mps2/runtime_mps2.elf >"${raw}/m3-runtime
 for rows in ${strip_heights}; do
   mps2 mps2-an500 "build-bench/m7-strips-${rows}/boards/mps2/runtime_mps2.elf" \
     >"${raw}/m7-strips-${rows}.txt"
+done
+for slots in ${carry_slots}; do
+  mps2 mps2-an500 "build-bench/m7-carry-${slots}/boards/mps2/runtime_mps2.elf" \
+    >"${raw}/m7-carry-${slots}.txt"
 done
 mps2 mps2-an500 build-cortex-m7/boards/mps2/firmware_mps2_budget.elf >"${raw}/m7-budget.txt"
 mps2 mps2-an385 build-cortex-m3/boards/mps2/firmware_mps2_budget.elf >"${raw}/m3-budget.txt"

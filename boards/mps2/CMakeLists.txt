@@ -23,6 +23,8 @@ target_link_libraries(firmware_mps2_budget PRIVATE spectrast_firmware_budget)
 # runtime_mps2_fixed runs the fixed-point stage too.
 set(SPECTRAST_RUNTIME_STRIP_ROWS "" CACHE STRING
     "Strip height (pixel rows) of the runtime image; empty: the sequence's (sequence_config.h)")
+set(SPECTRAST_RUNTIME_CARRY_MESHLETS "" CACHE STRING
+    "Carry slots (RuntimeConfig::carry_meshlets) of the runtime image; empty: the default")
 set(SPECTRAST_RUNTIME_PROFILE_FRAMES "" CACHE STRING
     "Empty: the whole sequence; N: only its first N frames in strips (bench/mps2_profile.py)")
 set(runtime_images runtime_mps2)
@@ -35,6 +37,10 @@ foreach(image ${runtime_images})
   if(SPECTRAST_RUNTIME_STRIP_ROWS)
     target_compile_definitions(${image} PRIVATE
                                SPECTRAST_RUNTIME_STRIP_ROWS=${SPECTRAST_RUNTIME_STRIP_ROWS})
+  endif()
+  if(NOT SPECTRAST_RUNTIME_CARRY_MESHLETS STREQUAL "")
+    target_compile_definitions(${image} PRIVATE
+                               SPECTRAST_RUNTIME_CARRY_MESHLETS=${SPECTRAST_RUNTIME_CARRY_MESHLETS})
   endif()
   if(SPECTRAST_RUNTIME_PROFILE_FRAMES)
     target_compile_definitions(${image} PRIVATE

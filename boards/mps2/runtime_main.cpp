@@ -28,6 +28,12 @@ constexpr uint32_t kPaint = 0x5a5aa5a5u;
 #define SPECTRAST_RUNTIME_STRIP_ROWS firmware::kSequenceStripRows
 #endif
 constexpr int32_t kStripRows = SPECTRAST_RUNTIME_STRIP_ROWS;
+// Carry slots (runtime/strip_carry.h; -DSPECTRAST_RUNTIME_CARRY_MESHLETS=N measures others: the
+// frames are the same for any number).
+#ifndef SPECTRAST_RUNTIME_CARRY_MESHLETS
+#define SPECTRAST_RUNTIME_CARRY_MESHLETS runtime::RuntimeConfig{}.carry_meshlets
+#endif
+constexpr uint32_t kCarryMeshlets = SPECTRAST_RUNTIME_CARRY_MESHLETS;
 // The vertex stage: the core's own (fixed point without an FPU) unless the build names one
 // (-DSPECTRAST_RUNTIME_FIXED_VERTEX: the fixed-point stage on a core with an FPU too).
 #ifdef SPECTRAST_RUNTIME_FIXED_VERTEX
@@ -127,6 +133,7 @@ int main() {
     if (kProfile && !strips) break;
     runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripRows);
     c.vertex_stage = kVertexStage;
+    c.carry_meshlets = kCarryMeshlets;
     const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
     uint8_t* framebuffer = ram + ((bytes + 7) & ~size_t{7});
     const size_t frame_bytes = strips ? 0 : size_t(c.width) * c.height * 2;
@@ -178,6 +185,7 @@ int main() {
     runtime::RuntimeConfig c =
         firmware::sequence_config(pack, runtime::OutputMode::kStrips, kStripRows);
     c.vertex_stage = kVertexStage;
+    c.carry_meshlets = kCarryMeshlets;
     c.light_spectra = true;
     const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
     runtime::Renderer r;
@@ -210,8 +218,8 @@ int main() {
       unsigned(data_bss), unsigned(used[0]), unsigned(used[1]), unsigned(stack),
       unsigned(kStackBound), unsigned(data_bss + used[0] + stack),
       unsigned(data_bss + used[1] + stack));
-  std::printf("pack in flash: %u bytes; strips of %d rows; %s vertex stage\n",
-              unsigned(kSequencePack_bytes), int(kStripRows),
+  std::printf("pack in flash: %u bytes; strips of %d rows, %u carry slots; %s vertex stage\n",
+              unsigned(kSequencePack_bytes), int(kStripRows), unsigned(kCarryMeshlets),
               kVertexStage == runtime::VertexStage::kFixed ? "fixed-point" : "float");
   if (stack > kStackBound) {
     std::printf("runtime: the stack reached %u bytes, past its bound of %u\n", unsigned(stack),
