@@ -169,7 +169,7 @@ def carry_table(f, raw, sequence):
     """Carry slots (runtime/strip_carry.h) against instructions and RAM, strips of 64 rows: the
     default image's run and one a slot count of scripts/bench.sh's."""
     rows = []
-    for name in ["m7-runtime.txt"] + sorted(os.listdir(raw)):
+    for name in sorted(os.listdir(raw)):
         if name != "m7-runtime.txt" and not re.fullmatch(r"m7-carry-\d+\.txt", name):
             continue
         text = read(raw, name)
@@ -188,6 +188,10 @@ def carry_table(f, raw, sequence):
     f["m7.carry.default"] = str(default[0])
     f["m7.carry.saved"] = f"{100 * (1 - default[1] / none[1]):.1f}%"
     f["m7.carry.none_max"] = mega(none[1], 2)
+    most = rows[-1]  # the most slots measured, against the default
+    f["m7.carry.most"] = str(most[0])
+    f["m7.carry.most_saved"] = f"{100 * (1 - most[1] / default[1]):.1f}%"
+    f["m7.carry.most_kb"] = f"{(most[3] - default[3]) / 1000:.0f} KB"
     out = ["| carry slots | max instructions | median | RAM (strips) |", "|---|---|---|---|"]
     for slots, hi, mid, ram, is_default in rows:
         over = " (past 256 KB)" if ram > 256 * 1024 else ""
