@@ -16,6 +16,7 @@ endif()
 # examples/embed/build.sh): runtime/'s are this library's, and raster/'s must be the raster
 # library's, checked here so the list cannot drift.
 file(STRINGS component_sources.txt component_sources)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS component_sources.txt)
 set(runtime_sources "")
 set(raster_sources "")
 foreach(f ${component_sources})

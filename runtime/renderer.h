@@ -161,7 +161,13 @@ class Renderer {
   static uint32_t strip_count(const RuntimeConfig& config);
   FrameResult begin(const FrameInput& input, OutputMode mode);
   FrameStatus prepare(const FrameInput& input, FrameResult& result);
-  struct Visit;
+  // A meshlet as a strip visits it: draw entry d, meshlet k of instance i, and how its pixels
+  // lie against the strip's window.
+  struct Visit {
+    uint32_t d, i, k;
+    raster::Rasterizer::Reach reach;  // kInsideWindow: every pixel it can reach is in the window
+    bool continues;                   // it can reach the strip below too
+  };
   template <class Visitor>
   void for_each_meshlet(const raster::PixelWindow& window, Visitor&& visit) const;
   void submit_meshlet(StripCanvas& canvas, const Visit& visit);

@@ -1,11 +1,10 @@
 // What a strip hands the strip below it for the meshlets that reach across their boundary: the
 // meshlet's snapped vertices and the mask of its triangles that reach the rows below
 // (raster::Rasterizer::submit_snapped_strip). The strip below then neither snaps the meshlet's
-// vertices again nor tests the triangles that lie wholly above it: a meshlet of the 20k-triangle
-// sequence frames reaches a second strip about once in three at 64 rows, and there most of its
-// triangles lie in the strip above. The pictures are the same bits either way, since the same
-// triangles reach the sink in the same order; only the stats' submitted and outside counts
-// shrink by the tests not made.
+// vertices again nor tests the triangles that lie wholly above it (the sequence's frame 1 in
+// strips of 64 rows: 371 meshlet submissions for 254 meshlets). The pictures are the same bits
+// either way, since the same triangles reach the sink in the same order; only the stats'
+// submitted, outside and culled counts shrink by the tests not made.
 //
 // A fixed pool of slots, taken by a meshlet's draw entry in the first strip it reaches and
 // returned in the last; a meshlet that finds no slot free is drawn as before, snapped again in

@@ -35,19 +35,18 @@ for preset in default cortex-m7 cortex-m3; do
   cmake --preset "${preset}" >/dev/null
   cmake --build --preset "${preset}" -j "${jobs}" >/dev/null
 done
-# The strip heights of docs/firmware.md's table besides the sequence's 64 rows.
+# An M7 runtime image built in build-bench/m7-NAME with one cache variable set.
+m7_variant() {
+  cmake --preset cortex-m7 -B "build-bench/m7-$1" "-D$2" >/dev/null
+  cmake --build "build-bench/m7-$1" --target runtime_mps2 -j "${jobs}" >/dev/null
+}
+# The strip heights of docs/firmware.md's table besides the sequence's 64 rows, and its carry
+# slot counts besides the default (RuntimeConfig).
 strip_heights="32 48 80 96"
-for rows in ${strip_heights}; do
-  cmake --preset cortex-m7 -B "build-bench/m7-strips-${rows}" \
-    -DSPECTRAST_RUNTIME_STRIP_ROWS="${rows}" >/dev/null
-  cmake --build "build-bench/m7-strips-${rows}" --target runtime_mps2 -j "${jobs}" >/dev/null
-done
-# The carry slot counts of docs/firmware.md's table besides the default (RuntimeConfig).
+for rows in ${strip_heights}; do m7_variant "strips-${rows}" "SPECTRAST_RUNTIME_STRIP_ROWS=${rows}"; done
 carry_slots="0 32 64"
 for slots in ${carry_slots}; do
-  cmake --preset cortex-m7 -B "build-bench/m7-carry-${slots}" \
-    -DSPECTRAST_RUNTIME_CARRY_MESHLETS="${slots}" >/dev/null
-  cmake --build "build-bench/m7-carry-${slots}" --target runtime_mps2 -j "${jobs}" >/dev/null
+  m7_variant "carry-${slots}" "SPECTRAST_RUNTIME_CARRY_MESHLETS=${slots}"
 done
 
 mkdir -p out/bench

@@ -40,8 +40,10 @@ if(SPECTRAST_HOST_TOOLS)
   add_test(NAME figures_tool_checks_and_writes_spans
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/figures_test.sh
                    ${PROJECT_SOURCE_DIR}/bench/figures.py)
+  add_test(NAME docs_embedding_lists_the_component_sources
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/component_list_test.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs_quote_the_recorded_bench_run figures_tool_checks_and_writes_spans
-                       PROPERTIES LABELS "unit")
+                       docs_embedding_lists_the_component_sources PROPERTIES LABELS "unit")
   add_test(NAME programs_print_their_version
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_check.sh ${PROJECT_VERSION}
                    $<TARGET_FILE:spectrast> $<TARGET_FILE:spectrast-sim>

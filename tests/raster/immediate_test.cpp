@@ -267,14 +267,20 @@ TYPED_TEST(ImmediatePlanes, AnInsideWindowHintNeverChangesTheFrame) {
                           [](const Sample& p) { return p.prim != Sample::kNone; }));
 }
 
-TEST(Immediate, RefusesWhatItCannotDraw) {
-  const raster::RasterConfig c = config(true);
-  std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
+// An immediate rasterizer and one float strip over the whole frame.
+struct WholeFrame {
+  raster::RasterConfig c = config(true);
+  std::vector<unsigned char> arena = std::vector<unsigned char>(raster::Rasterizer::arena_bytes(c));
   raster::Rasterizer r;
-  ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
   Frame to;
   std::vector<float> depth = far_depth<raster::FloatPlane>(size_t(kWidth) * kHeight);
   Strip<raster::FloatPlane> strip{&to, {depth.data(), 0, 0, kWidth, kHeight, kWidth}};
+};
+
+TEST(Immediate, RefusesWhatItCannotDraw) {
+  WholeFrame w;
+  auto& [c, arena, r, to, depth, strip] = w;
+  ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
   EXPECT_FALSE(r.begin_immediate({0, 0, kWidth, kHeight}, {&strip, nullptr}));  // no sink
   EXPECT_FALSE(
       r.begin_immediate({0, 10, kWidth, 10}, {&strip, &Strip<raster::FloatPlane>::draw}));  // empty
@@ -347,13 +353,9 @@ TYPED_TEST(ImmediatePlanes, CarryingTrianglesToTheNextStripNeverChangesTheFrame)
 }
 
 TEST(Immediate, AStripOfMoreTrianglesThanAMaskHoldsIsCountedDropped) {
-  const raster::RasterConfig c = config(true);
-  std::vector<unsigned char> arena(raster::Rasterizer::arena_bytes(c));
-  raster::Rasterizer r;
+  WholeFrame w;
+  auto& [c, arena, r, to, depth, strip] = w;
   ASSERT_EQ(r.init(c, arena.data(), arena.size()), raster::ConfigError::kOk);
-  Frame to;
-  std::vector<float> depth = far_depth<raster::FloatPlane>(size_t(kWidth) * kHeight);
-  Strip<raster::FloatPlane> strip{&to, {depth.data(), 0, 0, kWidth, kHeight, kWidth}};
   ASSERT_TRUE(
       r.begin_immediate({0, 0, kWidth, kHeight}, {&strip, &Strip<raster::FloatPlane>::draw}));
   const raster::SnappedVertex v[3] = {{0, 0, 0.5f, 1}, {0, 2560, 0.5f, 1}, {2560, 0, 0.5f, 1}};
