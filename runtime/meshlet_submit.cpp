@@ -21,8 +21,7 @@ bool Renderer::snap_fixed(const InstanceState& s, const MeshletRecord& ml,
   return true;
 }
 
-// The same by the single-precision stage (float_vertex.h). The two stay apart: one function
-// for both keeps neither transform in registers (5 instructions a vertex more on a Cortex-M7).
+// The same by the single-precision stage (float_vertex.h).
 bool Renderer::snap_float(const InstanceState& s, const MeshletRecord& ml,
                           raster::SnappedVertex* out) {
   const uint32_t* to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
