@@ -136,6 +136,11 @@ def frame_figures(f, key, text, what):
     return n
 
 
+def strips_ram(text, what):
+    """RAM in strips (data, bss, the renderer's memory and the stack) a runtime image printed."""
+    return int(need(r"stack high water \d+ \(bound \d+\): strips (\d+) bytes", text, what).group(1))
+
+
 def strip_table(f, raw, sequence):
     rows = []
     for name in sorted(os.listdir(raw)):
@@ -144,10 +149,10 @@ def strip_table(f, raw, sequence):
             continue
         text = read(raw, name)
         run = RuntimeRun(text, name)
-        ram = need(r"stack high water \d+ \(bound \d+\): strips (\d+) bytes", text, name)
+        ram = strips_ram(text, name)
         if run.hashes != sequence.hashes:
             sys.exit(f"figures: {name}: the frames differ from the 64-row strips' (a defect)")
-        rows.append((int(m.group(1)), run.max, run.median, int(ram.group(1)),
+        rows.append((int(m.group(1)), run.max, run.median, ram,
                      statistics.mean(p for _, p, _ in run.frames),
                      statistics.mean(s for _, _, s in run.frames)))
     rows.sort()
@@ -177,17 +182,13 @@ def carry_table(f, raw, sequence):
         if run.hashes != sequence.hashes:
             sys.exit(f"figures: {name}: the frames differ from the default image's (a defect)")
         slots = int(need(r"(\d+) carry slots", text, name).group(1))
-        ram = int(need(r"stack high water \d+ \(bound \d+\): strips (\d+) bytes", text,
-                       name).group(1))
-        rows.append((slots, run.max, run.median, ram, name == "m7-runtime.txt"))
+        rows.append((slots, run.max, run.median, strips_ram(text, name), name == "m7-runtime.txt"))
     rows.sort()
     none = rows[0]
     if none[0] != 0:
         sys.exit("figures: no run without carry slots (m7-carry-0.txt)")
     default = next(r for r in rows if r[4])
-    f["m7.carry.default"] = str(default[0])
     f["m7.carry.saved"] = f"{100 * (1 - default[1] / none[1]):.1f}%"
-    f["m7.carry.none_max"] = mega(none[1], 2)
     most = rows[-1]  # the most slots measured, against the default
     f["m7.carry.most"] = str(most[0])
     f["m7.carry.most_saved"] = f"{100 * (1 - most[1] / default[1]):.1f}%"

@@ -333,24 +333,26 @@ void Rasterizer::submit_snapped_strip(const SnappedVertex* vertices, uint32_t ve
     stats_.dropped_capacity += triangle_count;
     return;
   }
+  TriangleMask below{};  // written to carry at the end, so carry may be take
   const auto one = [&](uint32_t t) {
-    const bool below = submit_snapped_triangle<uint8_t, Pass::kImmediate, false, true>(
-        vertices, vertex_count, indices + 3 * t, prim_base + t);
-    if (carry != nullptr && below) carry->bits[t / 32] |= 1u << (t % 32);
+    if (submit_snapped_triangle<uint8_t, Pass::kImmediate, false, true>(
+            vertices, vertex_count, indices + 3 * t, prim_base + t))
+      below.bits[t / 32] |= 1u << (t % 32);
   };
   if (take == nullptr) {
     stats_.submitted += triangle_count;
     for (uint32_t t = 0; t < triangle_count; ++t) one(t);
-    return;
-  }
-  for (uint32_t w = 0; w < kMaskTriangles / 32; ++w) {
-    for (uint32_t bits = take->bits[w]; bits != 0; bits &= bits - 1) {
-      const uint32_t t = w * 32 + uint32_t(__builtin_ctz(bits));
-      if (t >= triangle_count) return;
-      ++stats_.submitted;
-      one(t);
+  } else {
+    for (uint32_t w = 0; w < kMaskTriangles / 32; ++w) {
+      for (uint32_t bits = take->bits[w]; bits != 0; bits &= bits - 1) {
+        const uint32_t t = w * 32 + uint32_t(__builtin_ctz(bits));
+        if (t >= triangle_count) break;
+        ++stats_.submitted;
+        one(t);
+      }
     }
   }
+  if (carry != nullptr) *carry = below;
 }
 
 // True when no sample of the window can be inside the triangle, from its vertices' extent: what

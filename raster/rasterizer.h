@@ -110,8 +110,9 @@ class Rasterizer {
   // The same in an immediate pass over one strip of a frame drawn in strips, for at most
   // kMaskTriangles triangles: only those whose bit is set in `take` (null: all), and each of
   // them whose vertices reach the rows below the window (the next strip: what outside_window
-  // would not refuse there) gets its bit set in `carry`, which the caller cleared. A strip
-  // below then takes just those, and no triangle another strip alone can hold is tested twice.
+  // would not refuse there) has its bit set in `carry` (null: not wanted), all others cleared;
+  // carry may be take. A strip below then takes just those, and no triangle another strip alone
+  // can hold is tested twice.
   static constexpr uint32_t kMaskTriangles = 128;
   struct TriangleMask {
     uint32_t bits[kMaskTriangles / 32];

@@ -63,10 +63,8 @@ void Renderer::submit_meshlet(StripCanvas& canvas, const Visit& m) {
   canvas.triangles = tri;
   canvas.to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   if (CarriedMeshlet* c = carry_.carried(m.d)) {  // snapped by a strip above
-    const raster::Rasterizer::TriangleMask take = c->reach_below;
-    c->reach_below = {};
-    raster_.submit_snapped_strip(c->vertices, ml.vertex_count, tri, ml.triangle_count, prim, &take,
-                                 m.continues ? &c->reach_below : nullptr);
+    raster_.submit_snapped_strip(c->vertices, ml.vertex_count, tri, ml.triangle_count, prim,
+                                 &c->reach_below, m.continues ? &c->reach_below : nullptr);
     if (!m.continues) carry_.release(m.d);
     return;
   }
@@ -78,7 +76,6 @@ void Renderer::submit_meshlet(StripCanvas& canvas, const Visit& m) {
     return submit_clipped(s, ml, prim);
   }
   if (c != nullptr) {
-    c->reach_below = {};
     raster_.submit_snapped_strip(c->vertices, ml.vertex_count, tri, ml.triangle_count, prim,
                                  nullptr, &c->reach_below);
   } else {

@@ -42,6 +42,14 @@ constexpr runtime::VertexStage kVertexStage = runtime::VertexStage::kFixed;
 constexpr runtime::VertexStage kVertexStage = runtime::kNativeVertexStage;
 #endif
 constexpr uint32_t kStackBytes = 64 * 1024;  // mps2.ld STACK_BYTES
+
+// The sequence's configuration as this image builds it (strip height, carry slots, stage).
+runtime::RuntimeConfig image_config(const runtime::AssetPack& pack, runtime::OutputMode mode) {
+  runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripRows);
+  c.vertex_stage = kVertexStage;
+  c.carry_meshlets = kCarryMeshlets;
+  return c;
+}
 // Frames drawn: the whole sequence, or only its first N in strips for a profile
 // (-DSPECTRAST_RUNTIME_PROFILE_FRAMES=N, for bench/mps2_profile.py: its log of every block
 // executed is too large for all 72 frames).
@@ -131,9 +139,7 @@ int main() {
        {runtime::OutputMode::kStrips, runtime::OutputMode::kFrame}) {
     const bool strips = mode == runtime::OutputMode::kStrips;
     if (kProfile && !strips) break;
-    runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripRows);
-    c.vertex_stage = kVertexStage;
-    c.carry_meshlets = kCarryMeshlets;
+    const runtime::RuntimeConfig c = image_config(pack, mode);
     const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
     uint8_t* framebuffer = ram + ((bytes + 7) & ~size_t{7});
     const size_t frame_bytes = strips ? 0 : size_t(c.width) * c.height * 2;
@@ -182,10 +188,7 @@ int main() {
   // Light 0's spectrum replaced on the device (spectrum_bake.h): what the bake costs, and frame 0
   // drawn from it, as the host's runtime_sequence prints it.
   if (pack.has_spectra() && !kProfile) {
-    runtime::RuntimeConfig c =
-        firmware::sequence_config(pack, runtime::OutputMode::kStrips, kStripRows);
-    c.vertex_stage = kVertexStage;
-    c.carry_meshlets = kCarryMeshlets;
+    runtime::RuntimeConfig c = image_config(pack, runtime::OutputMode::kStrips);
     c.light_spectra = true;
     const size_t bytes = runtime::Renderer::memory_bytes(c, pack);
     runtime::Renderer r;

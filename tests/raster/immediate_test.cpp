@@ -322,17 +322,15 @@ TYPED_TEST(ImmediatePlanes, CarryingTrianglesToTheNextStripNeverChangesTheFrame)
   const auto draw = [&](bool carry, raster::FrameStats* sum) {
     Frame to;
     std::vector<typename Plane::Depth> depth;
-    raster::Rasterizer::TriangleMask masks[2] = {};
+    raster::Rasterizer::TriangleMask mask{};  // taken and carried in place, as the renderer does
     for (int32_t y0 = 0, n = 0; y0 < kHeight; y0 += 24, ++n) {  // 24: strips end mid-tile
       const int32_t y1 = y0 + 24 < kHeight ? y0 + 24 : kHeight;
       depth = far_depth<Plane>(size_t(kWidth) * 24);
       Strip<Plane> strip{&to, {depth.data(), 0, y0, kWidth, y1, kWidth}};
       EXPECT_TRUE(r.begin_immediate({0, y0, kWidth, y1}, {&strip, &Strip<Plane>::draw}));
       if (carry) {
-        raster::Rasterizer::TriangleMask& next = masks[(n + 1) & 1];
-        next = {};
         r.submit_snapped_strip(v.data(), uint32_t(v.size()), idx.data(), triangles, 0,
-                               n == 0 ? nullptr : &masks[n & 1], &next);
+                               n == 0 ? nullptr : &mask, &mask);
       } else {
         r.submit_snapped(v.data(), uint32_t(v.size()), idx.data(), triangles, 0);
       }
