@@ -11,15 +11,24 @@ using spectral::Model;
 // A pixel's interpolation (packed_interpolate.h) and its kernel with everything it calls inlined
 // (its vectors' normalisations, the lobe, the light loop): the firmware component's own copies, so
 // other users of the microcontroller tier keep their code as it is, and the interpolated inputs go
-// straight into the kernel's registers.
+// straight into the kernel's registers. The normal is made unit knowing its 16-bit scale
+// (normalize_packed_normal); a short one, or a material sharper than the tier takes, goes through
+// shade_baked_mcu whole.
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse, fx::LightSet kLights>
 [[gnu::flatten]] fx::Rgb24 flat_kernel(const Renderer::InstanceState& s,
                                        const PackedVertex* const corner[3], const int32_t q[3]) {
   fx::Vec3i position, normal;
   interpolate_packed(q, corner, &position, &normal);
   const fx::McuInput in = fx::mcu_input(position, normal, s.eye);
-  return fx::shade_baked_mcu<kModel, kSpec, kDiffuse, kLights, DimmedMaterial>(in, s.material,
-                                                                               *s.power, s.lights);
+  fx::Vec3i n, v = in.to_eye;
+  const bool sharp = kModel != Model::kLambert && s.material.shininess_q8 > fx::kMcuMaxShininessQ8;
+  if (sharp || !normalize_packed_normal(normal, &n)) {
+    return fx::shade_baked_mcu<kModel, kSpec, kDiffuse, kLights, DimmedMaterial>(
+        in, s.material, *s.power, s.lights);
+  }
+  if (!fx::normalize_mcu(v)) return {0, 0, 0};
+  return fx::shade_baked_mcu_unit<kModel, kSpec, kDiffuse, kLights>(position, n, v, s.material,
+                                                                    *s.power, s.lights);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include <cstdint>
 
 #include "runtime/asset_format.h"
+#include "spectral/fixed/mcu_vector.h"
 #include "spectral/fixed/vector.h"
 
 #if defined(__ARM_FEATURE_DSP)
@@ -71,6 +72,40 @@ inline void interpolate_packed(const int32_t w[3], const PackedVertex* const cor
                mix_half<false>(w, corner, 1)};
   *normal = {mix_half<true>(w, corner, 1), mix_half<false>(w, corner, 2),
              mix_half<true>(w, corner, 2)};
+}
+
+// An interpolated packed normal n (interpolate_packed's, at a pixel's weights: each |n_i| <=
+// 2^15) made unit, in Q2.30, as spectral/fixed/mcu_vector.h's normalize_mcu does but knowing its
+// scale: |n|^2 fits 32 bits, so it is the rsqrt's argument as it is (or times 4) without the
+// generic search for the top bit and the 64-bit square sum.
+//
+//   value          | format                   | range and error
+//   ---------------+--------------------------+----------------------------------------------
+//   n_i            | the vertices' int16 scale | |n_i| <= 2^15: n_i 2^16 fits int32
+//   nn = |n|^2     | uint32                   | <= 3 2^30; taken here when >= 2^28 (|n| at
+//                  |                          | least half a unit: vertex normals that nearly
+//                  |                          | cancel take normalize_mcu, as does zero)
+//   s              | Q0.32                    | nn, or 4 nn below 2^30: in [2^30, 2^32), so
+//                  |                          | rsqrt_mcu(s) = 2^30 / sqrt(s / 2^32) in (1, 2]
+//   unit_i         | Q2.30                    | n_i 2^16 y / 2^32 (times 2 for 4 nn): n_i /
+//                  |                          | |n| within normalize_mcu's 6 steps
+//
+// Weights outside their triangle (not the rasterizer's) would wrap in the unsigned squares,
+// never overflow: a wrong unit vector, not undefined behaviour.
+inline bool normalize_packed_normal(const spectral::fixed::Vec3i& n, spectral::fixed::Vec3i* unit) {
+  namespace fx = spectral::fixed;
+  const uint32_t x = uint32_t(n.x), y = uint32_t(n.y), z = uint32_t(n.z);
+  const uint32_t nn = x * x + y * y + z * z;
+  if (nn < (1u << 28)) return false;
+  const bool low = nn < (1u << 30);
+  int32_t r = int32_t(fx::rsqrt_mcu(low ? nn << 2 : nn));
+  r ^= r >> 31;  // 2^31 (s = 2^30) as INT32_MAX, as normalize_mcu
+  const int shift = low ? 1 : 0;
+  const auto scaled = [r, shift](uint32_t c) {
+    return int32_t(uint32_t(fx::mul_hi(int32_t(c << 16), r)) << shift);
+  };
+  *unit = {scaled(x), scaled(y), scaled(z)};
+  return true;
 }
 
 }  // namespace spectrast::runtime

@@ -63,19 +63,19 @@ inline Rsqrt rsqrt(uint64_t v) {
   return {rsqrt_mantissa(m), 62 - s / 2};
 }
 
-inline uint32_t abs32(int32_t v) {
-  return v < 0 ? 0u - uint32_t(v) : uint32_t(v);
-}
-
-// v scaled by a power of two so its largest component lies in [2^30, 2^31) (halved, for a
-// component of -2^31), into c; false for the zero vector. Then the square sum is in
-// [2^60, 3 2^62) and a unit vector keeps 30 bits however small the input was.
+// v scaled by a power of two so its largest component's magnitude lies in [2^30, 2^31], into
+// c; false for the zero vector. Then the square sum is in [2^60, 3 2^62] and a unit vector keeps
+// 30 bits however small the input was. The shift is read off the components' one's-complement
+// magnitudes, a ^ (a >> 31) (|a|, or |a| - 1 for a < 0: one instruction each, no branch): with
+// their top bit at 30 - up, every |c| is at most 2^31 (c = -2^31 fits) and the largest at least
+// 2^30. (m | 1: components all in {0, -1} have m = 0 and take up = 30, as 1 and 2 do.)
 inline bool scale_to_top(const Vec3i& v, int32_t c[3]) {
-  const uint32_t m = abs32(v.x) | abs32(v.y) | abs32(v.z);
-  if (m == 0) return false;
-  const int up = __builtin_clz(m) - 1;  // -1 only for a component of -2^31
-  c[0] = v.x, c[1] = v.y, c[2] = v.z;
-  for (int k = 0; k < 3; ++k) c[k] = up >= 0 ? int32_t(uint32_t(c[k]) << up) : c[k] / 2;
+  if ((v.x | v.y | v.z) == 0) return false;
+  const auto magnitude = [](int32_t a) { return uint32_t(a ^ (a >> 31)); };
+  const uint32_t m = magnitude(v.x) | magnitude(v.y) | magnitude(v.z);
+  const int up = __builtin_clz(m | 1u) - 1;  // in [0, 30]
+  c[0] = int32_t(uint32_t(v.x) << up), c[1] = int32_t(uint32_t(v.y) << up);
+  c[2] = int32_t(uint32_t(v.z) << up);
   return true;
 }
 // The square sum of scale_to_top's components: below 3 2^62, so it fits uint64.

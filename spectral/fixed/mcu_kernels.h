@@ -99,12 +99,25 @@ inline bool blinn_lobe_is_dark(const HalfProducts& p, const PowerTable& power) {
 //   cos in Q2.30 = (N.H << s/2) y / 2^62 = 4 mul_hi((N.H << s/2) >> 32, y).
 // Error against N.H / |H| of the integer vectors: the high word's truncation 2 steps, mul_hi's
 // 4, rsqrt_mcu's 4e-9 relative 4.3, x's truncated low word 0.5: within 12 steps (tested).
+// |H|^2 in [2^58, 2^62) (|H| at least half a unit: L and V within 120 degrees of each other,
+// nearly every lit pixel) has s = 2 or 4, and takes both shifts as constants: a variable 64-bit
+// shift is a dozen instructions on a 32-bit core. The same bits as the general case.
 inline int32_t blinn_cos_mcu(const HalfProducts& p) {
   if (p.nh <= 0 || p.hh == 0) return 0;
-  const int s = __builtin_clzll(p.hh) & ~1;
-  int32_t y = int32_t(rsqrt_mcu(uint32_t((p.hh << s) >> 32)));
-  y ^= y >> 31;  // y = 2^31 as INT32_MAX, as normalize_mcu
-  const int32_t c = mul_hi(int32_t((p.nh << (s / 2)) >> 32), y);  // Q4.28
+  uint32_t x;     // (|H|^2 << s) >> 32
+  int32_t nh_hi;  // (N.H << s/2) >> 32
+  if (p.hh >= (uint64_t{1} << 58) && p.hh < (uint64_t{1} << 62)) {
+    const bool wide = p.hh >= (uint64_t{1} << 60);  // s = 2, else 4
+    x = wide ? uint32_t(p.hh >> 30) : uint32_t(p.hh >> 28);
+    nh_hi = wide ? int32_t(p.nh >> 31) : int32_t(p.nh >> 30);
+  } else {
+    const int s = __builtin_clzll(p.hh) & ~1;
+    x = uint32_t((p.hh << s) >> 32);
+    nh_hi = int32_t((p.nh << (s / 2)) >> 32);
+  }
+  int32_t y = int32_t(rsqrt_mcu(x));
+  y ^= y >> 31;                        // y = 2^31 as INT32_MAX, as normalize_mcu
+  const int32_t c = mul_hi(nh_hi, y);  // Q4.28
   return c >= (1 << 28) ? kOne30 : c << 2;
 }
 
@@ -138,6 +151,17 @@ struct McuOps {
   }
 };
 
+// The kernel past its inputs' normalisation: n and v unit vectors in Q2.30 (normalize_mcu's),
+// for a material within kMcuMaxShininessQ8. For a caller that knows more about its normals than
+// shade_baked_mcu does (the firmware component's 16-bit ones) and normalises them itself.
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class Material>
+Rgb24 shade_baked_mcu_unit(const Vec3i& position, const Vec3i& n, const Vec3i& v, const Material& m,
+                           const PowerTable& power, const Lights& lights) {
+  return sum_lights<McuSum, kSpec, kDiffuse, kLights>(
+      {position.x, position.y, position.z}, m, lights,
+      [&](const Vec3i& l) { return model_terms<kModel, McuOps>(n, l, v, power); });
+}
+
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny,
           class Material = BakedMaterial>  // sum_lights's
 Rgb24 shade_baked_mcu(const McuInput& in, const Material& m, const PowerTable& power,
@@ -151,9 +175,8 @@ Rgb24 shade_baked_mcu(const McuInput& in, const Material& m, const PowerTable& p
   }
   Vec3i n = in.normal, v = in.to_eye;
   if (!normalize_mcu(n) || !normalize_mcu(v)) return {0, 0, 0};
-  return sum_lights<McuSum, kSpec, kDiffuse, kLights>(
-      {in.position.x, in.position.y, in.position.z}, m, lights,
-      [&](const Vec3i& l) { return model_terms<kModel, McuOps>(n, l, v, power); });
+  return shade_baked_mcu_unit<kModel, kSpec, kDiffuse, kLights>(in.position, n, v, m, power,
+                                                                lights);
 }
 
 }  // namespace spectrast::spectral::fixed

@@ -38,7 +38,7 @@ inline int32_t unit_factor(int32_t q30) {
 
 // f c for a unit factor f (Q2.30, unit_factor's range) and a Q8.24 coefficient, in Q8.24.
 inline int32_t scale_by_factor(int32_t f, int32_t c) {
-  return int32_t(uint32_t(mul_hi(f << 1, c)) << 1);
+  return int32_t(uint32_t(mul_hi(int32_t(uint32_t(f) << 1), c)) << 1);
 }
 
 // a + b, held at the int32 ends when it would pass them.

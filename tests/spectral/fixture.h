@@ -159,8 +159,29 @@ long double worst_normalize_steps(Normalize normalize, uint64_t seed, long doubl
   spectral::fixed::Vec3i corner{INT32_MIN, INT32_MIN, INT32_MAX};
   EXPECT_TRUE(normalize(corner));
   EXPECT_NEAR(corner.x, -1073741824.0 / std::sqrt(3.0), double(bound));
-  std::mt19937_64 rng(seed);
   long double worst = 0;
+  const auto check = [&](spectral::fixed::Vec3i v, const char* what) {
+    const long double x = v.x, y = v.y, z = v.z, len = std::sqrt(x * x + y * y + z * z);
+    EXPECT_TRUE(normalize(v)) << what;
+    for (const auto& [got, want] : {std::pair{v.x, x}, std::pair{v.y, y}, std::pair{v.z, z}}) {
+      const long double err = std::fabs(got - want / len * 1073741824.0L);
+      worst = std::max(worst, err);
+      EXPECT_LE(err, bound) << what;
+    }
+  };
+  // Negative powers of two as the largest component (their one's-complement magnitude is a bit
+  // shorter than their magnitude), and components of only 0 and -1.
+  for (int k = 0; k < 31; ++k) {
+    const int32_t p = int32_t(uint32_t{1} << k);
+    check({-p, 0, 0}, "-2^k");
+    check({-p, p - 1, 0}, "-2^k with 2^k - 1");
+    check({-p, -p, -p}, "-2^k thrice");
+  }
+  check({INT32_MIN, 0, 0}, "-2^31");
+  check({0, -1, 0}, "-1");
+  check({-1, -1, -1}, "-1 thrice");
+  check({-1, 1, 0}, "-1 and 1");
+  std::mt19937_64 rng(seed);
   for (int i = 0; i < 50000; ++i) {
     const int bits = 1 + int(rng() % 31);
     const auto component = [&] {
