@@ -201,6 +201,31 @@ def carry_table(f, raw, sequence):
     return block(out)
 
 
+def lobe_table(f, raw, m7, m3):
+    """Lobe-free meshlets (runtime/lobe_bound.h) on against off, on both cores: the default
+    images' runs and scripts/bench.sh's builds without them, which must draw the same frames."""
+    out = ["| core | lobe-free meshlets | max instructions | median | lobe-free meshlets a frame |",
+           "|---|---|---|---|---|"]
+    for core, on in (("m7", m7), ("m3", m3)):
+        name = f"{core}-lobe-off.txt"
+        off = RuntimeRun(read(raw, name), name)
+        if off.hashes != on.hashes:
+            sys.exit(f"figures: {name}: the frames differ from the default image's (a defect)")
+        text = read(raw, f"{core}-runtime.txt")
+        per_frame = [int(v) for v in re.findall(r"(\d+) without their lobe", text)]
+        if len(per_frame) != len(on.frames):
+            sys.exit(f"figures: {core}-runtime.txt: no lobe-free count a frame")
+        mean = sum(per_frame) / len(per_frame)
+        label = {"m7": "Cortex-M7", "m3": "Cortex-M3"}[core]
+        out.append(f"| {label} | off | {mega(off.max, 2)} | {mega(off.median, 2)} | 0 |")
+        out.append(f"| {label} | **on** (the default) | {mega(on.max, 2)} | {mega(on.median, 2)} "
+                   f"| {mean:.0f} |")
+        f[f"{core}.lobe.saved_max"] = f"{100 * (1 - on.max / off.max):.1f}%"
+        f[f"{core}.lobe.saved_median"] = f"{100 * (1 - on.median / off.median):.1f}%"
+        f[f"{core}.lobe.per_frame"] = f"{mean:.0f}"
+    return block(out)
+
+
 def table_rows(text):
     """The rows of the first Markdown table in text, as lists of cells."""
     rows = []
@@ -373,6 +398,7 @@ def collect(raw, out_path):
     frame_figures(f, "m3.boards", read(raw, "m3-boards.txt"), "m3-boards.txt")
     f["m7.strip_table"] = strip_table(f, raw, m7)
     f["m7.carry_table"] = carry_table(f, raw, m7)
+    f["m7.lobe_table"] = lobe_table(f, raw, m7, m3)
     process_figures(f, "one", read(raw, "pvp-one.md"))
     process_figures(f, "all", read(raw, "pvp-all.md"))
     scaling_figures(f, read(raw, "scaling.md"))

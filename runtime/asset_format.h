@@ -1,5 +1,5 @@
 // The asset pack: what the firmware draws, prepared on the host (tools/pack_assets.cpp) and read
-// in place, from flash or from any byte buffer (open_pack, asset_pack.h). Layout version 4,
+// in place, from flash or from any byte buffer (open_pack, asset_pack.h). Layout version 5,
 // documented in docs/firmware.md:
 //
 //   offset             | record                        | count
@@ -37,8 +37,9 @@
 namespace spectrast::runtime {
 
 inline constexpr uint32_t kPackMagic = 0x4b415053u;  // "SPAK" read as a little-endian word
-// 2: the scene's animation; 3: 12-byte vertices; 4: the optional spectra (spectrum_bake.h)
-inline constexpr uint32_t kPackVersion = 4;
+// 2: the scene's animation; 3: 12-byte vertices; 4: the optional spectra (spectrum_bake.h);
+// 5: each meshlet's shading-normal cone (lobe_bound.h)
+inline constexpr uint32_t kPackVersion = 5;
 
 // Meshlet limits: a meshlet's vertices are transformed into a scratch array of kMeshletVertices
 // clip-space vertices, and a triangle's prim number keeps its meshlet-local index in 7 bits.
@@ -113,6 +114,11 @@ struct MeshletRecord {
   uint32_t first_triangle_byte;  // into the mesh's meshlet_triangles
   uint32_t vertex_count;         // 1 .. kMeshletVertices
   uint32_t triangle_count;       // 1 .. kMeshletTriangles
+  // Every vertex normal n of the meshlet, n / |n| as packed, lies within normal_spread radians
+  // of the unit normal_axis; a spread of pi / 2 or more (or a zero normal) bounds nothing
+  // (lobe_bound.h).
+  float normal_axis[3];
+  float normal_spread;
 };
 
 // One material's baked coefficients for each of the pack's lights (light_count pairs follow the

@@ -1,6 +1,7 @@
 #include "runtime/asset_pack.h"
 
 #include "raster/snap.h"
+#include "runtime/lobe_bound.h"
 
 namespace spectrast::runtime {
 namespace {
@@ -78,12 +79,24 @@ PackError AssetPack::check_mesh(const MeshRecord& m) const {
     for (uint32_t k = 0; k < 3 * r.triangle_count; ++k)
       if (tri[r.first_triangle_byte + k] >= r.vertex_count) return PackError::kIndexRange;
     // The box must hold the vertices as the vertex stage reads them, or a visible meshlet could
-    // be left out of a strip (NaN fails every comparison).
+    // be left out of a strip (NaN fails every comparison); the normal cone their normals, or a
+    // lit pixel could be shaded without its lobe (lobe_bound.h).
+    const float* a = r.normal_axis;
+    const float axis2 = (a[0] * a[0] + a[1] * a[1]) + a[2] * a[2];
+    if (!(r.normal_spread >= 0.0f) || !(axis2 >= 0.99999f && axis2 <= 1.00001f))
+      return PackError::kValueRange;
+    const bool bounded = r.normal_spread < kHalfPi;
+    const float least = __builtin_cosf(r.normal_spread + kConeToleranceRad);
     for (uint32_t k = 0; k < r.vertex_count; ++k) {
+      const PackedVertex& pv = v[mv[r.first_vertex + k]];
       for (int c = 0; c < 3; ++c) {
-        const float p = object_coordinate(m, c, v[mv[r.first_vertex + k]].position[c]);
+        const float p = object_coordinate(m, c, pv.position[c]);
         if (!(p >= r.box_min[c] && p <= r.box_max[c])) return PackError::kValueRange;
       }
+      const float n[3] = {float(pv.normal[0]), float(pv.normal[1]), float(pv.normal[2])};
+      const float dot = (n[0] * a[0] + n[1] * a[1]) + n[2] * a[2];
+      const float len = __builtin_sqrtf((n[0] * n[0] + n[1] * n[1]) + n[2] * n[2]);
+      if (bounded && !(len > 0.0f && dot >= least * len)) return PackError::kValueRange;
     }
   }
   return PackError::kOk;

@@ -21,8 +21,10 @@ namespace spectrast::runtime {
 
 inline constexpr uint32_t kDrawDepthBuckets = 64;
 
-// A meshlet that may be drawn: its key, and instance << 24 | meshlet of its mesh (the
-// submission order).
+// A meshlet that may be drawn: its key, and instance << 24 | kLobeFree | meshlet of its mesh (the
+// submission order; below 2^17 meshlets a mesh, instance_state.h's prim numbers).
+inline constexpr uint32_t kLobeFree = 1u << 23;  // lobe_bound.h: the lobe is 0 at every pixel
+inline constexpr uint32_t kDrawMeshletMask = (1u << 17) - 1;
 struct DrawEntry {
   float depth;
   uint32_t meshlet;

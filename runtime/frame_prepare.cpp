@@ -2,6 +2,7 @@
 // pixels each of its meshlets can reach, before the frame's first pass.
 #include "runtime/draw_order.h"
 #include "runtime/instance_state.h"
+#include "runtime/lobe_bound.h"
 
 namespace spectrast::runtime {
 namespace {
@@ -159,6 +160,7 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
     s.material.has_diffuse = m.has_diffuse != 0;
     s.material.shininess_q8 = m.shininess_q8;
     s.lights.count = pack.light_count();
+    LobeView lobe{s.material.model, 0.0f, {e[0], e[1], e[2]}, pack.light_count(), {}};
     for (uint32_t l = 0; l < pack.light_count(); ++l) {
       const LightState& ls = in.lights[l];
       fx::Light& out = s.lights.light[l];
@@ -178,6 +180,7 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
         for (float& c : p) c /= n;
       }
       const bool point = out.type == spectral::LightType::kPoint;
+      lobe.light[l] = {point, {p[0], p[1], p[2]}};
       const float fixed_scale = point ? q16 : q30, limit = point ? range : 1.5f * q30;
       int64_t dimmer_q16;
       if (!to_fixed(p[0], fixed_scale, limit, &target.x) ||
@@ -198,7 +201,14 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
       }
     }
     s.kernel = select_kernel(m, all_directional);
+    s.lobe_free_kernel = select_lobe_free_kernel(m, all_directional);
     s.power = m.power == kNoPower ? &pack.power(0) : &pack.power(m.power);
+    // Meshlets whose lobe is 0 at every pixel take the kernel without it (lobe_bound.h), for a
+    // material the microcontroller tier shades whole (a sharper one takes the fast tier's).
+    const bool lobe_bounds = config_.lobe_free_meshlets && m.power != kNoPower &&
+                             m.shininess_q8 <= fx::kMcuMaxShininessQ8;
+    lobe.theta_lo = __builtin_acosf(float(s.power->lo) * 0x1p-30f);
+    const float to_grid = 1.0f / grid;
     // The meshlets: skipped whole when their cone culls them (cluster_cull.h: exactly the frame
     // the rasterizer would draw), else the rows they can reach and their place in the order.
     const raster::ClusterView view = raster::cluster_view(clip_from_object_units, raster_.config());
@@ -217,7 +227,13 @@ FrameStatus Renderer::prepare(const FrameInput& in, FrameResult& result) {
       const float* c = ml.bounds.center;
       const float nearest =
           (((zr[0] * c[0] + zr[1] * c[1]) + zr[2] * c[2]) + zr[3]) - ml.bounds.radius * z_per_unit;
-      draw_entries_[draw_count_++] = {nearest, (instance_count_ - 1) << 24 | k};
+      float centre[3];
+      for (int a = 0; a < 3; ++a) centre[a] = (c[a] - mr.origin[a]) * to_grid;
+      const bool lobe_free =
+          lobe_bounds && lobe_is_dark(lobe, centre, ml.bounds.radius * to_grid, ml);
+      result.meshlets_lobe_free += lobe_free ? 1 : 0;
+      draw_entries_[draw_count_++] = {
+          nearest, (instance_count_ - 1) << 24 | (lobe_free ? kLobeFree : 0u) | k};
       depths.add(nearest);
     }
     meshlets += s.mesh.record->meshlet_count;

@@ -45,6 +45,7 @@ struct Renderer::InstanceState {
   fx::Lights lights;                  // object space: unit Q2.30 directions, Q16.16 positions
   fx::Vec3 eye;                       // object space, Q16.16
   Kernel kernel;
+  Kernel lobe_free_kernel;  // the same without the lobe (select_lobe_free_kernel)
   const fx::PowerTable* power;
   DimmedMaterial material;
 };
@@ -56,5 +57,8 @@ inline uint32_t prim_base(uint32_t instance, uint32_t meshlet) {
 
 // The microcontroller kernel for a packed material (shade_baked_mcu's variants, chosen once).
 Kernel select_kernel(const MaterialRecord& m, bool all_directional);
+// The same material's kernel where its lobe is 0 (lobe_bound.h): its diffuse term alone, as
+// Lambert, or black without one. The same bits as select_kernel's there.
+Kernel select_lobe_free_kernel(const MaterialRecord& m, bool all_directional);
 
 }  // namespace spectrast::runtime

@@ -26,9 +26,15 @@ template <Model kModel, BakedSpecular kSpec, bool kDiffuse, fx::LightSet kLights
     return fx::shade_baked_mcu<kModel, kSpec, kDiffuse, kLights, DimmedMaterial>(
         in, s.material, *s.power, s.lights);
   }
-  if (!fx::normalize_mcu(v)) return {0, 0, 0};
+  if (kModel != Model::kLambert && !fx::normalize_mcu(v)) return {0, 0, 0};  // Lambert needs no V
   return fx::shade_baked_mcu_unit<kModel, kSpec, kDiffuse, kLights>(position, n, v, s.material,
                                                                     *s.power, s.lights);
+}
+
+// A material without a diffuse term where its lobe is 0.
+fx::Rgb24 black_kernel(const Renderer::InstanceState&, const PackedVertex* const[3],
+                       const int32_t[3]) {
+  return {0, 0, 0};
 }
 
 }  // namespace
@@ -42,6 +48,15 @@ Kernel select_kernel(const MaterialRecord& m, bool all_directional) {
         return all_directional ? &flat_kernel<kModel, kSpec, kDiffuse, fx::LightSet::kDirectional>
                                : &flat_kernel<kModel, kSpec, kDiffuse, fx::LightSet::kAny>;
       });
+}
+
+// Where the lobe is 0, every model's terms are its cosine's alone: Lambert's, with the same
+// diffuse arithmetic (model_terms.h, sum_lights), so the same bits.
+Kernel select_lobe_free_kernel(const MaterialRecord& m, bool all_directional) {
+  if (m.has_diffuse == 0) return &black_kernel;
+  return all_directional
+             ? &flat_kernel<Model::kLambert, BakedSpecular::kNone, true, fx::LightSet::kDirectional>
+             : &flat_kernel<Model::kLambert, BakedSpecular::kNone, true, fx::LightSet::kAny>;
 }
 
 }  // namespace spectrast::runtime

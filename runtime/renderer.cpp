@@ -237,14 +237,14 @@ void Renderer::for_each_meshlet(const raster::PixelWindow& window, Visitor&& vis
   const int32_t x0 = window.x0, x1 = window.x1, y0 = window.y0, y1 = window.y1;
   const bool last = y1 >= config_.height;
   for (uint32_t d = 0; d < draw_count_; ++d) {
-    const uint32_t i = draw_order_[d] >> 24, k = draw_order_[d] & 0xffffffu;
+    const uint32_t i = draw_order_[d] >> 24, k = draw_order_[d] & kDrawMeshletMask;
     const int16_t* box = meshlet_boxes_[meshlet_first_[i] + k];  // x0, x1, y0, y1
     if (box[1] < x0 || box[0] >= x1 || box[3] < y0 || box[2] >= y1) continue;
     const bool inside = box[0] >= x0 && box[1] < x1 && box[2] >= y0 && box[3] < y1;
     visit(Visit{
         d, i, k,
         inside ? raster::Rasterizer::Reach::kInsideWindow : raster::Rasterizer::Reach::kUnknown,
-        !last && box[3] >= y1});
+        !last && box[3] >= y1, (draw_order_[d] & kLobeFree) != 0});
   }
 }
 
@@ -258,6 +258,7 @@ void Renderer::draw_strip_in(uint32_t strip, const Output& out, FrameResult& res
                      out.stride,
                      out.y0,
                      raster::DepthWindow{depth_, 0, y0, config_.width, y1, config_.width},
+                     nullptr,
                      nullptr,
                      nullptr,
                      nullptr};

@@ -67,6 +67,9 @@ struct RuntimeConfig {
   // Meshlets whose snapped vertices a strip keeps for the strip below (strip_carry.h), 0 .. 254,
   // 1,040 bytes each: fewer only snap and test more again, the pictures are the same.
   uint32_t carry_meshlets = 48;
+  // Meshlets whose specular lobe is 0 at every pixel (lobe_bound.h, decided a frame) shaded by
+  // the kernel without it: the same pictures, fewer instructions. Off only to measure it.
+  bool lobe_free_meshlets = true;
   // Memory for every material's baked pair of every light (1,560 bytes each), so that
   // Renderer::set_light_spectrum can replace a light's spectrum; the pack must hold its spectra.
   bool light_spectra = false;
@@ -116,11 +119,12 @@ const char* to_string(FrameStatus status);
 
 struct FrameResult {
   FrameStatus status = FrameStatus::kNotInitialised;
-  uint32_t passes = 0;           // geometry passes: one a strip
-  uint32_t meshlets_drawn = 0;   // meshlet submissions (once per strip it reaches)
-  uint32_t meshlets_culled = 0;  // skipped whole by their back-face cone, once per frame
-  raster::FrameStats stats;      // summed over the passes
-  uint64_t changed_bands = 0;    // bit i: strip i changed (strips past 63 share bit 63)
+  uint32_t passes = 0;              // geometry passes: one a strip
+  uint32_t meshlets_drawn = 0;      // meshlet submissions (once per strip it reaches)
+  uint32_t meshlets_culled = 0;     // skipped whole by their back-face cone, once per frame
+  uint32_t meshlets_lobe_free = 0;  // of the rest, shaded without their lobe (lobe_bound.h)
+  raster::FrameStats stats;         // summed over the passes
+  uint64_t changed_bands = 0;       // bit i: strip i changed (strips past 63 share bit 63)
 };
 
 struct StripCanvas;  // strip_draw.h
@@ -167,6 +171,7 @@ class Renderer {
     uint32_t d, i, k;
     raster::Rasterizer::Reach reach;  // kInsideWindow: every pixel it can reach is in the window
     bool continues;                   // it can reach the strip below too
+    bool lobe_free;                   // its lobe is 0 at every pixel (lobe_bound.h)
   };
   template <class Visitor>
   void for_each_meshlet(const raster::PixelWindow& window, Visitor&& visit) const;

@@ -22,6 +22,7 @@ struct StripCanvas {
   raster::DepthWindow depth;  // the strip's rows, all columns
   // The meshlet being submitted (Renderer::submit_meshlet sets them before each submit).
   const Renderer::InstanceState* instance;
+  Kernel kernel;             // the instance's, or its lobe-free one (lobe_bound.h)
   const uint8_t* triangles;  // its byte indices
   const uint32_t* to_mesh;   // its vertices' indices in the mesh
 };
@@ -101,7 +102,7 @@ raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3],
         kernel_weights(w, poly, fan, q);
         uint8_t* out =
             canvas.pixels + (y - canvas.y0) * canvas.stride + x * bytes_per_pixel(kFormat);
-        store_pixel(*canvas.tables, kFormat, s.kernel(s, corner, q), x, y, out);
+        store_pixel(*canvas.tables, kFormat, canvas.kernel(s, corner, q), x, y, out);
       });
 }
 

@@ -48,6 +48,10 @@ carry_slots="0 32 64"
 for slots in ${carry_slots}; do
   m7_variant "carry-${slots}" "SPECTRAST_RUNTIME_CARRY_MESHLETS=${slots}"
 done
+# Both cores' images without lobe-free meshlets (runtime/lobe_bound.h).
+m7_variant "lobe-off" "SPECTRAST_RUNTIME_LOBE_FREE=0"
+cmake --preset cortex-m3 -B build-bench/m3-lobe-off -DSPECTRAST_RUNTIME_LOBE_FREE=0 >/dev/null
+cmake --build build-bench/m3-lobe-off --target runtime_mps2 -j "${jobs}" >/dev/null
 
 mkdir -p out/bench
 raw="$(mktemp -d out/bench/.raw.XXXXXX)"
@@ -73,6 +77,8 @@ for slots in ${carry_slots}; do
   mps2 mps2-an500 "build-bench/m7-carry-${slots}/boards/mps2/runtime_mps2.elf" \
     >"${raw}/m7-carry-${slots}.txt"
 done
+mps2 mps2-an500 build-bench/m7-lobe-off/boards/mps2/runtime_mps2.elf >"${raw}/m7-lobe-off.txt"
+mps2 mps2-an385 build-bench/m3-lobe-off/boards/mps2/runtime_mps2.elf >"${raw}/m3-lobe-off.txt"
 mps2 mps2-an500 build-cortex-m7/boards/mps2/firmware_mps2_budget.elf >"${raw}/m7-budget.txt"
 mps2 mps2-an385 build-cortex-m3/boards/mps2/firmware_mps2_budget.elf >"${raw}/m3-budget.txt"
 arm-none-eabi-nm -S -C build-cortex-m7/boards/mps2/firmware_mps2_budget.elf \

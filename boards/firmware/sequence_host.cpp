@@ -58,11 +58,13 @@ int main(int argc, char** argv) {
     std::printf("frame %u hash %016llx %s\n", unsigned(i), (unsigned long long)hash,
                 runtime::to_string(f.status));
     std::fprintf(stderr,
-                 "frame %u: %u passes, %u meshlets drawn, %u culled; triangles %u submitted, %u "
-                 "drawn, %u culled, %u degenerate, %u outside the strip\n",
+                 "frame %u: %u passes, %u meshlets drawn, %u culled, %u without their lobe; "
+                 "triangles %u submitted, %u drawn, %u culled, %u degenerate, %u outside the "
+                 "strip\n",
                  unsigned(i), unsigned(f.passes), unsigned(f.meshlets_drawn),
-                 unsigned(f.meshlets_culled), unsigned(f.stats.submitted), unsigned(f.stats.drawn),
-                 unsigned(f.stats.culled), unsigned(f.stats.degenerate), unsigned(f.stats.outside));
+                 unsigned(f.meshlets_culled), unsigned(f.meshlets_lobe_free),
+                 unsigned(f.stats.submitted), unsigned(f.stats.drawn), unsigned(f.stats.culled),
+                 unsigned(f.stats.degenerate), unsigned(f.stats.outside));
     if (f.status != runtime::FrameStatus::kOk) status = 1;
   }
   // Light 0 re-baked with the check's spectrum (sequence.h), then frame 0 again: as the MPS2

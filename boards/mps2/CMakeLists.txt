@@ -25,6 +25,8 @@ set(SPECTRAST_RUNTIME_STRIP_ROWS "" CACHE STRING
     "Strip height (pixel rows) of the runtime image; empty: the sequence's (sequence_config.h)")
 set(SPECTRAST_RUNTIME_CARRY_MESHLETS "" CACHE STRING
     "Carry slots (RuntimeConfig::carry_meshlets) of the runtime image; empty: the default")
+set(SPECTRAST_RUNTIME_LOBE_FREE "" CACHE STRING
+    "0: the runtime image without lobe-free meshlets (RuntimeConfig::lobe_free_meshlets); empty: on")
 set(SPECTRAST_RUNTIME_PROFILE_FRAMES "" CACHE STRING
     "Empty: the whole sequence; N: only its first N frames in strips (bench/mps2_profile.py)")
 set(runtime_images runtime_mps2)
@@ -41,6 +43,10 @@ foreach(image ${runtime_images})
   if(NOT SPECTRAST_RUNTIME_CARRY_MESHLETS STREQUAL "")
     target_compile_definitions(${image} PRIVATE
                                SPECTRAST_RUNTIME_CARRY_MESHLETS=${SPECTRAST_RUNTIME_CARRY_MESHLETS})
+  endif()
+  if(NOT SPECTRAST_RUNTIME_LOBE_FREE STREQUAL "")
+    target_compile_definitions(${image} PRIVATE
+                               SPECTRAST_RUNTIME_LOBE_FREE=${SPECTRAST_RUNTIME_LOBE_FREE})
   endif()
   if(SPECTRAST_RUNTIME_PROFILE_FRAMES)
     target_compile_definitions(${image} PRIVATE

@@ -34,6 +34,12 @@ constexpr int32_t kStripRows = SPECTRAST_RUNTIME_STRIP_ROWS;
 #define SPECTRAST_RUNTIME_CARRY_MESHLETS runtime::RuntimeConfig{}.carry_meshlets
 #endif
 constexpr uint32_t kCarryMeshlets = SPECTRAST_RUNTIME_CARRY_MESHLETS;
+// Meshlets without their lobe (runtime/lobe_bound.h; -DSPECTRAST_RUNTIME_LOBE_FREE=0 measures
+// without them: the frames are the same).
+#ifndef SPECTRAST_RUNTIME_LOBE_FREE
+#define SPECTRAST_RUNTIME_LOBE_FREE 1
+#endif
+constexpr bool kLobeFree = SPECTRAST_RUNTIME_LOBE_FREE != 0;
 // The vertex stage: the core's own (fixed point without an FPU) unless the build names one
 // (-DSPECTRAST_RUNTIME_FIXED_VERTEX: the fixed-point stage on a core with an FPU too).
 #ifdef SPECTRAST_RUNTIME_FIXED_VERTEX
@@ -48,6 +54,7 @@ runtime::RuntimeConfig image_config(const runtime::AssetPack& pack, runtime::Out
   runtime::RuntimeConfig c = firmware::sequence_config(pack, mode, kStripRows);
   c.vertex_stage = kVertexStage;
   c.carry_meshlets = kCarryMeshlets;
+  c.lobe_free_meshlets = kLobeFree;
   return c;
 }
 // Frames drawn: the whole sequence, or only its first N in strips for a profile
@@ -171,9 +178,11 @@ int main() {
         strip_hashes[i] = hash;
         std::printf("frame %u hash %016llx %s\n", unsigned(i), (unsigned long long)hash,
                     runtime::to_string(h.status));
-        std::printf("  %llu instructions, %u passes, %u meshlets drawn, %u culled\n",
-                    (unsigned long long)counts.v[i], unsigned(m.passes), unsigned(m.meshlets_drawn),
-                    unsigned(m.meshlets_culled));
+        std::printf(
+            "  %llu instructions, %u passes, %u meshlets drawn, %u culled, %u without "
+            "their lobe\n",
+            (unsigned long long)counts.v[i], unsigned(m.passes), unsigned(m.meshlets_drawn),
+            unsigned(m.meshlets_culled), unsigned(m.meshlets_lobe_free));
       }
       if (!strips && hash != strip_hashes[i]) {
         std::printf("runtime: frame %u: whole frame %016llx, strips %016llx\n", unsigned(i),
@@ -221,9 +230,12 @@ int main() {
       unsigned(data_bss), unsigned(used[0]), unsigned(used[1]), unsigned(stack),
       unsigned(kStackBound), unsigned(data_bss + used[0] + stack),
       unsigned(data_bss + used[1] + stack));
-  std::printf("pack in flash: %u bytes; strips of %d rows, %u carry slots; %s vertex stage\n",
-              unsigned(kSequencePack_bytes), int(kStripRows), unsigned(kCarryMeshlets),
-              kVertexStage == runtime::VertexStage::kFixed ? "fixed-point" : "float");
+  std::printf(
+      "pack in flash: %u bytes; strips of %d rows, %u carry slots, lobe-free meshlets %s; %s "
+      "vertex stage\n",
+      unsigned(kSequencePack_bytes), int(kStripRows), unsigned(kCarryMeshlets),
+      kLobeFree ? "on" : "off",
+      kVertexStage == runtime::VertexStage::kFixed ? "fixed-point" : "float");
   if (stack > kStackBound) {
     std::printf("runtime: the stack reached %u bytes, past its bound of %u\n", unsigned(stack),
                 unsigned(kStackBound));

@@ -114,6 +114,22 @@ TEST(AssetPack, OutOfRangeIndicesAndValuesAreRefusedWithAValidChecksum) {
               bytes[g.mesh(1).meshlet_triangles + 7 - base] = 200;
             }),
             PackError::kIndexRange);
+  // A meshlet's normal cone narrower than its normals (a lit pixel would lose its lobe), one
+  // that is not a number, and an axis that is not a unit vector.
+  const auto cone = [&](float spread, float axis_scale) {
+    return with([&](std::vector<uint32_t>& w, const AssetPack& g) {
+      const runtime::MeshletRecord& m = g.mesh(0).meshlets[3];
+      std::memcpy(word_of(w, g, &m.normal_spread), &spread, 4);
+      for (int k = 0; k < 3; ++k) {
+        const float a = m.normal_axis[k] * axis_scale;
+        std::memcpy(word_of(w, g, &m.normal_axis[k]), &a, 4);
+      }
+    });
+  };
+  EXPECT_EQ(cone(1e-4f, 1.0f), PackError::kValueRange);
+  EXPECT_EQ(cone(std::nanf(""), 1.0f), PackError::kValueRange);
+  EXPECT_EQ(cone(0.5f, 1.01f), PackError::kValueRange);
+  EXPECT_EQ(cone(4.0f, 1.0f), PackError::kOk);  // wider than pi/2: bounds nothing, refuses nothing
   // A cos^n table entry outside [0, 1] (Q2.30): power_of's neighbour differences would overflow.
   EXPECT_EQ(with([&](std::vector<uint32_t>& w, const AssetPack& g) {
               *word_of(w, g, &g.power(0).value[3]) = 0x80000000u;
@@ -356,6 +372,37 @@ TEST_P(EveryVertexStage, CarrySlotsNeverChangeTheFrame) {
   runtime::RuntimeConfig c = firmware::sequence_config(p, runtime::OutputMode::kStrips);
   c.carry_meshlets = 255;  // slot numbers are bytes, 255 marks none
   EXPECT_EQ(runtime::Renderer::memory_bytes(c, p), 0u);
+}
+
+// Meshlets whose lobe is 0 at every pixel take the kernel without it (lobe_bound.h): every frame
+// of the sequence the same with and without them, in both vertex stages and both display
+// layouts of their two kernels (the Lambert one for the paint, black for the gold), with many
+// meshlets taking them.
+TEST_P(EveryVertexStage, LobeFreeMeshletsNeverChangeTheFrame) {
+  AssetPack p;
+  ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
+  runtime::RuntimeConfig off = firmware::sequence_config(p, runtime::OutputMode::kStrips);
+  off.vertex_stage = GetParam();
+  off.lobe_free_meshlets = false;
+  runtime::RuntimeConfig on = off;
+  on.lobe_free_meshlets = true;
+  auto with = renderer(p, on), without = renderer(p, off);
+  std::vector<uint8_t> fb(size_t(on.width) * on.height * 4);
+  uint32_t lobe_free = 0;
+  for (uint32_t i = 0; i < firmware::kSequenceFrames; ++i) {
+    uint64_t want = 0, got = 0;
+    const runtime::FrameResult a =
+        firmware::render_sequence_frame(without->r, p, i, fb.data(), &want);
+    const runtime::FrameResult b = firmware::render_sequence_frame(with->r, p, i, fb.data(), &got);
+    ASSERT_EQ(a.status, runtime::FrameStatus::kOk);
+    ASSERT_EQ(b.status, runtime::FrameStatus::kOk);
+    EXPECT_EQ(got, want) << "frame " << i;
+    EXPECT_EQ(a.meshlets_lobe_free, 0u);
+    EXPECT_EQ(b.meshlets_drawn, a.meshlets_drawn);
+    lobe_free += b.meshlets_lobe_free;
+  }
+  // About a third of the sequence's meshlets that are drawn (the sides away from the highlight).
+  EXPECT_GT(lobe_free, 36u * 100u);
 }
 
 // The RGB565 packer from the pack's tables gives platform::pack_pixel's pixels.
