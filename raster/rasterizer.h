@@ -86,6 +86,11 @@ class Rasterizer {
   // begin_frame's. False (nothing changed) when not immediate, the sink has no draw, or the window
   // is empty or reaches past the frame.
   bool begin_immediate(const PixelWindow& window, const TriangleSink& sink);
+  // The immediate pass's sink for the triangles that follow (one with a draw: a null draw is
+  // ignored), so a caller can draw a batch of its own another way.
+  void set_sink(const TriangleSink& sink) {
+    if (sink.draw != nullptr) sink_ = sink;
+  }
   void submit_clip(const ClipVertex* vertices, uint32_t vertex_count, const uint32_t* indices,
                    uint32_t triangle_count, uint32_t prim_base);
   // The same with byte indices (a meshlet's, at most 256 vertices: the firmware component's

@@ -61,6 +61,7 @@ void Renderer::submit_meshlet(StripCanvas& canvas, const Visit& m) {
   const uint32_t prim = prim_base(m.i, m.k);
   canvas.instance = &s;
   canvas.kernel = m.lobe_free ? s.lobe_free_kernel : s.kernel;
+  raster_.set_sink(m.lobe_free && !s.material.has_diffuse ? canvas.black : canvas.shaded);
   canvas.triangles = tri;
   canvas.to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   if (CarriedMeshlet* c = carry_.carried(m.d)) {  // snapped by a strip above

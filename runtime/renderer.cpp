@@ -260,12 +260,16 @@ void Renderer::draw_strip_in(uint32_t strip, const Output& out, FrameResult& res
                      raster::DepthWindow{depth_, 0, y0, config_.width, y1, config_.width},
                      nullptr,
                      nullptr,
+                     {},
+                     {},
                      nullptr,
                      nullptr};
+  canvas.shaded = raster::TriangleSink{&canvas, &draw_to_canvas<kFormat, Plane>};
+  canvas.black = raster::TriangleSink{&canvas, &draw_black_to_canvas<kFormat, Plane>};
   fill_rows<kFormat>(canvas, config_.width, y0, y1, fx::Rgb24{0, 0, 0});
   clear_depth<Plane>(depth_, size_t(config_.width) * size_t(y1 - y0));
   const raster::PixelWindow window{0, y0, config_.width, y1};
-  raster_.begin_immediate(window, raster::TriangleSink{&canvas, &draw_to_canvas<kFormat, Plane>});
+  raster_.begin_immediate(window, canvas.shaded);
   for_each_meshlet(window, [&](const Visit& visit) {
     submit_meshlet(canvas, visit);
     ++result.meshlets_drawn;

@@ -22,7 +22,10 @@ struct StripCanvas {
   raster::DepthWindow depth;  // the strip's rows, all columns
   // The meshlet being submitted (Renderer::submit_meshlet sets them before each submit).
   const Renderer::InstanceState* instance;
-  Kernel kernel;             // the instance's, or its lobe-free one (lobe_bound.h)
+  Kernel kernel;  // the instance's, or its lobe-free one (lobe_bound.h)
+  // The sinks' draws: a triangle shaded (draw_to_canvas), or black where the lobe-free kernel
+  // is (no diffuse term: draw_black_to_canvas).
+  raster::TriangleSink shaded, black;
   const uint8_t* triangles;  // its byte indices
   const uint32_t* to_mesh;   // its vertices' indices in the mesh
 };
@@ -103,6 +106,22 @@ raster::SetupResult draw_to_canvas(void* user, const raster::SnappedVertex v[3],
         uint8_t* out =
             canvas.pixels + (y - canvas.y0) * canvas.stride + x * bytes_per_pixel(kFormat);
         store_pixel(*canvas.tables, kFormat, canvas.kernel(s, corner, q), x, y, out);
+      });
+}
+
+// The same where the meshlet's lobe-free kernel is black (lobe_bound.h: no diffuse term, the
+// lobe 0 at every pixel): each pixel that passes its depth test stored black, what the kernel
+// would give, without its weights, vertices or call.
+template <PixelFormat kFormat, class Plane>
+raster::SetupResult draw_black_to_canvas(void* user, const raster::SnappedVertex v[3],
+                                         int64_t area2, uint32_t, const raster::ClipPolygon*,
+                                         const uint8_t[3]) {
+  const StripCanvas& canvas = *static_cast<const StripCanvas*>(user);
+  return raster::draw_immediate<Plane>(
+      v, area2, canvas.depth, [&](int32_t x, int32_t y, const typename Plane::Weight*) {
+        uint8_t* out =
+            canvas.pixels + (y - canvas.y0) * canvas.stride + x * bytes_per_pixel(kFormat);
+        store_pixel(*canvas.tables, kFormat, spectral::fixed::Rgb24{0, 0, 0}, x, y, out);
       });
 }
 
