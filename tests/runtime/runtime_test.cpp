@@ -375,9 +375,9 @@ TEST_P(EveryVertexStage, CarrySlotsNeverChangeTheFrame) {
 }
 
 // Meshlets whose lobe is 0 at every pixel take the kernel without it (lobe_bound.h): every frame
-// of the sequence the same with and without them, in both vertex stages and both display
-// layouts of their two kernels (the Lambert one for the paint, black for the gold), with many
-// meshlets taking them.
+// of the sequence the same with and without them, in both vertex stages, through both of their
+// ways (the Lambert kernel for the paint, the black sink for the gold), with many meshlets
+// taking them.
 TEST_P(EveryVertexStage, LobeFreeMeshletsNeverChangeTheFrame) {
   AssetPack p;
   ASSERT_EQ(p.open(sequence_pack().data(), sequence_pack().size() * 4), PackError::kOk);
