@@ -51,9 +51,9 @@ Grid grid_of(const scene::Scene& s, const geometry::Mesh& mesh) {
 }
 
 // The cone that holds a meshlet's vertex normals as packed (MeshletRecord::normal_axis,
-// normal_spread): about their mean direction, out to the farthest, a millionth of a radian
-// wider for the float arithmetic that checks it (asset_pack.cpp). A zero normal, or normals
-// with no mean, bound nothing (a spread of pi).
+// normal_spread): about an axis found from their mean direction (below), out to the farthest
+// normal, a millionth of a radian wider for the float arithmetic that checks it
+// (asset_pack.cpp). A zero normal, or normals with no mean, bound nothing (a spread of pi).
 void normal_cone(const std::vector<runtime::PackedVertex>& vertices, const uint32_t* local,
                  uint32_t count, runtime::MeshletRecord* r) {
   const auto unit = [&](uint32_t v, double out[3]) {
