@@ -103,7 +103,7 @@ Case random_case(std::mt19937_64& rng) {
   return c;
 }
 
-// The kernels' lobe for light l at the point with weights w over vertices a, b, d: the shading
+// The kernels' lobe for light l at the point with weights w over vertices k[0..2]: the shading
 // inputs in their fixed-point formats (positions Q16.16, unit vectors Q2.30), as the firmware's.
 int32_t lobe_at(const Case& c, uint32_t l, const int k[3], const double w[3]) {
   Vec p{0, 0, 0}, n{0, 0, 0};
