@@ -45,6 +45,9 @@ inline constexpr uint32_t kPackVersion = 5;
 // clip-space vertices, and a triangle's prim number keeps its meshlet-local index in 7 bits.
 inline constexpr uint32_t kMeshletVertices = 64;
 inline constexpr uint32_t kMeshletTriangles = 124;
+// Meshlets a mesh holds at most: a prim number keeps the meshlet in 17 bits (instance_state.h),
+// and so does the draw order (draw_order.h).
+inline constexpr uint32_t kMaxMeshletsPerMesh = 1u << 17;
 inline constexpr uint32_t kMaxPackLights = 8;            // spectral::kMaxLights
 inline constexpr int32_t kMaxPositionQ16 = 16384 << 16;  // |coordinate| in Q16.16
 // A mesh's grid step is 2^-position_exponent object units, within these (MeshRecord): meshes

@@ -50,7 +50,7 @@ PackError AssetPack::check_mesh(const MeshRecord& m) const {
     return PackError::kLayout;
   }
   // A prim number keeps the meshlet in 17 bits (renderer.cpp).
-  if (m.vertex_count == 0 || m.meshlet_count == 0 || m.meshlet_count >= (1u << 17))
+  if (m.vertex_count == 0 || m.meshlet_count == 0 || m.meshlet_count >= kMaxMeshletsPerMesh)
     return PackError::kValueRange;
   // Any 16-bit position and normal is one (a zero normal shades black); the grid must be one a
   // float holds, inside the range the vertex stage's matrices take.

@@ -17,14 +17,17 @@
 
 #include <cstdint>
 
+#include "runtime/asset_format.h"
+
 namespace spectrast::runtime {
 
 inline constexpr uint32_t kDrawDepthBuckets = 64;
 
 // A meshlet that may be drawn: its key, and instance << 24 | kLobeFree | meshlet of its mesh (the
-// submission order; below 2^17 meshlets a mesh, instance_state.h's prim numbers).
+// submission order).
 inline constexpr uint32_t kLobeFree = 1u << 23;  // lobe_bound.h: the lobe is 0 at every pixel
-inline constexpr uint32_t kDrawMeshletMask = (1u << 17) - 1;
+inline constexpr uint32_t kDrawMeshletMask = kMaxMeshletsPerMesh - 1;
+static_assert(kMaxMeshletsPerMesh <= kLobeFree, "the flag lies above every meshlet number");
 struct DrawEntry {
   float depth;
   uint32_t meshlet;

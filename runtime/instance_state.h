@@ -58,7 +58,8 @@ inline uint32_t prim_base(uint32_t instance, uint32_t meshlet) {
 // The microcontroller kernel for a packed material (shade_baked_mcu's variants, chosen once).
 Kernel select_kernel(const MaterialRecord& m, bool all_directional);
 // The same material's kernel where its lobe is 0 (lobe_bound.h): its diffuse term alone, as
-// Lambert, or black without one. The same bits as select_kernel's there.
+// Lambert, the same bits as select_kernel's there; null without a diffuse term, where every such
+// pixel is black (strip_draw.h's draw_black_to_canvas).
 Kernel select_lobe_free_kernel(const MaterialRecord& m, bool all_directional);
 
 }  // namespace spectrast::runtime

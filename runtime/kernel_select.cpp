@@ -31,12 +31,6 @@ template <Model kModel, BakedSpecular kSpec, bool kDiffuse, fx::LightSet kLights
                                                                     *s.power, s.lights);
 }
 
-// A material without a diffuse term where its lobe is 0.
-fx::Rgb24 black_kernel(const Renderer::InstanceState&, const PackedVertex* const[3],
-                       const int32_t[3]) {
-  return {0, 0, 0};
-}
-
 }  // namespace
 
 // A material without a specular term shades as Lambert, whatever its model, as the host's frame
@@ -51,9 +45,10 @@ Kernel select_kernel(const MaterialRecord& m, bool all_directional) {
 }
 
 // Where the lobe is 0, every model's terms are its cosine's alone: Lambert's, with the same
-// diffuse arithmetic (model_terms.h, sum_lights), so the same bits.
+// diffuse arithmetic (model_terms.h, sum_lights), so the same bits; without a diffuse term they
+// are black, which needs no kernel.
 Kernel select_lobe_free_kernel(const MaterialRecord& m, bool all_directional) {
-  if (m.has_diffuse == 0) return &black_kernel;
+  if (m.has_diffuse == 0) return nullptr;
   return all_directional
              ? &flat_kernel<Model::kLambert, BakedSpecular::kNone, true, fx::LightSet::kDirectional>
              : &flat_kernel<Model::kLambert, BakedSpecular::kNone, true, fx::LightSet::kAny>;

@@ -60,8 +60,8 @@ void Renderer::submit_meshlet(StripCanvas& canvas, const Visit& m) {
   const uint8_t* tri = s.mesh.meshlet_triangles + ml.first_triangle_byte;  // read in place
   const uint32_t prim = prim_base(m.i, m.k);
   canvas.instance = &s;
-  canvas.kernel = m.lobe_free ? s.lobe_free_kernel : s.kernel;
-  raster_.set_sink(m.lobe_free && !s.material.has_diffuse ? canvas.black : canvas.shaded);
+  canvas.kernel = m.lobe_free ? s.lobe_free_kernel : s.kernel;  // null: black, no kernel
+  raster_.set_sink(canvas.kernel == nullptr ? canvas.black : canvas.shaded);
   canvas.triangles = tri;
   canvas.to_mesh = s.mesh.meshlet_vertices + ml.first_vertex;
   if (CarriedMeshlet* c = carry_.carried(m.d)) {  // snapped by a strip above

@@ -22,7 +22,7 @@ struct StripCanvas {
   raster::DepthWindow depth;  // the strip's rows, all columns
   // The meshlet being submitted (Renderer::submit_meshlet sets them before each submit).
   const Renderer::InstanceState* instance;
-  Kernel kernel;  // the instance's, or its lobe-free one (lobe_bound.h)
+  Kernel kernel;  // the instance's, or its lobe-free one (lobe_bound.h); null: black
   // The sinks' draws: a triangle shaded (draw_to_canvas), or black where the lobe-free kernel
   // is (no diffuse term: draw_black_to_canvas).
   raster::TriangleSink shaded, black;

@@ -2,6 +2,9 @@
 
 #include <meshoptimizer.h>
 
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -56,51 +59,39 @@ Grid grid_of(const scene::Scene& s, const geometry::Mesh& mesh) {
 // (asset_pack.cpp). A zero normal, or normals with no mean, bound nothing (a spread of pi).
 void normal_cone(const std::vector<runtime::PackedVertex>& vertices, const uint32_t* local,
                  uint32_t count, runtime::MeshletRecord* r) {
-  const auto unit = [&](uint32_t v, double out[3]) {
-    const int16_t* n = vertices[local[v]].normal;
-    const double len = std::sqrt(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2]);
-    for (int k = 0; k < 3; ++k) out[k] = len > 0 ? n[k] / len : 0.0;
-    return len > 0;
-  };
-  double axis[3] = {0, 0, 0}, u[3];
-  bool bounded = true;
+  std::vector<glm::dvec3> units;  // the normals as unit vectors, each made once
+  glm::dvec3 axis(0.0);
   for (uint32_t v = 0; v < count; ++v) {
-    bounded = unit(v, u) && bounded;
-    for (int k = 0; k < 3; ++k) axis[k] += u[k];
+    const int16_t* n = vertices[local[v]].normal;
+    const glm::dvec3 d(n[0], n[1], n[2]);
+    if (glm::length(d) == 0.0) break;  // a zero normal: no bound
+    units.push_back(d / glm::length(d));
+    axis += units.back();
   }
-  double len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-  if (!bounded || !(len > 0)) {
-    for (float& a : r->normal_axis) a = 0.0f;
-    r->normal_axis[2] = 1.0f;
+  if (units.size() != count || glm::length(axis) == 0.0) {
+    r->normal_axis[0] = r->normal_axis[1] = 0.0f, r->normal_axis[2] = 1.0f;
     r->normal_spread = float(M_PI);
     return;
   }
-  for (double& a : axis) a /= len;
+  axis /= glm::length(axis);
   // The farthest normal from the axis, and its angle.
-  const auto farthest = [&](double far[3]) {
+  glm::dvec3 far = axis;
+  const auto farthest = [&] {
     double least = 2;
-    for (uint32_t v = 0; v < count; ++v) {
-      unit(v, u);
-      const double c = u[0] * axis[0] + u[1] * axis[1] + u[2] * axis[2];
-      if (c < least) least = c, far[0] = u[0], far[1] = u[1], far[2] = u[2];
-    }
+    for (const glm::dvec3& u : units)
+      if (const double c = glm::dot(u, axis); c < least) least = c, far = u;
     return std::acos(std::clamp(least, -1.0, 1.0));
   };
   // From the mean, steps towards the farthest normal that shrink (Badoiu and Clarkson's
   // iteration for the smallest enclosing ball, on the sphere): a narrower cone where the normals
   // are not spread evenly about their mean. Any axis gives a true bound; the best one seen is
   // kept.
-  double best_axis[3] = {axis[0], axis[1], axis[2]}, far[3] = {axis[0], axis[1], axis[2]};
-  double best = farthest(far);
+  glm::dvec3 best_axis = axis;
+  double best = farthest();
   for (int step = 1; step <= 64; ++step) {
-    for (int k = 0; k < 3; ++k) axis[k] += (far[k] - axis[k]) / (step + 1);
-    len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-    for (double& a : axis) a /= len;
-    const double spread = farthest(far);
-    if (spread < best) {
-      best = spread;
-      for (int k = 0; k < 3; ++k) best_axis[k] = axis[k];
-    }
+    axis += (far - axis) / double(step + 1);
+    axis /= glm::length(axis);
+    if (const double spread = farthest(); spread < best) best = spread, best_axis = axis;
   }
   for (int k = 0; k < 3; ++k) r->normal_axis[k] = float(best_axis[k]);
   r->normal_spread = float(best + 1e-6);
