@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "raster/tile_renderer.h"
+#include "scene/fixed_block_shader.h"
 #include "scene/rgb_shader.h"
 #include "scene/scene_shader.h"
 #include "scene/srgb8_frame.h"
@@ -195,7 +196,9 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
                    scene_.camera.far_plane,
                    samples,
                    &saturated};
-  if (fixed_) {
+  if (fixed_ && !aovs && !screen) {
+    run(FixedBlockShader{&ctx}, FixedRgbTarget{&frame}, progress);
+  } else if (fixed_) {
     run(SceneShader<ShaderOutput::kFixedRgb>{&ctx}, FrameTarget<Pixel>{&frame, samples}, progress);
   } else if (options_.spectral_channels) {
     run(SceneShader<ShaderOutput::kSpectralBands>{&ctx},

@@ -117,4 +117,30 @@ Vec3 FixedPlan::interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, co
   return tier_ == FixedTier::kFast ? interpolate_fast(w, a, b, c) : fixed::interpolate(w, a, b, c);
 }
 
+void FixedPlan::shade_triangle(uint32_t m, const Vec3 position[3], const Vec3 normal[3],
+                               const Vec3& eye, const int32_t (*w)[3], int count,
+                               Rgb24* out) const {
+  if (mode_ == Mode::kBaked && tier_ == FixedTier::kMcu) {
+    // The attributes are in the formats' range (kernels.h), so they narrow to int32 as
+    // interpolate() narrows them, and the interpolated normal needs no narrow() of its own.
+    const auto narrow32 = [](const Vec3& v) {
+      return Vec3i{int32_t(v.x), int32_t(v.y), int32_t(v.z)};
+    };
+    const Vec3i p[3] = {narrow32(position[0]), narrow32(position[1]), narrow32(position[2])};
+    const Vec3i n[3] = {narrow32(normal[0]), narrow32(normal[1]), narrow32(normal[2])};
+    const McuFn kernel = mcu_fn_[m];
+    for (int i = 0; i < count; ++i) {
+      const McuInput in = mcu_input(interpolate_mcu(w[i], p[0], p[1], p[2]),
+                                    interpolate_mcu(w[i], n[0], n[1], n[2]), eye);
+      out[i] = restore_range(kernel(in, baked_[m], power_[m], lights_), range_shift_);
+    }
+    return;
+  }
+  for (int i = 0; i < count; ++i) {
+    const ShadingInput in{interpolate(w[i], position[0], position[1], position[2]),
+                          interpolate(w[i], normal[0], normal[1], normal[2]), eye};
+    out[i] = shade(m, in);
+  }
+}
+
 }  // namespace spectrast::spectral::fixed

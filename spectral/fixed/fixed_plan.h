@@ -27,6 +27,11 @@ class FixedPlan {
   int range_shift() const { return range_shift_; }
   // The attributes at Q2.30 weights w, interpolated the way this tier's firmware does.
   Vec3 interpolate(const int32_t w[3], const Vec3& a, const Vec3& b, const Vec3& c) const;
+  // count fragments of one triangle with material m: out[i] is shade(m, {interpolate(w[i],
+  // position...), interpolate(w[i], normal...), eye}), the same bits, with the tier and the
+  // kernel chosen once for the block instead of once a fragment (the host's fixed frames).
+  void shade_triangle(uint32_t m, const Vec3 position[3], const Vec3 normal[3], const Vec3& eye,
+                      const int32_t (*w)[3], int count, Rgb24* out) const;
 
   // The tables, for baking a scene into firmware (at 2^-range_shift() of their value).
   const Lights& lights() const { return lights_; }

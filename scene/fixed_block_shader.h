@@ -1,0 +1,94 @@
+// The renderer's fixed-point shader for frames that ask for no AOV (perspective camera): the
+// Q8.24 colour and its float value alone in a 24-byte tile sample, and a block of one triangle's
+// fragments shaded at once through FixedPlan::shade_triangle, so the triangle's vertices, its
+// material's kernel and the tier are looked up once a block instead of once a fragment. The
+// frame is the same bits as SceneShader<kFixedRgb>'s (the same weights, interpolation, kernel and
+// resolve).
+#pragma once
+
+#include <cstdint>
+
+#include "raster/tile_renderer.h"
+#include "scene/scene_shader.h"
+#include "spectral/fixed/interpolate.h"
+
+namespace spectrast::scene::shading {
+
+struct FixedRgbPixel {
+  int32_t rgb24[3];  // Q8.24
+  float rgb[3];      // its value, as SceneShader<kFixedRgb> stores it
+};
+
+struct FixedBlockShader {
+  using Color = FixedRgbPixel;
+  static constexpr raster::ShaderHooks kTileHooks{.shade_block = true};
+  const ShadeContext* ctx;
+
+  Color clear_color() const { return {}; }
+
+  Color shade(const raster::Fragment& f) const {
+    raster::FragmentBlock b;
+    b.prim = f.prim;
+    b.count = 1;
+    for (int k = 0; k < 3; ++k) b.bary[k][0] = f.bary[k];
+    Color c;
+    shade_block(b, &c);
+    return c;
+  }
+
+  void shade_block(const raster::FragmentBlock& f, Color* out) const {
+    namespace fx = spectral::fixed;
+    const ShadeContext& x = *ctx;
+    const uint32_t* v = &(*x.indices)[3 * size_t(f.prim)];
+    const fx::Vec3 p[3] = {(*x.positions_q16)[v[0]], (*x.positions_q16)[v[1]],
+                           (*x.positions_q16)[v[2]]};
+    const fx::Vec3 n[3] = {(*x.normals_q30)[v[0]], (*x.normals_q30)[v[1]], (*x.normals_q30)[v[2]]};
+    int32_t w[raster::kFragmentBlock][3];
+    for (int i = 0; i < f.count; ++i) {
+      const float bary[3] = {f.bary[0][i], f.bary[1][i], f.bary[2][i]};
+      fx::bary_q30(bary, w[i]);
+    }
+    fx::Rgb24 q[raster::kFragmentBlock];
+    x.fixed->shade_triangle((*x.material_of)[f.prim], p, n, x.eye_q16, w, f.count, q);
+    uint64_t saturated_here = 0;
+    for (int i = 0; i < f.count; ++i) {
+      saturated_here += saturated(q[i]) ? 1 : 0;
+      out[i] = {{q[i].r, q[i].g, q[i].b},
+                {float(fx::from_fixed(q[i].r, 24)), float(fx::from_fixed(q[i].g, 24)),
+                 float(fx::from_fixed(q[i].b, 24))}};
+    }
+    if (saturated_here != 0) x.saturated->fetch_add(saturated_here, std::memory_order_relaxed);
+  }
+
+  // SceneShader<kFixedRgb>::resolve's colour: the integer mean of the Q8.24 values (as firmware
+  // takes it) and the float mean of their values.
+  Color resolve(const Color* s, int count) const {
+    Color r = s[0];
+    int64_t q[3] = {s[0].rgb24[0], s[0].rgb24[1], s[0].rgb24[2]};
+    for (int i = 1; i < count; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        q[k] += s[i].rgb24[k];
+        r.rgb[k] += s[i].rgb[k];
+      }
+    }
+    const float inv = 1.0f / float(count);
+    for (int k = 0; k < 3; ++k) {
+      r.rgb24[k] = int32_t(q[k] / count);
+      r.rgb[k] *= inv;
+    }
+    return r;
+  }
+};
+
+struct FixedRgbTarget {
+  Frame* frame;
+  void store(int32_t x, int32_t y, const FixedRgbPixel& c) {
+    const size_t i = 3 * (size_t(y) * frame->width + x);
+    for (int k = 0; k < 3; ++k) {
+      frame->rgb[i + k] = c.rgb[k];
+      frame->rgb24[i + k] = c.rgb24[k];
+    }
+  }
+};
+
+}  // namespace spectrast::scene::shading
