@@ -19,6 +19,12 @@ struct FixedRgbPixel {
   float rgb[3];      // its value, as SceneShader<kFixedRgb> stores it
 };
 
+// float(from_fixed(q, 24)) in one rounding: q 2^-24 is exact in double, and so is the power of
+// two's scaling in float, so both round the same exact value once to float.
+inline float value_q24(int32_t q) {
+  return float(q) * 0x1p-24f;
+}
+
 struct FixedBlockShader {
   using Color = FixedRgbPixel;
   static constexpr raster::ShaderHooks kTileHooks{.shade_block = true};
@@ -43,10 +49,12 @@ struct FixedBlockShader {
     const fx::Vec3 p[3] = {(*x.positions_q16)[v[0]], (*x.positions_q16)[v[1]],
                            (*x.positions_q16)[v[2]]};
     const fx::Vec3 n[3] = {(*x.normals_q30)[v[0]], (*x.normals_q30)[v[1]], (*x.normals_q30)[v[2]]};
+    // The tile renderer's barycentrics lie in [0, 1] up to a few ulp, so the range tests of
+    // bary_q30 are not needed (bary_q30_inside, as the firmware converts them).
     int32_t w[raster::kFragmentBlock][3];
     for (int i = 0; i < f.count; ++i) {
       const float bary[3] = {f.bary[0][i], f.bary[1][i], f.bary[2][i]};
-      fx::bary_q30(bary, w[i]);
+      fx::bary_q30_inside(bary, w[i]);
     }
     fx::Rgb24 q[raster::kFragmentBlock];
     x.fixed->shade_triangle((*x.material_of)[f.prim], p, n, x.eye_q16, w, f.count, q);
@@ -54,8 +62,7 @@ struct FixedBlockShader {
     for (int i = 0; i < f.count; ++i) {
       saturated_here += saturated(q[i]) ? 1 : 0;
       out[i] = {{q[i].r, q[i].g, q[i].b},
-                {float(fx::from_fixed(q[i].r, 24)), float(fx::from_fixed(q[i].g, 24)),
-                 float(fx::from_fixed(q[i].b, 24))}};
+                {value_q24(q[i].r), value_q24(q[i].g), value_q24(q[i].b)}};
     }
     if (saturated_here != 0) x.saturated->fetch_add(saturated_here, std::memory_order_relaxed);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "spectral/fixed/interpolate.h"
+#include "spectral/fixed/mcu_triangle.h"
 #include "spectral/variant.h"
 
 namespace spectrast::spectral::fixed {
@@ -22,6 +23,12 @@ struct FastBaked {
 struct McuBaked {
   template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
   static constexpr auto kernel = &shade_baked_mcu<kModel, kSpec, kDiffuse>;
+};
+
+template <LightSet kLights>
+struct McuTriangle {
+  template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
+  static constexpr auto kernel = &shade_triangle_mcu<kModel, kSpec, kDiffuse, kLights>;
 };
 
 template <class Family>
@@ -61,6 +68,9 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
   range_shift_ = range_shift_for(peak);
   for (int s = 0; s < range_shift_; ++s) exposure *= 0.5;  // exact
   prepare_lights(plan.prepared_lights(), &lights_);
+  bool directional = true;
+  for (uint32_t l = 0; l < lights_.count; ++l)
+    directional = directional && lights_.light[l].type == LightType::kDirectional;
   if (mode_ == Mode::kSampled) {
     prepare_sampled_lights(plan.prepared_lights(), plan.prepared_samples(), m, exposure, &weights_);
   }
@@ -76,6 +86,9 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
       if (tier != FixedTier::kExact) {
         fast_fn_[i] = pick_baked<FastBaked>(model, spec, diffuse);
         mcu_fn_[i] = pick_baked<McuBaked>(model, spec, diffuse);
+        mcu_triangle_fn_[i] =
+            directional ? pick_baked<McuTriangle<LightSet::kDirectional>>(model, spec, diffuse)
+                        : pick_baked<McuTriangle<LightSet::kAny>>(model, spec, diffuse);
         make_power_table(baked_[i].shininess_q8, &power_[i]);
       }
     } else {
@@ -122,18 +135,13 @@ void FixedPlan::shade_triangle(uint32_t m, const Vec3 position[3], const Vec3 no
                                Rgb24* out) const {
   if (mode_ == Mode::kBaked && tier_ == FixedTier::kMcu) {
     // The attributes are in the formats' range (kernels.h), so they narrow to int32 as
-    // interpolate() narrows them, and the interpolated normal needs no narrow() of its own.
+    // interpolate() narrows them.
     const auto narrow32 = [](const Vec3& v) {
       return Vec3i{int32_t(v.x), int32_t(v.y), int32_t(v.z)};
     };
     const Vec3i p[3] = {narrow32(position[0]), narrow32(position[1]), narrow32(position[2])};
     const Vec3i n[3] = {narrow32(normal[0]), narrow32(normal[1]), narrow32(normal[2])};
-    const McuFn kernel = mcu_fn_[m];
-    for (int i = 0; i < count; ++i) {
-      const McuInput in = mcu_input(interpolate_mcu(w[i], p[0], p[1], p[2]),
-                                    interpolate_mcu(w[i], n[0], n[1], n[2]), eye);
-      out[i] = restore_range(kernel(in, baked_[m], power_[m], lights_), range_shift_);
-    }
+    mcu_triangle_fn_[m](p, n, eye, w, count, baked_[m], power_[m], lights_, range_shift_, out);
     return;
   }
   for (int i = 0; i < count; ++i) {

@@ -44,6 +44,9 @@ class FixedPlan {
   using FastFn = Rgb24 (*)(const ShadingInput&, const BakedMaterial&, const PowerTable&,
                            const Lights&);
   using McuFn = Rgb24 (*)(const McuInput&, const BakedMaterial&, const PowerTable&, const Lights&);
+  using McuTriangleFn = void (*)(const Vec3i[3], const Vec3i[3], const Vec3&, const int32_t (*)[3],
+                                 int, const BakedMaterial&, const PowerTable&, const Lights&, int,
+                                 Rgb24*);
   using SampledFn = Rgb24 (*)(const ShadingInput&, const SampledMaterial&, const SampledLights&,
                               const Lights&);
   Mode mode_ = Mode::kBaked;
@@ -57,6 +60,7 @@ class FixedPlan {
   BakedFn baked_fn_[kMaxMaterials]{};
   FastFn fast_fn_[kMaxMaterials]{};
   McuFn mcu_fn_[kMaxMaterials]{};
+  McuTriangleFn mcu_triangle_fn_[kMaxMaterials]{};
   PowerTable power_[kMaxMaterials];
   SampledFn sampled_fn_[kMaxMaterials]{};
 };
