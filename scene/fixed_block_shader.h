@@ -88,12 +88,23 @@ struct FixedBlockShader {
 };
 
 struct FixedRgbTarget {
+  static constexpr raster::TargetHooks kTileHooks{.store_row = true, .store_fill = true};
   Frame* frame;
-  void store(int32_t x, int32_t y, const FixedRgbPixel& c) {
-    const size_t i = 3 * (size_t(y) * frame->width + x);
-    for (int k = 0; k < 3; ++k) {
-      frame->rgb[i + k] = c.rgb[k];
-      frame->rgb24[i + k] = c.rgb24[k];
+  void store(int32_t x, int32_t y, const FixedRgbPixel& c) { store_row(x, y, &c, 1); }
+  void store_row(int32_t x, int32_t y, const FixedRgbPixel* c, int32_t n) {
+    const size_t first = 3 * (size_t(y) * frame->width + x);
+    float* rgb = &frame->rgb[first];
+    int32_t* rgb24 = &frame->rgb24[first];
+    for (int32_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        rgb[3 * i + k] = c[i].rgb[k];
+        rgb24[3 * i + k] = c[i].rgb24[k];
+      }
+    }
+  }
+  void store_fill(const raster::TileArea& a, const FixedRgbPixel& c) {
+    for (int32_t y = a.y0; y < a.y1; ++y) {
+      for (int32_t x = a.x0; x < a.x1; ++x) store(x, y, c);
     }
   }
 };
