@@ -206,6 +206,14 @@ class Builder {
     if (!(l.intensity >= 0 && std::isfinite(l.intensity))) fail(lw + ".intensity", "expected >= 0");
     g.intensity = l.intensity;
     g.range = l.range;
+    if (g.type == "spot") {
+      g.inner_cone_rad = l.spot.innerConeAngle;
+      g.outer_cone_rad = l.spot.outerConeAngle;
+      if (!(g.outer_cone_rad > 0 && g.outer_cone_rad <= 1.5707963267948966))
+        fail(lw + ".spot.outerConeAngle", "expected a number in (0, pi/2]");
+      if (!(g.inner_cone_rad >= 0 && g.inner_cone_rad < g.outer_cone_rad))
+        fail(lw + ".spot.innerConeAngle", "expected a number in [0, outerConeAngle)");
+    }
     g.position = glm::dvec3(world * glm::dvec4(0, 0, 0, 1));
     g.direction = direction(world, {0, 0, -1});
     out_.lights.push_back(g);

@@ -49,10 +49,12 @@ struct GltfCamera {
 
 // A KHR_lights_punctual light node, in the file's world space.
 struct GltfLight {
-  std::string name, type;          // "directional", "point" or "spot"
-  double color[3] = {1, 1, 1};     // linear, sRGB primaries
-  double intensity = 1;            // lux (directional) or candela (point, spot)
-  double range = 0;                // 0: none
+  std::string name, type;       // "directional", "point" or "spot"
+  double color[3] = {1, 1, 1};  // linear, sRGB primaries
+  double intensity = 1;         // lux (directional) or candela (point, spot)
+  double range = 0;             // 0: none
+  // Spot: the cone's half angles in radians, 0 <= inner < outer <= pi/2 (checked).
+  double inner_cone_rad = 0, outer_cone_rad = 0.7853981633974483;
   glm::dvec3 position, direction;  // direction: the node's -z, where the light travels
 };
 

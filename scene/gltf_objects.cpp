@@ -1,5 +1,6 @@
 #include "scene/gltf_objects.h"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -33,10 +34,6 @@ void take_lights(const GltfMesh& g, const std::string& file, const std::string& 
                  const glm::mat4& t, const GltfObjectContext& c) {
   for (const GltfLight& l : g.lights) {
     const std::string who = file + ": light \"" + l.name + "\"";
-    if (l.type == "spot") {
-      c.scene.notes.push_back(who + ": a spot light: not taken (spot lights are not supported)");
-      continue;
-    }
     if (l.range > 0) c.scene.notes.push_back(who + ": its range is not applied (1/r^2 everywhere)");
     spectral::Light s;
     s.spectrum =
@@ -47,9 +44,13 @@ void take_lights(const GltfMesh& g, const std::string& file, const std::string& 
       const glm::vec3 d = glm::normalize(glm::mat3(t) * glm::vec3(l.direction));
       s.direction = {d.x, d.y, d.z};
     } else {
-      s.type = spectral::LightType::kPoint;
+      s.type = l.type == "spot" ? spectral::LightType::kSpot : spectral::LightType::kPoint;
       const glm::vec3 q(t * glm::vec4(glm::vec3(l.position), 1));
       s.position = {q.x, q.y, q.z};
+      const glm::vec3 d = glm::normalize(glm::mat3(t) * glm::vec3(l.direction));
+      s.direction = {d.x, d.y, d.z};
+      s.cos_inner = std::cos(l.inner_cone_rad);
+      s.cos_outer = std::cos(l.outer_cone_rad);
     }
     c.scene.lights.push_back(s);
   }

@@ -189,6 +189,11 @@ void shade_baked_block(const ShadingBlock& in, const BakedMaterial& m,
         const Floats r2 = lx[q] * lx[q] + ly[q] * ly[q] + lz[q] * lz[q];
         atten[q] = 1.0f / lanes::select(r2 > 0.0f, r2, broadcast<Floats>(1.0f));
         l_ok = block::normalize(lx[q], ly[q], lz[q]);
+        if (light.type == LightType::kSpot) {  // as light_direction (kernels.h)
+          const Floats c =
+              lx[q] * light.to_light.x + ly[q] * light.to_light.y + lz[q] * light.to_light.z;
+          atten[q] = atten[q] * spot_falloff(c, light.spot_scale, light.spot_offset);
+        }
       }
       cos_in[q] = nx[q] * lx[q] + ny[q] * ly[q] + nz[q] * lz[q];
       lit[q] = (cos_in[q] > 0.0f) & (n_v_ok[q] * l_ok > 0.0f);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "spectral/prepared.h"
+#include "spectral/spot.h"
 
 namespace spectrast::spectral {
 
@@ -33,6 +34,8 @@ inline bool light_direction(const PreparedLight<T>& light, V3<T> p, V3<T>* l, T*
   if (!normalize(d)) return false;
   *l = d;
   *atten = T(1) / r2;
+  if (light.type == LightType::kSpot)
+    *atten = *atten * spot_falloff(dot(d, light.to_light), light.spot_scale, light.spot_offset);
   return true;
 }
 
@@ -79,20 +82,35 @@ void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T
     if (!light_direction(light, in.position, &l, &atten)) continue;
     LightTerms t;
     switch (m.model) {
-      case Model::kLambert: t = light_terms<Model::kLambert>(n, l, v, m.shininess); break;
-      case Model::kPhong: t = light_terms<Model::kPhong>(n, l, v, m.shininess); break;
-      default: t = light_terms<Model::kBlinn>(n, l, v, m.shininess); break;
+      case Model::kLambert:
+        t = light_terms<Model::kLambert>(n, l, v, m.shininess);
+        break;
+      case Model::kPhong:
+        t = light_terms<Model::kPhong>(n, l, v, m.shininess);
+        break;
+      default:
+        t = light_terms<Model::kBlinn>(n, l, v, m.shininess);
+        break;
     }
     if (!(t.cos_in > 0)) continue;
     const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
     for (uint32_t i = 0; i < count; ++i) {
       double ks = 0;
       switch (specular) {
-        case SpecularKind::kNone: break;
-        case SpecularKind::kConstant: ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in); break;
-        case SpecularKind::kSchlick: ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in); break;
-        case SpecularKind::kDielectric: ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in); break;
-        case SpecularKind::kConductor: ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in); break;
+        case SpecularKind::kNone:
+          break;
+        case SpecularKind::kConstant:
+          ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in);
+          break;
+        case SpecularKind::kSchlick:
+          ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in);
+          break;
+        case SpecularKind::kDielectric:
+          ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in);
+          break;
+        case SpecularKind::kConductor:
+          ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in);
+          break;
       }
       out[i] += light.power[i] * (m.kd[i] * cd + T(ks) * cs);
     }

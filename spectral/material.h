@@ -36,12 +36,16 @@ struct Vec3 {
   double x, y, z;
 };
 
-enum class LightType : uint8_t { kDirectional, kPoint };
+enum class LightType : uint8_t { kDirectional, kPoint, kSpot };
 
 struct Light {
   LightType type = LightType::kDirectional;
-  Vec3 direction{0, 0, -1};  // directional: the direction the light travels
-  Vec3 position{0, 0, 0};    // point
+  Vec3 direction{0, 0, -1};  // directional: the direction the light travels; spot: its axis
+  Vec3 position{0, 0, 0};    // point and spot
+  // Spot: the cosines of the cone's half angles, inner above outer (KHR_lights_punctual's
+  // default angles 0 and 45 degrees): a point light within inner, dark past outer, between them
+  // the smooth falloff of spot_falloff (spot.h).
+  double cos_inner = 1, cos_outer = 0.70710678118654752;
   Spectrum spectrum = Spectrum::constant(1);
   // Y of a white Lambertian surface lit head-on (at distance 1 for a point light, which falls
   // off as 1/r^2 beyond): the spectrum is scaled to meet it (observer.h irradiance_scale).

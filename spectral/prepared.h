@@ -22,9 +22,11 @@ struct PreparedSamples {
 template <class T>
 struct PreparedLight {
   LightType type = LightType::kDirectional;
-  V3<T> to_light{0, 0, 1};  // directional: unit vector towards the light
-  V3<T> position{0, 0, 0};  // point
-  T power[kMaxSamples];     // E_i: spectrum * irradiance scale, per sample
+  V3<T> to_light{0, 0, 1};  // directional: unit vector towards the light; spot: minus its axis
+  V3<T> position{0, 0, 0};  // point and spot
+  // Spot: the cone's falloff constants (spectral/spot.h).
+  T spot_scale = 0, spot_offset = 1;
+  T power[kMaxSamples];  // E_i: spectrum * irradiance scale, per sample
 };
 
 template <class T>

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "spectral/fresnel.h"
+#include "spectral/spot.h"
 
 namespace spectrast::spectral {
 
@@ -38,6 +39,11 @@ void prepare_light(const Observer& o, const SpectralSamples& s, const Light& lig
   normalize(to_light);
   out->to_light = {T(to_light.x), T(to_light.y), T(to_light.z)};
   out->position = {T(light.position.x), T(light.position.y), T(light.position.z)};
+  if (light.type == LightType::kSpot) {
+    const SpotCone cone = spot_cone(light.cos_inner, light.cos_outer);
+    out->spot_scale = T(cone.scale);
+    out->spot_offset = T(cone.offset);
+  }
   const double k = irradiance_scale(o, light.spectrum, light.irradiance);
   for (uint32_t i = 0; i < s.count(); ++i) out->power[i] = T(k * s.light_value(light.spectrum, i));
 }

@@ -208,6 +208,13 @@ std::vector<uint8_t> build_pack(const scene::Scene& s, const PackOptions& option
     throw scene::SceneError(s.path + ": an asset pack needs a perspective camera");
   if (s.lights.empty() || s.lights.size() > runtime::kMaxPackLights)
     throw scene::SceneError(s.path + ": an asset pack holds 1 to 8 lights");
+  for (size_t l = 0; l < s.lights.size(); ++l) {
+    if (s.lights[l].type == spectral::LightType::kSpot)
+      throw scene::SceneError(s.path + ": /lights/" + std::to_string(l) +
+                              ": a spot light: the asset pack (layout version " +
+                              std::to_string(runtime::kPackVersion) +
+                              ") holds directional and point lights only");
+  }
   scene::RenderOptions o;
   o.mode = spectral::ModeSpec{spectral::Mode::kBaked, 0};
   o.numeric = scene::Numeric::kFixedMcu;

@@ -194,12 +194,14 @@ int main(int argc, char** argv) {
           for (uint32_t l = 0; l < plan.lights().count; ++l) {
             const fx::Light& L = plan.lights().light[l];
             all_directional = all_directional && L.type == spectral::LightType::kDirectional;
-            std::fprintf(f, "    {LightType::%s, ",
-                         L.type == spectral::LightType::kPoint ? "kPoint" : "kDirectional");
+            const char* type = L.type == spectral::LightType::kPoint  ? "kPoint"
+                               : L.type == spectral::LightType::kSpot ? "kSpot"
+                                                                      : "kDirectional";
+            std::fprintf(f, "    {LightType::%s, ", type);
             vec(f, L.to_light);
             std::fprintf(f, ", ");
             vec(f, L.position);
-            std::fprintf(f, "},\n");
+            std::fprintf(f, ", %d, %d},\n", int(L.spot_scale), int(L.spot_offset));
           }
           std::fprintf(f, "}};\n\n");
           if (mcu) std::fprintf(f, "const fx::PowerTable kNoPower{};\n\n");

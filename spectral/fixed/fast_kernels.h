@@ -32,6 +32,7 @@ inline bool light_vector_fast(const Light& light, const Vec3& p, Vec3i* l, int32
   const int k = 2 * r.e - 56;
   const uint64_t a = k >= 64 ? 0 : (uint64_t{r.y} * r.y) >> k;
   *atten = a > uint64_t(INT32_MAX) ? INT32_MAX : int32_t(a);
+  if (light.type == LightType::kSpot) *atten = spot_attenuate(light, u.x, u.y, u.z, *atten);
   *l = u;
   return true;
 }

@@ -25,9 +25,27 @@ struct ShadingInput {
 
 struct Light {
   LightType type;
-  Vec3 to_light;  // directional: unit, Q2.30
-  Vec3 position;  // point: Q16.16
+  Vec3 to_light;  // directional: unit, Q2.30; spot: minus its axis, unit, Q2.30
+  Vec3 position;  // point and spot: Q16.16
+  // Spot: the cone's scale and offset (spectral/spot.h) in Q12.20: scale <= 1000 and
+  // |offset| <= 1000 (the 1e-3 floor on cos(inner) - cos(outer)) are within +-2048.
+  int32_t spot_scale = 0, spot_offset = 0;
 };
+
+// A spot light's cone (spectral/spot.h) in integers, on its point light's attenuation (Q8.24),
+// for l the unit vector to the light (Q2.30):
+//   c = (l . to_light) >> 30           Q2.30, |c| <= 2^30 and a few steps
+//   t = (c scale + offset 2^30) >> 20  Q2.30 (Q2.30 x Q12.20 is Q.50): each term below 2^60;
+//                                      clamped to [0, 2^30]
+//   t^2 >> 30                          Q2.30 in [0, 2^30]; times atten (< 2^31) below 2^61, and
+//                                      >> 30 is Q8.24 again, at most atten
+inline int32_t spot_attenuate(const Light& light, int64_t lx, int64_t ly, int64_t lz,
+                              int32_t atten) {
+  const int64_t c = (lx * light.to_light.x + ly * light.to_light.y + lz * light.to_light.z) >> 30;
+  int64_t t = (c * light.spot_scale + (int64_t{light.spot_offset} << 30)) >> 20;
+  t = t < 0 ? 0 : (t > kOne30 ? kOne30 : t);
+  return int32_t((int64_t{atten} * ((t * t) >> 30)) >> 30);
+}
 
 struct Lights {
   uint32_t count = 0;
@@ -82,6 +100,7 @@ inline bool light_vector(const Light& light, Vec3 p, Vec3* l, int32_t* atten) {
   if (!normalize(d) || r2 == 0) return false;
   const uint64_t a = (uint64_t{1} << 56) / r2;  // 1 / r^2 in Q8.24
   *atten = a > uint64_t(INT32_MAX) ? INT32_MAX : int32_t(a);
+  if (light.type == LightType::kSpot) *atten = spot_attenuate(light, d.x, d.y, d.z, *atten);
   *l = d;
   return true;
 }

@@ -63,6 +63,8 @@ void prepare_lights(const PreparedLights<double>& lights, Lights* out) {
         to_q30({float(l.to_light.x), float(l.to_light.y), float(l.to_light.z)});
     out->light[i].position =
         to_q16({float(l.position.x), float(l.position.y), float(l.position.z)});
+    out->light[i].spot_scale = l.type == LightType::kSpot ? to_fixed(l.spot_scale, 20) : 0;
+    out->light[i].spot_offset = l.type == LightType::kSpot ? to_fixed(l.spot_offset, 20) : 0;
   }
 }
 

@@ -269,6 +269,22 @@ TEST(AssetPack, ASceneBeyondTheQ824RangeIsRefusedByThePacker) {
   EXPECT_THROW(tools::build_pack(*scene), scene::SceneError);
 }
 
+// The pack's layout holds directional and point lights: a spot is refused by name and place,
+// not packed as the point light it is not.
+TEST(AssetPack, ASpotLightIsRefusedByThePacker) {
+  const auto lib = apps::load_library();
+  auto scene = scene::load_scene(SPECTRAST_SOURCE "/scenes/mcu-sequence.json", *lib);
+  scene->lights[0].type = spectral::LightType::kSpot;
+  try {
+    tools::build_pack(*scene);
+    FAIL() << "a spot light packed";
+  } catch (const scene::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/lights/0: a spot light: the asset pack"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Runtime, ALargeMeshDrawsInTheSameMemory) {
   const auto lib = apps::load_library();
   auto scene = scene::load_scene(SPECTRAST_SOURCE "/scenes/bench/mcu-20k.json", *lib);

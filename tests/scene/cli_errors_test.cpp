@@ -124,6 +124,19 @@ TEST_F(BadInput, UnknownSpectrumHasNearestName) {
                "/lights/0/spectrum: unknown spectrum \"CIE-D56\" (did you mean \"CIE-D50\"?)");
 }
 
+TEST_F(BadInput, SpotLightsNeedTheirAxisAndConesInOrder) {
+  expect_error(scene(R"({"type": "spot", "position": [0, 0, 3]})", paper(), ball()),
+               "/lights/0/direction: a spot light needs a direction");
+  expect_error(scene(R"({"type": "spot", "position": [0, 0, 3], "direction": [0, 0, -1],
+                        "inner_cone_deg": 30, "outer_cone_deg": 20})",
+                     paper(), ball()),
+               "/lights/0/inner_cone_deg: the inner cone must be narrower than the outer");
+  expect_error(scene(R"({"type": "spot", "position": [0, 0, 3], "direction": [0, 0, -1],
+                        "outer_cone_deg": 95})",
+                     paper(), ball()),
+               "/lights/0/outer_cone_deg: expected a number from 0 to 90");
+}
+
 TEST_F(BadInput, UnknownMaterialHasNearestName) {
   expect_error(scene(light(), paper(), R"({"mesh": {"sphere": {}}, "material": "papr"})"),
                "/objects/0/material: unknown material \"papr\" (did you mean \"paper\"?)");

@@ -2,6 +2,7 @@
 // each material mapped by gltf_materials.h's stated rules or replaced by name with a scene one.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -19,7 +20,9 @@ using namespace spectrast;
 // Primitives (the same triangle, facing +z) with materials "Red" (a dielectric), "Gold"
 // (metallic, gold's colour), "Copper" (metallic, its metal named in extras) and "Hidden" (alpha
 // mode MASK, its alpha below the cutoff).
-std::string write_gltf() {
+// cone: the spot light's "spot" object (KHR_lights_punctual: half angles in radians).
+std::string write_gltf(const nlohmann::json& cone = {{"innerConeAngle", 0.2},
+                                                     {"outerConeAngle", 0.5}}) {
   const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   const std::string bin(reinterpret_cast<const char*>(tri), sizeof tri);
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -65,16 +68,18 @@ std::string write_gltf() {
          {{"lights",
            {{{"name", "sun"}, {"type", "directional"}, {"color", {1, 0.5, 0.25}}, {"intensity", 3}},
             {{"name", "bulb"}, {"type", "point"}, {"intensity", 2}, {"range", 10}},
-            {{"name", "cone"}, {"type", "spot"}, {"spot", nlohmann::json::object()}}}}}}}},
+            {{"name", "cone"}, {"type", "spot"}, {"spot", cone}}}}}}}},
       // The camera 5 along +z looking down -z; the sun pointing down (its -z turned to -y by a
-      // quarter turn about x); the bulb at (1, 2, 3).
+      // quarter turn about x); the bulb at (1, 2, 3); the cone at (0, 4, 0) pointing down.
       {"nodes",
        {{{"mesh", 0}},
         {{"camera", 0}, {"translation", {0, 0, 5}}},
         {{"rotation", {-0.7071067811865476, 0, 0, 0.7071067811865476}},
          {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}},
         {{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}},
-        {{"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}}}},
+        {{"translation", {0, 4, 0}},
+         {"rotation", {-0.7071067811865476, 0, 0, 0.7071067811865476}},
+         {"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}}}},
       {"scenes", {{{"nodes", {0, 1, 2, 3, 4}}}}},
   };
   const std::string path = testing::TempDir() + "materials.gltf";
@@ -106,7 +111,7 @@ TEST(GltfScene, TheFilesCameraAndLightsAreTakenWhenAsked) {
   EXPECT_NEAR(c.fov_y_deg, 0.5 * 180 / 3.14159265358979, 1e-4);
   EXPECT_FLOAT_EQ(c.near_plane, 0.1f);
   EXPECT_FLOAT_EQ(c.far_plane, 50.0f);
-  ASSERT_EQ(s->lights.size(), 2u);  // the spot is not taken
+  ASSERT_EQ(s->lights.size(), 3u);
   EXPECT_EQ(s->lights[0].type, spectral::LightType::kDirectional);
   EXPECT_NEAR(s->lights[0].direction.y, -1.0, 1e-6);
   EXPECT_DOUBLE_EQ(s->lights[0].irradiance, 3.0);
@@ -118,9 +123,14 @@ TEST(GltfScene, TheFilesCameraAndLightsAreTakenWhenAsked) {
   EXPECT_EQ(s->lights[1].type, spectral::LightType::kPoint);
   EXPECT_NEAR(s->lights[1].position.x, 11.0, 1e-6);
   EXPECT_NEAR(s->lights[1].position.z, 3.0, 1e-6);
+  EXPECT_EQ(s->lights[2].type, spectral::LightType::kSpot);
+  EXPECT_NEAR(s->lights[2].position.x, 10.0, 1e-6);
+  EXPECT_NEAR(s->lights[2].position.y, 4.0, 1e-6);
+  EXPECT_NEAR(s->lights[2].direction.y, -1.0, 1e-6);
+  EXPECT_DOUBLE_EQ(s->lights[2].cos_inner, std::cos(0.2));
+  EXPECT_DOUBLE_EQ(s->lights[2].cos_outer, std::cos(0.5));
   std::string notes;
   for (const std::string& n : s->notes) notes += n + "\n";
-  EXPECT_NE(notes.find("light \"cone\": a spot light: not taken"), std::string::npos) << notes;
   EXPECT_NE(notes.find("light \"bulb\": its range is not applied"), std::string::npos);
   // Not taken: noted.
   const auto plain = scene_with(R"({"gltf": ")" + file + R"("})");
@@ -136,6 +146,28 @@ TEST(GltfScene, TheFilesCameraAndLightsAreTakenWhenAsked) {
     EXPECT_NE(std::string(e.what()).find("/objects/0/camera: the scene gives its camera"),
               std::string::npos)
         << e.what();
+  }
+}
+
+TEST(GltfScene, ASpotWhoseConesAreOutOfOrderIsAnErrorAtItsPath) {
+  const struct {
+    nlohmann::json cone;
+    const char* where;
+  } cases[] = {
+      {{{"innerConeAngle", 0.6}, {"outerConeAngle", 0.5}},
+       "KHR_lights_punctual.lights[2].spot.innerConeAngle: expected a number in [0, "
+       "outerConeAngle)"},
+      {{{"innerConeAngle", 0.1}, {"outerConeAngle", 2.0}},
+       "KHR_lights_punctual.lights[2].spot.outerConeAngle: expected a number in (0, pi/2]"},
+  };
+  for (const auto& c : cases) {
+    const std::string file = write_gltf(c.cone);
+    try {
+      scene_with(R"({"gltf": ")" + file + R"(", "lights": true})");
+      FAIL() << "taken: " << c.cone.dump();
+    } catch (const scene::SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.where), std::string::npos) << e.what();
+    }
   }
 }
 
