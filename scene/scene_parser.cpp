@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scene/gltf_objects.h"
+#include "scene/light_parser.h"
 #include "scene/mesh_loader.h"
 #include "scene/scene.h"
 #include "scene/spectrum_parser.h"
@@ -38,7 +39,7 @@ class Parser {
         r_.fail("/lights", "expected an array of at least one light");
       }
       for (size_t i = 0; i < root["lights"].size(); ++i)
-        light(root["lights"][i], child("/lights", i));
+        parse_light(r_, spectra_, root["lights"][i], child("/lights", i), &scene_.lights);
     }
     if (!root.contains("materials")) r_.fail("/materials", "expected an object of named materials");
     r_.expect_object(root["materials"], "/materials");
@@ -144,60 +145,6 @@ class Parser {
       s.hi_nm = r_.number_in(r[1], child(child(p, "range_nm"), 1), 300, 900);
       if (!(s.hi_nm > s.lo_nm)) r_.fail(child(p, "range_nm"), "high must exceed low");
     }
-  }
-
-  void light(const Json& j, const std::string& p) {
-    r_.expect_object(j, p);
-    spectral::Light l;
-    const std::string type = j.contains("type") ? r_.choice(j["type"], child(p, "type"),
-                                                            {"directional", "point", "spot"})
-                                                : std::string("directional");
-    const auto position = [&] {
-      if (!j.contains("position"))
-        r_.fail(child(p, "position"), "a " + type + " light needs a position");
-      const glm::vec3 v = r_.vec3(j["position"], child(p, "position"));
-      l.position = {v.x, v.y, v.z};
-    };
-    const auto direction = [&] {
-      if (!j.contains("direction"))
-        r_.fail(child(p, "direction"), "a " + type + " light needs a direction");
-      const glm::vec3 v = r_.vec3(j["direction"], child(p, "direction"));
-      if (glm::length(v) == 0) r_.fail(child(p, "direction"), "direction must not be zero");
-      l.direction = {v.x, v.y, v.z};
-    };
-    if (type == "point") {
-      r_.expect_keys(j, p, {"type", "position", "spectrum", "irradiance"});
-      l.type = spectral::LightType::kPoint;
-      position();
-    } else if (type == "spot") {
-      r_.expect_keys(j, p,
-                     {"type", "position", "direction", "inner_cone_deg", "outer_cone_deg",
-                      "spectrum", "irradiance"});
-      l.type = spectral::LightType::kSpot;
-      position();
-      direction();
-      double inner = 0, outer = 45;  // KHR_lights_punctual's defaults
-      if (j.contains("outer_cone_deg"))
-        outer = r_.number_in(j["outer_cone_deg"], child(p, "outer_cone_deg"), 0, 90);
-      if (j.contains("inner_cone_deg"))
-        inner = r_.number_in(j["inner_cone_deg"], child(p, "inner_cone_deg"), 0, 90);
-      if (!(inner < outer))
-        r_.fail(child(p, j.contains("inner_cone_deg") ? "inner_cone_deg" : "outer_cone_deg"),
-                "the inner cone must be narrower than the outer (inner " + std::to_string(inner) +
-                    " >= outer " + std::to_string(outer) + " degrees)");
-      l.cos_inner = std::cos(glm::radians(inner));
-      l.cos_outer = std::cos(glm::radians(outer));
-    } else {
-      r_.expect_keys(j, p, {"type", "direction", "spectrum", "irradiance"});
-      direction();
-    }
-    l.spectrum = j.contains("spectrum")
-                     ? spectra_.parse(j["spectrum"], child(p, "spectrum"), SpectrumUse::kLight)
-                     : spectral::Spectrum::constant(1);
-    if (l.spectrum.is_zero()) r_.fail(child(p, "spectrum"), "a light's spectrum must not be zero");
-    if (j.contains("irradiance"))
-      l.irradiance = r_.number_in(j["irradiance"], child(p, "irradiance"), 0, 1e12);
-    scene_.lights.push_back(l);
   }
 
   spectral::Specular specular(const Json& j, const std::string& p) {

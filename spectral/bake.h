@@ -48,11 +48,9 @@ Xyz shade_baked(const ShadingInput<float>& in, const BakedMaterial& m,
   if (!normalize(n) || !normalize(v)) return {};
   float x = 0, y = 0, z = 0;
   for (uint32_t li = 0; li < lights.count; ++li) {
-    V3<float> l;
+    LightTerms t;
     float atten;
-    if (!light_direction(lights.light[li], in.position, &l, &atten)) continue;
-    const LightTerms t = light_terms<kModel>(n, l, v, m.shininess);
-    if (!(t.cos_in > 0)) continue;
+    if (!terms_at<kModel>(lights.light[li], in.position, n, v, m.shininess, &t, &atten)) continue;
     const BakedPair& p = m.pair[li];
     const float cd = float(t.cos_in) * atten, cs = float(t.specular) * atten;
     if constexpr (kDiffuse) {
@@ -65,7 +63,7 @@ Xyz shade_baked(const ShadingInput<float>& in, const BakedMaterial& m,
       y += cs * p.ks[1];
       z += cs * p.ks[2];
     } else if constexpr (kSpec == BakedSpecular::kTable) {
-      const float u = float(t.cos_in) * (kBakedTableSize - 1);
+      const float u = float(t.fresnel_cos) * (kBakedTableSize - 1);
       int j = int(u);
       j = j > kBakedTableSize - 2 ? kBakedTableSize - 2 : j;
       const float f = u - float(j);

@@ -90,6 +90,9 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
   prepare_samples(samples_, &weights_d_);
   prepare_samples(samples_, &weights_f_);
   lights_d_.count = lights_f_.count = light_count;
+  bool has_dome = false;
+  for (uint32_t l = 0; l < light_count; ++l)
+    has_dome = has_dome || lights[l].type == LightType::kDome;
   for (uint32_t l = 0; l < light_count; ++l) {
     prepare_light(o, samples_, lights[l], &lights_d_.light[l]);
     prepare_light(o, samples_, lights[l], &lights_f_.light[l]);
@@ -117,8 +120,11 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
       bake_material(md, lights_d_, weights_d_, &baked_[m]);
       baked_kernels_[m] = specialize ? baked_kernel(md.model, baked_[m].specular, md.has_diffuse)
                                      : &shade_baked_general;
+      // The block kernels take lights with a direction; a dome's terms (dome.h) are the one-point
+      // kernels' alone, so a scene with a dome shades its blocks a point at a time.
       baked_block_kernels_[m] =
-          specialize ? baked_block_kernel(md.model, baked_[m].specular, md.has_diffuse) : nullptr;
+          specialize && !has_dome ? baked_block_kernel(md.model, baked_[m].specular, md.has_diffuse)
+                                  : nullptr;
     }
   }
   return PlanError::kOk;

@@ -98,29 +98,30 @@ inline double pow_cos(T one_minus, double n) {
 }
 
 struct LightTerms {
-  double cos_in;    // N.L, > 0 when lit
-  double specular;  // cos^n(psi) (Phong) or (N.H)^n (Blinn); 0 for Lambert
+  double cos_in;       // N.L, > 0 when lit (a dome: its diffuse factor, dome.h)
+  double specular;     // cos^n(psi) (Phong) or (N.H)^n (Blinn); 0 for Lambert
+  double fresnel_cos;  // the incidence cosine k_s is taken at: N.L (a dome: N.V)
 };
 
 // n: unit normal; l: unit vector to the light; v: unit vector to the viewer.
 template <Model kModel, class T>
 inline LightTerms light_terms(V3<T> n, V3<T> l, V3<T> v, double shininess) {
   const T cos_in = dot(n, l);
-  if (!(cos_in > T(0))) return {0, 0};
+  if (!(cos_in > T(0))) return {0, 0, 0};
   if constexpr (kModel == Model::kLambert) {
-    return {double(cos_in), 0};
+    return {double(cos_in), 0, double(cos_in)};
   } else if constexpr (kModel == Model::kPhong) {
     // R = 2 (N.L) N - L is a unit vector when N and L are.
     const V3<T> r = scale(n, T(2) * cos_in) - l;
     const T rv = dot(r, v);
-    if (!(rv > T(0))) return {double(cos_in), 0};
-    return {double(cos_in), pow_cos(one_minus_cos(r, v), shininess)};
+    if (!(rv > T(0))) return {double(cos_in), 0, double(cos_in)};
+    return {double(cos_in), pow_cos(one_minus_cos(r, v), shininess), double(cos_in)};
   } else {
     V3<T> h = l + v;
-    if (!normalize(h)) return {double(cos_in), 0};  // L = -V: no half vector
+    if (!normalize(h)) return {double(cos_in), 0, double(cos_in)};  // L = -V: no half vector
     const T nh = dot(n, h);
-    if (!(nh > T(0))) return {double(cos_in), 0};
-    return {double(cos_in), pow_cos(one_minus_cos(n, h), shininess)};
+    if (!(nh > T(0))) return {double(cos_in), 0, double(cos_in)};
+    return {double(cos_in), pow_cos(one_minus_cos(n, h), shininess), double(cos_in)};
   }
 }
 

@@ -9,6 +9,7 @@
 // with cos_l = N.L, s_l the Phong or Blinn term, a_l the 1/r^2 of a point light (1 otherwise).
 #pragma once
 
+#include "spectral/dome.h"
 #include "spectral/prepared.h"
 #include "spectral/spot.h"
 
@@ -39,6 +40,22 @@ inline bool light_direction(const PreparedLight<T>& light, V3<T> p, V3<T>* l, T*
   return true;
 }
 
+// One light's terms at a point (unit n and v) and its attenuation: a dome's (dome.h), or from
+// the light's direction (light_direction, light_terms); false where the light adds nothing.
+template <Model kModel, class T>
+inline bool terms_at(const PreparedLight<T>& light, V3<T> p, V3<T> n, V3<T> v, double shininess,
+                     LightTerms* t, T* atten) {
+  if (light.type == LightType::kDome) {
+    *atten = T(1);
+    *t = dome_terms<kModel>(n, light.to_light, v, shininess);
+    return t->cos_in > 0;
+  }
+  V3<T> l;
+  if (!light_direction(light, p, &l, atten)) return false;
+  *t = light_terms<kModel>(n, l, v, shininess);
+  return t->cos_in > 0;
+}
+
 template <class T, Model kModel, SpecularKind kSpec, bool kDiffuse>
 Xyz shade_spectral(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
                    const PreparedLights<T>& lights, const PreparedSamples<T>& s) {
@@ -47,16 +64,15 @@ Xyz shade_spectral(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
   T x = 0, y = 0, z = 0;
   for (uint32_t li = 0; li < lights.count; ++li) {
     const PreparedLight<T>& light = lights.light[li];
-    V3<T> l;
+    LightTerms t;
     T atten;
-    if (!light_direction(light, in.position, &l, &atten)) continue;
-    const LightTerms t = light_terms<kModel>(n, l, v, m.shininess);
-    if (!(t.cos_in > 0)) continue;
+    if (!terms_at<kModel>(light, in.position, n, v, m.shininess, &t, &atten)) continue;
     const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
     for (uint32_t i = 0; i < s.count; ++i) {
       T r = 0;
       if constexpr (kDiffuse) r += m.kd[i] * cd;
-      if constexpr (kSpec != SpecularKind::kNone) r += T(specular_at<kSpec>(m, i, t.cos_in)) * cs;
+      if constexpr (kSpec != SpecularKind::kNone)
+        r += T(specular_at<kSpec>(m, i, t.fresnel_cos)) * cs;
       const T e = light.power[i] * r;
       x += e * s.wx[i];
       y += e * s.wy[i];
@@ -77,22 +93,21 @@ void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T
   if (!normalize(n) || !normalize(v)) return;
   for (uint32_t li = 0; li < lights.count; ++li) {
     const PreparedLight<T>& light = lights.light[li];
-    V3<T> l;
-    T atten;
-    if (!light_direction(light, in.position, &l, &atten)) continue;
     LightTerms t;
+    T atten;
+    bool lit;
     switch (m.model) {
       case Model::kLambert:
-        t = light_terms<Model::kLambert>(n, l, v, m.shininess);
+        lit = terms_at<Model::kLambert>(light, in.position, n, v, m.shininess, &t, &atten);
         break;
       case Model::kPhong:
-        t = light_terms<Model::kPhong>(n, l, v, m.shininess);
+        lit = terms_at<Model::kPhong>(light, in.position, n, v, m.shininess, &t, &atten);
         break;
       default:
-        t = light_terms<Model::kBlinn>(n, l, v, m.shininess);
+        lit = terms_at<Model::kBlinn>(light, in.position, n, v, m.shininess, &t, &atten);
         break;
     }
-    if (!(t.cos_in > 0)) continue;
+    if (!lit) continue;
     const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
     for (uint32_t i = 0; i < count; ++i) {
       double ks = 0;
@@ -100,16 +115,16 @@ void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T
         case SpecularKind::kNone:
           break;
         case SpecularKind::kConstant:
-          ks = specular_at<SpecularKind::kConstant>(m, i, t.cos_in);
+          ks = specular_at<SpecularKind::kConstant>(m, i, t.fresnel_cos);
           break;
         case SpecularKind::kSchlick:
-          ks = specular_at<SpecularKind::kSchlick>(m, i, t.cos_in);
+          ks = specular_at<SpecularKind::kSchlick>(m, i, t.fresnel_cos);
           break;
         case SpecularKind::kDielectric:
-          ks = specular_at<SpecularKind::kDielectric>(m, i, t.cos_in);
+          ks = specular_at<SpecularKind::kDielectric>(m, i, t.fresnel_cos);
           break;
         case SpecularKind::kConductor:
-          ks = specular_at<SpecularKind::kConductor>(m, i, t.cos_in);
+          ks = specular_at<SpecularKind::kConductor>(m, i, t.fresnel_cos);
           break;
       }
       out[i] += light.power[i] * (m.kd[i] * cd + T(ks) * cs);

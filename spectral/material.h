@@ -36,12 +36,16 @@ struct Vec3 {
   double x, y, z;
 };
 
-enum class LightType : uint8_t { kDirectional, kPoint, kSpot };
+// kDome: uniform radiance from the half of the sky around an axis (a hemisphere light is a sky
+// dome and a ground dome, an ambient light two domes of one spectrum; dome.h).
+enum class LightType : uint8_t { kDirectional, kPoint, kSpot, kDome };
 
 struct Light {
   LightType type = LightType::kDirectional;
-  Vec3 direction{0, 0, -1};  // directional: the direction the light travels; spot: its axis
-  Vec3 position{0, 0, 0};    // point and spot
+  // Directional: the direction the light travels; spot: its axis; dome: minus its axis (so the
+  // dome's centre lies towards -direction, as a directional light's source does).
+  Vec3 direction{0, 0, -1};
+  Vec3 position{0, 0, 0};  // point and spot
   // Spot: the cosines of the cone's half angles, inner above outer (KHR_lights_punctual's
   // default angles 0 and 45 degrees): a point light within inner, dark past outer, between them
   // the smooth falloff of spot_falloff (spot.h).

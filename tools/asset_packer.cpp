@@ -209,9 +209,11 @@ std::vector<uint8_t> build_pack(const scene::Scene& s, const PackOptions& option
   if (s.lights.empty() || s.lights.size() > runtime::kMaxPackLights)
     throw scene::SceneError(s.path + ": an asset pack holds 1 to 8 lights");
   for (size_t l = 0; l < s.lights.size(); ++l) {
-    if (s.lights[l].type == spectral::LightType::kSpot)
-      throw scene::SceneError(s.path + ": /lights/" + std::to_string(l) +
-                              ": a spot light: the asset pack (layout version " +
+    const spectral::LightType t = s.lights[l].type;
+    if (t == spectral::LightType::kSpot || t == spectral::LightType::kDome)
+      throw scene::SceneError(s.path + ": /lights/" + std::to_string(l) + ": a " +
+                              (t == spectral::LightType::kSpot ? "spot" : "hemisphere or ambient") +
+                              " light: the asset pack (layout version " +
                               std::to_string(runtime::kPackVersion) +
                               ") holds directional and point lights only");
   }

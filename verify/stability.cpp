@@ -485,6 +485,7 @@ std::vector<StabilityCase> run_stability(const platform::SpectralLibrary& lib) {
   fresnel(lib, out);
   spectra(lib, out);
   stability_support::range_cases(lib, out);
+  stability_support::dome_cases(lib, out);
   geometry(out);
   return out;
 }

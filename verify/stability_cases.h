@@ -50,4 +50,8 @@ Light light_of(const platform::SpectralLibrary& lib, const char* name, spectral:
 // tier, baked and sampled.
 void range_cases(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out);
 
+// The cases of stability_dome.cpp: a dome light's sharpest lobe, grazing views and horizons, in
+// the float modes.
+void dome_cases(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out);
+
 }  // namespace spectrast::verify::stability_support

@@ -57,6 +57,9 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
   tier_ = tier;
   if (mode_ == Mode::kReference || (tier != FixedTier::kExact && mode_ != Mode::kBaked))
     return false;
+  for (uint32_t l = 0; l < plan.prepared_lights().count; ++l) {  // domes: float modes only
+    if (plan.prepared_lights().light[l].type == LightType::kDome) return false;
+  }
   count_ = plan.material_count();
   double peak = 0;
   if (mode_ == Mode::kSampled) {

@@ -137,6 +137,14 @@ TEST_F(BadInput, SpotLightsNeedTheirAxisAndConesInOrder) {
                "/lights/0/outer_cone_deg: expected a number from 0 to 90");
 }
 
+TEST_F(BadInput, HemisphereLightsNeedTheirUpAndTakeNoUnknownKeys) {
+  expect_error(scene(R"({"type": "hemisphere", "spectrum": "CIE-D65"})", paper(), ball()),
+               "/lights/0/up: a hemisphere light needs an up");
+  expect_error(
+      scene(R"({"type": "hemisphere", "up": [0, 1, 0], "ground": {"colour": 1}})", paper(), ball()),
+      "/lights/0/ground/colour: unknown key");
+}
+
 TEST_F(BadInput, UnknownMaterialHasNearestName) {
   expect_error(scene(light(), paper(), R"({"mesh": {"sphere": {}}, "material": "papr"})"),
                "/objects/0/material: unknown material \"papr\" (did you mean \"paper\"?)");

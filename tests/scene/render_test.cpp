@@ -236,6 +236,48 @@ TEST(Renderer, RefusesCombinationsItCannotRender) {
   EXPECT_THROW(scene::Renderer(*s, p), scene::SceneError);
 }
 
+std::string with_lights(const std::string& lights) {
+  std::string text = kSphereScene;
+  const size_t a = text.find(R"("lights": [)"), b = text.find("}],", a);
+  return text.replace(a, b + 3 - a, R"("lights": [)" + lights + "],");
+}
+
+// A hemisphere light is a sky dome and a ground dome, an ambient light two domes of one
+// spectrum (spectral/dome.h); the fixed-point tiers refuse both by name.
+TEST(Renderer, HemisphereAndAmbientLightsAreDomes) {
+  auto hemi = parse(with_lights(R"({"type": "hemisphere", "up": [0, 2, 0], "spectrum": "CIE-D65",
+      "irradiance": 1, "ground": {"spectrum": "CIE-A", "irradiance": 0.25}})"));
+  ASSERT_EQ(hemi->lights.size(), 2u);
+  EXPECT_EQ(hemi->lights[0].type, spectral::LightType::kDome);
+  EXPECT_EQ(hemi->lights[0].direction.y, -2.0);  // minus its axis: the sky lies up
+  EXPECT_EQ(hemi->lights[1].direction.y, 2.0);
+  EXPECT_DOUBLE_EQ(hemi->lights[1].irradiance, 0.25);
+  auto ambient = parse(with_lights(R"({"type": "ambient", "irradiance": 0.5})"));
+  ASSERT_EQ(ambient->lights.size(), 2u);
+  EXPECT_EQ(ambient->lights[0].direction.z, -ambient->lights[1].direction.z);
+  // Ambient light on a Lambert sphere: every pixel the sphere covers has the same colour.
+  std::string lambert = with_lights(R"({"type": "ambient", "irradiance": 0.5})");
+  const std::string blinn = R"("model": "blinn", "kd": "CIE-TCS07", "ks": {"schlick": 0.04})";
+  lambert.replace(lambert.find(blinn), blinn.size(), R"("model": "lambert", "kd": "CIE-TCS07")");
+  auto flat = parse(lambert);
+  scene::Renderer r(*flat, {});
+  scene::Frame f;
+  r.render(f);
+  const size_t centre = 3 * (size_t(24) * 64 + 32), edge = 3 * (size_t(24) * 64 + 45);
+  EXPECT_GT(f.rgb[centre + 1], 0.05f);
+  EXPECT_NEAR(f.rgb[edge + 1], f.rgb[centre + 1], 1e-5f);
+  scene::RenderOptions fixed;
+  fixed.numeric = scene::Numeric::kFixed;
+  try {
+    scene::Renderer refused(*hemi, fixed);
+    FAIL() << "the fixed tiers took a hemisphere light";
+  } catch (const scene::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("the fixed-point tiers take directional, point and spot"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace spectrast::test
 

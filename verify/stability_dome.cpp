@@ -1,0 +1,74 @@
+// The stiff cases of a dome light (spectral/dome.h; the float modes, which take domes): the
+// sharpest lobe, grazing views and a dome below the surface's horizon.
+#include <cmath>
+
+#include "verify/stability_cases.h"
+
+namespace spectrast::verify::stability_support {
+namespace {
+
+Light dome_of(const platform::SpectralLibrary& lib, spectral::Vec3 axis) {
+  Light l = light_of(lib, "CIE-D65", {-axis.x, -axis.y, -axis.z});
+  l.type = spectral::LightType::kDome;
+  return l;
+}
+
+struct FloatPlans {
+  std::unique_ptr<spectral::FramePlan> mode[3];  // reference, sampled:16, baked
+};
+constexpr const char* kModeNames[3] = {"reference", "sampled:16 float", "baked float"};
+
+FloatPlans float_plans(const platform::SpectralLibrary& lib, const Material& m, const Light& l) {
+  FloatPlans p;
+  const ModeSpec modes[3] = {{Mode::kReference, 0}, {Mode::kSampled, 16}, {Mode::kBaked, 0}};
+  for (int i = 0; i < 3; ++i) {
+    p.mode[i] = std::make_unique<spectral::FramePlan>();
+    p.mode[i]->build(lib.observer(), &m, 1, &l, 1, modes[i], true);
+  }
+  return p;
+}
+
+}  // namespace
+
+void dome_cases(const platform::SpectralLibrary& lib, std::vector<StabilityCase>& out) {
+  Material white;
+  white.kd = spectral::Spectrum::constant(1);
+  Material sharp;
+  sharp.model = Model::kBlinn;
+  sharp.ks = {SpecularKind::kConstant, spectral::Spectrum::constant(0.5), {}};
+  sharp.shininess = 1e6;
+  Material glossy = sharp;
+  glossy.model = Model::kPhong;
+  glossy.shininess = 1000;
+  const Light up = dome_of(lib, {0, 0, 1});
+  const FloatPlans w = float_plans(lib, white, up), s = float_plans(lib, sharp, up),
+                   g = float_plans(lib, glossy, up);
+  const FloatPlans below = float_plans(lib, sharp, dome_of(lib, {0, 0, -1}));
+  const FloatPlans side = float_plans(lib, white, dome_of(lib, {1, 0, 0}));
+  const auto head_on = input({0, 0, 1}, {0, 0, 5});
+  for (int i = 0; i < 3; ++i) {
+    const std::string mode = kModeNames[i];
+    const double y_white = w.mode[i]->shade(0, head_on).y;
+    // n = 1e6, the mirror direction at the dome's centre: k_s 8 / (n + 1) of the white (dome.h).
+    const double want = 0.5 * 8 / (1e6 + 1);
+    const double got = s.mode[i]->shade(0, head_on).y / y_white;
+    out.push_back(make("dome, Blinn n = 1e6 seen head-on: k_s 8 / (n + 1) (" + mode + ")",
+                       "relative error", std::fabs(got / want - 1), i == 0 ? 1e-9 : 1e-6));
+    // Grazing views: finite, non-negative and at most the head-on lobe.
+    int bad = 0;
+    const double head = g.mode[i]->shade(0, head_on).y;
+    for (const double nv : {1e-7, 1e-5, 1e-3, 1e-2}) {
+      const double y = g.mode[i]->shade(0, input({0, 0, 1}, {5, 0, 5 * nv})).y;
+      bad += std::isfinite(y) && y >= 0 && y <= head * (1 + 1e-6) ? 0 : 1;
+    }
+    out.push_back(make("dome, Phong n = 1000, grazing view N.V 1e-7..1e-2 (" + mode + ")",
+                       "finite, >= 0, <= head-on: violations", bad, 0));
+    out.push_back(make("dome below the surface's horizon: black (" + mode + ")", "|Y|",
+                       std::fabs(below.mode[i]->shade(0, head_on).y), 0));
+    out.push_back(make("dome's horizon through the normal: half the white (" + mode + ")",
+                       "|Y/Y_white - 1/2|",
+                       std::fabs(side.mode[i]->shade(0, head_on).y / y_white - 0.5), 1e-6));
+  }
+}
+
+}  // namespace spectrast::verify::stability_support
