@@ -5,7 +5,7 @@
 #   spectrast_firmware_budget  scenes/bench/mcu-20k.json: the microcontroller budget's frame
 #                              (20k triangles, 320x240, per-pixel Blinn, baked, fixed point in
 #                              the microcontroller tier: spectral/fixed/mcu_kernels.h)
-set(SPECTRAST_FIRMWARE_SCENE ${PROJECT_SOURCE_DIR}/scenes/tcs-metals-d65.json CACHE FILEPATH
+set(SPECTRAST_FIRMWARE_SCENE ${PROJECT_SOURCE_DIR}/scenes/boards/tcs-metals-suns.json CACHE FILEPATH
     "Scene baked into the firmware images")
 set(SPECTRAST_FIRMWARE_SIZE 160 120 CACHE STRING "Firmware frame width and height")
 

@@ -2,7 +2,7 @@
 # Every example scene validates against scenes/scene.schema.json, and a broken one does not.
 set -euo pipefail
 src="$1"
-for scene in "$src"/scenes/*.json; do
+for scene in "$src"/scenes/*.json "$src"/scenes/boards/*.json; do
   case "$scene" in *.schema.json) continue ;; esac
   /usr/bin/python3 -m jsonschema -i "$scene" "$src/scenes/scene.schema.json"
   echo "valid: $(basename "$scene")"
