@@ -25,4 +25,24 @@ geometry::Mesh load_obj(const std::string& file, const std::string& json_path, c
 geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
                              const std::string& json_path, const JsonReader& r);
 
+// An OBJ file's materials (its mtllib's newmtl entries, as tinyobjloader reads them).
+struct ObjMaterial {
+  std::string name;
+  double kd[3] = {0, 0, 0}, ks[3] = {0, 0, 0};  // Kd, Ks
+  double ns = 1;                                // Ns, the specular exponent
+  bool diffuse_texture = false;                 // map_Kd (not applied yet: noted)
+};
+// The triangles of one usemtl material (material -1: faces before any usemtl).
+struct ObjPart {
+  int material = -1;
+  geometry::Mesh mesh;
+};
+struct ObjFile {
+  std::vector<ObjPart> parts;  // in the order each material is first drawn
+  std::vector<ObjMaterial> materials;
+};
+// The file with its MTL materials (mtllib, found beside the file): each part's vertices as
+// load_obj makes them. An mtllib that cannot be read is a SceneError naming it.
+ObjFile load_obj_parts(const std::string& file, const std::string& json_path, const JsonReader& r);
+
 }  // namespace spectrast::scene

@@ -1,8 +1,10 @@
-// Wavefront OBJ meshes (tinyobjloader), indexed: each distinct (position, normal) pair of the
+// Wavefront OBJ meshes (tinyobjloader), indexed, and their MTL materials (load_obj_parts): each distinct (position, normal) pair of the
 // file's face corners is one vertex, so a mesh is transformed once per vertex, not once per face
 // around it. Corners without a usable normal in the file take geometry/crease_normals.h's.
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <tuple>
 #include <unordered_map>
 
@@ -29,22 +31,10 @@ struct Corner {
   int32_t normal;  // the file's normal index, or -1: none given, or not a direction
 };
 
-}  // namespace
-
-geometry::Mesh load_obj(const std::string& file, const std::string& json_path,
-                        const JsonReader& r) {
-  return load_obj_text(read_mesh_file(file, "OBJ", json_path, r), file, json_path, r);
-}
-
-geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
-                             const std::string& json_path, const JsonReader& r) {
-  tinyobj::ObjReader reader;
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = true;
-  if (!reader.ParseFromString(text, "", config)) {
-    r.fail(json_path,
-           "cannot read OBJ file " + file + (reader.Error().empty() ? "" : ": " + reader.Error()));
-  }
+// The file's faces as one mesh; face_material (when given) takes each triangle's material id.
+geometry::Mesh build_mesh(const tinyobj::ObjReader& reader, const std::string& file,
+                          const std::string& json_path, const JsonReader& r,
+                          std::vector<int>* face_material) {
   const tinyobj::attrib_t& a = reader.GetAttrib();
   const size_t position_count = a.vertices.size() / 3, normal_count = a.normals.size() / 3;
   std::vector<Corner> corners;
@@ -52,6 +42,11 @@ geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
   for (size_t n = 0; n < normal_count; ++n) file_normals[n] = unit_normal(&a.normals[3 * n]);
   bool every_corner_has_a_normal = true;
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    if (face_material != nullptr) {
+      for (size_t f = 0; f < shape.mesh.indices.size() / 3; ++f)
+        face_material->push_back(f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f]
+                                                                    : -1);
+    }
     for (const tinyobj::index_t& idx : shape.mesh.indices) {
       // Indices compared as size_t: a face may name vertex 2^31 - 1 (found by fuzzing).
       if (idx.vertex_index < 0 || size_t(idx.vertex_index) >= position_count) {
@@ -118,6 +113,98 @@ geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
     m.indices.push_back(index);
   }
   return m;
+}
+
+// The triangles of m whose face_material is `material`, with only the vertices they use.
+geometry::Mesh part_of(const geometry::Mesh& m, const std::vector<int>& face_material,
+                       int material) {
+  geometry::Mesh part;
+  std::unordered_map<uint32_t, uint32_t> vertex;
+  for (size_t t = 0; t < face_material.size(); ++t) {
+    if (face_material[t] != material) continue;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t i = m.indices[3 * t + size_t(k)];
+      const auto [at, added] = vertex.try_emplace(i, uint32_t(part.positions.size()));
+      if (added) {
+        part.positions.push_back(m.positions[i]);
+        part.normals.push_back(m.normals[i]);
+      }
+      part.indices.push_back(at->second);
+    }
+  }
+  return part;
+}
+
+}  // namespace
+
+geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
+                             const std::string& json_path, const JsonReader& r) {
+  tinyobj::ObjReader reader;
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  if (!reader.ParseFromString(text, "", config)) {
+    r.fail(json_path,
+           "cannot read OBJ file " + file + (reader.Error().empty() ? "" : ": " + reader.Error()));
+  }
+  return build_mesh(reader, file, json_path, r, nullptr);
+}
+
+ObjFile load_obj_parts(const std::string& file, const std::string& json_path, const JsonReader& r) {
+  const std::string text = read_mesh_file(file, "OBJ", json_path, r);
+  tinyobj::ObjReader reader;
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  const size_t slash = file.find_last_of('/');
+  config.mtl_search_path = slash == std::string::npos ? "./" : file.substr(0, slash + 1);
+  // The MTL is read by its own reader (the mtllib line names it, beside the file), so a missing
+  // one is reported here, not skipped as ParseFromString would skip it.
+  std::string mtl_name;
+  {
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("mtllib", 0) == 0) {
+        const size_t at = line.find_first_not_of(" \t", 6);
+        if (at != std::string::npos) mtl_name = line.substr(at);
+        while (!mtl_name.empty() && (mtl_name.back() == '\r' || mtl_name.back() == ' '))
+          mtl_name.pop_back();
+        break;
+      }
+    }
+  }
+  std::string mtl_text;
+  if (!mtl_name.empty()) {
+    mtl_text = read_mesh_file(config.mtl_search_path + mtl_name, "MTL", json_path, r);
+  }
+  if (!reader.ParseFromString(text, mtl_text, config)) {
+    r.fail(json_path,
+           "cannot read OBJ file " + file + (reader.Error().empty() ? "" : ": " + reader.Error()));
+  }
+  std::vector<int> face_material;
+  const geometry::Mesh all = build_mesh(reader, file, json_path, r, &face_material);
+  ObjFile out;
+  for (const tinyobj::material_t& m : reader.GetMaterials()) {
+    ObjMaterial o;
+    o.name = m.name;
+    for (int c = 0; c < 3; ++c) o.kd[c] = m.diffuse[c], o.ks[c] = m.specular[c];
+    o.ns = m.shininess;
+    o.diffuse_texture = !m.diffuse_texname.empty();
+    out.materials.push_back(o);
+  }
+  std::vector<int> order;
+  for (const int id : face_material) {
+    if (id >= int(out.materials.size())) {
+      r.fail(json_path, file + ": a face uses material " + std::to_string(id) +
+                            ", which its MTL does not define");
+    }
+    if (std::find(order.begin(), order.end(), id) == order.end()) order.push_back(id);
+  }
+  for (const int id : order) out.parts.push_back({id, part_of(all, face_material, id)});
+  return out;
+}
+
+geometry::Mesh load_obj(const std::string& file, const std::string& json_path,
+                        const JsonReader& r) {
+  return load_obj_text(read_mesh_file(file, "OBJ", json_path, r), file, json_path, r);
 }
 
 }  // namespace spectrast::scene

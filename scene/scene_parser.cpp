@@ -9,6 +9,7 @@
 #include "scene/gltf_objects.h"
 #include "scene/light_parser.h"
 #include "scene/mesh_loader.h"
+#include "scene/obj_materials.h"
 #include "scene/scene.h"
 #include "scene/spectrum_parser.h"
 
@@ -312,6 +313,11 @@ class Parser {
       return;
     }
     r_.expect_keys(j, p, {"mesh", "material", "translate", "rotate_deg", "scale", "spin"});
+    const bool obj = j.contains("mesh") && j["mesh"].is_object() && j["mesh"].contains("obj");
+    if (obj && !j.contains("material")) {  // the file's MTL materials (obj_materials.h)
+      for (Object& o : obj_objects(r_, j, p, spectra_, scene_)) place(std::move(o), j, p);
+      return;
+    }
     if (!j.contains("material")) r_.fail(child(p, "material"), "expected the name of a material");
     Object o;
     o.material = material_index(j["material"], child(p, "material"));

@@ -1,5 +1,5 @@
 add_executable(scene_tests cli_errors_test.cpp render_test.cpp parallel_setup_test.cpp
-                           obj_loader_test.cpp gltf_loader_test.cpp gltf_scene_test.cpp)
+                           obj_loader_test.cpp obj_mtl_test.cpp gltf_loader_test.cpp gltf_scene_test.cpp)
 target_compile_definitions(scene_tests PRIVATE SPECTRAST_BINARY="$<TARGET_FILE:spectrast>"
                            SPECTRAST_SOURCE="${PROJECT_SOURCE_DIR}")
 add_dependencies(scene_tests spectrast)

@@ -1,0 +1,61 @@
+#include "scene/obj_materials.h"
+
+#include <algorithm>
+
+namespace spectrast::scene {
+namespace {
+
+spectral::Spectrum reflectance(const double rgb[3], const SpectrumParser& spectra,
+                               const std::string& path) {
+  double c[3];
+  for (int k = 0; k < 3; ++k) c[k] = std::clamp(rgb[k], 0.0, 1.0);
+  return spectra.colour(spectral::kSrgb, c, SpectrumUse::kReflectance, path);
+}
+
+}  // namespace
+
+spectral::Material material_from_mtl(const ObjMaterial& m, const SpectrumParser& spectra,
+                                     const std::string& path) {
+  spectral::Material out;
+  out.model = spectral::Model::kPhong;
+  out.shininess = std::clamp(m.ns, 1.0, 1e6);
+  out.kd = reflectance(m.kd, spectra, path);
+  if (std::max({m.ks[0], m.ks[1], m.ks[2]}) > 0)
+    out.ks = {spectral::SpecularKind::kConstant, reflectance(m.ks, spectra, path), {}};
+  return out;
+}
+
+std::vector<Object> obj_objects(const JsonReader& r, const Json& j, const std::string& p,
+                                const SpectrumParser& spectra, Scene& scene) {
+  const std::string q = child(child(p, "mesh"), "obj");
+  const std::string file = spectra.resolve(r.string(j["mesh"]["obj"], q));
+  ObjFile f = load_obj_parts(file, q, r);
+  std::vector<Object> out;
+  std::vector<int> made(f.materials.size(), -1);
+  for (ObjPart& part : f.parts) {
+    if (part.material < 0) {
+      r.fail(child(p, "material"), file +
+                                       ": faces without a usemtl material: give the entry a "
+                                       "\"material\" (it then draws every face)");
+    }
+    const ObjMaterial& m = f.materials[size_t(part.material)];
+    int& index = made[size_t(part.material)];
+    if (index < 0) {
+      if (m.diffuse_texture)
+        scene.notes.push_back(file + ": material \"" + m.name +
+                              "\": its map_Kd texture is not applied (its Kd is)");
+      scene.materials.push_back(material_from_mtl(m, spectra, r.file() + ": " + q));
+      scene.material_names.push_back(file + "#" + m.name);
+      if (scene.materials.size() > spectral::kMaxMaterials)
+        r.fail(q, "the OBJ file's materials pass the scene's 32");
+      index = int(scene.materials.size() - 1);
+    }
+    Object o;
+    o.material = uint32_t(index);
+    o.mesh = std::move(part.mesh);
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+}  // namespace spectrast::scene

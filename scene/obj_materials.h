@@ -1,0 +1,29 @@
+// An OBJ file's MTL materials as the seed's models, by these rules (the Wavefront MTL
+// illumination model 2's terms):
+//   - Phong, its exponent n = Ns clamped to [1, 10^6] (an Ns of 0, "no highlight", gives 1);
+//   - k_d = Kd, linear sRGB, uplifted as a reflectance (rgb_uplift_fit.h), each channel clamped
+//     to [0, 1];
+//   - k_s = Ks the same way, a constant (no Fresnel: MTL has none); none where Ks is black.
+// A map_Kd texture is not applied yet (the Kd factor is), and is named in a note.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/mesh_loader.h"
+#include "scene/scene.h"
+#include "scene/spectrum_parser.h"
+
+namespace spectrast::scene {
+
+// `path` names the scene's place in errors.
+spectral::Material material_from_mtl(const ObjMaterial& m, const SpectrumParser& spectra,
+                                     const std::string& path);
+
+// The objects of an OBJ entry without a "material" (j at JSON pointer p, its mesh {"obj":
+// FILE}): one per usemtl material of the file, each with the material of the rules above (one
+// scene material per MTL name, named FILE#NAME). Faces without a usemtl are an error there.
+std::vector<Object> obj_objects(const JsonReader& r, const Json& j, const std::string& p,
+                                const SpectrumParser& spectra, Scene& scene);
+
+}  // namespace spectrast::scene
