@@ -1,6 +1,7 @@
-// Wavefront OBJ meshes (tinyobjloader), indexed, and their MTL materials (load_obj_parts): each distinct (position, normal) pair of the
+// Wavefront OBJ meshes (tinyobjloader), indexed: each distinct (position, normal) pair of the
 // file's face corners is one vertex, so a mesh is transformed once per vertex, not once per face
-// around it. Corners without a usable normal in the file take geometry/crease_normals.h's.
+// around it. Corners without a usable normal in the file take geometry/crease_normals.h's. With
+// their MTL materials (load_obj_parts): one mesh per usemtl material.
 #include <algorithm>
 #include <cmath>
 #include <map>
