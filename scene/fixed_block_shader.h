@@ -67,22 +67,10 @@ struct FixedBlockShader {
     if (saturated_here != 0) x.saturated->fetch_add(saturated_here, std::memory_order_relaxed);
   }
 
-  // SceneShader<kFixedRgb>::resolve's colour: the integer mean of the Q8.24 values (as firmware
-  // takes it) and the float mean of their values.
+  // SceneShader<kFixedRgb>::resolve's colour.
   Color resolve(const Color* s, int count) const {
-    Color r = s[0];
-    int64_t q[3] = {s[0].rgb24[0], s[0].rgb24[1], s[0].rgb24[2]};
-    for (int i = 1; i < count; ++i) {
-      for (int k = 0; k < 3; ++k) {
-        q[k] += s[i].rgb24[k];
-        r.rgb[k] += s[i].rgb[k];
-      }
-    }
-    const float inv = 1.0f / float(count);
-    for (int k = 0; k < 3; ++k) {
-      r.rgb24[k] = int32_t(q[k] / count);
-      r.rgb[k] *= inv;
-    }
+    Color r;
+    resolve_colour(s, count, &r);
     return r;
   }
 };

@@ -57,6 +57,25 @@ inline bool saturated(const spectral::fixed::Rgb24& q) {
   return at_limit(q.r) || at_limit(q.g) || at_limit(q.b);
 }
 
+// A resolved pixel's colour from count samples (a Color with rgb24 and rgb): the integer mean of
+// the Q8.24 values, as firmware takes it, and the float mean of the float values, into *r.
+template <class Color>
+void resolve_colour(const Color* s, int count, Color* r) {
+  int64_t q[3] = {s[0].rgb24[0], s[0].rgb24[1], s[0].rgb24[2]};
+  float rgb[3] = {s[0].rgb[0], s[0].rgb[1], s[0].rgb[2]};
+  for (int i = 1; i < count; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      q[k] += s[i].rgb24[k];
+      rgb[k] += s[i].rgb[k];
+    }
+  }
+  const float inv = 1.0f / float(count);
+  for (int k = 0; k < 3; ++k) {
+    r->rgb24[k] = int32_t(q[k] / count);
+    r->rgb[k] = rgb[k] * inv;
+  }
+}
+
 // What a SceneShader computes and writes: float RGB, the fixed-point kernels' RGB, or every
 // spectral band (the spectral EXR). Fixed point with bands does not exist, so it is not a choice.
 enum class ShaderOutput : uint8_t { kFloatRgb, kFixedRgb, kSpectralBands };
@@ -153,13 +172,9 @@ struct SceneShader {
 
   Color resolve(const Color* s, int count) const {
     Color r = s[0];
-    int64_t q[3] = {s[0].rgb24[0], s[0].rgb24[1], s[0].rgb24[2]};
+    resolve_colour(s, count, &r);
     for (int i = 1; i < count; ++i) {
-      for (int k = 0; k < 3; ++k) {
-        q[k] += s[i].rgb24[k];
-        r.rgb[k] += s[i].rgb[k];
-        r.xyz[k] += s[i].xyz[k];
-      }
+      for (int k = 0; k < 3; ++k) r.xyz[k] += s[i].xyz[k];
       if constexpr (kSpectral) {
         for (uint32_t b = 0; b < ctx->sample_count; ++b) r.radiance[b] += s[i].radiance[b];
       }
@@ -168,13 +183,8 @@ struct SceneShader {
         r.prim = s[i].prim;
       }
     }
-    for (int k = 0; k < 3; ++k)
-      r.rgb24[k] = int32_t(q[k] / count);  // integer mean, as firmware does
     const float inv = 1.0f / float(count);
-    for (int k = 0; k < 3; ++k) {
-      r.rgb[k] *= inv;
-      r.xyz[k] *= inv;
-    }
+    for (int k = 0; k < 3; ++k) r.xyz[k] *= inv;
     if constexpr (kSpectral) {
       for (uint32_t b = 0; b < ctx->sample_count; ++b) r.radiance[b] *= inv;
     }
