@@ -264,7 +264,8 @@ def process_figures(f, suffix, text):
 def scaling_figures(f, text):
     fits = re.findall(r"linear fit: (-?[0-9.]+) ms \+ (-?[0-9.]+) (ns|us|ms) per (\w+)", text)
     for base, slope, unit, what in fits:
-        f[f"scaling.{what}"] = f"{base} ms + {slope} {unit} per {what}"
+        sign = "-" if slope.startswith("-") else "+"
+        f[f"scaling.{what}"] = f"{base} ms {sign} {slope.lstrip('-')} {unit} per {what}"
     m = need(r"speedup on 2 threads: ([0-9.]+)x", text, "scaling")
     f["threads.two_over_one"] = m.group(1)
 
