@@ -6,7 +6,9 @@
 //   spectral (reference: T = double on the native grid; sampled: T = float on N bands):
 //     I_i = sum_l E_li (k_d,i cos_l + k_s,i(cos_l) s_l) a_l,    XYZ = sum_i I_i w_i
 //   baked (float): XYZ = sum_l a_l (cos_l K_d,l + s_l K_s,l(cos_l))      (bake.h)
-// with cos_l = N.L, s_l the Phong or Blinn term, a_l the 1/r^2 of a point light (1 otherwise).
+// with cos_l = N.L, s_l the Phong or Blinn term, a_l the 1/r^2 of a point light (times a spot's
+// cone factor, spot.h; 1 otherwise), and k_s taken at N.L. A dome light (dome.h) puts its
+// diffuse factor in cos_l and its lobe integral in s_l, with k_s taken at N.V.
 #pragma once
 
 #include "spectral/dome.h"

@@ -22,7 +22,8 @@ struct PreparedSamples {
 template <class T>
 struct PreparedLight {
   LightType type = LightType::kDirectional;
-  V3<T> to_light{0, 0, 1};  // directional: unit vector towards the light; spot: minus its axis
+  // Directional: unit vector towards the light; spot: minus its axis; dome: its axis.
+  V3<T> to_light{0, 0, 1};
   V3<T> position{0, 0, 0};  // point and spot
   // Spot: the cone's falloff constants (spectral/spot.h).
   T spot_scale = 0, spot_offset = 1;
