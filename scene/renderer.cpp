@@ -65,15 +65,6 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
         "--spectral-channels needs per-band radiance: use --spectral reference or sampled:N with "
         "--numeric float (baked sums over wavelength before the frame)");
   }
-  if (is_fixed(options.numeric)) {
-    for (size_t l = 0; l < scene.lights.size(); ++l) {
-      if (scene.lights[l].type == spectral::LightType::kDome)
-        throw SceneError(scene.path +
-                         ": /lights: a hemisphere or ambient light: the fixed-point "
-                         "tiers take directional, point and spot lights; render it with "
-                         "--numeric float");
-    }
-  }
   plan_ = std::make_unique<spectral::FramePlan>();
   const spectral::PlanError e =
       plan_->build(*scene.observer, scene.materials.data(), uint32_t(scene.materials.size()),

@@ -191,11 +191,14 @@ int main(int argc, char** argv) {
           std::fprintf(f, "};\n\nnamespace {\n\nconst fx::Lights kLights = {%u, {\n",
                        plan.lights().count);
           bool all_directional = true;  // then the mcu kernels skip the per-light type tests
+          bool domes = false;           // then they take the kernels with the dome test
           for (uint32_t l = 0; l < plan.lights().count; ++l) {
             const fx::Light& L = plan.lights().light[l];
             all_directional = all_directional && L.type == spectral::LightType::kDirectional;
+            domes = domes || L.type == spectral::LightType::kDome;
             const char* type = L.type == spectral::LightType::kPoint  ? "kPoint"
                                : L.type == spectral::LightType::kSpot ? "kSpot"
+                               : L.type == spectral::LightType::kDome ? "kDome"
                                                                       : "kDirectional";
             std::fprintf(f, "    {LightType::%s, ", type);
             vec(f, L.to_light);
@@ -247,7 +250,10 @@ int main(int argc, char** argv) {
                 spectral::enumerator_name(kernel.model) +
                 ", BakedSpecular::" + spectral::enumerator_name(kernel.specular) + ", " +
                 (kernel.diffuse ? "true" : "false") +
-                (mcu && all_directional ? ", fx::LightSet::kDirectional" : "") + ">";
+                (mcu && domes             ? ", fx::LightSet::kWithDomes"
+                 : mcu && all_directional ? ", fx::LightSet::kDirectional"
+                                          : "") +
+                ">";
             kernels.insert(k);
             const std::string call = k + "(in, " + tables + ", kLights);\n";
             cases += one_material ? "  *out = " + call

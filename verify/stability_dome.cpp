@@ -1,5 +1,5 @@
-// The stiff cases of a dome light (spectral/dome.h; the float modes, which take domes): the
-// sharpest lobe, grazing views and a dome below the surface's horizon.
+// The stiff cases of a dome light (spectral/dome.h, spectral/fixed/dome_terms.h): the sharpest
+// lobe, grazing views and a dome below the surface's horizon, in every mode and tier.
 #include <cmath>
 
 #include "verify/stability_cases.h"
@@ -68,6 +68,22 @@ void dome_cases(const platform::SpectralLibrary& lib, std::vector<StabilityCase>
     out.push_back(make("dome's horizon through the normal: half the white (" + mode + ")",
                        "|Y/Y_white - 1/2|",
                        std::fabs(side.mode[i]->shade(0, head_on).y / y_white - 0.5), 1e-6));
+  }
+  const Plans fw = plans(lib, white, up), fs = plans(lib, sharp, up);
+  const Plans fb = plans(lib, sharp, dome_of(lib, {0, 0, -1}));
+  const struct {
+    fx::FixedTier tier;
+    const char* name;
+  } tiers[] = {{fx::FixedTier::kExact, "baked fixed"},
+               {fx::FixedTier::kMcu, "baked fixed-mcu (the fast tier past n = 1024)"}};
+  for (const auto& [tier, name] : tiers) {
+    const double want = 0.5 * 8 / (1e6 + 1);
+    const double got = fixed_y(fs, head_on, tier) / fixed_y(fw, head_on, tier);
+    out.push_back(
+        make(std::string("dome, Blinn n = 1e6 seen head-on: k_s 8 / (n + 1) (") + name + ")",
+             "|Y/Y_white - k_s 8 / (n + 1)|", std::fabs(got - want), 1e-6));
+    out.push_back(make(std::string("dome below the surface's horizon: black (") + name + ")", "|Y|",
+                       std::fabs(fixed_y(fb, head_on, tier)), 0));
   }
 }
 

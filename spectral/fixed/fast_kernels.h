@@ -93,7 +93,10 @@ inline int32_t fresnel_at(const BakedPair& p, int32_t cos_in, int c) {
 // What a kernel may assume of the scene's lights, chosen where the scene is known (the
 // firmware's generated shade()): kDirectional when every light is directional, so the per-light
 // type test, light vector and attenuation fold away. The same bits as kAny on such lights.
-enum class LightSet : uint8_t { kAny, kDirectional };
+// kAny: directional, point and spot lights; kDirectional: directional ones only (the light loop's
+// type tests fold away); kWithDomes: kAny and dome lights (dome_terms.h), the host's kernels for
+// hemisphere and ambient lights.
+enum class LightSet : uint8_t { kAny, kDirectional, kWithDomes };
 
 // The fast tier's colour arithmetic (sum_lights' Ops): a lit light's factors in Q8.24 (its
 // cosine and lobe times the attenuation), each product with a Q8.24 coefficient in int64 and the
@@ -127,9 +130,9 @@ struct FastSum {
 // microcontroller tiers. Material: BakedMaterial, or any type with its fields whose pair[li] is a
 // BakedPair (the firmware component's, whose pairs live beside it, one per light of its pack).
 template <class Ops, BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class Terms,
-          class Material>
-Rgb24 sum_lights(const Vec3& position, const Material& m, const Lights& lights,
-                 const Terms& terms) {
+          class Material, class Dome = NoDomes>
+Rgb24 sum_lights(const Vec3& position, const Material& m, const Lights& lights, const Terms& terms,
+                 const Dome& dome = {}) {
   typename Ops::Acc acc[3] = {0, 0, 0};
   const auto light_vector = [&](const Light& light, Vec3i* l, int32_t* atten) {
     if constexpr (kLights == LightSet::kDirectional) {
@@ -143,24 +146,35 @@ Rgb24 sum_lights(const Vec3& position, const Material& m, const Lights& lights,
       return light_vector_fast(light, position, l, atten);
     }
   };
-  for_lit_lights<Vec3i>(lights, light_vector, terms,
-                        [&](uint32_t li, const FixedTerms& t, int32_t atten) {
-                          const typename Ops::Factors f = Ops::factors(t, atten);
-                          const BakedPair& p = m.pair[li];
-                          if constexpr (kDiffuse) {
-                            for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.diffuse, p.kd[c]);
-                          }
-                          // A dark lobe (most of a shiny surface) adds exactly nothing.
-                          if (Ops::dark(f)) return;
-                          if constexpr (kSpec == BakedSpecular::kConstant) {
-                            for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.specular, p.ks[c]);
-                          } else if constexpr (kSpec == BakedSpecular::kTable) {
-                            const typename Ops::Step step = Ops::table_step(t.cos_in);
-                            for (int c = 0; c < 3; ++c)
-                              Ops::add(acc[c], f.specular, Ops::table_at(p, step, c));
-                          }
-                        });
+  for_lit_lights<Vec3i, kLights == LightSet::kWithDomes>(
+      lights, light_vector, terms,
+      [&](uint32_t li, const FixedTerms& t, int32_t atten) {
+        const typename Ops::Factors f = Ops::factors(t, atten);
+        const BakedPair& p = m.pair[li];
+        if constexpr (kDiffuse) {
+          for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.diffuse, p.kd[c]);
+        }
+        // A dark lobe (most of a shiny surface) adds exactly nothing.
+        if (Ops::dark(f)) return;
+        if constexpr (kSpec == BakedSpecular::kConstant) {
+          for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.specular, p.ks[c]);
+        } else if constexpr (kSpec == BakedSpecular::kTable) {
+          const typename Ops::Step step = Ops::table_step(t.fresnel_cos);
+          for (int c = 0; c < 3; ++c) Ops::add(acc[c], f.specular, Ops::table_at(p, step, c));
+        }
+      },
+      dome);
   return {Ops::finish(acc[0]), Ops::finish(acc[1]), Ops::finish(acc[2])};
+}
+
+// A dome's terms from the tier's unit N and V (Q2.30 int32), for sum_lights' kWithDomes.
+template <Model kModel>
+auto dome_of(const Vec3i& n, const Vec3i& v, uint32_t shininess_q8) {
+  return [n, v, shininess_q8](const Light& light, FixedTerms* t, int32_t* atten) {
+    const int64_t nn[3] = {n.x, n.y, n.z}, vv[3] = {v.x, v.y, v.z};
+    const int64_t u[3] = {light.to_light.x, light.to_light.y, light.to_light.z};
+    return dome_terms_fixed<kModel>(nn, vv, u, shininess_q8, t, atten);
+  };
 }
 
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny,
@@ -169,9 +183,13 @@ Rgb24 shade_baked_fast(const ShadingInput& in, const Material& m, const PowerTab
                        const Lights& lights) {
   Vec3i n = narrow(in.normal), v = narrow(in.eye - in.position);
   if (!normalize_fast(n) || !normalize_fast(v)) return {0, 0, 0};
-  return sum_lights<FastSum, kSpec, kDiffuse, kLights>(in.position, m, lights, [&](const Vec3i& l) {
-    return model_terms<kModel, FastOps>(n, l, v, power);
-  });
+  const auto terms = [&](const Vec3i& l) { return model_terms<kModel, FastOps>(n, l, v, power); };
+  if constexpr (kLights == LightSet::kWithDomes) {
+    return sum_lights<FastSum, kSpec, kDiffuse, kLights>(in.position, m, lights, terms,
+                                                         dome_of<kModel>(n, v, m.shininess_q8));
+  } else {
+    return sum_lights<FastSum, kSpec, kDiffuse, kLights>(in.position, m, lights, terms);
+  }
 }
 
 }  // namespace spectrast::spectral::fixed

@@ -15,14 +15,16 @@ struct ExactBaked {
   template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
   static constexpr auto kernel = &shade_baked<kModel, kSpec, kDiffuse>;
 };
+template <LightSet kLights = LightSet::kAny>
 struct FastBaked {
   template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
-  static constexpr auto kernel = &shade_baked_fast<kModel, kSpec, kDiffuse>;
+  static constexpr auto kernel = &shade_baked_fast<kModel, kSpec, kDiffuse, kLights>;
 };
 
+template <LightSet kLights = LightSet::kAny>
 struct McuBaked {
   template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
-  static constexpr auto kernel = &shade_baked_mcu<kModel, kSpec, kDiffuse>;
+  static constexpr auto kernel = &shade_baked_mcu<kModel, kSpec, kDiffuse, kLights>;
 };
 
 template <LightSet kLights>
@@ -57,9 +59,6 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
   tier_ = tier;
   if (mode_ == Mode::kReference || (tier != FixedTier::kExact && mode_ != Mode::kBaked))
     return false;
-  for (uint32_t l = 0; l < plan.prepared_lights().count; ++l) {  // domes: float modes only
-    if (plan.prepared_lights().light[l].type == LightType::kDome) return false;
-  }
   count_ = plan.material_count();
   double peak = 0;
   if (mode_ == Mode::kSampled) {
@@ -71,9 +70,11 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
   range_shift_ = range_shift_for(peak);
   for (int s = 0; s < range_shift_; ++s) exposure *= 0.5;  // exact
   prepare_lights(plan.prepared_lights(), &lights_);
-  bool directional = true;
-  for (uint32_t l = 0; l < lights_.count; ++l)
+  bool directional = true, domes = false;
+  for (uint32_t l = 0; l < lights_.count; ++l) {
     directional = directional && lights_.light[l].type == LightType::kDirectional;
+    domes = domes || lights_.light[l].type == LightType::kDome;
+  }
   if (mode_ == Mode::kSampled) {
     prepare_sampled_lights(plan.prepared_lights(), plan.prepared_samples(), m, exposure, &weights_);
   }
@@ -87,11 +88,16 @@ bool FixedPlan::build(const FramePlan& plan, const Mat3& m, double exposure, boo
       const bool diffuse = general || pm.has_diffuse;
       baked_fn_[i] = pick_baked<ExactBaked>(model, spec, diffuse);
       if (tier != FixedTier::kExact) {
-        fast_fn_[i] = pick_baked<FastBaked>(model, spec, diffuse);
-        mcu_fn_[i] = pick_baked<McuBaked>(model, spec, diffuse);
+        // Domes take the kernels with their test (dome_terms.h); without them the light loop
+        // has none.
+        fast_fn_[i] = domes ? pick_baked<FastBaked<LightSet::kWithDomes>>(model, spec, diffuse)
+                            : pick_baked<FastBaked<>>(model, spec, diffuse);
+        mcu_fn_[i] = domes ? pick_baked<McuBaked<LightSet::kWithDomes>>(model, spec, diffuse)
+                           : pick_baked<McuBaked<>>(model, spec, diffuse);
         mcu_triangle_fn_[i] =
-            directional ? pick_baked<McuTriangle<LightSet::kDirectional>>(model, spec, diffuse)
-                        : pick_baked<McuTriangle<LightSet::kAny>>(model, spec, diffuse);
+            domes         ? pick_baked<McuTriangle<LightSet::kWithDomes>>(model, spec, diffuse)
+            : directional ? pick_baked<McuTriangle<LightSet::kDirectional>>(model, spec, diffuse)
+                          : pick_baked<McuTriangle<LightSet::kAny>>(model, spec, diffuse);
         make_power_table(baked_[i].shininess_q8, &power_[i]);
       }
     } else {

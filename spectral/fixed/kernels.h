@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "spectral/bake.h"
+#include "spectral/fixed/dome_terms.h"
 #include "spectral/fixed/model_terms.h"
 #include "spectral/fixed/power.h"
 #include "spectral/fixed/vector.h"
@@ -152,13 +153,27 @@ inline int32_t lerp_q30(int64_t a, int64_t b, int64_t f) {
 // light), the model's terms from `terms(l)`, and `lit(light index, terms, atten)` where the
 // light lights the point (cos_in > 0). Always inline: GCC 12 otherwise leaves it out of line in
 // the exact tier's kernels, their captures passed through memory (docs/performance-log.md).
-template <class Vector, class LightVector, class Terms, class Lit>
+// With kDomes, a dome light's terms and attenuation come from `dome(light, &terms, &atten)`
+// instead (dome_terms.h); without it the loop has no dome test (the firmware's kernels).
+struct NoDomes {
+  bool operator()(const Light&, FixedTerms*, int32_t*) const { return false; }
+};
+template <class Vector, bool kDomes = false, class LightVector, class Terms, class Lit,
+          class Dome = NoDomes>
 [[gnu::always_inline]] inline void for_lit_lights(const Lights& lights,
                                                   const LightVector& light_vector,
-                                                  const Terms& terms, const Lit& lit) {
+                                                  const Terms& terms, const Lit& lit,
+                                                  const Dome& dome = {}) {
   for (uint32_t li = 0; li < lights.count; ++li) {
-    Vector l;
     int32_t atten = kOne24;
+    if constexpr (kDomes) {
+      if (lights.light[li].type == LightType::kDome) {
+        FixedTerms t;
+        if (dome(lights.light[li], &t, &atten)) lit(li, t, atten);
+        continue;
+      }
+    }
+    Vector l;
     if (!light_vector(lights.light[li], &l, &atten)) continue;
     const FixedTerms t = terms(l);
     if (t.cos_in <= 0) continue;
@@ -174,7 +189,7 @@ Rgb24 over_lit_lights(const ShadingInput& in, const Lights& lights, uint32_t shi
   Vec3 n = in.normal, v = in.eye - in.position;
   if (!normalize(n) || !normalize(v)) return {0, 0, 0};
   int64_t acc[3] = {0, 0, 0};
-  for_lit_lights<Vec3>(
+  for_lit_lights<Vec3, true>(
       lights,
       [&](const Light& light, Vec3* l, int32_t* atten) {
         return light_vector(light, in.position, l, atten);
@@ -182,6 +197,11 @@ Rgb24 over_lit_lights(const ShadingInput& in, const Lights& lights, uint32_t shi
       [&](const Vec3& l) { return model_terms<kModel, ExactOps>(n, l, v, shininess_q8); },
       [&](uint32_t li, const FixedTerms& t, int32_t atten) {
         per_light(li, t, attenuate(t.cos_in, atten), attenuate(t.specular, atten), acc);
+      },
+      [&](const Light& light, FixedTerms* t, int32_t* atten) {
+        const int64_t nn[3] = {n.x, n.y, n.z}, vv[3] = {v.x, v.y, v.z};
+        const int64_t u[3] = {light.to_light.x, light.to_light.y, light.to_light.z};
+        return dome_terms_fixed<kModel>(nn, vv, u, shininess_q8, t, atten);
       });
   return finish(acc);
 }
@@ -193,7 +213,7 @@ Rgb24 shade_baked(const ShadingInput& in, const BakedMaterial& m, const Lights& 
       [&](uint32_t li, const FixedTerms& t, int64_t cd, int64_t cs, int64_t* acc) {
         const BakedPair& p = m.pair[li];
         const TableStep step =
-            table_step(t.cos_in, kBakedTableSize);  // node j at cos = j / (N - 1)
+            table_step(t.fresnel_cos, kBakedTableSize);  // node j at cos = j / (N - 1)
         for (int c = 0; c < 3; ++c) {
           int64_t sum = 0;
           if constexpr (kDiffuse) sum += mul_shift_sat(cd, p.kd[c], 30);
@@ -214,7 +234,7 @@ Rgb24 shade_sampled(const ShadingInput& in, const SampledMaterial& m, const Samp
   return over_lit_lights<kModel>(
       in, lights, m.shininess_q8,
       [&](uint32_t li, const FixedTerms& t, int64_t cd, int64_t cs, int64_t* acc) {
-        const TableStep step = table_step(t.cos_in, kFresnelNodes);
+        const TableStep step = table_step(t.fresnel_cos, kFresnelNodes);
         for (uint32_t i = 0; i < m.count; ++i) {
           int64_t r = 0;  // reflected fraction for this sample, Q2.30 scale
           if constexpr (kDiffuse) r += mul_shift_sat(cd, m.kd[i], 30);

@@ -157,9 +157,15 @@ struct McuOps {
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights, class Material>
 Rgb24 shade_baked_mcu_unit(const Vec3i& position, const Vec3i& n, const Vec3i& v, const Material& m,
                            const PowerTable& power, const Lights& lights) {
-  return sum_lights<McuSum, kSpec, kDiffuse, kLights>(
-      {position.x, position.y, position.z}, m, lights,
-      [&](const Vec3i& l) { return model_terms<kModel, McuOps>(n, l, v, power); });
+  const auto terms = [&](const Vec3i& l) { return model_terms<kModel, McuOps>(n, l, v, power); };
+  if constexpr (kLights == LightSet::kWithDomes) {
+    return sum_lights<McuSum, kSpec, kDiffuse, kLights>({position.x, position.y, position.z}, m,
+                                                        lights, terms,
+                                                        dome_of<kModel>(n, v, m.shininess_q8));
+  } else {
+    return sum_lights<McuSum, kSpec, kDiffuse, kLights>({position.x, position.y, position.z}, m,
+                                                        lights, terms);
+  }
 }
 
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse, LightSet kLights = LightSet::kAny,

@@ -26,21 +26,22 @@
 namespace spectrast::spectral::fixed {
 
 struct FixedTerms {
-  int32_t cos_in;    // Q2.30, > 0 when lit
-  int32_t specular;  // Q2.30
+  int32_t cos_in;       // Q2.30, > 0 when lit (a dome: its diffuse factor, dome_terms.h)
+  int32_t specular;     // Q2.30
+  int32_t fresnel_cos;  // Q2.30: the incidence cosine k_s is taken at, N.L (a dome: N.V)
 };
 
 template <Model kModel, class Ops>
 inline FixedTerms model_terms(const typename Ops::Vector& n, const typename Ops::Vector& l,
                               const typename Ops::Vector& v, const typename Ops::Power& power) {
   const int32_t c = Ops::dot(n, l);
-  if (c <= 0) return {0, 0};
+  if (c <= 0) return {0, 0, 0};
   if constexpr (kModel == Model::kLambert) {
-    return {c, 0};
+    return {c, 0, c};
   } else if constexpr (kModel == Model::kPhong) {
-    return {c, Ops::lobe(power, Ops::reflect(n, l, c), v)};
+    return {c, Ops::lobe(power, Ops::reflect(n, l, c), v), c};
   } else {
-    return {c, Ops::half_lobe(power, n, Ops::half_vector(l, v))};
+    return {c, Ops::half_lobe(power, n, Ops::half_vector(l, v)), c};
   }
 }
 

@@ -243,7 +243,7 @@ std::string with_lights(const std::string& lights) {
 }
 
 // A hemisphere light is a sky dome and a ground dome, an ambient light two domes of one
-// spectrum (spectral/dome.h); the fixed-point tiers refuse both by name.
+// spectrum (spectral/dome.h), in every mode and tier.
 TEST(Renderer, HemisphereAndAmbientLightsAreDomes) {
   auto hemi = parse(with_lights(R"({"type": "hemisphere", "up": [0, 2, 0], "spectrum": "CIE-D65",
       "irradiance": 1, "ground": {"spectrum": "CIE-A", "irradiance": 0.25}})"));
@@ -266,15 +266,20 @@ TEST(Renderer, HemisphereAndAmbientLightsAreDomes) {
   const size_t centre = 3 * (size_t(24) * 64 + 32), edge = 3 * (size_t(24) * 64 + 45);
   EXPECT_GT(f.rgb[centre + 1], 0.05f);
   EXPECT_NEAR(f.rgb[edge + 1], f.rgb[centre + 1], 1e-5f);
-  scene::RenderOptions fixed;
-  fixed.numeric = scene::Numeric::kFixed;
-  try {
-    scene::Renderer refused(*hemi, fixed);
-    FAIL() << "the fixed tiers took a hemisphere light";
-  } catch (const scene::SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("the fixed-point tiers take directional, point and spot"),
-              std::string::npos)
-        << e.what();
+  // The fixed tiers draw the hemisphere as baked float does, to within their Q8.24 rounding.
+  scene::RenderOptions baked;
+  baked.mode = apps::parse_mode("baked");
+  scene::Frame want;
+  scene::Renderer(*hemi, baked).render(want);
+  for (const scene::Numeric numeric : {scene::Numeric::kFixed, scene::Numeric::kFixedMcu}) {
+    scene::RenderOptions o = baked;
+    o.numeric = numeric;
+    scene::Frame got;
+    scene::Renderer(*hemi, o).render(got);
+    float worst = 0;
+    for (size_t i = 0; i < want.rgb.size(); ++i)
+      worst = std::max(worst, std::fabs(got.rgb[i] - want.rgb[i]));
+    EXPECT_LT(worst, 2e-4f) << to_string(numeric);
   }
 }
 

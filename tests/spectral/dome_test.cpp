@@ -9,6 +9,7 @@
 #include <random>
 
 #include "spectral/dome.h"
+#include "spectral/fixed/fixed_plan.h"
 #include "spectral/frame_plan.h"
 #include "tests/spectral/fixture.h"
 
@@ -200,6 +201,52 @@ TEST(DomeLight, StiffCasesStayFiniteAndBounded) {
   const V v = unit({1, 0, 0.02});
   const double exact = exact_lobe(spectral::Model::kPhong, 1000, n, {0, 0, 1}, v);
   EXPECT_NEAR(approx_lobe(spectral::Model::kPhong, 1000, n, {0, 0, 1}, v), exact, 0.08 * 2 / 1001);
+}
+
+// Every fixed-point tier computes the dome's terms in integers (spectral/fixed/dome_terms.h):
+// their colours are baked float's to within the tiers' rounding, for every model, Blinn at n = 1
+// (its lobe integral 4, past Q2.30: carried at a quarter with an attenuation of 4) included.
+TEST(DomeLight, EveryFixedTierRendersTheFloatDome) {
+  namespace fx = spectral::fixed;
+  std::vector<NamedMaterial> materials = one_material_per_model();
+  NamedMaterial rough = materials.back();
+  rough.name = "blinn gold n = 1";
+  rough.material.shininess = 1;
+  materials.push_back(rough);
+  spectral::Light sky;
+  sky.type = spectral::LightType::kDome;
+  sky.direction = {0.2, -1, -0.3};  // its centre up and a little forward
+  sky.spectrum = named("CIE-D65");
+  spectral::Light ground = sky;
+  ground.direction = {-0.2, 1, 0.3};
+  ground.spectrum = named("CIE-A");
+  ground.irradiance = 0.3;
+  const spectral::Light lights[2] = {sky, ground};
+  const spectral::Mat3 to_rgb = spectral::rgb_from_xyz(spectral::kSrgb);
+  for (const auto& [name, m] : materials) {
+    spectral::FramePlan plan;
+    ASSERT_EQ(plan.build(library().observer(), &m, 1, lights, 2, {spectral::Mode::kBaked, 0}, true),
+              spectral::PlanError::kOk);
+    for (const fx::FixedTier tier :
+         {fx::FixedTier::kExact, fx::FixedTier::kFast, fx::FixedTier::kMcu}) {
+      fx::FixedPlan fixed;
+      ASSERT_TRUE(fixed.build(plan, to_rgb, 1.0, true, tier));
+      std::mt19937 rng(13);
+      double worst = 0;
+      for (int k = 0; k < 500; ++k) {
+        const spectral::ShadingInput<float> in = random_input(rng);
+        const spectral::Xyz want = to_rgb * plan.shade(0, in);
+        const fx::Rgb24 got = fixed.shade(0, fx::to_fixed(in));
+        const double g[3] = {fx::from_fixed(got.r, 24), fx::from_fixed(got.g, 24),
+                             fx::from_fixed(got.b, 24)};
+        const double w[3] = {want.x, want.y, want.z};
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(g[c] - w[c]));
+      }
+      // Float's own rounding of the terms (single precision) and the tiers' (the cos^n table,
+      // 3.3e-5 of the lobe; Q8.24 steps) against a white of about 1.
+      EXPECT_LT(worst, 1e-4) << name << ", tier " << int(tier);
+    }
+  }
 }
 
 }  // namespace
