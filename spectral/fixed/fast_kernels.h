@@ -91,11 +91,10 @@ inline int32_t fresnel_at(const BakedPair& p, int32_t cos_in, int c) {
 }
 
 // What a kernel may assume of the scene's lights, chosen where the scene is known (the
-// firmware's generated shade()): kDirectional when every light is directional, so the per-light
-// type test, light vector and attenuation fold away. The same bits as kAny on such lights.
-// kAny: directional, point and spot lights; kDirectional: directional ones only (the light loop's
-// type tests fold away); kWithDomes: kAny and dome lights (dome_terms.h), the host's kernels for
-// hemisphere and ambient lights.
+// firmware's generated shade(), FixedPlan): kAny takes directional, point and spot lights;
+// kDirectional directional ones only, so the per-light type test, light vector and attenuation
+// fold away (the same bits as kAny on such lights); kWithDomes kAny's and dome lights
+// (dome_terms.h), whose test the other two leave out of the light loop.
 enum class LightSet : uint8_t { kAny, kDirectional, kWithDomes };
 
 // The fast tier's colour arithmetic (sum_lights' Ops): a lit light's factors in Q8.24 (its
