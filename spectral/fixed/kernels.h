@@ -154,7 +154,8 @@ inline int32_t lerp_q30(int64_t a, int64_t b, int64_t f) {
 // light lights the point (cos_in > 0). Always inline: GCC 12 otherwise leaves it out of line in
 // the exact tier's kernels, their captures passed through memory (docs/performance-log.md).
 // With kDomes, a dome light's terms and attenuation come from `dome(light, &terms, &atten)`
-// instead (dome_terms.h); without it the loop has no dome test (the firmware's kernels).
+// instead (dome_terms.h); without it the loop has no dome test (the fast and microcontroller
+// tiers where the light set has no dome: the firmware component's kernels).
 struct NoDomes {
   bool operator()(const Light&, FixedTerms*, int32_t*) const { return false; }
 };
