@@ -13,19 +13,11 @@ Light dome_of(const platform::SpectralLibrary& lib, spectral::Vec3 axis) {
   return l;
 }
 
-struct FloatPlans {
-  std::unique_ptr<spectral::FramePlan> mode[3];  // reference, sampled:16, baked
-};
 constexpr const char* kModeNames[3] = {"reference", "sampled:16 float", "baked float"};
 
-FloatPlans float_plans(const platform::SpectralLibrary& lib, const Material& m, const Light& l) {
-  FloatPlans p;
-  const ModeSpec modes[3] = {{Mode::kReference, 0}, {Mode::kSampled, 16}, {Mode::kBaked, 0}};
-  for (int i = 0; i < 3; ++i) {
-    p.mode[i] = std::make_unique<spectral::FramePlan>();
-    p.mode[i]->build(lib.observer(), &m, 1, &l, 1, modes[i], true);
-  }
-  return p;
+// The float plan of mode i (kModeNames' order) among stability_support::plans' own.
+const spectral::FramePlan& mode_plan(const Plans& p, int i) {
+  return i == 0 ? *p.reference : (i == 1 ? *p.sampled : *p.baked);
 }
 
 }  // namespace
@@ -41,36 +33,33 @@ void dome_cases(const platform::SpectralLibrary& lib, std::vector<StabilityCase>
   glossy.model = Model::kPhong;
   glossy.shininess = 1000;
   const Light up = dome_of(lib, {0, 0, 1});
-  const FloatPlans w = float_plans(lib, white, up), s = float_plans(lib, sharp, up),
-                   g = float_plans(lib, glossy, up);
-  const FloatPlans below = float_plans(lib, sharp, dome_of(lib, {0, 0, -1}));
-  const FloatPlans side = float_plans(lib, white, dome_of(lib, {1, 0, 0}));
+  const Plans w = plans(lib, white, up), s = plans(lib, sharp, up), g = plans(lib, glossy, up);
+  const Plans below = plans(lib, sharp, dome_of(lib, {0, 0, -1}));
+  const Plans side = plans(lib, white, dome_of(lib, {1, 0, 0}));
   const auto head_on = input({0, 0, 1}, {0, 0, 5});
   for (int i = 0; i < 3; ++i) {
     const std::string mode = kModeNames[i];
-    const double y_white = w.mode[i]->shade(0, head_on).y;
+    const double y_white = mode_plan(w, i).shade(0, head_on).y;
     // n = 1e6, the mirror direction at the dome's centre: k_s 8 / (n + 1) of the white (dome.h).
     const double want = 0.5 * 8 / (1e6 + 1);
-    const double got = s.mode[i]->shade(0, head_on).y / y_white;
+    const double got = mode_plan(s, i).shade(0, head_on).y / y_white;
     out.push_back(make("dome, Blinn n = 1e6 seen head-on: k_s 8 / (n + 1) (" + mode + ")",
                        "relative error", std::fabs(got / want - 1), i == 0 ? 1e-9 : 1e-6));
     // Grazing views: finite, non-negative and at most the head-on lobe.
     int bad = 0;
-    const double head = g.mode[i]->shade(0, head_on).y;
+    const double head = mode_plan(g, i).shade(0, head_on).y;
     for (const double nv : {1e-7, 1e-5, 1e-3, 1e-2}) {
-      const double y = g.mode[i]->shade(0, input({0, 0, 1}, {5, 0, 5 * nv})).y;
+      const double y = mode_plan(g, i).shade(0, input({0, 0, 1}, {5, 0, 5 * nv})).y;
       bad += std::isfinite(y) && y >= 0 && y <= head * (1 + 1e-6) ? 0 : 1;
     }
     out.push_back(make("dome, Phong n = 1000, grazing view N.V 1e-7..1e-2 (" + mode + ")",
                        "finite, >= 0, <= head-on: violations", bad, 0));
     out.push_back(make("dome below the surface's horizon: black (" + mode + ")", "|Y|",
-                       std::fabs(below.mode[i]->shade(0, head_on).y), 0));
+                       std::fabs(mode_plan(below, i).shade(0, head_on).y), 0));
     out.push_back(make("dome's horizon through the normal: half the white (" + mode + ")",
                        "|Y/Y_white - 1/2|",
-                       std::fabs(side.mode[i]->shade(0, head_on).y / y_white - 0.5), 1e-6));
+                       std::fabs(mode_plan(side, i).shade(0, head_on).y / y_white - 0.5), 1e-6));
   }
-  const Plans fw = plans(lib, white, up), fs = plans(lib, sharp, up);
-  const Plans fb = plans(lib, sharp, dome_of(lib, {0, 0, -1}));
   const struct {
     fx::FixedTier tier;
     const char* name;
@@ -78,12 +67,12 @@ void dome_cases(const platform::SpectralLibrary& lib, std::vector<StabilityCase>
                {fx::FixedTier::kMcu, "baked fixed-mcu (the fast tier past n = 1024)"}};
   for (const auto& [tier, name] : tiers) {
     const double want = 0.5 * 8 / (1e6 + 1);
-    const double got = fixed_y(fs, head_on, tier) / fixed_y(fw, head_on, tier);
+    const double got = fixed_y(s, head_on, tier) / fixed_y(w, head_on, tier);
     out.push_back(
         make(std::string("dome, Blinn n = 1e6 seen head-on: k_s 8 / (n + 1) (") + name + ")",
              "|Y/Y_white - k_s 8 / (n + 1)|", std::fabs(got - want), 1e-6));
     out.push_back(make(std::string("dome below the surface's horizon: black (") + name + ")", "|Y|",
-                       std::fabs(fixed_y(fb, head_on, tier)), 0));
+                       std::fabs(fixed_y(below, head_on, tier)), 0));
   }
 }
 
