@@ -5,6 +5,21 @@
 
 namespace spectrast::geometry {
 
+void append(Mesh& to, const Mesh& from) {
+  const auto base = uint32_t(to.positions.size());
+  if (!from.uvs.empty() || !to.uvs.empty()) {
+    to.uvs.resize(base);
+    if (from.uvs.empty()) {
+      to.uvs.resize(base + from.positions.size(), glm::vec2(0));
+    } else {
+      to.uvs.insert(to.uvs.end(), from.uvs.begin(), from.uvs.end());
+    }
+  }
+  to.positions.insert(to.positions.end(), from.positions.begin(), from.positions.end());
+  to.normals.insert(to.normals.end(), from.normals.begin(), from.normals.end());
+  for (const uint32_t i : from.indices) to.indices.push_back(base + i);
+}
+
 Mesh uv_sphere(float radius, uint32_t segments, uint32_t rings) {
   Mesh m;
   const double pi = std::numbers::pi;

@@ -31,13 +31,14 @@ if(NOT SPECTRAST_HOST_TOOLS)
 endif()
 
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(SDL2 REQUIRED)
 
-add_library(spectrast_platform STATIC png_writer.cpp exr_file.cpp sdl_display.cpp)
+add_library(spectrast_platform STATIC png_writer.cpp image_decode.cpp exr_file.cpp sdl_display.cpp)
 target_include_directories(spectrast_platform PUBLIC ${PROJECT_SOURCE_DIR})
 # platform/ uses raster/ headers only where they do not depend on the tile size, so programs
 # choose which build of the rasterizer (spectrast_raster, or a tile-size variant) they link.
 target_link_libraries(spectrast_platform PUBLIC spectrast_platform_core spectrast_spectral_data
-                      PNG::PNG OpenEXR::OpenEXR SDL2::SDL2
+                      PNG::PNG JPEG::JPEG OpenEXR::OpenEXR SDL2::SDL2
                       spectrast_spectral PRIVATE spectrast_warnings)

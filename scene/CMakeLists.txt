@@ -19,7 +19,7 @@ target_include_directories(spectrast_uplift_fit PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(spectrast_uplift_fit PUBLIC spectrast_spectral PRIVATE spectrast_warnings)
 
 find_package(tinyobjloader REQUIRED)
-add_library(spectrast_scene STATIC mesh_loader.cpp obj_loader.cpp gltf_loader.cpp gltf_accessors.cpp tiny_gltf_impl.cpp scene_parser.cpp light_parser.cpp obj_materials.cpp
+add_library(spectrast_scene STATIC mesh_loader.cpp obj_loader.cpp gltf_loader.cpp gltf_accessors.cpp gltf_textures.cpp kd_texture.cpp texture_parser.cpp tiny_gltf_impl.cpp scene_parser.cpp light_parser.cpp obj_materials.cpp
             spectrum_parser.cpp rgb_spectrum_parser.cpp gltf_materials.cpp gltf_objects.cpp renderer.cpp srgb8_frame.cpp parallel_setup.cpp
            )
 target_include_directories(spectrast_scene PUBLIC ${PROJECT_SOURCE_DIR})

@@ -55,6 +55,34 @@ std::vector<glm::dvec3> GltfAccessors::vec3s(int index, const std::string& where
   return out;
 }
 
+std::vector<glm::dvec2> GltfAccessors::texcoords(int index, const std::string& where) const {
+  const View v = view(index, TINYGLTF_TYPE_VEC2, where);
+  const tinygltf::Accessor& a = m_.accessors[size_t(index)];
+  const bool normalized_int =
+      a.normalized && (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                       v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  if (v.component != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalized_int)
+    fail(where, "expected float, or normalized unsigned byte or short components");
+  std::vector<glm::dvec2> out(v.count);
+  for (size_t i = 0; i < v.count; ++i) {
+    const uint8_t* p = v.base + i * v.stride;
+    if (v.component == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+      float f[2];
+      std::memcpy(f, p, sizeof f);
+      if (!std::isfinite(f[0]) || !std::isfinite(f[1]))
+        fail(where, "element " + std::to_string(i) + " is not finite");
+      out[i] = {f[0], f[1]};
+    } else if (v.component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
+      out[i] = {p[0] / 255.0, p[1] / 255.0};
+    } else {
+      uint16_t q[2];
+      std::memcpy(q, p, sizeof q);
+      out[i] = {q[0] / 65535.0, q[1] / 65535.0};
+    }
+  }
+  return out;
+}
+
 std::vector<uint32_t> GltfAccessors::indices(int index, size_t vertices,
                                              const std::string& where) const {
   const View v = view(index, TINYGLTF_TYPE_SCALAR, where);

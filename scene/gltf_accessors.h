@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "scene/json_reader.h"
@@ -33,6 +34,9 @@ class GltfAccessors {
 
   // Float VEC3 elements of accessor `index`; with `finite`, each one checked to be finite.
   std::vector<glm::dvec3> vec3s(int index, const std::string& where, bool finite) const;
+  // VEC2 texture coordinates of accessor `index` (glTF 2.0 section 3.7.2.1: float, or unsigned
+  // byte or short normalised), each checked to be finite.
+  std::vector<glm::dvec2> texcoords(int index, const std::string& where) const;
   // Unsigned scalar indices of accessor `index`, each below `vertices`.
   std::vector<uint32_t> indices(int index, size_t vertices, const std::string& where) const;
 

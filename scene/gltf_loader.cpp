@@ -1,12 +1,14 @@
 #include "scene/gltf_loader.h"
 
 #include "scene/gltf_accessors.h"
+#include "scene/gltf_textures.h"
 #include "scene/mesh_loader.h"
 #include "scene/tinygltf_config.h"
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -25,9 +27,15 @@ bool mesh_ignores(const std::string& extension) {
 
 class Builder {
  public:
-  Builder(const tinygltf::Model& m, const std::string& file, const std::string& json_path,
-          const JsonReader& r)
-      : m_(m), file_(file), json_path_(json_path), r_(r), acc_(m, file, json_path, r) {}
+  Builder(const tinygltf::Model& m, const std::map<int, std::string>& data_uri_images,
+          const GltfPlace& at)
+      : m_(m),
+        file_(at.file),
+        json_path_(at.json_path),
+        r_(at.r),
+        at_(at),
+        data_uri_images_(data_uri_images),
+        acc_(m, at.file, at.json_path, at.r) {}
 
   GltfMesh build() {
     for (const std::string& e : m_.extensionsRequired) {
@@ -37,13 +45,7 @@ class Builder {
     note_unsupported();
     read_materials();
     for (const int root : roots()) visit(root, glm::dmat4(1.0), 0);
-    for (const GltfPart& part : out_.parts) {  // the merged mesh, part after part
-      geometry::Mesh& m = out_.mesh;
-      const auto base = uint32_t(m.positions.size());
-      m.positions.insert(m.positions.end(), part.mesh.positions.begin(), part.mesh.positions.end());
-      m.normals.insert(m.normals.end(), part.mesh.normals.begin(), part.mesh.normals.end());
-      for (const uint32_t i : part.mesh.indices) m.indices.push_back(base + i);
-    }
+    for (const GltfPart& part : out_.parts) geometry::append(out_.mesh, part.mesh);
     if (out_.mesh.indices.empty()) fail("scenes", "no triangles to draw");
     return std::move(out_);
   }
@@ -83,6 +85,12 @@ class Builder {
       g.alpha_mode = t.alphaMode.empty() ? "OPAQUE" : t.alphaMode;
       g.alpha_cutoff = t.alphaCutoff;
       g.base_color_texture = pbr.baseColorTexture.index >= 0;
+      if (g.base_color_texture) {
+        g.base_texture =
+            gltf_texture(m_, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                         gltf_at("materials", i) + ".pbrMetallicRoughness.baseColorTexture",
+                         data_uri_images_, at_);
+      }
       if (t.extras.IsObject() && t.extras.Has("spectrast_metal") &&
           t.extras.Get("spectrast_metal").IsString()) {
         g.metal = t.extras.Get("spectrast_metal").Get<std::string>();
@@ -237,6 +245,22 @@ class Builder {
     }
   }
 
+  // The primitive's texture coordinates for its material's base colour texture (TEXCOORD_n of
+  // the texture's texCoord), one per POSITION; none when the material has no texture.
+  std::vector<glm::dvec2> texcoords_of(const tinygltf::Primitive& pr, size_t count,
+                                       const std::string& where) const {
+    if (pr.material < 0 || pr.material >= int(out_.materials.size())) return {};
+    const GltfMaterial& g = out_.materials[size_t(pr.material)];
+    if (!g.base_color_texture) return {};
+    const std::string name = "TEXCOORD_" + std::to_string(g.base_texture.texcoord);
+    const auto at = pr.attributes.find(name);
+    if (at == pr.attributes.end())
+      fail(where + ".attributes", "no " + name + " for its material's base colour texture");
+    std::vector<glm::dvec2> uv = acc_.texcoords(at->second, where + ".attributes." + name);
+    if (uv.size() != count) fail(where + ".attributes." + name, "not one per POSITION");
+    return uv;
+  }
+
   void add_primitive(const tinygltf::Primitive& pr, const std::string& where,
                      const glm::dmat4& world) {
     const auto position = pr.attributes.find("POSITION");
@@ -249,6 +273,7 @@ class Builder {
       n = acc_.vec3s(normal->second, where + ".attributes.NORMAL", false);
       if (n.size() != p.size()) fail(where + ".attributes.NORMAL", "not one per POSITION");
     }
+    const std::vector<glm::dvec2> uv = texcoords_of(pr, p.size(), where);
     std::vector<uint32_t> corners;
     if (pr.indices >= 0) {
       corners = acc_.indices(pr.indices, p.size(), where + ".indices");
@@ -290,9 +315,11 @@ class Builder {
     }
     if (!n.empty()) {
       const auto base = uint32_t(m.positions.size());
+      m.uvs.resize(m.positions.size());
       for (size_t i = 0; i < p.size(); ++i) {
         m.positions.push_back(place(p[i]));
         m.normals.push_back(unit[i]);
+        m.uvs.push_back(uv.empty() ? glm::vec2(0) : glm::vec2(uv[i]));
       }
       for (size_t i = 0; i + 2 < tri.size(); i += 3) {
         m.indices.insert(m.indices.end(), {base + tri[i], base + tri[i + (mirror ? 2 : 1)],
@@ -303,7 +330,11 @@ class Builder {
     // No normals: flat ones, as glTF asks (each triangle its own three vertices).
     for (size_t i = 0; i + 2 < tri.size(); i += 3) {
       glm::vec3 a = place(p[tri[i]]), b = place(p[tri[i + 1]]), c = place(p[tri[i + 2]]);
-      if (mirror) std::swap(b, c);
+      const auto uv_at = [&](size_t k) {
+        return uv.empty() ? glm::vec2(0) : glm::vec2(uv[tri[k]]);
+      };
+      glm::vec2 ta = uv_at(i), tb = uv_at(i + 1), tc = uv_at(i + 2);
+      if (mirror) std::swap(b, c), std::swap(tb, tc);
       // In double: a float cross product of far or tiny coordinates can overflow or vanish.
       const glm::dvec3 d = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
       const double len = glm::length(d);
@@ -311,6 +342,8 @@ class Builder {
       const auto base = uint32_t(m.positions.size());
       m.positions.insert(m.positions.end(), {a, b, c});
       m.normals.insert(m.normals.end(), {f, f, f});
+      m.uvs.resize(base);
+      m.uvs.insert(m.uvs.end(), {ta, tb, tc});
       m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
     }
   }
@@ -319,6 +352,8 @@ class Builder {
   const std::string& file_;
   const std::string& json_path_;
   const JsonReader& r_;
+  const GltfPlace at_;
+  const std::map<int, std::string>& data_uri_images_;
   GltfAccessors acc_;
   GltfMesh out_;
   size_t vertices_ = 0;
@@ -341,16 +376,23 @@ bool no_write(std::string*, const std::string&, const std::vector<unsigned char>
   return false;
 }
 
-// Images are the textures' work, not a mesh's: their bytes are left undecoded.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                const unsigned char*, int, void*) {
+// Images are decoded by the materials (gltf_materials.h): a data URI's bytes are kept, by image
+// index, and a buffer view's left for gltf_texture to read with its range checked (tinygltf
+// hands over the view's bytes without checking that they lie inside their buffer).
+bool keep_image(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
+                const unsigned char* bytes, int size, void* data_uri_images) {
+  if (image->bufferView < 0 && size > 0) {
+    (*static_cast<std::map<int, std::string>*>(data_uri_images))[index] =
+        std::string(reinterpret_cast<const char*>(bytes), size_t(size));
+  }
   return true;
 }
 
 GltfMesh parse(const std::string& bytes, const std::string& file, const std::string& base_dir,
                bool files, const std::string& json_path, const JsonReader& r) {
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&skip_image, nullptr);
+  std::map<int, std::string> data_uri_images;
+  loader.SetImageLoader(&keep_image, &data_uri_images);
   if (!files) {
     tinygltf::FsCallbacks none;
     none.FileExists = &no_file;
@@ -372,7 +414,7 @@ GltfMesh parse(const std::string& bytes, const std::string& file, const std::str
     while (!err.empty() && err.back() == '\n') err.pop_back();
     r.fail(json_path, "cannot read glTF file " + file + (err.empty() ? "" : ": " + err));
   }
-  return Builder(model, file, json_path, r).build();
+  return Builder(model, data_uri_images, {file, json_path, r, files}).build();
 }
 
 }  // namespace

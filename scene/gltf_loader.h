@@ -20,8 +20,18 @@
 
 #include "geometry/mesh.h"
 #include "scene/json_reader.h"
+#include "spectral/texture.h"
 
 namespace spectrast::scene {
+
+// A texture as the file gives it (glTF 2.0 sections 3.8.2 to 3.8.4): its image's encoded bytes
+// (PNG or JPEG, decoded by the material's rules) and its sampler.
+struct GltfTexture {
+  int texcoord = 0;   // the primitives' TEXCOORD_n
+  std::string image;  // the image's glTF path ("images[N]"), for messages
+  std::string bytes;
+  spectral::TextureSampler sampler;
+};
 
 // A glTF material's metallic-roughness parameters (glTF 2.0 section 3.9), as the file gives them.
 struct GltfMaterial {
@@ -32,6 +42,7 @@ struct GltfMaterial {
   std::string alpha_mode = "OPAQUE";
   double alpha_cutoff = 0.5;  // MASK: drawn where alpha >= the cutoff
   bool base_color_texture = false;
+  GltfTexture base_texture;  // when base_color_texture
   std::string metal;  // extras.spectrast_metal: "Au", "Ag", "Cu" or "Al", when the file names one
 };
 

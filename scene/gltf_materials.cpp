@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "platform/color_difference.h"
+#include "scene/kd_texture.h"
 #include "scene/rgb_uplift_fit.h"
 
 namespace spectrast::scene {
@@ -46,8 +47,8 @@ double blinn_exponent_of_roughness(double roughness) {
 void note_gltf_material(const GltfMaterial& g, const std::string& file,
                         std::vector<std::string>* notes) {
   const std::string who = file + ": material \"" + g.name + "\"";
-  if (g.base_color_texture)
-    notes->push_back(who + ": its base colour texture is not applied (the factor is)");
+  if (g.base_color_texture && g.metallic >= 0.5)
+    notes->push_back(who + ": its base colour texture is not applied (a metal's k_d is 0)");
   if (g.alpha_mode == "BLEND") notes->push_back(who + ": alpha mode BLEND: drawn opaque");
   if (g.alpha_mode == "MASK" && g.base_color_texture)
     notes->push_back(who + ": alpha mode MASK: its texture's alpha is not applied");
@@ -55,8 +56,8 @@ void note_gltf_material(const GltfMaterial& g, const std::string& file,
 }
 
 spectral::Material material_from_gltf(const GltfMaterial& g, const SpectrumParser& spectra,
-                                      const platform::SpectralLibrary& lib,
-                                      const std::string& path) {
+                                      const platform::SpectralLibrary& lib, const std::string& path,
+                                      const std::string& file, Scene& scene) {
   const std::string who = "glTF material \"" + g.name + "\"";
   spectral::Material m;
   m.model = spectral::Model::kBlinn;
@@ -75,6 +76,16 @@ spectral::Material material_from_gltf(const GltfMaterial& g, const SpectrumParse
   double kd[3];
   for (int c = 0; c < 3; ++c) kd[c] = g.base_color[c] * (1 - kGltfDielectricF0);
   m.kd = spectra.colour(spectral::kSrgb, kd, SpectrumUse::kReflectance, path);
+  if (g.base_color_texture) {
+    const GltfTexture& t = g.base_texture;
+    platform::DecodedImage image;
+    const std::string why = platform::decode_image(reinterpret_cast<const uint8_t*>(t.bytes.data()),
+                                                   t.bytes.size(), &image);
+    const std::string name = file + ": " + t.image;
+    if (!why.empty()) throw SceneError(path + ": " + name + ": " + why);
+    m.kd_texture = add_kd_texture(scene, name, image.width, image.height,
+                                  linear_rgb_of_srgb8(image, kd), t.sampler);
+  }
   m.ks = {spectral::SpecularKind::kSchlick, spectral::Spectrum::constant(kGltfDielectricF0), {}};
   return m;
 }

@@ -5,11 +5,13 @@
 //     Refraction through Rough Surfaces", section 5.2), clamped to [1, 10000];
 //   - metallic below 0.5: a dielectric, k_s Schlick with F0 = 0.04 (glTF's dielectric F0) and
 //     k_d the base colour (linear sRGB, uplifted: rgb_uplift_fit.h) times 1 - F0, so that k_d
-//     plus k_s stays at most 1;
+//     plus k_s stays at most 1; with a base colour texture, k_d is the texture (kd_texture.h:
+//     sRGB decoded, times the factor and 1 - F0, uplifted per texel);
 //   - metallic 0.5 or more: a conductor with exact Fresnel and k_d = 0, its metal the material's
 //     extras.spectrast_metal ("Au", "Ag", "Cu" or "Al"), else the one of the four whose colour at
 //     normal incidence under D65 is nearest the base colour (CIEDE2000).
-// What a rule leaves out (a base colour texture, blending, two-sided drawing) is named in a note;
+// What a rule leaves out (a metal's base colour texture, blending, two-sided drawing, a texture's
+// alpha) is named in a note;
 // alpha mode MASK is applied to the base colour factor's alpha (gltf_masked_out).
 #pragma once
 
@@ -29,10 +31,11 @@ double blinn_exponent_of_roughness(double roughness);
 // material's triangles are not drawn at all (glTF 2.0 section 3.9.5).
 bool gltf_masked_out(const GltfMaterial& m);
 
-// `path` names the scene's place in errors.
+// `path` names the scene's place in errors, `file` the glTF file; a texture is kept in `scene`.
 spectral::Material material_from_gltf(const GltfMaterial& m, const SpectrumParser& spectra,
                                       const platform::SpectralLibrary& lib,
-                                      const std::string& path);
+                                      const std::string& path, const std::string& file,
+                                      Scene& scene);
 
 // What the rules leave out of material m, one note each (`file` names the glTF file).
 void note_gltf_material(const GltfMaterial& m, const std::string& file,

@@ -106,10 +106,17 @@ std::vector<Object> gltf_objects(const Json& j, const std::string& p, const glm:
       GltfMaterial defaults;  // glTF's default material (section 3.9.6)
       defaults.name = "default";
       const GltfMaterial& gm = part.material < 0 ? defaults : g.materials[size_t(part.material)];
-      char key[256];
-      std::snprintf(key, sizeof key, "%.9g %.9g %.9g %.9g %.9g %s", gm.base_color[0],
+      char numbers[256];
+      std::snprintf(numbers, sizeof numbers, "%.9g %.9g %.9g %.9g %.9g %s", gm.base_color[0],
                     gm.base_color[1], gm.base_color[2], gm.metallic, gm.roughness,
                     gm.metal.c_str());
+      std::string key = numbers;
+      if (gm.base_color_texture) {  // the same image through another sampler is another texture
+        const spectral::TextureSampler& s = gm.base_texture.sampler;
+        key += " " + gm.base_texture.image + " " + std::to_string(int(s.wrap_s)) +
+               std::to_string(int(s.wrap_t)) + std::to_string(int(s.mag)) +
+               std::to_string(int(s.min)) + std::to_string(int(s.mip));
+      }
       note_gltf_material(gm, file, &scene.notes);
       if (gltf_masked_out(gm)) {
         scene.notes.push_back(file + ": material \"" + name +
@@ -118,7 +125,8 @@ std::vector<Object> gltf_objects(const Json& j, const std::string& p, const glm:
       }
       if (!made.count(key)) {
         const std::string mp = child(p, "gltf");
-        scene.materials.push_back(material_from_gltf(gm, c.spectra, c.lib, r.file() + ": " + mp));
+        scene.materials.push_back(
+            material_from_gltf(gm, c.spectra, c.lib, r.file() + ": " + mp, file, scene));
         scene.material_names.push_back(file + "#" + name);
         if (scene.materials.size() > spectral::kMaxMaterials)
           r.fail(mp, "the glTF file's distinct materials pass the scene's 32");

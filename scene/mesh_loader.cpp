@@ -21,9 +21,12 @@ void flat_triangle(geometry::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
   m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
 }
 
+// Two triangles, a b c and a c d, textured as an image whose bottom-left corner is at a, bottom
+// right at b and top-right at c.
 void quad(geometry::Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
   flat_triangle(m, a, b, c);
   flat_triangle(m, a, c, d);
+  m.uvs.insert(m.uvs.end(), {{0, 1}, {1, 1}, {1, 0}, {0, 1}, {1, 0}, {0, 0}});
 }
 
 }  // namespace

@@ -17,9 +17,9 @@ geometry::Mesh load_mesh(const JsonReader& r, const Json& j, const std::string& 
 std::string read_mesh_file(const std::string& file, const char* kind, const std::string& json_path,
                            const JsonReader& r);
 
-// Reads an OBJ file (scene/obj_loader.cpp): one vertex per distinct position and normal of its
-// face corners; a corner without a normal (or with one that is not a direction) takes the
-// crease-angle rule of geometry/crease_normals.h. Throws SceneError.
+// Reads an OBJ file (scene/obj_loader.cpp): one vertex per distinct position, normal and texture
+// coordinate of its face corners; a corner without a normal (or with one that is not a direction)
+// takes the crease-angle rule of geometry/crease_normals.h. Throws SceneError.
 geometry::Mesh load_obj(const std::string& file, const std::string& json_path, const JsonReader& r);
 // The same from the file's text (`file` names it in messages).
 geometry::Mesh load_obj_text(const std::string& text, const std::string& file,
@@ -30,7 +30,7 @@ struct ObjMaterial {
   std::string name;
   double kd[3] = {0, 0, 0}, ks[3] = {0, 0, 0};  // Kd, Ks
   double ns = 1;                                // Ns, the specular exponent
-  bool diffuse_texture = false;                 // map_Kd (not applied yet: noted)
+  std::string diffuse_texture;                  // map_Kd's file, relative to the OBJ's folder
 };
 // The triangles of one usemtl material (material -1: faces before any usemtl).
 struct ObjPart {

@@ -1,7 +1,8 @@
-// Wavefront OBJ meshes (tinyobjloader), indexed: each distinct (position, normal) pair of the
-// file's face corners is one vertex, so a mesh is transformed once per vertex, not once per face
-// around it. Corners without a usable normal in the file take geometry/crease_normals.h's. With
-// their MTL materials (load_obj_parts): one mesh per usemtl material.
+// Wavefront OBJ meshes (tinyobjloader), indexed: each distinct (position, normal, texture
+// coordinate) of the file's face corners is one vertex, so a mesh is transformed once per vertex,
+// not once per face around it. Corners without a usable normal in the file take
+// geometry/crease_normals.h's. With their MTL materials (load_obj_parts): one mesh per usemtl
+// material.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -29,7 +30,8 @@ glm::vec3 unit_normal(const float* n) {
 
 struct Corner {
   uint32_t position;
-  int32_t normal;  // the file's normal index, or -1: none given, or not a direction
+  int32_t normal;    // the file's normal index, or -1: none given, or not a direction
+  int32_t texcoord;  // the file's vt index, or -1
 };
 
 // The file's faces as one mesh; face_material (when given) takes each triangle's material id.
@@ -38,6 +40,7 @@ geometry::Mesh build_mesh(const tinyobj::ObjReader& reader, const std::string& f
                           std::vector<int>* face_material) {
   const tinyobj::attrib_t& a = reader.GetAttrib();
   const size_t position_count = a.vertices.size() / 3, normal_count = a.normals.size() / 3;
+  const size_t texcoord_count = a.texcoords.size() / 2;
   std::vector<Corner> corners;
   std::vector<glm::vec3> file_normals(normal_count);  // zero where not a direction
   for (size_t n = 0; n < normal_count; ++n) file_normals[n] = unit_normal(&a.normals[3 * n]);
@@ -60,10 +63,17 @@ geometry::Mesh build_mesh(const tinyobj::ObjReader& reader, const std::string& f
                file + ": a face refers to normal " + std::to_string(int64_t{idx.normal_index} + 1) +
                    ", which does not exist (the file has " + std::to_string(normal_count) + ")");
       }
+      if (idx.texcoord_index >= 0 && size_t(idx.texcoord_index) >= texcoord_count) {
+        r.fail(json_path, file + ": a face refers to texture coordinate " +
+                              std::to_string(int64_t{idx.texcoord_index} + 1) +
+                              ", which does not exist (the file has " +
+                              std::to_string(texcoord_count) + ")");
+      }
       const bool has =
           idx.normal_index >= 0 && file_normals[size_t(idx.normal_index)] != glm::vec3(0);
       every_corner_has_a_normal = every_corner_has_a_normal && has;
-      corners.push_back({uint32_t(idx.vertex_index), has ? idx.normal_index : -1});
+      corners.push_back(
+          {uint32_t(idx.vertex_index), has ? idx.normal_index : -1, idx.texcoord_index});
     }
   }
   if (corners.empty()) r.fail(json_path, file + ": no faces");
@@ -78,12 +88,15 @@ geometry::Mesh build_mesh(const tinyobj::ObjReader& reader, const std::string& f
     computed = geometry::crease_normals(positions, corner_position);
   }
 
-  // One vertex per (position, file normal) and per (position, computed normal's bits): corners
-  // whose crease sums took the same faces have the same bits and share a vertex.
+  // One vertex per (position, file normal, vt) and per (position, computed normal's bits, vt):
+  // corners whose crease sums took the same faces have the same bits and share a vertex. A file
+  // with vt lines gives every vertex texture coordinates ((0, 0) where a corner has none), with
+  // v turned to glTF's convention (OBJ's v = 0 is the image's bottom row).
   geometry::Mesh m;
   m.indices.reserve(corners.size());
-  std::unordered_map<uint64_t, uint32_t> file_vertex;
-  std::map<std::tuple<uint32_t, uint32_t, uint32_t, uint32_t>, uint32_t> computed_vertex;
+  const bool textured = texcoord_count > 0;
+  std::map<std::tuple<uint32_t, int32_t, int32_t>, uint32_t> file_vertex;
+  std::map<std::tuple<uint32_t, uint32_t, uint32_t, uint32_t, int32_t>, uint32_t> computed_vertex;
   const auto bits = [](float f) {
     uint32_t u;
     static_assert(sizeof u == sizeof f);
@@ -99,17 +112,22 @@ geometry::Mesh build_mesh(const tinyobj::ObjReader& reader, const std::string& f
     if (c.normal >= 0) {
       normal = file_normals[size_t(c.normal)];
       const auto [at, inserted] =
-          file_vertex.try_emplace(uint64_t(c.position) << 32 | uint32_t(c.normal), next);
+          file_vertex.try_emplace(std::make_tuple(c.position, c.normal, c.texcoord), next);
       added = inserted, index = at->second;
     } else {
       normal = computed[k];
       const auto [at, inserted] = computed_vertex.try_emplace(
-          std::make_tuple(c.position, bits(normal.x), bits(normal.y), bits(normal.z)), next);
+          std::make_tuple(c.position, bits(normal.x), bits(normal.y), bits(normal.z), c.texcoord),
+          next);
       added = inserted, index = at->second;
     }
     if (added) {
       m.positions.push_back(positions[c.position]);
       m.normals.push_back(normal);
+      if (textured) {
+        const float* t = c.texcoord >= 0 ? &a.texcoords[2 * size_t(c.texcoord)] : nullptr;
+        m.uvs.push_back(t != nullptr ? glm::vec2(t[0], 1 - t[1]) : glm::vec2(0));
+      }
     }
     m.indices.push_back(index);
   }
@@ -129,6 +147,7 @@ geometry::Mesh part_of(const geometry::Mesh& m, const std::vector<int>& face_mat
       if (added) {
         part.positions.push_back(m.positions[i]);
         part.normals.push_back(m.normals[i]);
+        if (!m.uvs.empty()) part.uvs.push_back(m.uvs[i]);
       }
       part.indices.push_back(at->second);
     }
@@ -188,7 +207,7 @@ ObjFile load_obj_parts(const std::string& file, const std::string& json_path, co
     o.name = m.name;
     for (int c = 0; c < 3; ++c) o.kd[c] = m.diffuse[c], o.ks[c] = m.specular[c];
     o.ns = m.shininess;
-    o.diffuse_texture = !m.diffuse_texname.empty();
+    o.diffuse_texture = m.diffuse_texname;
     out.materials.push_back(o);
   }
   std::vector<int> order;

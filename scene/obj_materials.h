@@ -4,7 +4,8 @@
 //   - k_d = Kd, linear sRGB, uplifted as a reflectance (rgb_uplift_fit.h), each channel clamped
 //     to [0, 1];
 //   - k_s = Ks the same way, a constant (no Fresnel: MTL has none); none where Ks is black.
-// A map_Kd texture is not applied yet (the Kd factor is), and is named in a note.
+//   - a map_Kd texture (PNG or JPEG, beside the OBJ file) is k_d, times Kd (kd_texture.h).
+// MTL's texture options (-clamp, -o, -s ...) are not read: the texture repeats.
 #pragma once
 
 #include <string>
@@ -16,9 +17,11 @@
 
 namespace spectrast::scene {
 
-// `path` names the scene's place in errors.
+// `path` names the scene's place in errors; a texture is read beside `obj_file` and kept in
+// `scene`.
 spectral::Material material_from_mtl(const ObjMaterial& m, const SpectrumParser& spectra,
-                                     const std::string& path);
+                                     const std::string& path, const std::string& obj_file,
+                                     Scene& scene);
 
 // The objects of an OBJ entry without a "material" (j at JSON pointer p, its mesh {"obj":
 // FILE}): one per usemtl material of the file, each with the material of the rules above (one

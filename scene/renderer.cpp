@@ -1,5 +1,6 @@
 #include "scene/renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -65,6 +66,13 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
         "--spectral-channels needs per-band radiance: use --spectral reference or sampled:N with "
         "--numeric float (baked sums over wavelength before the frame)");
   }
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    if (scene.materials[m].kd_texture != nullptr && is_fixed(options.numeric)) {
+      throw SceneError(scene.path + ": material \"" + scene.material_names[m] +
+                       "\" has a texture, which the fixed-point tiers do not take yet: render "
+                       "it with --numeric float");
+    }
+  }
   plan_ = std::make_unique<spectral::FramePlan>();
   const spectral::PlanError e =
       plan_->build(*scene.observer, scene.materials.data(), uint32_t(scene.materials.size()),
@@ -77,8 +85,23 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
     fixed_->build(*plan_, output_.rgb_from_xyz, 1.0, options.specialize,
                   fixed_tier(options.numeric));
   }
-  for (const Object& o : scene.objects) {
+  bool textured = false;
+  for (const spectral::Material& m : scene.materials) textured = textured || m.kd_texture;
+  for (size_t k = 0; k < scene.objects.size(); ++k) {
+    const Object& o = scene.objects[k];
     const uint32_t base = uint32_t(positions_.size());
+    if (scene.materials[o.material].kd_texture != nullptr && o.mesh.uvs.empty()) {
+      throw SceneError(scene.path + ": /objects/" + std::to_string(k) + ": its material \"" +
+                       scene.material_names[o.material] +
+                       "\" has a texture and its mesh has no texture coordinates");
+    }
+    if (textured) {
+      if (o.mesh.uvs.empty()) {
+        uvs_.resize(uvs_.size() + o.mesh.positions.size(), glm::vec2(0));
+      } else {
+        uvs_.insert(uvs_.end(), o.mesh.uvs.begin(), o.mesh.uvs.end());
+      }
+    }
     positions_.insert(positions_.end(), o.mesh.positions.begin(), o.mesh.positions.end());
     normals_.insert(normals_.end(), o.mesh.normals.begin(), o.mesh.normals.end());
     for (uint32_t i : o.mesh.indices) indices_.push_back(base + i);
@@ -91,12 +114,28 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options)
   config_ = make_raster_config(scene, options, uint32_t(positions_.size()),
                                uint32_t(indices_.size() / 3));
   pool_ = std::make_unique<platform::ThreadPool>(options.threads);
+  bake_texel_responses();
   const raster::ConfigError ce =
       setup_.init(config_, indices_, uint32_t(positions_.size()), pool_->size());
   if (ce != raster::ConfigError::kOk) throw SceneError(scene.path + ": " + raster::to_string(ce));
 }
 
 Renderer::~Renderer() = default;
+
+void Renderer::bake_texel_responses() {
+  texel_responses_.clear();
+  for (uint32_t m = 0; m < plan_->material_count(); ++m) {
+    if (!plan_->needs_texel_responses(m)) continue;
+    std::vector<float>& storage = texel_responses_.emplace_back(plan_->texel_response_floats(m));
+    const uint32_t texels = plan_->prepared_material(m).kd_texture->shape.texel_count;
+    constexpr uint32_t kChunk = 4096;
+    pool_->run((texels + kChunk - 1) / kChunk, [&](unsigned, uint32_t chunk) {
+      const uint32_t first = chunk * kChunk;
+      plan_->bake_texel_responses(m, first, std::min(texels, first + kChunk), storage.data());
+    });
+    plan_->set_texel_responses(m, storage.data());
+  }
+}
 
 void Renderer::set_eye(glm::vec3 eye) {
   eye_ = eye;
@@ -195,7 +234,13 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
                    scene_.camera.near_plane,
                    scene_.camera.far_plane,
                    samples,
-                   &saturated};
+                   &saturated,
+                   &uvs_,
+                   &clip_,
+                   &window_,
+                   2.0f / float(w),
+                   screen ? 1.0f : -2.0f / float(h)};
+  if (screen) ctx.pixel_scale_x = 1;
   if (fixed_ && !aovs && !screen) {
     run(FixedBlockShader{&ctx}, FixedRgbTarget{&frame}, progress);
   } else if (fixed_) {

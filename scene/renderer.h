@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -120,6 +121,8 @@ class Renderer {
   unsigned threads() const { return pool_->size(); }
 
  private:
+  // The texel responses of the textured materials whose kernels are baked (frame_plan.h).
+  void bake_texel_responses();
   template <class Shader, class Target>
   void run(const Shader& shader, Target target,
            const std::function<void(uint32_t, uint32_t)>& progress);
@@ -132,6 +135,8 @@ class Renderer {
   std::unique_ptr<spectral::fixed::FixedPlan> fixed_;
   // The scene merged into one mesh; prim ids index its triangles.
   std::vector<glm::vec3> positions_, normals_;
+  std::vector<glm::vec2> uvs_;  // when some material is textured
+  std::deque<std::vector<float>> texel_responses_;
   std::vector<spectral::fixed::Vec3> positions_q16_, normals_q30_;  // the fixed path's attributes
   std::vector<uint32_t> indices_, material_of_;
   std::vector<raster::ClipVertex> clip_;

@@ -67,7 +67,12 @@ struct RgbBlockShader : RgbShader {
       in.nz[i] = b0[i] * nv[0].z + b1[i] * nv[1].z + b2[i] * nv[2].z;
     }
     spectral::XyzBlock xyz;
-    x.plan->shade_block((*x.material_of)[f.prim], in, &xyz);
+    const uint32_t material = (*x.material_of)[f.prim];
+    if (const spectral::SpectralTexture* texture = kd_texture_of(x, material)) {
+      shade_textured(f, in, *texture, material, &xyz);
+    } else {
+      x.plan->shade_block(material, in, &xyz);
+    }
     const float(*m)[3] = rgb_from_xyz;
     spectral::XyzBlock rgb;  // the output's channels, lane by lane, then interleaved
     for (int i = 0; i < n; ++i) {
@@ -76,6 +81,23 @@ struct RgbBlockShader : RgbShader {
       rgb.z[i] = m[2][0] * xyz.x[i] + m[2][1] * xyz.y[i] + m[2][2] * xyz.z[i];
     }
     for (int i = 0; i < n; ++i) out[i] = {{rgb.x[i], rgb.y[i], rgb.z[i]}};
+  }
+
+  // A textured material's block, a point at a time (the plan's block kernels take the material's
+  // own k_d).
+  void shade_textured(const raster::FragmentBlock& f, const spectral::ShadingBlock& in,
+                      const spectral::SpectralTexture& texture, uint32_t material,
+                      spectral::XyzBlock* xyz) const {
+    const ShadeContext& x = *full.ctx;
+    const TriangleTexcoords t = texcoords_of(x, f.prim);
+    for (int i = 0; i < in.count; ++i) {
+      const float b[3] = {f.bary[0][i], f.bary[1][i], f.bary[2][i]};
+      const spectral::Xyz v = x.plan->shade_textured(
+          material,
+          {{in.px[i], in.py[i], in.pz[i]}, {in.nx[i], in.ny[i], in.nz[i]}, {in.ex, in.ey, in.ez}},
+          texture_footprint_at(t, b, texture.shape));
+      xyz->x[i] = float(v.x), xyz->y[i] = float(v.y), xyz->z[i] = float(v.z);
+    }
   }
 };
 

@@ -11,6 +11,7 @@
 
 #include "geometry/mesh.h"
 #include "platform/spectral_data.h"
+#include "scene/kd_texture.h"
 #include "scene/scene_error.h"
 #include "spectral/color_space.h"
 #include "spectral/frame_plan.h"
@@ -74,6 +75,7 @@ struct Scene {
   // Backing storage of tabulated spectra and lines (stable addresses).
   std::deque<platform::TabulatedSpectrum> tables;
   std::deque<std::vector<spectral::Line>> lines;
+  std::deque<KdTexture> textures;  // materials' kd_texture point into these
 
   uint32_t triangle_count() const;
   spectral::Xyz scene_white() const;  // XYZ of the first light alone (for adaptation)

@@ -12,6 +12,7 @@
 #include "scene/obj_materials.h"
 #include "scene/scene.h"
 #include "scene/spectrum_parser.h"
+#include "scene/texture_parser.h"
 
 namespace spectrast::scene {
 namespace {
@@ -227,10 +228,21 @@ class Parser {
     m.model = model == "phong"   ? spectral::Model::kPhong
               : model == "blinn" ? spectral::Model::kBlinn
                                  : spectral::Model::kLambert;
-    m.kd = j.contains("kd") ? spectra_.parse(j["kd"], child(p, "kd"), SpectrumUse::kReflectance)
-                            : spectral::Spectrum::constant(0);
+    double texture_peak = 0;
+    if (j.contains("kd") && is_texture(j["kd"])) {
+      m.kd_texture = parse_kd_texture(r_, j["kd"], child(p, "kd"), spectra_, scene_, &texture_peak);
+    } else {
+      m.kd = j.contains("kd") ? spectra_.parse(j["kd"], child(p, "kd"), SpectrumUse::kReflectance)
+                              : spectral::Spectrum::constant(0);
+    }
     if (j.contains("ks")) m.ks = specular(j["ks"], child(p, "ks"));
-    check_energy(m, p);
+    if (m.kd_texture != nullptr) {  // checked with the largest k_d a texel can have
+      spectral::Material bound = m;
+      bound.kd = spectral::Spectrum::constant(texture_peak);
+      check_energy(bound, p);
+    } else {
+      check_energy(m, p);
+    }
     if (j.contains("shininess"))
       m.shininess = r_.number_in(j["shininess"], child(p, "shininess"), 1, 1e6);
     scene_.material_names.push_back(name);

@@ -13,7 +13,7 @@ all=0
 packages=(
   build-essential cmake pkg-config git
   googletest libgtest-dev libgmock-dev libbenchmark-dev
-  libglm-dev libpng-dev liblcms2-dev colord-data
+  libglm-dev libpng-dev libjpeg-dev liblcms2-dev colord-data
   nlohmann-json3-dev libopenexr-dev openexr libcli11-dev libtinyobjloader-dev libsdl2-dev
   libgpiod-dev libosmesa6-dev libmeshoptimizer-dev libtinygltf-dev
 )

@@ -54,9 +54,10 @@ Xyz shade_baked(const ShadingInput<float>& in, const BakedMaterial& m,
     const BakedPair& p = m.pair[li];
     const float cd = float(t.cos_in) * atten, cs = float(t.specular) * atten;
     if constexpr (kDiffuse) {
-      x += cd * p.kd[0];
-      y += cd * p.kd[1];
-      z += cd * p.kd[2];
+      const float* kd = in.kd_per_light != nullptr ? in.kd_per_light + 3 * li : p.kd;
+      x += cd * kd[0];
+      y += cd * kd[1];
+      z += cd * kd[2];
     }
     if constexpr (kSpec == BakedSpecular::kConstant) {
       x += cs * p.ks[0];

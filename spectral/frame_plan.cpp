@@ -87,6 +87,10 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
   samples_.compact(keep);
   samples_dropped_ = before - samples_.count();
 
+  for (uint32_t i = 0; i < samples_.count(); ++i) {
+    t_d_[i] = uplift_t(samples_[i].nm);
+    t_f_[i] = float(t_d_[i]);
+  }
   prepare_samples(samples_, &weights_d_);
   prepare_samples(samples_, &weights_f_);
   lights_d_.count = lights_f_.count = light_count;
@@ -97,7 +101,9 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
     prepare_light(o, samples_, lights[l], &lights_d_.light[l]);
     prepare_light(o, samples_, lights[l], &lights_f_.light[l]);
   }
+  groups_ = group_light_spectra(lights_d_, samples_.count());
   for (uint32_t m = 0; m < material_count; ++m) {
+    responses_[m] = nullptr;
     PreparedMaterial<double>& md = materials_d_[m];
     prepare_material(samples_, materials[m], &md);
     prepare_material(samples_, materials[m], &materials_f_[m]);
@@ -108,6 +114,7 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
     d.kernel_model = md.specular == SpecularKind::kNone ? Model::kLambert : md.model;
     d.diffuse = md.has_diffuse;
     d.general = !specialize;
+    d.textured = md.kd_texture != nullptr;
     d.band_sums_baked = mode.mode == Mode::kSampled && specialize &&
                         baked_specular_of(md.specular) != BakedSpecular::kTable;
     reference_kernels_[m] = specialize
@@ -120,22 +127,30 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
       bake_material(md, lights_d_, weights_d_, &baked_[m]);
       baked_kernels_[m] = specialize ? baked_kernel(md.model, baked_[m].specular, md.has_diffuse)
                                      : &shade_baked_general;
-      // The block kernels take lights with a direction; a dome's terms (dome.h) are the one-point
-      // kernels' alone, so a scene with a dome shades its blocks a point at a time.
+      // The block kernels take lights with a direction and the material's own k_d; a dome's
+      // terms (dome.h) and a texture's k_d are the one-point kernels' alone, so a scene with a
+      // dome, or a textured material, shades its blocks a point at a time.
       baked_block_kernels_[m] =
-          specialize && !has_dome ? baked_block_kernel(md.model, baked_[m].specular, md.has_diffuse)
-                                  : nullptr;
+          specialize && !has_dome && !d.textured
+              ? baked_block_kernel(md.model, baked_[m].specular, md.has_diffuse)
+              : nullptr;
     }
   }
   return PlanError::kOk;
 }
 
-Xyz FramePlan::shade_radiance(uint32_t m, const ShadingInput<float>& in, float* out) const {
+Xyz FramePlan::shade_radiance(uint32_t m, const ShadingInput<float>& in, float* out,
+                              const TextureFootprint* kd_footprint) const {
   const PreparedSamples<double>& s = weights_d_;
   double radiance[kMaxSamples];
-  const ShadingInput<double> d{{in.position.x, in.position.y, in.position.z},
-                               {in.normal.x, in.normal.y, in.normal.z},
-                               {in.eye.x, in.eye.y, in.eye.z}};
+  ShadingInput<double> d{{in.position.x, in.position.y, in.position.z},
+                         {in.normal.x, in.normal.y, in.normal.z},
+                         {in.eye.x, in.eye.y, in.eye.z}};
+  double kd[kMaxSamples];
+  if (materials_d_[m].kd_texture != nullptr && kd_footprint != nullptr) {
+    texture_kd<double>(*materials_d_[m].kd_texture, *kd_footprint, t_d_, s.count, kd);
+    d.kd_samples = kd;
+  }
   shade_spectral_radiance(d, materials_d_[m], lights_d_, materials_d_[m].specular, radiance);
   Xyz xyz;
   for (uint32_t i = 0; i < s.count; ++i) {
@@ -174,6 +189,47 @@ void FramePlan::shade_block(uint32_t m, const ShadingBlock& in, XyzBlock* out) c
         m, {{in.px[i], in.py[i], in.pz[i]}, {in.nx[i], in.ny[i], in.nz[i]}, {in.ex, in.ey, in.ez}});
     out->x[i] = float(xyz.x), out->y[i] = float(xyz.y), out->z[i] = float(xyz.z);
   }
+}
+
+bool FramePlan::needs_texel_responses(uint32_t m) const {
+  return decisions_[m].textured && (mode_.mode == Mode::kBaked || decisions_[m].band_sums_baked);
+}
+
+size_t FramePlan::texel_response_floats(uint32_t m) const {
+  if (!needs_texel_responses(m)) return 0;
+  return size_t(3) * groups_.count * materials_d_[m].kd_texture->shape.texel_count;
+}
+
+void FramePlan::bake_texel_responses(uint32_t m, uint32_t first, uint32_t end,
+                                     float* storage) const {
+  spectral::bake_texel_responses(*materials_d_[m].kd_texture, first, end, lights_d_, weights_d_,
+                                 t_d_, groups_, storage);
+}
+
+Xyz FramePlan::shade_textured(uint32_t m, const ShadingInput<float>& in,
+                              const TextureFootprint& f) const {
+  const SpectralTexture& tex = *materials_d_[m].kd_texture;
+  if (mode_.mode == Mode::kReference) {
+    double kd[kMaxSamples];
+    texture_kd<double>(tex, f, t_d_, weights_d_.count, kd);
+    ShadingInput<double> d{{in.position.x, in.position.y, in.position.z},
+                           {in.normal.x, in.normal.y, in.normal.z},
+                           {in.eye.x, in.eye.y, in.eye.z}};
+    d.kd_samples = kd;
+    return reference_kernels_[m](d, materials_d_[m], lights_d_, weights_d_);
+  }
+  ShadingInput<float> t = in;
+  if (mode_.mode == Mode::kSampled && !decisions_[m].band_sums_baked) {
+    float kd[kMaxSamples];
+    texture_kd<float>(tex, f, t_f_, weights_f_.count, kd);
+    t.kd_samples = kd;
+    return sampled_kernels_[m](t, materials_f_[m], lights_f_, weights_f_);
+  }
+  if (responses_[m] == nullptr) return {};  // set_texel_responses was not called: no k_d
+  float kd[3 * kMaxLights];
+  texture_kd_per_light(responses_[m], groups_, lights_f_.count, f, kd);
+  t.kd_per_light = kd;
+  return baked_kernels_[m](t, baked_[m], lights_f_);
 }
 
 }  // namespace spectrast::spectral

@@ -10,6 +10,7 @@
 
 #include "spectral/bake.h"
 #include "spectral/bake_block.h"
+#include "spectral/texture_kd.h"
 
 namespace spectrast::spectral {
 
@@ -44,6 +45,7 @@ struct MaterialDecision {
   // grid (no Fresnel term, so the shading is linear in every spectrum and the per-light sums are
   // exact up to rounding): the frame runs baked's kernels on the bands' coefficients.
   bool band_sums_baked;
+  bool textured;  // k_d from a texture (texture_kd.h)
 };
 
 enum class PlanError : uint8_t { kOk, kTooManyMaterials, kTooManyLights, kTooManyLines, kBadBands };
@@ -72,8 +74,22 @@ class FramePlan {
   const SpectralSamples& samples() const { return samples_; }
 
   // Per-sample radiance I_i of material m at one point (reference and sampled modes), written to
-  // out[0 .. sample_count()); returns its XYZ. For spectral outputs.
-  Xyz shade_radiance(uint32_t m, const ShadingInput<float>& in, float* out) const;
+  // out[0 .. sample_count()); returns its XYZ. For spectral outputs. A textured material takes
+  // its k_d from the footprint (required for one).
+  Xyz shade_radiance(uint32_t m, const ShadingInput<float>& in, float* out,
+                     const TextureFootprint* kd_footprint = nullptr) const;
+
+  // Textured materials (decision(m).textured). shade_textured shades one point whose k_d is the
+  // texture's over the footprint. Where the plan's kernel is baked (baked mode, sampled with
+  // band_sums_baked), it blends texel responses that the host bakes before the first frame:
+  // texel_response_floats(m) floats of storage it owns, filled by bake_texel_responses (in
+  // parallel over texel ranges if it likes) and handed over by set_texel_responses.
+  Xyz shade_textured(uint32_t m, const ShadingInput<float>& in, const TextureFootprint& f) const;
+  bool needs_texel_responses(uint32_t m) const;
+  size_t texel_response_floats(uint32_t m) const;
+  void bake_texel_responses(uint32_t m, uint32_t first, uint32_t end, float* storage) const;
+  void set_texel_responses(uint32_t m, const float* storage) { responses_[m] = storage; }
+  const TextureLightGroups& texture_light_groups() const { return groups_; }
 
   // The prepared data, for the fixed-point plan (fixed/fixed_plan.h).
   const PreparedMaterial<double>& prepared_material(uint32_t m) const { return materials_d_[m]; }
@@ -99,6 +115,11 @@ class FramePlan {
   PreparedMaterial<double> materials_d_[kMaxMaterials];
   PreparedMaterial<float> materials_f_[kMaxMaterials];
   BakedMaterial baked_[kMaxMaterials];
+  // Textures: each sample's uplift t (texture_kd.h), the lights' spectra and the responses.
+  double t_d_[kMaxSamples];
+  float t_f_[kMaxSamples];
+  TextureLightGroups groups_;
+  const float* responses_[kMaxMaterials] = {};
 };
 
 // The specialised kernels, by the decisions that select them.

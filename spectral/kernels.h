@@ -22,6 +22,10 @@ struct ShadingInput {
   V3<T> position;
   V3<T> normal;  // interpolated, any length (zero gives black)
   V3<T> eye;
+  // A textured material's k_d here (texture_kd.h), null for the material's own: per spectral
+  // sample in the spectral kernels; K_d,l per light, 3 each, in the baked ones (bake.h).
+  const T* kd_samples = nullptr;
+  const T* kd_per_light = nullptr;
 };
 
 // Unit vector to the light and its attenuation; false when the point is at the light.
@@ -63,6 +67,7 @@ Xyz shade_spectral(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
                    const PreparedLights<T>& lights, const PreparedSamples<T>& s) {
   V3<T> n = in.normal, v = in.eye - in.position;
   if (!normalize(n) || !normalize(v)) return {};
+  const T* kd = in.kd_samples != nullptr ? in.kd_samples : m.kd;
   T x = 0, y = 0, z = 0;
   for (uint32_t li = 0; li < lights.count; ++li) {
     const PreparedLight<T>& light = lights.light[li];
@@ -72,7 +77,7 @@ Xyz shade_spectral(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
     const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
     for (uint32_t i = 0; i < s.count; ++i) {
       T r = 0;
-      if constexpr (kDiffuse) r += m.kd[i] * cd;
+      if constexpr (kDiffuse) r += kd[i] * cd;
       if constexpr (kSpec != SpecularKind::kNone)
         r += T(specular_at<kSpec>(m, i, t.fresnel_cos)) * cs;
       const T e = light.power[i] * r;
@@ -93,6 +98,7 @@ void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T
   for (uint32_t i = 0; i < count; ++i) out[i] = 0;
   V3<T> n = in.normal, v = in.eye - in.position;
   if (!normalize(n) || !normalize(v)) return;
+  const T* kd = in.kd_samples != nullptr ? in.kd_samples : m.kd;
   for (uint32_t li = 0; li < lights.count; ++li) {
     const PreparedLight<T>& light = lights.light[li];
     LightTerms t;
@@ -129,7 +135,7 @@ void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T
           ks = specular_at<SpecularKind::kConductor>(m, i, t.fresnel_cos);
           break;
       }
-      out[i] += light.power[i] * (m.kd[i] * cd + T(ks) * cs);
+      out[i] += light.power[i] * (kd[i] * cd + T(ks) * cs);
     }
   }
 }

@@ -25,9 +25,14 @@ struct Specular {
   Spectrum b = Spectrum::constant(0);  // conductor: kappa
 };
 
+struct SpectralTexture;  // texture_kd.h
+
 struct Material {
   Model model = Model::kLambert;
   Spectrum kd = Spectrum::constant(0);
+  // When set, k_d varies over the surface: the texture's spectrum at the point's texture
+  // coordinates (texture_kd.h), and kd above is not used.
+  const SpectralTexture* kd_texture = nullptr;
   Specular ks{};
   double shininess = 1;  // n, 1 to 1e6
 };

@@ -36,6 +36,7 @@ struct PreparedMaterial {
   SpecularKind specular = SpecularKind::kNone;           // what the shading needs
   SpecularKind declared_specular = SpecularKind::kNone;  // what the scene said (general kernel)
   bool has_diffuse = false;
+  const SpectralTexture* kd_texture = nullptr;  // k_d per point instead of kd (texture_kd.h)
   double shininess = 1;
   uint32_t sample_count = 0;
   T kd[kMaxSamples];

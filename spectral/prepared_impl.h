@@ -56,7 +56,8 @@ void prepare_material(const SpectralSamples& s, const Material& m, PreparedMater
                            (m.ks.kind == SpecularKind::kConstant && m.ks.a.is_zero());
   out->specular = no_specular ? SpecularKind::kNone : m.ks.kind;
   out->declared_specular = m.ks.kind;
-  out->has_diffuse = !m.kd.is_zero();
+  out->has_diffuse = !m.kd.is_zero() || m.kd_texture != nullptr;
+  out->kd_texture = m.kd_texture;
   out->sample_count = s.count();
   for (uint32_t i = 0; i < s.count(); ++i) {
     out->kd[i] = T(s.material_value(m.kd, i));

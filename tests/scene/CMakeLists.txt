@@ -1,9 +1,11 @@
+find_package(JPEG REQUIRED)
 add_executable(scene_tests cli_errors_test.cpp render_test.cpp parallel_setup_test.cpp
-                           obj_loader_test.cpp obj_mtl_test.cpp gltf_loader_test.cpp gltf_scene_test.cpp)
+                           obj_loader_test.cpp obj_mtl_test.cpp gltf_loader_test.cpp gltf_scene_test.cpp
+                           texture_test.cpp)
 target_compile_definitions(scene_tests PRIVATE SPECTRAST_BINARY="$<TARGET_FILE:spectrast>"
                            SPECTRAST_SOURCE="${PROJECT_SOURCE_DIR}")
 add_dependencies(scene_tests spectrast)
-target_link_libraries(scene_tests PRIVATE spectrast_cli raster_test_support GTest::gtest_main
+target_link_libraries(scene_tests PRIVATE spectrast_cli raster_test_support GTest::gtest_main JPEG::JPEG
                       spectrast_warnings)
 gtest_discover_tests(scene_tests PROPERTIES LABELS "scene")
 

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "apps/cli_common.h"
+#include "platform/png_writer.h"
+#include "scene/mesh_loader.h"
 #include "scene/scene.h"
 #include "scene/scene_error.h"
 
@@ -26,6 +28,7 @@ std::string write_obj(const std::string& name, const std::string& mtl, bool lead
   obj << "usemtl red\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n"
       << "usemtl glossy\nf 2//1 5//1 6//1\nf 2//1 6//1 3//1\n";
   if (!mtl.empty()) std::ofstream(dir + name + ".mtl") << mtl;
+  EXPECT_EQ(platform::write_png_rgb8(dir + "glossy.png", 2, 1, {200, 200, 200, 50, 50, 50}), "");
   return dir + name + ".obj";
 }
 
@@ -60,10 +63,11 @@ TEST(ObjMtl, EachUsemtlMaterialIsAnObjectWithItsMaterial) {
   EXPECT_EQ(glossy.ks.kind, spectral::SpecularKind::kConstant);
   EXPECT_NEAR(glossy.ks.a.at(550), 0.25, 0.02);  // a grey Ks stays grey
   EXPECT_DOUBLE_EQ(glossy.shininess, 50.0);
-  std::string notes;
-  for (const std::string& n : s->notes) notes += n + "\n";
-  EXPECT_NE(notes.find("\"glossy\": its map_Kd texture is not applied"), std::string::npos)
-      << notes;
+  // map_Kd is k_d, times Kd; red has none.
+  EXPECT_EQ(red.kd_texture, nullptr);
+  ASSERT_NE(glossy.kd_texture, nullptr);
+  EXPECT_EQ(glossy.kd_texture->shape.level[0].width, 2u);
+  EXPECT_EQ(glossy.kd_texture->shape.level_count, 2);
   // Given a material, the entry draws every face with it, MTL or not.
   const auto one = scene_with(R"({"mesh": {"obj": ")" + file + R"("}, "material": "m"})");
   ASSERT_EQ(one->objects.size(), 1u);
@@ -89,6 +93,33 @@ TEST(ObjMtl, FacesWithoutAMaterialOrAMissingMtlAreErrorsAtTheEntry) {
   } catch (const scene::SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("/objects/0/mesh/obj"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("lost.mtl"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ObjMtl, TextureCoordinatesAreSharedPerCornerAndTurnedToGltfsV) {
+  const std::string dir = testing::TempDir();
+  // Two triangles of a square: the shared diagonal's corners have the same vt, so 4 vertices;
+  // a fifth corner repeats position 1 with another vt, a vertex of its own.
+  std::ofstream(dir + "uv.obj")
+      << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\n"
+         "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 0.25\n"
+         "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\nf 1/5/1 3/3/1 4/4/1\n";
+  const scene::JsonReader reader("scene.json");
+  const geometry::Mesh m = scene::load_obj(dir + "uv.obj", "/objects/0/mesh/obj", reader);
+  ASSERT_EQ(m.positions.size(), 5u);
+  ASSERT_EQ(m.uvs.size(), 5u);
+  EXPECT_EQ(m.uvs[m.indices[0]], glm::vec2(0, 1));  // OBJ's v = 0 is the image's bottom
+  EXPECT_EQ(m.uvs[m.indices[2]], glm::vec2(1, 0));
+  EXPECT_EQ(m.uvs[m.indices[6]], glm::vec2(0.5f, 0.75f));
+  // A vt index past the file's is an error at the entry.
+  std::ofstream(dir + "bad-uv.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nf 1/1 2/2 3/1\n";
+  try {
+    scene::load_obj(dir + "bad-uv.obj", "/objects/0/mesh/obj", reader);
+    ADD_FAILURE() << "took a texture coordinate that does not exist";
+  } catch (const scene::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("texture coordinate 2, which does not exist"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,0 +1,44 @@
+#include "scene/texture_parser.h"
+
+#include <algorithm>
+
+#include "scene/kd_texture.h"
+#include "scene/mesh_loader.h"
+
+namespace spectrast::scene {
+
+bool is_texture(const Json& j) {
+  return j.is_object() && j.contains("texture");
+}
+
+const spectral::SpectralTexture* parse_kd_texture(const JsonReader& r, const Json& j,
+                                                  const std::string& p,
+                                                  const SpectrumParser& spectra, Scene& scene,
+                                                  double* max_factor) {
+  r.expect_keys(j, p, {"texture", "factor", "wrap"});
+  const std::string q = child(p, "texture");
+  const std::string file = spectra.resolve(r.string(j["texture"], q));
+  double factor[3] = {1, 1, 1};
+  if (j.contains("factor")) {
+    const std::string f = child(p, "factor");
+    if (!j["factor"].is_array() || j["factor"].size() != 3) r.fail(f, "expected [r, g, b], linear");
+    for (size_t c = 0; c < 3; ++c) factor[c] = r.number_in(j["factor"][c], child(f, c), 0, 1);
+  }
+  *max_factor = std::max({factor[0], factor[1], factor[2]});
+  spectral::TextureSampler sampler;
+  if (j.contains("wrap")) {
+    const std::string w = r.choice(j["wrap"], child(p, "wrap"), {"repeat", "clamp", "mirror"});
+    sampler.wrap_s = sampler.wrap_t = w == "clamp"    ? spectral::TextureWrap::kClampToEdge
+                                      : w == "mirror" ? spectral::TextureWrap::kMirroredRepeat
+                                                      : spectral::TextureWrap::kRepeat;
+  }
+  const std::string bytes = read_mesh_file(file, "image", q, r);
+  platform::DecodedImage image;
+  const std::string why =
+      platform::decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), &image);
+  if (!why.empty()) r.fail(q, file + ": " + why);
+  return add_kd_texture(scene, file, image.width, image.height, linear_rgb_of_srgb8(image, factor),
+                        sampler);
+}
+
+}  // namespace spectrast::scene
