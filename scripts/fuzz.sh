@@ -19,7 +19,7 @@ fi
 scripts/bootstrap.sh --all >/dev/null
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DSPECTRAST_FUZZ=ON -DSPECTRAST_WERROR=OFF -DSPECTRAST_BUILD_BENCH=OFF >/dev/null
-targets=(scene obj gltf spectrum raster asset_pack)
+targets=(scene obj gltf spectrum raster asset_pack image)
 cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
 status=0
 for t in "${targets[@]}"; do

@@ -1,6 +1,6 @@
 # Fuzz targets. With SPECTRAST_FUZZ (clang, scripts/fuzz.sh) each links libFuzzer; in every build
 # each also runs as a regression over its corpus (seeds and past findings) under CTest.
-set(fuzz_targets scene obj gltf spectrum raster asset_pack)
+set(fuzz_targets scene obj gltf spectrum raster asset_pack image)
 foreach(t ${fuzz_targets})
   set(libs spectrast_cli)
   if(t STREQUAL "raster")
