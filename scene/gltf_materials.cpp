@@ -78,13 +78,7 @@ spectral::Material material_from_gltf(const GltfMaterial& g, const SpectrumParse
   m.kd = spectra.colour(spectral::kSrgb, kd, SpectrumUse::kReflectance, path);
   if (g.base_color_texture) {
     const GltfTexture& t = g.base_texture;
-    platform::DecodedImage image;
-    const std::string why = platform::decode_image(reinterpret_cast<const uint8_t*>(t.bytes.data()),
-                                                   t.bytes.size(), &image);
-    const std::string name = file + ": " + t.image;
-    if (!why.empty()) throw SceneError(path + ": " + name + ": " + why);
-    m.kd_texture = add_kd_texture(scene, name, image.width, image.height,
-                                  linear_rgb_of_srgb8(image, kd), t.sampler);
+    m.kd_texture = add_kd_texture(scene, path, file + ": " + t.image, t.bytes, kd, t.sampler);
   }
   m.ks = {spectral::SpecularKind::kSchlick, spectral::Spectrum::constant(kGltfDielectricF0), {}};
   return m;

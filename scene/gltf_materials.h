@@ -33,9 +33,8 @@ bool gltf_masked_out(const GltfMaterial& m);
 
 // `path` names the scene's place in errors, `file` the glTF file; a texture is kept in `scene`.
 spectral::Material material_from_gltf(const GltfMaterial& m, const SpectrumParser& spectra,
-                                      const platform::SpectralLibrary& lib,
-                                      const std::string& path, const std::string& file,
-                                      Scene& scene);
+                                      const platform::SpectralLibrary& lib, const std::string& path,
+                                      const std::string& file, Scene& scene);
 
 // What the rules leave out of material m, one note each (`file` names the glTF file).
 void note_gltf_material(const GltfMaterial& m, const std::string& file,

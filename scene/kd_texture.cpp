@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "platform/image_decode.h"
 #include "scene/rgb_uplift_tables.h"
 #include "scene/scene.h"
 
@@ -36,8 +37,6 @@ float stored(double c) {
   return float(c > m ? m : (c < -m ? -m : c));
 }
 
-}  // namespace
-
 std::vector<float> linear_rgb_of_srgb8(const platform::DecodedImage& image,
                                        const double factor[3]) {
   float table[3][256];
@@ -52,15 +51,22 @@ std::vector<float> linear_rgb_of_srgb8(const platform::DecodedImage& image,
   return rgb;
 }
 
-const spectral::SpectralTexture* add_kd_texture(Scene& scene, std::string name, uint32_t width,
-                                                uint32_t height, const std::vector<float>& rgb,
+}  // namespace
+
+const spectral::SpectralTexture* add_kd_texture(Scene& scene, const std::string& where,
+                                                std::string name, const std::string& bytes,
+                                                const double factor[3],
                                                 const spectral::TextureSampler& sampler) {
+  platform::DecodedImage image;
+  const std::string why =
+      platform::decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), &image);
+  if (!why.empty()) throw SceneError(where + ": " + name + ": " + why);
   KdTexture& t = scene.textures.emplace_back();
   t.name = std::move(name);
-  t.width = width, t.height = height;
-  if (!spectral::make_texture_shape(width, height, sampler, &t.texture.shape))
-    throw SceneError(t.name + ": a texture of " + std::to_string(width) + " x " +
-                     std::to_string(height) + " texels (expected 1 to 32768 a side)");
+  // decode_image keeps to the sizes a texture takes (kMaxImageSide is kMaxTextureSide).
+  static_assert(platform::kMaxImageSide == spectral::kMaxTextureSide);
+  spectral::make_texture_shape(image.width, image.height, sampler, &t.texture.shape);
+  const std::vector<float> rgb = linear_rgb_of_srgb8(image, factor);
   const spectral::UpliftTable& table = *uplift_table(spectral::kSrgb);
   t.coeff.resize(size_t(3) * t.texture.shape.texel_count);
   std::vector<float> level = rgb;

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "platform/image_decode.h"
 #include "spectral/texture_kd.h"
 
 namespace spectrast::scene {
@@ -16,19 +15,17 @@ namespace spectrast::scene {
 struct Scene;
 
 struct KdTexture {
-  std::string name;  // where it came from: "FILE: images[N]", "scene.json: /materials/0/kd"
-  uint32_t width = 0, height = 0;
+  std::string name;          // where it came from: "FILE: images[N]", a PNG's path
   std::vector<float> coeff;  // 3 per texel, every level
   spectral::SpectralTexture texture;
 };
 
-// The image's linear RGB, 3 per texel, times factor[c].
-std::vector<float> linear_rgb_of_srgb8(const platform::DecodedImage& image, const double factor[3]);
-
-// A texture of the linear sRGB texels `rgb` (w x h, 3 each, every channel clamped to [0, 1]),
-// stored in `scene`; its address is stable.
-const spectral::SpectralTexture* add_kd_texture(Scene& scene, std::string name, uint32_t width,
-                                                uint32_t height, const std::vector<float>& rgb,
+// The texture of an image file's bytes (PNG or JPEG, 8-bit sRGB) times `factor` (linear, per
+// channel), kept in `scene` at a stable address. A SceneError "where: name: why" when the bytes do
+// not decode.
+const spectral::SpectralTexture* add_kd_texture(Scene& scene, const std::string& where,
+                                                std::string name, const std::string& bytes,
+                                                const double factor[3],
                                                 const spectral::TextureSampler& sampler);
 
 }  // namespace spectrast::scene

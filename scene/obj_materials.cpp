@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "scene/kd_texture.h"
 
@@ -20,8 +18,9 @@ spectral::Spectrum reflectance(const double rgb[3], const SpectrumParser& spectr
 }  // namespace
 
 spectral::Material material_from_mtl(const ObjMaterial& m, const SpectrumParser& spectra,
-                                     const std::string& path, const std::string& obj_file,
-                                     Scene& scene) {
+                                     const JsonReader& r, const std::string& q,
+                                     const std::string& obj_file, Scene& scene) {
+  const std::string path = r.file() + ": " + q;
   spectral::Material out;
   out.model = spectral::Model::kPhong;
   out.shininess = std::clamp(m.ns, 1.0, 1e6);
@@ -29,18 +28,11 @@ spectral::Material material_from_mtl(const ObjMaterial& m, const SpectrumParser&
   if (!m.diffuse_texture.empty()) {
     const std::string file =
         (std::filesystem::path(obj_file).parent_path() / m.diffuse_texture).string();
-    const std::string who = path + ": " + obj_file + ": material \"" + m.name + "\": map_Kd ";
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw SceneError(who + file + ": cannot read it (no such file or no permission)");
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    platform::DecodedImage image;
-    const std::string why = platform::decode_image(reinterpret_cast<const uint8_t*>(bytes.data()),
-                                                   bytes.size(), &image);
-    if (!why.empty()) throw SceneError(who + file + ": " + why);
     double kd[3];
     for (int c = 0; c < 3; ++c) kd[c] = std::clamp(m.kd[c], 0.0, 1.0);
     out.kd_texture =
-        add_kd_texture(scene, file, image.width, image.height, linear_rgb_of_srgb8(image, kd), {});
+        add_kd_texture(scene, path + ": " + obj_file + ": material \"" + m.name + "\": map_Kd",
+                       file, read_mesh_file(file, "image", q, r), kd, {});
   }
   if (std::max({m.ks[0], m.ks[1], m.ks[2]}) > 0)
     out.ks = {spectral::SpecularKind::kConstant, reflectance(m.ks, spectra, path), {}};
@@ -63,7 +55,7 @@ std::vector<Object> obj_objects(const JsonReader& r, const Json& j, const std::s
     const ObjMaterial& m = f.materials[size_t(part.material)];
     int& index = made[size_t(part.material)];
     if (index < 0) {
-      scene.materials.push_back(material_from_mtl(m, spectra, r.file() + ": " + q, file, scene));
+      scene.materials.push_back(material_from_mtl(m, spectra, r, q, file, scene));
       scene.material_names.push_back(file + "#" + m.name);
       if (scene.materials.size() > spectral::kMaxMaterials)
         r.fail(q, "the OBJ file's materials pass the scene's 32");

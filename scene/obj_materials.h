@@ -17,11 +17,11 @@
 
 namespace spectrast::scene {
 
-// `path` names the scene's place in errors; a texture is read beside `obj_file` and kept in
-// `scene`.
+// `q` is the entry's JSON path in r's file, for errors; a map_Kd texture is read beside
+// `obj_file` and kept in `scene`.
 spectral::Material material_from_mtl(const ObjMaterial& m, const SpectrumParser& spectra,
-                                     const std::string& path, const std::string& obj_file,
-                                     Scene& scene);
+                                     const JsonReader& r, const std::string& q,
+                                     const std::string& obj_file, Scene& scene);
 
 // The objects of an OBJ entry without a "material" (j at JSON pointer p, its mesh {"obj":
 // FILE}): one per usemtl material of the file, each with the material of the rules above (one

@@ -137,6 +137,33 @@ void Renderer::bake_texel_responses() {
   }
 }
 
+void Renderer::prepare_texcoords(bool screen, int32_t width, int32_t height) {
+  if (uvs_.empty()) return;
+  texcoords_.resize(material_of_.size());
+  // Pixels to normalised device coordinates (X = 2 x / W - 1, Y = 1 - 2 y / H); the screen
+  // camera's window vertices are pixels already.
+  const float sx = screen ? 1.0f : 2.0f / float(width), sy = screen ? 1.0f : -2.0f / float(height);
+  constexpr uint32_t kChunk = 4096;
+  const auto triangles = uint32_t(material_of_.size());
+  pool_->run((triangles + kChunk - 1) / kChunk, [&](unsigned, uint32_t chunk) {
+    for (uint32_t t = chunk * kChunk; t < std::min(triangles, (chunk + 1) * kChunk); ++t) {
+      if (scene_.materials[material_of_[t]].kd_texture == nullptr) continue;
+      const uint32_t* v = &indices_[3 * size_t(t)];
+      float x[3], y[3], w[3];
+      glm::vec2 uv[3];
+      for (int k = 0; k < 3; ++k) {
+        if (screen) {
+          x[k] = window_[v[k]].x, y[k] = window_[v[k]].y, w[k] = 1;
+        } else {
+          x[k] = clip_[v[k]].x, y[k] = clip_[v[k]].y, w[k] = clip_[v[k]].w;
+        }
+        uv[k] = uvs_[v[k]];
+      }
+      texcoords_[t] = shading::triangle_texcoords(x, y, w, uv, sx, sy);
+    }
+  });
+}
+
 void Renderer::set_eye(glm::vec3 eye) {
   eye_ = eye;
 }
@@ -205,6 +232,7 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
       clip_[i] = {p.x, p.y, p.z, p.w};
     }
   }
+  prepare_texcoords(screen, w, h);
   times_.transform_ms = ms_since(t0);
   t0 = Clock::now();
   if (screen) {
@@ -235,12 +263,7 @@ void Renderer::render(Frame& frame, const std::function<void(uint32_t, uint32_t)
                    scene_.camera.far_plane,
                    samples,
                    &saturated,
-                   &uvs_,
-                   &clip_,
-                   &window_,
-                   2.0f / float(w),
-                   screen ? 1.0f : -2.0f / float(h)};
-  if (screen) ctx.pixel_scale_x = 1;
+                   &texcoords_};
   if (fixed_ && !aovs && !screen) {
     run(FixedBlockShader{&ctx}, FixedRgbTarget{&frame}, progress);
   } else if (fixed_) {

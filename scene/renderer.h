@@ -16,6 +16,7 @@
 #include "raster/rasterizer.h"
 #include "scene/parallel_setup.h"
 #include "scene/scene.h"
+#include "scene/texture_lookup.h"
 #include "spectral/fixed/fixed_plan.h"
 #include "spectral/output.h"
 
@@ -123,6 +124,8 @@ class Renderer {
  private:
   // The texel responses of the textured materials whose kernels are baked (frame_plan.h).
   void bake_texel_responses();
+  // Each textured triangle's texture coordinates and derivatives for this frame's vertices.
+  void prepare_texcoords(bool screen, int32_t width, int32_t height);
   template <class Shader, class Target>
   void run(const Shader& shader, Target target,
            const std::function<void(uint32_t, uint32_t)>& progress);
@@ -135,7 +138,8 @@ class Renderer {
   std::unique_ptr<spectral::fixed::FixedPlan> fixed_;
   // The scene merged into one mesh; prim ids index its triangles.
   std::vector<glm::vec3> positions_, normals_;
-  std::vector<glm::vec2> uvs_;  // when some material is textured
+  std::vector<glm::vec2> uvs_;                         // when some material is textured
+  std::vector<shading::TriangleTexcoords> texcoords_;  // per triangle, of textured ones
   std::deque<std::vector<float>> texel_responses_;
   std::vector<spectral::fixed::Vec3> positions_q16_, normals_q30_;  // the fixed path's attributes
   std::vector<uint32_t> indices_, material_of_;

@@ -89,7 +89,7 @@ struct RgbBlockShader : RgbShader {
                       const spectral::SpectralTexture& texture, uint32_t material,
                       spectral::XyzBlock* xyz) const {
     const ShadeContext& x = *full.ctx;
-    const TriangleTexcoords t = texcoords_of(x, f.prim);
+    const TriangleTexcoords& t = (*x.texcoords)[f.prim];
     for (int i = 0; i < in.count; ++i) {
       const float b[3] = {f.bary[0][i], f.bary[1][i], f.bary[2][i]};
       const spectral::Xyz v = x.plan->shade_textured(

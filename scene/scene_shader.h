@@ -50,31 +50,10 @@ struct ShadeContext {
   // Fixed path: samples whose output saturated Q8.24 in some channel (rare outside a scene far
   // brighter than its exposure, so the shared counter is not contended in ordinary frames).
   std::atomic<uint64_t>* saturated;
-  // Textured materials: texture coordinates per vertex (empty when no material has a texture),
-  // and the frame's clip-space vertices (or window vertices, screen camera) with dX/dx, dY/dy.
-  const std::vector<glm::vec2>* uvs;
-  const std::vector<raster::ClipVertex>* clip;
-  const std::vector<raster::WindowVertex>* window;
-  float pixel_scale_x, pixel_scale_y;
+  // Per triangle, of those with a textured material: texture coordinates and derivatives
+  // (texture_lookup.h), prepared with the frame's vertices.
+  const std::vector<TriangleTexcoords>* texcoords;
 };
-
-// Triangle prim's texture coordinates and their derivatives (texture_lookup.h).
-inline TriangleTexcoords texcoords_of(const ShadeContext& x, uint32_t prim) {
-  const uint32_t* v = &(*x.indices)[3 * size_t(prim)];
-  float cx[3], cy[3], cw[3];
-  glm::vec2 uv[3];
-  for (int k = 0; k < 3; ++k) {
-    if (x.screen) {
-      const raster::WindowVertex& p = (*x.window)[v[k]];
-      cx[k] = p.x, cy[k] = p.y, cw[k] = 1;
-    } else {
-      const raster::ClipVertex& p = (*x.clip)[v[k]];
-      cx[k] = p.x, cy[k] = p.y, cw[k] = p.w;
-    }
-    uv[k] = (*x.uvs)[v[k]];
-  }
-  return triangle_texcoords(cx, cy, cw, uv, x.pixel_scale_x, x.pixel_scale_y);
-}
 
 // The kd texture of material m, or null.
 inline const spectral::SpectralTexture* kd_texture_of(const ShadeContext& x, uint32_t m) {
@@ -154,7 +133,7 @@ struct SceneShader {
       const spectral::SpectralTexture* texture = kd_texture_of(x, m);
       spectral::TextureFootprint kd_at;
       if (texture != nullptr)
-        kd_at = texture_footprint_at(texcoords_of(x, f.prim), f.bary, texture->shape);
+        kd_at = texture_footprint_at((*x.texcoords)[f.prim], f.bary, texture->shape);
       if constexpr (kSpectral) {
         xyz = x.plan->shade_radiance(m, in, c.radiance, texture != nullptr ? &kd_at : nullptr);
       } else {

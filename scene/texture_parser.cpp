@@ -32,13 +32,8 @@ const spectral::SpectralTexture* parse_kd_texture(const JsonReader& r, const Jso
                                       : w == "mirror" ? spectral::TextureWrap::kMirroredRepeat
                                                       : spectral::TextureWrap::kRepeat;
   }
-  const std::string bytes = read_mesh_file(file, "image", q, r);
-  platform::DecodedImage image;
-  const std::string why =
-      platform::decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), &image);
-  if (!why.empty()) r.fail(q, file + ": " + why);
-  return add_kd_texture(scene, file, image.width, image.height, linear_rgb_of_srgb8(image, factor),
-                        sampler);
+  return add_kd_texture(scene, r.file() + ": " + q, file, read_mesh_file(file, "image", q, r),
+                        factor, sampler);
 }
 
 }  // namespace spectrast::scene

@@ -3,6 +3,17 @@
 #include "spectral/variant.h"
 
 namespace spectrast::spectral {
+namespace {
+
+// The reference's input: the point's geometry in double (a texture's k_d is set by the caller).
+ShadingInput<double> in_double(const ShadingInput<float>& in) {
+  return {{in.position.x, in.position.y, in.position.z},
+          {in.normal.x, in.normal.y, in.normal.z},
+          {in.eye.x, in.eye.y, in.eye.z}};
+}
+
+}  // namespace
+
 template <class T>
 Xyz (*spectral_kernel(Model model, SpecularKind specular,
                       bool diffuse))(const ShadingInput<T>&, const PreparedMaterial<T>&,
@@ -143,9 +154,7 @@ Xyz FramePlan::shade_radiance(uint32_t m, const ShadingInput<float>& in, float* 
                               const TextureFootprint* kd_footprint) const {
   const PreparedSamples<double>& s = weights_d_;
   double radiance[kMaxSamples];
-  ShadingInput<double> d{{in.position.x, in.position.y, in.position.z},
-                         {in.normal.x, in.normal.y, in.normal.z},
-                         {in.eye.x, in.eye.y, in.eye.z}};
+  ShadingInput<double> d = in_double(in);
   double kd[kMaxSamples];
   if (materials_d_[m].kd_texture != nullptr && kd_footprint != nullptr) {
     texture_kd<double>(*materials_d_[m].kd_texture, *kd_footprint, t_d_, s.count, kd);
@@ -165,9 +174,7 @@ Xyz FramePlan::shade_radiance(uint32_t m, const ShadingInput<float>& in, float* 
 Xyz FramePlan::shade(uint32_t m, const ShadingInput<float>& in) const {
   switch (mode_.mode) {
     case Mode::kReference: {
-      const ShadingInput<double> d{{in.position.x, in.position.y, in.position.z},
-                                   {in.normal.x, in.normal.y, in.normal.z},
-                                   {in.eye.x, in.eye.y, in.eye.z}};
+      const ShadingInput<double> d = in_double(in);
       return reference_kernels_[m](d, materials_d_[m], lights_d_, weights_d_);
     }
     case Mode::kSampled:
@@ -212,9 +219,7 @@ Xyz FramePlan::shade_textured(uint32_t m, const ShadingInput<float>& in,
   if (mode_.mode == Mode::kReference) {
     double kd[kMaxSamples];
     texture_kd<double>(tex, f, t_d_, weights_d_.count, kd);
-    ShadingInput<double> d{{in.position.x, in.position.y, in.position.z},
-                           {in.normal.x, in.normal.y, in.normal.z},
-                           {in.eye.x, in.eye.y, in.eye.z}};
+    ShadingInput<double> d = in_double(in);
     d.kd_samples = kd;
     return reference_kernels_[m](d, materials_d_[m], lights_d_, weights_d_);
   }

@@ -3,38 +3,30 @@
 namespace spectrast::spectral {
 
 TextureLightGroups group_light_spectra(const PreparedLights<double>& lights, uint32_t samples) {
-  TextureLightGroups g;
-  const auto peak = [&](const double* p, uint32_t* at) {
-    double m = 0;
+  // Each light's largest power and where: light l joins group g when its powers are
+  // s = p_l / p_g (at g's peak) times g's, to 1e-12 of its own peak.
+  double peak[kMaxLights] = {};
+  uint32_t at[kMaxLights] = {};
+  for (uint32_t l = 0; l < lights.count; ++l) {
     for (uint32_t i = 0; i < samples; ++i) {
-      const double a = p[i] < 0 ? -p[i] : p[i];
-      if (a > m) m = a, *at = i;
+      const double p = lights.light[l].power[i], a = p < 0 ? -p : p;
+      if (a > peak[l]) peak[l] = a, at[l] = i;
     }
-    return m;
-  };
+  }
+  TextureLightGroups g;
   for (uint32_t l = 0; l < lights.count; ++l) {
     const double* p = lights.light[l].power;
-    uint32_t at = 0;
-    const double mp = peak(p, &at);
     bool found = false;
     for (uint32_t k = 0; k < g.count && !found; ++k) {
-      const double* q = lights.light[g.representative[k]].power;
-      uint32_t qat = 0;
-      const double mq = peak(q, &qat);
-      if (mq == 0 || mp == 0) {
-        found = mq == 0 && mp == 0;
-      } else {
-        const double s = p[qat] / q[qat];
-        found = true;
-        for (uint32_t i = 0; i < samples && found; ++i) {
-          const double d = p[i] - s * q[i];
-          found = (d < 0 ? -d : d) <= 1e-12 * mp;
-        }
+      const uint32_t r = g.representative[k];
+      const double* q = lights.light[r].power;
+      const double s = peak[r] == 0 ? 0 : p[at[r]] / q[at[r]];
+      found = peak[r] != 0 || peak[l] == 0;
+      for (uint32_t i = 0; i < samples && found; ++i) {
+        const double d = p[i] - s * q[i];
+        found = (d < 0 ? -d : d) <= 1e-12 * peak[l];
       }
-      if (found) {
-        g.group[l] = uint8_t(k);
-        g.scale[l] = mq == 0 ? 0.0f : float(p[qat] / q[qat]);
-      }
+      if (found) g.group[l] = uint8_t(k), g.scale[l] = float(s);
     }
     if (!found) {
       g.group[l] = uint8_t(g.count);

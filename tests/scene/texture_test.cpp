@@ -115,6 +115,26 @@ TEST(TextureSampler, TrilinearBlendsTwoLevelsByLambdasFraction) {
   EXPECT_NEAR(spectral::texture_lod(s, 0.5f, 0, 0, 0.25f), 2.0f, 1e-4);
 }
 
+TEST(TextureLightGroups, ProportionalSpectraShareOneResponse) {
+  spectral::PreparedLights<double> lights;
+  lights.count = 4;
+  for (uint32_t i = 0; i < 10; ++i) {
+    lights.light[0].power[i] = 1 + i;          // a spectrum
+    lights.light[1].power[i] = 0.5 * (1 + i);  // the same at half the power
+    lights.light[2].power[i] = 10.0 - i;       // another spectrum
+    lights.light[3].power[i] = 0;              // dark: the first's at zero power
+  }
+  const spectral::TextureLightGroups g = spectral::group_light_spectra(lights, 10);
+  ASSERT_EQ(g.count, 2u);
+  EXPECT_EQ(g.group[1], 0);
+  EXPECT_FLOAT_EQ(g.scale[1], 0.5f);
+  EXPECT_EQ(g.group[2], 1);
+  EXPECT_EQ(g.group[3], 0);
+  EXPECT_FLOAT_EQ(g.scale[3], 0.0f);
+  lights.light[1].power[4] *= 1.001;  // no longer proportional
+  EXPECT_EQ(spectral::group_light_spectra(lights, 10).count, 3u);
+}
+
 // The perspective-correct (u, v) at pixel (px, py), from the projected vertices (every w > 0):
 // screen-linear barycentrics over 1/w, the textbook route, in double.
 glm::dvec2 uv_at_pixel(const float x[3], const float y[3], const float w[3], const glm::vec2 uv[3],
