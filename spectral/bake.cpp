@@ -40,6 +40,7 @@ void bake_material(const PreparedMaterial<double>& m, const PreparedLights<doubl
   out->specular = baked_specular_of(m.specular);
   out->has_diffuse = m.has_diffuse;
   out->shininess = m.shininess;
+  out->dome = m.dome;
   out->light_count = lights.count;
   for (uint32_t li = 0; li < lights.count; ++li) {
     const PreparedLight<double>& light = lights.light[li];

@@ -30,6 +30,7 @@ struct BakedMaterial {
   BakedSpecular specular = BakedSpecular::kNone;
   bool has_diffuse = false;
   double shininess = 1;
+  DomeLobe dome;
   uint32_t light_count = 0;
   BakedPair pair[kMaxLights];
 };
@@ -50,7 +51,8 @@ Xyz shade_baked(const ShadingInput<float>& in, const BakedMaterial& m,
   for (uint32_t li = 0; li < lights.count; ++li) {
     LightTerms t;
     float atten;
-    if (!terms_at<kModel>(lights.light[li], in.position, n, v, m.shininess, &t, &atten)) continue;
+    if (!terms_at<kModel>(lights.light[li], in.position, n, v, m.shininess, m.dome, &t, &atten))
+      continue;
     const BakedPair& p = m.pair[li];
     const float cd = float(t.cos_in) * atten, cs = float(t.specular) * atten;
     if constexpr (kDiffuse) {

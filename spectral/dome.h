@@ -33,8 +33,20 @@
 
 namespace spectrast::spectral {
 
+// A material's constants in its dome terms, worked out once per frame plan (PreparedMaterial,
+// BakedMaterial) rather than per point.
+struct DomeLobe {
+  double ramp = 0.4;  // 0.4 sqrt(m + 1)
+  double solid = 1;   // Phong's S, 2 / (n + 1); Blinn's is 4 (n.v) times it
+};
+
+inline DomeLobe dome_lobe(Model model, double shininess) {
+  const double m = model == Model::kBlinn ? shininess / 4 : shininess;
+  return {0.4 * sqrt_d(m + 1), 2 / (shininess + 1)};
+}
+
 template <Model kModel, class T>
-inline LightTerms dome_terms(V3<T> n, V3<T> u, V3<T> v, double shininess) {
+inline LightTerms dome_terms(V3<T> n, V3<T> u, V3<T> v, const DomeLobe& lobe) {
   const T nu = dot(n, u);
   const T diffuse = (T(1) + nu) * T(0.5);
   if (!(diffuse > T(0))) return {0, 0, 0};
@@ -44,9 +56,8 @@ inline LightTerms dome_terms(V3<T> n, V3<T> u, V3<T> v, double shininess) {
   } else {
     if (!(nv > T(0))) return {double(diffuse), 0, 0};
     const V3<T> r = scale(n, T(2) * nv) - v;
-    const double m = kModel == Model::kPhong ? shininess : shininess / 4;
-    const double solid = kModel == Model::kPhong ? 2 / (shininess + 1) : 8 * nv / (shininess + 1);
-    const double ramp = 0.4 * sqrt_d(m + 1);
+    const double solid = kModel == Model::kPhong ? lobe.solid : 4 * double(nv) * lobe.solid;
+    const double ramp = lobe.ramp;
     const auto share = [ramp](double sine) {
       const double s = 0.5 + ramp * sine;
       return s < 0 ? 0.0 : (s > 1 ? 1.0 : s);
@@ -56,6 +67,12 @@ inline LightTerms dome_terms(V3<T> n, V3<T> u, V3<T> v, double shininess) {
     const double parallel = nu > T(0) ? double(nu) : 0.0;
     return {double(diffuse), solid * (both + parallel * (nearer - both)), double(nv)};
   }
+}
+
+// The same from the shininess (its constants worked out here).
+template <Model kModel, class T>
+inline LightTerms dome_terms(V3<T> n, V3<T> u, V3<T> v, double shininess) {
+  return dome_terms<kModel>(n, u, v, dome_lobe(kModel, shininess));
 }
 
 }  // namespace spectrast::spectral

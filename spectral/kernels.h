@@ -50,10 +50,10 @@ inline bool light_direction(const PreparedLight<T>& light, V3<T> p, V3<T>* l, T*
 // the light's direction (light_direction, light_terms); false where the light adds nothing.
 template <Model kModel, class T>
 inline bool terms_at(const PreparedLight<T>& light, V3<T> p, V3<T> n, V3<T> v, double shininess,
-                     LightTerms* t, T* atten) {
+                     const DomeLobe& dome, LightTerms* t, T* atten) {
   if (light.type == LightType::kDome) {
     *atten = T(1);
-    *t = dome_terms<kModel>(n, light.to_light, v, shininess);
+    *t = dome_terms<kModel>(n, light.to_light, v, dome);
     return t->cos_in > 0;
   }
   V3<T> l;
@@ -73,7 +73,7 @@ Xyz shade_spectral(const ShadingInput<T>& in, const PreparedMaterial<T>& m,
     const PreparedLight<T>& light = lights.light[li];
     LightTerms t;
     T atten;
-    if (!terms_at<kModel>(light, in.position, n, v, m.shininess, &t, &atten)) continue;
+    if (!terms_at<kModel>(light, in.position, n, v, m.shininess, m.dome, &t, &atten)) continue;
     const T cd = T(t.cos_in) * atten, cs = T(t.specular) * atten;
     for (uint32_t i = 0; i < s.count; ++i) {
       T r = 0;
@@ -106,13 +106,13 @@ void shade_spectral_radiance(const ShadingInput<T>& in, const PreparedMaterial<T
     bool lit;
     switch (m.model) {
       case Model::kLambert:
-        lit = terms_at<Model::kLambert>(light, in.position, n, v, m.shininess, &t, &atten);
+        lit = terms_at<Model::kLambert>(light, in.position, n, v, m.shininess, m.dome, &t, &atten);
         break;
       case Model::kPhong:
-        lit = terms_at<Model::kPhong>(light, in.position, n, v, m.shininess, &t, &atten);
+        lit = terms_at<Model::kPhong>(light, in.position, n, v, m.shininess, m.dome, &t, &atten);
         break;
       default:
-        lit = terms_at<Model::kBlinn>(light, in.position, n, v, m.shininess, &t, &atten);
+        lit = terms_at<Model::kBlinn>(light, in.position, n, v, m.shininess, m.dome, &t, &atten);
         break;
     }
     if (!lit) continue;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "spectral/dome.h"
 #include "spectral/geometry_terms.h"
 #include "spectral/material.h"
 #include "spectral/observer.h"
@@ -38,6 +39,7 @@ struct PreparedMaterial {
   bool has_diffuse = false;
   const SpectralTexture* kd_texture = nullptr;  // k_d per point instead of kd (texture_kd.h)
   double shininess = 1;
+  DomeLobe dome;  // dome_lobe(model, shininess)
   uint32_t sample_count = 0;
   T kd[kMaxSamples];
   T ks_a[kMaxSamples];  // constant k_s, Schlick F0 or eta

@@ -52,6 +52,7 @@ template <class T>
 void prepare_material(const SpectralSamples& s, const Material& m, PreparedMaterial<T>* out) {
   out->model = m.model;
   out->shininess = m.shininess;
+  out->dome = dome_lobe(m.model, m.shininess);
   const bool no_specular = m.model == Model::kLambert || m.ks.kind == SpecularKind::kNone ||
                            (m.ks.kind == SpecularKind::kConstant && m.ks.a.is_zero());
   out->specular = no_specular ? SpecularKind::kNone : m.ks.kind;

@@ -216,9 +216,11 @@ int main(int argc, char** argv) {
                 spectral::canonical(spectral::BakedVariant{b.model, b.specular, b.has_diffuse});
             std::fprintf(
                 f,
-                "const fx::BakedMaterial kMaterial%u = {Model::%s, BakedSpecular::%s, %s, %uu, {\n",
+                "const fx::BakedMaterial kMaterial%u = {Model::%s, BakedSpecular::%s, %s, %uu, "
+                "{%d, %d}, {\n",
                 m, spectral::enumerator_name(b.model), spectral::enumerator_name(b.specular),
-                b.has_diffuse ? "true" : "false", b.shininess_q8);
+                b.has_diffuse ? "true" : "false", b.shininess_q8, b.dome.ramp_q20,
+                b.dome.solid_q30);
             for (uint32_t l = 0; l < plan.lights().count; ++l) {
               std::fprintf(f, "    {");
               triple(f, b.pair[l].kd);

@@ -31,11 +31,25 @@ namespace spectrast::spectral::fixed {
 
 inline constexpr int32_t kDomeAttenuation = 4 * (int32_t{1} << 24);  // 4 in Q8.24
 
-// n and v unit (Q2.30), u the dome's axis (unit, Q2.30), shininess_q8 the material's n (Q24.8).
+// A material's constants of its dome terms, worked out once (fixed/prepare.cpp) rather than per
+// pixel: the ramp 0.4 sqrt(m + 1) in Q12.20 and Phong's S = 2 / (n + 1) in Q2.30, 2^31 / (n + 1)
+// (at most 2^30: n >= 1), from the shininess n in Q24.8 (m = n, or n / 4 for Blinn).
+struct DomeLobe {
+  int32_t ramp_q20 = 0;
+  int32_t solid_q30 = 0;
+};
+
+inline DomeLobe dome_lobe(Model model, uint32_t shininess_q8) {
+  const uint64_t m_q8 = model == Model::kBlinn ? shininess_q8 / 4 : shininess_q8;
+  return {int32_t(int64_t(isqrt64((m_q8 + 256) << 32)) * 2 / 5),
+          int32_t((int64_t{1} << 39) / (int64_t{shininess_q8} + 256))};
+}
+
+// n and v unit (Q2.30), u the dome's axis (unit, Q2.30), lobe the material's dome_lobe.
 // False where the dome adds nothing (the surface faces away from all of it).
 template <Model kModel>
 inline bool dome_terms_fixed(const int64_t n[3], const int64_t v[3], const int64_t u[3],
-                             uint32_t shininess_q8, FixedTerms* t, int32_t* atten) {
+                             const DomeLobe& lobe, FixedTerms* t, int32_t* atten) {
   constexpr int64_t kOne = int64_t{1} << 30;
   const auto dot = [](const int64_t* a, const int64_t* b) {
     const int64_t d = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) >> 30;
@@ -49,8 +63,7 @@ inline bool dome_terms_fixed(const int64_t n[3], const int64_t v[3], const int64
     if (nv > 0) {
       const int64_t r[3] = {((2 * n[0] * nv) >> 30) - v[0], ((2 * n[1] * nv) >> 30) - v[1],
                             ((2 * n[2] * nv) >> 30) - v[2]};
-      const uint64_t m_q8 = kModel == Model::kPhong ? shininess_q8 : shininess_q8 / 4;
-      const int64_t ramp = int64_t(isqrt64((m_q8 + 256) << 32)) * 2 / 5;  // Q12.20
+      const int64_t ramp = lobe.ramp_q20;
       const auto share = [ramp](int64_t sine) {
         const int64_t s = (kOne >> 1) + ((sine * ramp) >> 20);
         return s < 0 ? int64_t{0} : (s > kOne ? kOne : s);
@@ -60,7 +73,7 @@ inline bool dome_terms_fixed(const int64_t n[3], const int64_t v[3], const int64
       const int64_t nearer = to_dome < above ? to_dome : above;
       const int64_t parallel = nu > 0 ? nu : 0;
       const int64_t vis = both + ((parallel * (nearer - both)) >> 30);
-      const int64_t whole = (int64_t{1} << 39) / (int64_t{shininess_q8} + 256);  // 2^31/(n+1)
+      const int64_t whole = lobe.solid_q30;
       const int64_t solid = kModel == Model::kPhong ? whole : (4 * whole * nv) >> 30;
       specular = (solid * vis) >> 30;
     }

@@ -168,11 +168,11 @@ Rgb24 sum_lights(const Vec3& position, const Material& m, const Lights& lights, 
 
 // A dome's terms from the tier's unit N and V (Q2.30 int32), for sum_lights' kWithDomes.
 template <Model kModel>
-auto dome_of(const Vec3i& n, const Vec3i& v, uint32_t shininess_q8) {
-  return [n, v, shininess_q8](const Light& light, FixedTerms* t, int32_t* atten) {
+auto dome_of(const Vec3i& n, const Vec3i& v, const DomeLobe& lobe) {
+  return [n, v, lobe](const Light& light, FixedTerms* t, int32_t* atten) {
     const int64_t nn[3] = {n.x, n.y, n.z}, vv[3] = {v.x, v.y, v.z};
     const int64_t u[3] = {light.to_light.x, light.to_light.y, light.to_light.z};
-    return dome_terms_fixed<kModel>(nn, vv, u, shininess_q8, t, atten);
+    return dome_terms_fixed<kModel>(nn, vv, u, lobe, t, atten);
   };
 }
 
@@ -185,7 +185,7 @@ Rgb24 shade_baked_fast(const ShadingInput& in, const Material& m, const PowerTab
   const auto terms = [&](const Vec3i& l) { return model_terms<kModel, FastOps>(n, l, v, power); };
   if constexpr (kLights == LightSet::kWithDomes) {
     return sum_lights<FastSum, kSpec, kDiffuse, kLights>(in.position, m, lights, terms,
-                                                         dome_of<kModel>(n, v, m.shininess_q8));
+                                                         dome_of<kModel>(n, v, m.dome));
   } else {
     return sum_lights<FastSum, kSpec, kDiffuse, kLights>(in.position, m, lights, terms);
   }

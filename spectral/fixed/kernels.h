@@ -65,6 +65,7 @@ struct BakedMaterial {
   BakedSpecular specular = BakedSpecular::kNone;
   bool has_diffuse = false;
   uint32_t shininess_q8 = 256;
+  DomeLobe dome;  // dome_lobe(model, shininess_q8)
   BakedPair pair[kMaxLights];
 };
 
@@ -75,6 +76,7 @@ struct SampledMaterial {
   SpecularKind specular = SpecularKind::kNone;
   bool has_diffuse = false;
   uint32_t shininess_q8 = 256;
+  DomeLobe dome;                                // dome_lobe(model, shininess_q8)
   uint32_t count = 0;                           // spectral samples
   int32_t kd[kMaxSamples];                      // Q2.30
   int32_t ks[kMaxSamples];                      // constant k_s, Q2.30
@@ -186,7 +188,7 @@ template <class Vector, bool kDomes = false, class LightVector, class Terms, cla
 // specular factor, acc) for every light that lights the point, the factors attenuated.
 template <Model kModel, class PerLight>
 Rgb24 over_lit_lights(const ShadingInput& in, const Lights& lights, uint32_t shininess_q8,
-                      PerLight&& per_light) {
+                      const DomeLobe& dome, PerLight&& per_light) {
   Vec3 n = in.normal, v = in.eye - in.position;
   if (!normalize(n) || !normalize(v)) return {0, 0, 0};
   int64_t acc[3] = {0, 0, 0};
@@ -202,7 +204,7 @@ Rgb24 over_lit_lights(const ShadingInput& in, const Lights& lights, uint32_t shi
       [&](const Light& light, FixedTerms* t, int32_t* atten) {
         const int64_t nn[3] = {n.x, n.y, n.z}, vv[3] = {v.x, v.y, v.z};
         const int64_t u[3] = {light.to_light.x, light.to_light.y, light.to_light.z};
-        return dome_terms_fixed<kModel>(nn, vv, u, shininess_q8, t, atten);
+        return dome_terms_fixed<kModel>(nn, vv, u, dome, t, atten);
       });
   return finish(acc);
 }
@@ -210,7 +212,7 @@ Rgb24 over_lit_lights(const ShadingInput& in, const Lights& lights, uint32_t shi
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
 Rgb24 shade_baked(const ShadingInput& in, const BakedMaterial& m, const Lights& lights) {
   return over_lit_lights<kModel>(
-      in, lights, m.shininess_q8,
+      in, lights, m.shininess_q8, m.dome,
       [&](uint32_t li, const FixedTerms& t, int64_t cd, int64_t cs, int64_t* acc) {
         const BakedPair& p = m.pair[li];
         const TableStep step =
@@ -233,7 +235,7 @@ template <Model kModel, SpecularKind kSpec, bool kDiffuse>
 Rgb24 shade_sampled(const ShadingInput& in, const SampledMaterial& m, const SampledLights& w,
                     const Lights& lights) {
   return over_lit_lights<kModel>(
-      in, lights, m.shininess_q8,
+      in, lights, m.shininess_q8, m.dome,
       [&](uint32_t li, const FixedTerms& t, int64_t cd, int64_t cs, int64_t* acc) {
         const TableStep step = table_step(t.fresnel_cos, kFresnelNodes);
         for (uint32_t i = 0; i < m.count; ++i) {

@@ -159,9 +159,8 @@ Rgb24 shade_baked_mcu_unit(const Vec3i& position, const Vec3i& n, const Vec3i& v
                            const PowerTable& power, const Lights& lights) {
   const auto terms = [&](const Vec3i& l) { return model_terms<kModel, McuOps>(n, l, v, power); };
   if constexpr (kLights == LightSet::kWithDomes) {
-    return sum_lights<McuSum, kSpec, kDiffuse, kLights>({position.x, position.y, position.z}, m,
-                                                        lights, terms,
-                                                        dome_of<kModel>(n, v, m.shininess_q8));
+    return sum_lights<McuSum, kSpec, kDiffuse, kLights>(
+        {position.x, position.y, position.z}, m, lights, terms, dome_of<kModel>(n, v, m.dome));
   } else {
     return sum_lights<McuSum, kSpec, kDiffuse, kLights>({position.x, position.y, position.z}, m,
                                                         lights, terms);

@@ -74,6 +74,7 @@ void prepare_baked(const spectral::BakedMaterial& b, const Mat3& m, double expos
   out->specular = b.specular;
   out->has_diffuse = b.has_diffuse;
   out->shininess_q8 = shininess_q8(b.shininess);
+  out->dome = dome_lobe(b.model, out->shininess_q8);
   for (uint32_t l = 0; l < b.light_count; ++l) {
     rgb_q24(m, exposure, b.pair[l].kd, out->pair[l].kd);
     rgb_q24(m, exposure, b.pair[l].ks, out->pair[l].ks);
@@ -88,6 +89,7 @@ void prepare_sampled(const PreparedMaterial<double>& m, SampledMaterial* out, ui
   out->specular = m.specular;
   out->has_diffuse = m.has_diffuse;
   out->shininess_q8 = shininess_q8(m.shininess);
+  out->dome = dome_lobe(m.model, out->shininess_q8);
   out->count = count;
   for (uint32_t i = 0; i < count; ++i) {
     out->kd[i] = to_fixed(m.kd[i], 30);
