@@ -4,9 +4,11 @@
 //     Beckmann-to-Blinn-Phong correspondence of Walter et al. 2007, "Microfacet Models for
 //     Refraction through Rough Surfaces", section 5.2), clamped to [1, 10000];
 //   - metallic below 0.5: a dielectric, k_s Schlick with F0 = 0.04 (glTF's dielectric F0) and
-//     k_d the base colour (linear sRGB, uplifted: rgb_uplift_fit.h) times 1 - F0, so that k_d
-//     plus k_s stays at most 1; with a base colour texture, k_d is the texture (kd_texture.h:
-//     sRGB decoded, times the factor and 1 - F0, uplifted per texel);
+//     k_d the base colour (linear sRGB, uplifted: rgb_uplift_fit.h) times 1 - F0, so that a
+//     grey's k_d plus k_s stays at most 1 (a saturated colour's uplifted spectrum nears 1 at an
+//     end of 360-830 nm, where the observer hardly sees, and may pass it there; the file's
+//     materials are not held to the scene format's energy check); with a base colour texture, k_d
+//     is the texture (kd_texture.h: sRGB decoded, times the factor and 1 - F0, uplifted per texel);
 //   - metallic 0.5 or more: a conductor with exact Fresnel and k_d = 0, its metal the material's
 //     extras.spectrast_metal ("Au", "Ag", "Cu" or "Al"), else the one of the four whose colour at
 //     normal incidence under D65 is nearest the base colour (CIEDE2000).

@@ -1,5 +1,6 @@
 #include "scene/kd_texture.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "platform/image_decode.h"
@@ -80,6 +81,7 @@ const spectral::SpectralTexture* add_kd_texture(Scene& scene, const std::string&
           spectral::uplift(table, level[3 * i], level[3 * i + 1], level[3 * i + 2]);
       float* c = &t.coeff[3 * (l.first + i)];
       c[0] = stored(s.c0), c[1] = stored(s.c1), c[2] = stored(s.c2);
+      t.peak_kd = std::max(t.peak_kd, spectral::sigmoid_polynomial_peak(c));
     }
   }
   t.texture.coeff = t.coeff.data();

@@ -17,11 +17,13 @@ struct Scene;
 struct KdTexture {
   std::string name;          // where it came from: "FILE: images[N]", a PNG's path
   std::vector<float> coeff;  // 3 per texel, every level
+  double peak_kd = 0;        // the largest k_d of any texel at any wavelength of 360-830 nm
   spectral::SpectralTexture texture;
 };
 
 // The texture of an image file's bytes (PNG or JPEG, 8-bit sRGB) times `factor` (linear, per
-// channel), kept in `scene` at a stable address. A SceneError "where: name: why" when the bytes do
+// channel), kept in `scene` (its KdTexture the last of scene.textures) at a stable address. A
+// SceneError "where: name: why" when the bytes do
 // not decode.
 const spectral::SpectralTexture* add_kd_texture(Scene& scene, const std::string& where,
                                                 std::string name, const std::string& bytes,

@@ -189,7 +189,9 @@ class Parser {
   // k_d + k_s at normal incidence (k_s itself, Schlick's F0, or Fresnel's
   // ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2)) at most 1 at every wavelength: a surface reflects no
   // more than it receives.
-  void check_energy(const spectral::Material& m, const std::string& p) const {
+  // `texture_peak` >= 0: kd is a texture, whose largest k_d (any texel, any wavelength) it is.
+  void check_energy(const spectral::Material& m, const std::string& p,
+                    double texture_peak = -1) const {
     double worst = 0, worst_nm = 0;
     for (int nm = 360; nm <= 830; ++nm) {
       double ks = 0;
@@ -210,11 +212,19 @@ class Parser {
       if (sum > worst) worst = sum, worst_nm = nm;
     }
     if (worst > 1 + 1e-9) {
-      char what[160];
-      std::snprintf(what, sizeof what,
-                    "kd + ks at normal incidence reaches %.4g at %.0f nm: a surface cannot reflect "
-                    "more than it receives (lower kd)",
-                    worst, worst_nm);
+      char what[224];
+      if (texture_peak >= 0) {
+        std::snprintf(what, sizeof what,
+                      "the texture's largest kd (%.4g, over its texels and 360-830 nm) plus ks at "
+                      "normal incidence reaches %.4g: a surface cannot reflect more than it "
+                      "receives (lower the texture's factor)",
+                      texture_peak, worst);
+      } else {
+        std::snprintf(what, sizeof what,
+                      "kd + ks at normal incidence reaches %.4g at %.0f nm: a surface cannot "
+                      "reflect more than it receives (lower kd)",
+                      worst, worst_nm);
+      }
       r_.fail(p, what);
     }
   }
@@ -230,16 +240,18 @@ class Parser {
                                  : spectral::Model::kLambert;
     double texture_peak = 0;
     if (j.contains("kd") && is_texture(j["kd"])) {
-      m.kd_texture = parse_kd_texture(r_, j["kd"], child(p, "kd"), spectra_, scene_, &texture_peak);
+      const KdTexture& t = parse_kd_texture(r_, j["kd"], child(p, "kd"), spectra_, scene_);
+      m.kd_texture = &t.texture;
+      texture_peak = t.peak_kd;
     } else {
       m.kd = j.contains("kd") ? spectra_.parse(j["kd"], child(p, "kd"), SpectrumUse::kReflectance)
                               : spectral::Spectrum::constant(0);
     }
     if (j.contains("ks")) m.ks = specular(j["ks"], child(p, "ks"));
-    if (m.kd_texture != nullptr) {  // checked with the largest k_d a texel can have
+    if (m.kd_texture != nullptr) {  // checked with the largest k_d of any texel, everywhere
       spectral::Material bound = m;
       bound.kd = spectral::Spectrum::constant(texture_peak);
-      check_energy(bound, p);
+      check_energy(bound, p, texture_peak);
     } else {
       check_energy(m, p);
     }

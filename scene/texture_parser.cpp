@@ -1,7 +1,5 @@
 #include "scene/texture_parser.h"
 
-#include <algorithm>
-
 #include "scene/kd_texture.h"
 #include "scene/mesh_loader.h"
 
@@ -11,10 +9,8 @@ bool is_texture(const Json& j) {
   return j.is_object() && j.contains("texture");
 }
 
-const spectral::SpectralTexture* parse_kd_texture(const JsonReader& r, const Json& j,
-                                                  const std::string& p,
-                                                  const SpectrumParser& spectra, Scene& scene,
-                                                  double* max_factor) {
+const KdTexture& parse_kd_texture(const JsonReader& r, const Json& j, const std::string& p,
+                                  const SpectrumParser& spectra, Scene& scene) {
   r.expect_keys(j, p, {"texture", "factor", "wrap"});
   const std::string q = child(p, "texture");
   const std::string file = spectra.resolve(r.string(j["texture"], q));
@@ -24,7 +20,6 @@ const spectral::SpectralTexture* parse_kd_texture(const JsonReader& r, const Jso
     if (!j["factor"].is_array() || j["factor"].size() != 3) r.fail(f, "expected [r, g, b], linear");
     for (size_t c = 0; c < 3; ++c) factor[c] = r.number_in(j["factor"][c], child(f, c), 0, 1);
   }
-  *max_factor = std::max({factor[0], factor[1], factor[2]});
   spectral::TextureSampler sampler;
   if (j.contains("wrap")) {
     const std::string w = r.choice(j["wrap"], child(p, "wrap"), {"repeat", "clamp", "mirror"});
@@ -32,8 +27,9 @@ const spectral::SpectralTexture* parse_kd_texture(const JsonReader& r, const Jso
                                       : w == "mirror" ? spectral::TextureWrap::kMirroredRepeat
                                                       : spectral::TextureWrap::kRepeat;
   }
-  return add_kd_texture(scene, r.file() + ": " + q, file, read_mesh_file(file, "image", q, r),
-                        factor, sampler);
+  add_kd_texture(scene, r.file() + ": " + q, file, read_mesh_file(file, "image", q, r), factor,
+                 sampler);
+  return scene.textures.back();
 }
 
 }  // namespace spectrast::scene

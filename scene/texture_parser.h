@@ -5,18 +5,15 @@
 // "mirror". Filtered trilinearly (kd_texture.h, spectral/texture.h).
 #pragma once
 
+#include "scene/kd_texture.h"
 #include "scene/spectrum_parser.h"
-#include "spectral/texture_kd.h"
 
 namespace spectrast::scene {
 
 bool is_texture(const Json& j);
 
-// The texture of entry j at JSON path p; *max_factor takes the factor's largest channel (the
-// largest k_d the texture can reach, for the energy check).
-const spectral::SpectralTexture* parse_kd_texture(const JsonReader& r, const Json& j,
-                                                  const std::string& p,
-                                                  const SpectrumParser& spectra, Scene& scene,
-                                                  double* max_factor);
+// The texture of entry j at JSON path p, kept in scene.textures (the last of them).
+const KdTexture& parse_kd_texture(const JsonReader& r, const Json& j, const std::string& p,
+                                  const SpectrumParser& spectra, Scene& scene);
 
 }  // namespace spectrast::scene

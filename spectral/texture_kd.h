@@ -39,6 +39,20 @@ inline T sigmoid_polynomial_at(const float* c, T t) {
   return T(0.5) + x / (T(2) * sqrt_t(T(1) + x * x));
 }
 
+// The largest value over 360-830 nm (t in [0, 1]) of S(c0 t^2 + c1 t + c2): S is increasing, so
+// it is S at the quadratic's largest value there, at an end or at its vertex -c1 / (2 c0).
+inline double sigmoid_polynomial_peak(const float* c) {
+  const auto x = [c](double t) { return (double(c[0]) * t + c[1]) * t + c[2]; };
+  double top = x(0) > x(1) ? x(0) : x(1);
+  if (c[0] < 0) {
+    const double vertex = -double(c[1]) / (2 * double(c[0]));
+    if (vertex > 0 && vertex < 1 && x(vertex) > top) top = x(vertex);
+  }
+  if (top > 1e18) return 1;
+  if (top < -1e18) return 0;
+  return 0.5 + top / (2 * sqrt_t(1 + top * top));
+}
+
 // The uplift's t of a wavelength.
 inline double uplift_t(double nm) {
   return (nm - kUpliftLoNm) / (kUpliftHiNm - kUpliftLoNm);

@@ -115,6 +115,19 @@ TEST(TextureSampler, TrilinearBlendsTwoLevelsByLambdasFraction) {
   EXPECT_NEAR(spectral::texture_lod(s, 0.5f, 0, 0, 0.25f), 2.0f, 1e-4);
 }
 
+TEST(TextureSpectra, ThePeakIsTheLargestValueOverTheRange) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> c(-40, 40);
+  for (int trial = 0; trial < 500; ++trial) {
+    const float k[3] = {c(rng), c(rng), c(rng) / 4};
+    double brute = 0;
+    for (int i = 0; i <= 47000; ++i)
+      brute = std::max(brute, spectral::sigmoid_polynomial_at<double>(k, i / 47000.0));
+    EXPECT_NEAR(spectral::sigmoid_polynomial_peak(k), brute, 1e-7) << trial;
+    EXPECT_GE(spectral::sigmoid_polynomial_peak(k), brute - 1e-12);
+  }
+}
+
 TEST(TextureLightGroups, ProportionalSpectraShareOneResponse) {
   spectral::PreparedLights<double> lights;
   lights.count = 4;
@@ -344,11 +357,13 @@ TEST(TexturedFrame, OneColourRendersAsTheUntexturedMaterialOfItsSpectrum) {
 TEST(TexturedFrame, BakedBlendsTexelResponsesToTheReferencesSums) {
   std::vector<uint8_t> rgb(3 * 16 * 16);
   std::mt19937 rng(3);
-  for (uint8_t& v : rgb) v = uint8_t(rng());
+  // Colours short of saturation: a saturated texel's spectrum nears 1 somewhere, and with the
+  // Schlick k_s below it would fail the energy check (tested in BadTexturesAreErrorsAtTheirPlace).
+  for (uint8_t& v : rgb) v = uint8_t(120 + rng() % 40);
   const fs::path png = write_png("noise.png", 16, 16, rgb);
   const std::string m =
       R"({"model": "blinn", "kd": {"texture": ")" + png.string() +
-      R"(", "factor": [0.9, 0.8, 0.95]}, "ks": {"schlick": 0.04}, "shininess": 30})";
+      R"(", "factor": [0.8, 0.8, 0.8]}, "ks": {"schlick": 0.02}, "shininess": 30})";
   // Blinn with Schlick: sampled cannot bake its bands' sums, baked's Fresnel is a table (bake.h):
   // compare Lambert-term-only pixels too, by a Lambert material.
   for (const std::string& material :
@@ -404,6 +419,16 @@ TEST(TexturedFrame, BadTexturesAreErrorsAtTheirPlace) {
       plane_scene("baked", R"({"kd": {"texture": ")" + junk.string() + R"(", "wrap": "tile"}})"));
   EXPECT_NE(m.find("/materials/m/kd/wrap"), std::string::npos) << m;
   fs::remove(junk);
+  // A saturated red's spectrum nears 1 at 830 nm at any brightness: with k_s 0.04 the texture's
+  // largest k_d plus k_s passes 1, an error naming the texture's bound.
+  const fs::path red = write_png("red.png", 1, 1, {120, 0, 0});
+  m = message(plane_scene("baked", R"({"model": "blinn", "kd": {"texture": ")" + red.string() +
+                                       R"("}, "ks": {"schlick": 0.04}})"));
+  EXPECT_NE(m.find("/materials/m: the texture's largest kd"), std::string::npos) << m;
+  EXPECT_EQ(message(plane_scene(
+                "baked", R"({"model": "blinn", "kd": {"texture": ")" + red.string() + R"("}})")),
+            "");  // without k_s it is a reflectance
+  fs::remove(red);
   // A textured material on a mesh without texture coordinates: an error naming the object.
   const fs::path png = write_png("one.png", 1, 1, {10, 20, 30});
   const auto s = scene::parse_scene(
