@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -444,6 +445,100 @@ TEST(TexturedFrame, BadTexturesAreErrorsAtTheirPlace) {
     EXPECT_NE(std::string(e.what()).find("/objects/0"), std::string::npos) << e.what();
   }
   fs::remove(png);
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) v |= uint8_t(bytes[i + 2]);
+    for (int c = 0; c < 4; ++c)
+      out += i * 4 / 3 + size_t(c) <= (bytes.size() * 4 + 2) / 3 ? k[v >> (18 - 6 * c) & 63] : '=';
+  }
+  return out;
+}
+
+// A glTF file of one textured triangle: its texture coordinates (NaN where asked), and an image
+// that is a data URI of `image` bytes or the file `uri`; `texture` the material's texture index.
+std::string textured_gltf(const std::string& image, const std::string& uri, int texture,
+                          bool nan_texcoord) {
+  const float data[15] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 1, 1, 0};  // positions, then uvs
+  std::string bin(reinterpret_cast<const char*>(data), sizeof data);
+  if (nan_texcoord) {
+    const float nan = NAN;
+    std::memcpy(&bin[36], &nan, 4);
+  }
+  const std::string image_json =
+      uri.empty() ? R"({"uri": "data:image/png;base64,)" + base64(image) + R"("})"
+                  : R"({"uri": ")" + uri + R"("})";
+  const std::string text = R"({"asset": {"version": "2.0"},
+    "buffers": [{"byteLength": 60, "uri": "data:application/octet-stream;base64,)" +
+                           base64(bin) + R"("}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                    {"buffer": 0, "byteOffset": 36, "byteLength": 24}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}],
+    "images": [)" + image_json +
+                           R"(], "textures": [{"source": 0}],
+    "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": )" +
+                           std::to_string(texture) + R"(}, "metallicFactor": 0}}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "material": 0}]}],
+    "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0})";
+  const fs::path p = temp("textured.gltf");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string gltf_error(const std::string& file) {
+  try {
+    scene::parse_scene(R"({"lights": [{"direction": [0, 0, -1]}], "materials": {},
+                           "objects": [{"gltf": ")" +
+                           file + R"("}]})",
+                       "scene.json", lib());
+  } catch (const scene::SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TexturedGltf, ABaseColourTextureIsKdAndBadImagesAreErrorsAtTheirPath) {
+  std::vector<uint8_t> rgb = {200, 50, 50, 50, 200, 50, 50, 50, 200, 250, 250, 250};
+  const fs::path png = write_png("gltf-texture.png", 2, 2, rgb);
+  const std::string bytes = read_bytes(png);
+  {
+    const auto s = scene::parse_scene(R"({"lights": [{"direction": [0, 0, -1]}], "materials": {},
+        "objects": [{"gltf": ")" + textured_gltf(bytes, "", 0, false) +
+                                          R"("}]})",
+                                      "scene.json", lib());
+    ASSERT_EQ(s->materials.size(), 1u);
+    ASSERT_NE(s->materials[0].kd_texture, nullptr);
+    EXPECT_EQ(s->materials[0].kd_texture->shape.level[0].width, 2u);
+    ASSERT_EQ(s->objects[0].mesh.uvs.size(), 3u);
+    EXPECT_EQ(s->objects[0].mesh.uvs[2], glm::vec2(1, 0));
+  }
+  // Undecodable bytes, an image file that is not there, a texture past the file's, a texture
+  // coordinate that is not finite, an image of zero size: each names the glTF path.
+  std::string m = gltf_error(textured_gltf("not an image", "", 0, false));
+  EXPECT_NE(m.find("images[0]: not a PNG or JPEG image"), std::string::npos) << m;
+  m = gltf_error(textured_gltf("", "missing.png", 0, false));
+  EXPECT_NE(m.find("cannot read image file"), std::string::npos) << m;
+  EXPECT_NE(m.find("missing.png"), std::string::npos) << m;
+  m = gltf_error(textured_gltf(bytes, "", 3, false));
+  EXPECT_NE(m.find("materials[0].pbrMetallicRoughness.baseColorTexture.index: no texture 3"),
+            std::string::npos)
+      << m;
+  m = gltf_error(textured_gltf(bytes, "", 0, true));
+  EXPECT_NE(m.find("attributes.TEXCOORD_0: element 0 is not finite"), std::string::npos) << m;
+  const std::string zero =
+      read_bytes(fs::path(SPECTRAST_SOURCE) / "tests/fuzz/corpus/image/zero-width.png");
+  ASSERT_FALSE(zero.empty());
+  m = gltf_error(textured_gltf(zero, "", 0, false));
+  EXPECT_NE(m.find("images[0]: cannot read the PNG"), std::string::npos) << m;
+  fs::remove(png);
+  fs::remove(temp("textured.gltf"));
 }
 
 }  // namespace
