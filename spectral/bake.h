@@ -42,6 +42,17 @@ void bake_material(const PreparedMaterial<double>& material, const PreparedLight
 
 BakedSpecular baked_specular_of(SpecularKind kind);
 
+// K_s,l at incidence cosine c in [0, 1]: the table, linear between its nodes.
+inline void baked_table_at(const BakedPair& p, float c, float k[3]) {
+  const float u = c * (kBakedTableSize - 1);
+  int j = int(u);
+  j = j > kBakedTableSize - 2 ? kBakedTableSize - 2 : j;
+  const float f = u - float(j);
+  const float* a = p.table[j];
+  const float* b = p.table[j + 1];
+  for (int i = 0; i < 3; ++i) k[i] = a[i] + f * (b[i] - a[i]);
+}
+
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
 Xyz shade_baked(const ShadingInput<float>& in, const BakedMaterial& m,
                 const PreparedLights<float>& lights) {
@@ -66,15 +77,11 @@ Xyz shade_baked(const ShadingInput<float>& in, const BakedMaterial& m,
       y += cs * p.ks[1];
       z += cs * p.ks[2];
     } else if constexpr (kSpec == BakedSpecular::kTable) {
-      const float u = float(t.fresnel_cos) * (kBakedTableSize - 1);
-      int j = int(u);
-      j = j > kBakedTableSize - 2 ? kBakedTableSize - 2 : j;
-      const float f = u - float(j);
-      const float* a = p.table[j];
-      const float* b = p.table[j + 1];
-      x += cs * (a[0] + f * (b[0] - a[0]));
-      y += cs * (a[1] + f * (b[1] - a[1]));
-      z += cs * (a[2] + f * (b[2] - a[2]));
+      float k[3];
+      baked_table_at(p, float(t.fresnel_cos), k);
+      x += cs * k[0];
+      y += cs * k[1];
+      z += cs * k[2];
     }
   }
   return {double(x), double(y), double(z)};

@@ -150,6 +150,38 @@ inline F lobe_one_minus(F nx, F ny, F nz, F vx, F vy, F vz, F lx, F ly, F lz, F 
 // past the count shade zero inputs, which nothing reads): out gets each point's XYZ. Each stage
 // runs over every quad before the next begins, so the quads' long dependency chains (square
 // roots, divisions, ln and exp) overlap in the core instead of following one another.
+// A dome light's terms (dome.h) have no lane form: they are taken lane by lane, from the lanes'
+// unit N and V, as the one-point kernel takes them (shade_baked), and added to x, y, z.
+template <Model kModel, BakedSpecular kSpec, bool kDiffuse, int kQuads>
+void add_dome_lane_by_lane(const PreparedLight<float>& light, const BakedMaterial& m,
+                           const BakedPair& p, int quads, const lanes::Floats (&nx)[kQuads],
+                           const lanes::Floats (&ny)[kQuads], const lanes::Floats (&nz)[kQuads],
+                           const lanes::Floats (&vx)[kQuads], const lanes::Floats (&vy)[kQuads],
+                           const lanes::Floats (&vz)[kQuads], const lanes::Floats (&ok)[kQuads],
+                           lanes::Floats (&x)[kQuads], lanes::Floats (&y)[kQuads],
+                           lanes::Floats (&z)[kQuads]) {
+  for (int q = 0; q < quads; ++q) {
+    for (int l = 0; l < lanes::kWidth; ++l) {
+      if (!(ok[q][l] > 0.0f)) continue;
+      const LightTerms t =
+          dome_terms<kModel>(V3<float>{nx[q][l], ny[q][l], nz[q][l]}, light.to_light,
+                             V3<float>{vx[q][l], vy[q][l], vz[q][l]}, m.dome);
+      if (!(t.cos_in > 0)) continue;
+      const float cd = float(t.cos_in), cs = float(t.specular);
+      float ks[3] = {0, 0, 0};
+      if constexpr (kSpec == BakedSpecular::kConstant) {
+        ks[0] = p.ks[0], ks[1] = p.ks[1], ks[2] = p.ks[2];
+      } else if constexpr (kSpec == BakedSpecular::kTable) {
+        baked_table_at(p, float(t.fresnel_cos), ks);
+      }
+      const float kd = kDiffuse ? cd : 0.0f;
+      x[q][l] += kd * p.kd[0] + cs * ks[0];
+      y[q][l] += kd * p.kd[1] + cs * ks[1];
+      z[q][l] += kd * p.kd[2] + cs * ks[2];
+    }
+  }
+}
+
 template <Model kModel, BakedSpecular kSpec, bool kDiffuse>
 void shade_baked_block(const ShadingBlock& in, const BakedMaterial& m,
                        const PreparedLights<float>& lights, XyzBlock* out) {
@@ -175,6 +207,11 @@ void shade_baked_block(const ShadingBlock& in, const BakedMaterial& m,
   }
   for (uint32_t li = 0; li < lights.count; ++li) {
     const PreparedLight<float>& light = lights.light[li];
+    if (light.type == LightType::kDome) {
+      add_dome_lane_by_lane<kModel, kSpec, kDiffuse>(light, m, m.pair[li], quads, nx, ny, nz, vx,
+                                                     vy, vz, n_v_ok, x, y, z);
+      continue;
+    }
     Floats lx[kQuads], ly[kQuads], lz[kQuads], atten[kQuads], cos_in[kQuads];
     Ints lit[kQuads];
     for (int q = 0; q < quads; ++q) {
@@ -228,15 +265,9 @@ void shade_baked_block(const ShadingBlock& in, const BakedMaterial& m,
         const Floats cos_lit = lanes::select(lit[q], cos_in[q], zero);
         Floats tx, ty, tz;
         for (int l = 0; l < lanes::kWidth; ++l) {  // a gather: lane by lane
-          const float u = cos_lit[l] * (kBakedTableSize - 1);
-          int j = int(u);
-          j = j > kBakedTableSize - 2 ? kBakedTableSize - 2 : j;
-          const float f = u - float(j);
-          const float* a = p.table[j];
-          const float* b = p.table[j + 1];
-          tx[l] = a[0] + f * (b[0] - a[0]);
-          ty[l] = a[1] + f * (b[1] - a[1]);
-          tz[l] = a[2] + f * (b[2] - a[2]);
+          float k[3];
+          baked_table_at(p, cos_lit[l], k);
+          tx[l] = k[0], ty[l] = k[1], tz[l] = k[2];
         }
         x[q] += cs * tx, y[q] += cs * ty, z[q] += cs * tz;
       }

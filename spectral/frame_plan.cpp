@@ -105,9 +105,6 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
   prepare_samples(samples_, &weights_d_);
   prepare_samples(samples_, &weights_f_);
   lights_d_.count = lights_f_.count = light_count;
-  bool has_dome = false;
-  for (uint32_t l = 0; l < light_count; ++l)
-    has_dome = has_dome || lights[l].type == LightType::kDome;
   for (uint32_t l = 0; l < light_count; ++l) {
     prepare_light(o, samples_, lights[l], &lights_d_.light[l]);
     prepare_light(o, samples_, lights[l], &lights_f_.light[l]);
@@ -138,11 +135,10 @@ PlanError FramePlan::build(const Observer& o, const Material* materials, uint32_
       bake_material(md, lights_d_, weights_d_, &baked_[m]);
       baked_kernels_[m] = specialize ? baked_kernel(md.model, baked_[m].specular, md.has_diffuse)
                                      : &shade_baked_general;
-      // The block kernels take lights with a direction and the material's own k_d; a dome's
-      // terms (dome.h) and a texture's k_d are the one-point kernels' alone, so a scene with a
-      // dome, or a textured material, shades its blocks a point at a time.
+      // The block kernels take the material's own k_d: a textured material shades its blocks a
+      // point at a time.
       baked_block_kernels_[m] =
-          specialize && !has_dome && !d.textured
+          specialize && !d.textured
               ? baked_block_kernel(md.model, baked_[m].specular, md.has_diffuse)
               : nullptr;
     }

@@ -8,7 +8,8 @@ bool finite(float v) {
 }
 
 float floor_f(float v) {
-  const float t = float(int64_t(v));  // |v| < 2^24 here: callers reduce it first
+  if (!(v > -8388608.0f && v < 8388608.0f)) return v;  // |v| >= 2^23: an integer already
+  const float t = float(int32_t(v));
   return t > v ? t - 1 : t;
 }
 
@@ -26,13 +27,15 @@ float reduce(float c, TextureWrap wrap) {
   return c < -1 ? -1 : (c > 2 ? 2 : c);
 }
 
-// Texel index i of a row or column of n texels, wrapped (OpenGL 4.6 table 8.20).
+// Texel index i of a row or column of n texels, wrapped (OpenGL 4.6 table 8.20). reduce() keeps
+// i within a step of one period, so no division is needed: repeat takes i in [-1, n], mirrored
+// repeat [-1, 2n].
 int32_t wrap_index(int32_t i, int32_t n, TextureWrap wrap) {
   switch (wrap) {
     case TextureWrap::kRepeat:
-      return ((i % n) + n) % n;
+      return i < 0 ? i + n : (i >= n ? i - n : i);
     case TextureWrap::kMirroredRepeat: {
-      const int32_t m = ((i % (2 * n)) + 2 * n) % (2 * n);  // [0, 2n)
+      const int32_t m = i < 0 ? i + 2 * n : (i >= 2 * n ? i - 2 * n : i);  // [0, 2n)
       return m < n ? m : 2 * n - 1 - m;
     }
     case TextureWrap::kClampToEdge:
@@ -48,21 +51,21 @@ void level_taps(const TextureShape& shape, int level, float u, float v, TextureF
   const int32_t w = int32_t(l.width), h = int32_t(l.height);
   const TextureWrap ws = shape.sampler.wrap_s, wt = shape.sampler.wrap_t;
   const float x = u * float(w), y = v * float(h);
-  const auto texel = [&](int32_t i, int32_t j) {
-    return l.first + uint32_t(wrap_index(j, h, wt)) * l.width + uint32_t(wrap_index(i, w, ws));
-  };
+  const auto row = [&](int32_t j) { return l.first + uint32_t(wrap_index(j, h, wt)) * l.width; };
+  const auto column = [&](int32_t i) { return uint32_t(wrap_index(i, w, ws)); };
   if (filter == TextureFilter::kNearest) {
-    f->tap[f->count++] = {texel(int32_t(floor_f(x)), int32_t(floor_f(y))), weight};
+    f->tap[f->count++] = {row(int32_t(floor_f(y))) + column(int32_t(floor_f(x))), weight};
     return;
   }
   const float xs = x - 0.5f, ys = y - 0.5f;
   const float x0 = floor_f(xs), y0 = floor_f(ys);
   const float a = xs - x0, b = ys - y0;
-  const int32_t i = int32_t(x0), j = int32_t(y0);
-  f->tap[f->count++] = {texel(i, j), weight * (1 - a) * (1 - b)};
-  f->tap[f->count++] = {texel(i + 1, j), weight * a * (1 - b)};
-  f->tap[f->count++] = {texel(i, j + 1), weight * (1 - a) * b};
-  f->tap[f->count++] = {texel(i + 1, j + 1), weight * a * b};
+  const uint32_t i0 = column(int32_t(x0)), i1 = column(int32_t(x0) + 1);
+  const uint32_t j0 = row(int32_t(y0)), j1 = row(int32_t(y0) + 1);
+  f->tap[f->count++] = {j0 + i0, weight * (1 - a) * (1 - b)};
+  f->tap[f->count++] = {j0 + i1, weight * a * (1 - b)};
+  f->tap[f->count++] = {j1 + i0, weight * (1 - a) * b};
+  f->tap[f->count++] = {j1 + i1, weight * a * b};
 }
 
 // log2 of a positive finite float, to 1e-5 (freestanding: no libm): the exponent's bits, and

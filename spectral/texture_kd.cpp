@@ -62,8 +62,9 @@ void bake_texel_responses(const SpectralTexture& tex, uint32_t first, uint32_t e
 
 void texture_kd_per_light(const float* responses, const TextureLightGroups& groups,
                           uint32_t light_count, const TextureFootprint& f, float* kd) {
-  float r[3 * kMaxLights] = {};
+  float r[3 * kMaxLights];
   const uint32_t n = 3 * groups.count;
+  for (uint32_t j = 0; j < n; ++j) r[j] = 0;
   for (int k = 0; k < f.count; ++k) {
     const float w = f.tap[k].weight;
     const float* p = responses + size_t(n) * f.tap[k].texel;

@@ -82,8 +82,19 @@ TEST(TextureSampler, WrapModesAndFiltersFollowOpenGL) {
   w = weights(spectral::texture_footprint(s, 0.4f, 0.5f, -1));
   EXPECT_FLOAT_EQ(w[1], 0.5f);
   EXPECT_FLOAT_EQ(w[2], 0.5f);
-  // Not finite: texel 0, never past the chain.
+  // Not finite: texel 0, never past the chain. Far outside [0, 1], in every wrap mode: inside it.
   EXPECT_EQ(spectral::texture_footprint(s, NAN, 0.5f, 0).tap[0].texel, 0u);
+  for (const spectral::TextureWrap wrap :
+       {spectral::TextureWrap::kRepeat, spectral::TextureWrap::kClampToEdge,
+        spectral::TextureWrap::kMirroredRepeat}) {
+    s.sampler.wrap_s = s.sampler.wrap_t = wrap;
+    for (const float u : {1e30f, -3e38f, 8388609.0f, -16777215.0f, 1.0f, -1e-9f, 2.0f}) {
+      for (const float lambda : {-1.0f, 0.7f, 30.0f}) {
+        const TextureFootprint f = spectral::texture_footprint(s, u, -u, lambda);
+        for (int k = 0; k < f.count; ++k) ASSERT_LT(f.tap[k].texel, s.texel_count) << u;
+      }
+    }
+  }
 }
 
 TEST(TextureSampler, TrilinearBlendsTwoLevelsByLambdasFraction) {

@@ -92,7 +92,7 @@ TEST(DomeLight, EveryModeRendersTheClosedForm) {
       const spectral::Xyz c = plan.shade(0, {{0, 0, 0}, {nx, 0, float(nz)}, {0, 0, 4}});
       EXPECT_NEAR(c.y, e * (1 + double(float(nz))) / 2, 1e-6 * e) << "n.z " << nz;
     }
-    spectral::ShadingBlock block;  // the block path (one point at a time for domes)
+    spectral::ShadingBlock block;  // the block path (its domes lane by lane)
     block.count = 1;
     block.px[0] = block.py[0] = block.pz[0] = 0;
     block.nx[0] = 0, block.ny[0] = 0.6f, block.nz[0] = 0.8f;
@@ -201,6 +201,50 @@ TEST(DomeLight, StiffCasesStayFiniteAndBounded) {
   const V v = unit({1, 0, 0.02});
   const double exact = exact_lobe(spectral::Model::kPhong, 1000, n, {0, 0, 1}, v);
   EXPECT_NEAR(approx_lobe(spectral::Model::kPhong, 1000, n, {0, 0, 1}, v), exact, 0.08 * 2 / 1001);
+}
+
+// The block kernels (bake_block.h) take a dome lane by lane among the lights they vectorise:
+// within their usual 2e-5 of the one-point kernels, for every model, beside a directional light.
+TEST(DomeLight, BlockKernelsTakeDomesAsTheOnePointKernelsDo) {
+  spectral::Light sun;
+  sun.direction = {-0.3, -0.5, -1};
+  sun.spectrum = named("CIE-D65");
+  spectral::Light sky = sun;
+  sky.type = spectral::LightType::kDome;
+  sky.direction = {0.2, -1, -0.3};
+  spectral::Light ground = sky;
+  ground.direction = {-0.2, 1, 0.3};
+  ground.spectrum = named("CIE-A");
+  ground.irradiance = 0.3;
+  const spectral::Light lights[3] = {sun, sky, ground};
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (const auto& [name, material] : one_material_per_model()) {
+    spectral::FramePlan plan;
+    ASSERT_EQ(plan.build(library().observer(), &material, 1, lights, 3, {spectral::Mode::kBaked, 0},
+                         true),
+              spectral::PlanError::kOk);
+    for (int k = 0; k < 200; ++k) {
+      spectral::ShadingBlock in;
+      in.count = 1 + k % spectral::kShadingBlock;
+      in.ex = 2 * u(rng), in.ey = 2 * u(rng), in.ez = 4;
+      for (int i = 0; i < in.count; ++i) {
+        in.px[i] = u(rng), in.py[i] = u(rng), in.pz[i] = u(rng);
+        in.nx[i] = u(rng), in.ny[i] = u(rng), in.nz[i] = u(rng);
+      }
+      spectral::XyzBlock got;
+      plan.shade_block(0, in, &got);
+      for (int i = 0; i < in.count; ++i) {
+        const spectral::Xyz want = plan.shade(0, {{in.px[i], in.py[i], in.pz[i]},
+                                                  {in.nx[i], in.ny[i], in.nz[i]},
+                                                  {in.ex, in.ey, in.ez}});
+        const double tolerance = 2e-5 * (1 + want.y);
+        ASSERT_NEAR(got.x[i], want.x, tolerance) << name << " lane " << i;
+        ASSERT_NEAR(got.y[i], want.y, tolerance) << name << " lane " << i;
+        ASSERT_NEAR(got.z[i], want.z, tolerance) << name << " lane " << i;
+      }
+    }
+  }
 }
 
 // Every fixed-point tier computes the dome's terms in integers (spectral/fixed/dome_terms.h):
