@@ -15,6 +15,7 @@
 #include "scene/gltf_loader.h"
 #include "scene/mesh_loader.h"
 #include "scene/scene_error.h"
+#include "tests/support/base64.h"
 
 namespace {
 
@@ -27,20 +28,7 @@ using spectrast::scene::load_gltf_bytes;
 const std::string kSamples = SPECTRAST_SOURCE "/tests/scene/gltf/";
 const std::string kAssimp = "/usr/share/assimp/models/glTF2/";
 
-std::string base64(const std::string& bytes) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
-    if (i + 1 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
-    if (i + 2 < bytes.size()) v |= uint8_t(bytes[i + 2]);
-    out += k[v >> 18 & 63];
-    out += k[v >> 12 & 63];
-    out += i + 1 < bytes.size() ? k[v >> 6 & 63] : '=';
-    out += i + 2 < bytes.size() ? k[v & 63] : '=';
-  }
-  return out;
-}
+using spectrast::test::base64;
 
 // A one-primitive glTF: `positions` (and `normals` unless empty) as float VEC3 in one embedded
 // buffer, drawn in `mode` without indices, the mesh's node under a parent: both given as glTF

@@ -22,6 +22,7 @@
 #include "scene/rgb_uplift_tables.h"
 #include "scene/scene_error.h"
 #include "scene/texture_lookup.h"
+#include "tests/support/base64.h"
 
 namespace spectrast::test {
 namespace {
@@ -456,19 +457,6 @@ TEST(TexturedFrame, BadTexturesAreErrorsAtTheirPlace) {
     EXPECT_NE(std::string(e.what()).find("/objects/0"), std::string::npos) << e.what();
   }
   fs::remove(png);
-}
-
-std::string base64(const std::string& bytes) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
-    if (i + 1 < bytes.size()) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
-    if (i + 2 < bytes.size()) v |= uint8_t(bytes[i + 2]);
-    for (int c = 0; c < 4; ++c)
-      out += i * 4 / 3 + size_t(c) <= (bytes.size() * 4 + 2) / 3 ? k[v >> (18 - 6 * c) & 63] : '=';
-  }
-  return out;
 }
 
 // A glTF file of one textured triangle: its texture coordinates (NaN where asked), and an image
